@@ -1,0 +1,42 @@
+# Helpers that give every layer the same warnings, sanitizers and layout.
+
+add_library(freeflight_options INTERFACE)
+target_compile_options(freeflight_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(FREEFLIGHT_SANITIZE)
+  target_compile_options(freeflight_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                      -fno-sanitize-recover=undefined)
+  target_link_options(freeflight_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# freeflight_layer(NAME DEPS ...): a static library from every .cpp in src/NAME (one CMake target per
+# layer, DESIGN.md "Layers"). Headers are included as "NAME/file.hpp" from src/.
+function(freeflight_layer name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(sources)
+    add_library(ff_${name} STATIC ${sources})
+    target_include_directories(ff_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(ff_${name} PUBLIC freeflight_options ${ARG_DEPS})
+  else()
+    add_library(ff_${name} INTERFACE)
+    target_include_directories(ff_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(ff_${name} INTERFACE freeflight_options ${ARG_DEPS})
+  endif()
+  add_library(freeflight::${name} ALIAS ff_${name})
+endfunction()
+
+# freeflight_tests(LAYER DEPS ...): one GoogleTest executable test_LAYER from tests/LAYER/*.cpp,
+# each test registered with CTest under the label "unit".
+function(freeflight_tests layer)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${layer} ${sources})
+  target_link_libraries(test_${layer} PRIVATE freeflight::${layer} ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${layer} PRIVATE FREEFLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   FREEFLIGHT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  gtest_discover_tests(test_${layer} PROPERTIES LABELS unit WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,18 @@
+# Layers, lowest first; dependencies point downward only (DESIGN.md "Layers").
+freeflight_layer(core DEPS fmt::fmt)
+freeflight_layer(parallel DEPS freeflight::core MPI::MPI_CXX)
+freeflight_layer(io DEPS freeflight::core)
+freeflight_layer(grid DEPS freeflight::core freeflight::parallel)
+freeflight_layer(motion DEPS freeflight::core)
+freeflight_layer(flow DEPS freeflight::grid freeflight::parallel OpenMP::OpenMP_CXX)
+freeflight_layer(overset DEPS freeflight::grid freeflight::parallel)
+freeflight_layer(coupling DEPS freeflight::flow freeflight::motion freeflight::overset freeflight::io
+                              freeflight::parallel)
+freeflight_layer(case DEPS freeflight::coupling tomlplusplus::tomlplusplus)
+freeflight_layer(app DEPS freeflight::case freeflight::coupling)
+target_compile_definitions(ff_app PUBLIC FREEFLIGHT_VERSION="${PROJECT_VERSION}")
+
+# The freeflight command-line program: a thin main over the app layer.
+add_executable(freeflight freeflight_main.cpp)
+target_link_libraries(freeflight PRIVATE freeflight::app)
+set_target_properties(freeflight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

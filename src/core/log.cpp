@@ -1,0 +1,10 @@
+#include "core/log.hpp"
+
+namespace freeflight::log {
+
+Settings& settings() {
+  static Settings s;
+  return s;
+}
+
+}  // namespace freeflight::log

@@ -1,0 +1,11 @@
+# Unit tests, one executable per layer (tests/LAYER/*.cpp).
+freeflight_tests(core)
+freeflight_tests(parallel)
+freeflight_tests(io)
+freeflight_tests(grid)
+freeflight_tests(motion)
+freeflight_tests(flow)
+freeflight_tests(overset)
+freeflight_tests(coupling)
+freeflight_tests(case)
+freeflight_tests(app)

@@ -1,0 +1,1 @@
+# verification cases: each adds its own CTest tests
