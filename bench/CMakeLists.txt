@@ -1,1 +1,7 @@
-# Google Benchmark kernels
+# Google Benchmark programs: each folder with a CMakeLists.txt adds its bench_* executables.
+file(GLOB bench_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${bench_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

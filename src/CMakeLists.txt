@@ -9,10 +9,11 @@ freeflight_layer(overset DEPS freeflight::grid freeflight::parallel)
 freeflight_layer(coupling DEPS freeflight::flow freeflight::motion freeflight::overset freeflight::io
                               freeflight::parallel)
 freeflight_layer(case DEPS freeflight::coupling tomlplusplus::tomlplusplus)
-freeflight_layer(app DEPS freeflight::case freeflight::coupling)
+freeflight_layer(app DEPS freeflight::case freeflight::coupling CLI11::CLI11)
 target_compile_definitions(ff_app PUBLIC FREEFLIGHT_VERSION="${PROJECT_VERSION}")
 
 # The freeflight command-line program: a thin main over the app layer.
 add_executable(freeflight freeflight_main.cpp)
 target_link_libraries(freeflight PRIVATE freeflight::app)
 set_target_properties(freeflight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_compile_definitions(ff_app PRIVATE FREEFLIGHT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/freeflight_plot.py")

@@ -1,0 +1,149 @@
+#pragma once
+// Typed, located access to the case deck (TOML via toml++). Every getter converts units and records the
+// key as known; Deck::finish() then rejects any key nobody asked for, suggesting the nearest known one.
+// Every error throws InputError with "file:line:col: key.path: what was found, what was expected".
+//
+// Usage in a section parser:
+//   const deck::Table body = root.table("body");
+//   params.mass = body.quantity("mass", Dimension::mass);
+//   body.expect(params.mass > 0, "mass", "a positive mass");
+//   const Scheme s = num.choice<Scheme>("scheme", {{"roe", Scheme::roe}, {"steger_warming", Scheme::sw}});
+//   for (const deck::Table& c : body.tables("component")) ...   // [[body.component]]
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "case/units.hpp"
+#include "core/error.hpp"
+#include "core/vec3.hpp"
+
+namespace toml {
+inline namespace v3 {
+class table;
+class node;
+}  // namespace v3
+}  // namespace toml
+
+namespace freeflight::deck {
+
+class Deck;
+
+class Table {
+ public:
+  Table(const Deck* deck, const toml::table* table, std::string path);
+
+  bool has(std::string_view key) const;
+  std::string path(std::string_view key) const;  // "body.mass"
+
+  // Dimensional numbers: a TOML number (SI) or a string "value unit".
+  double quantity(std::string_view key, Dimension d) const;
+  double quantity_or(std::string_view key, Dimension d, double fallback) const;
+  std::optional<double> optional_quantity(std::string_view key, Dimension d) const;
+  // An array of three quantities, each a number or a "value unit" string.
+  Vec3 vec3(std::string_view key, Dimension d) const;
+  Vec3 vec3_or(std::string_view key, Dimension d, const Vec3& fallback) const;
+  // An array of any length.
+  std::vector<double> quantity_list(std::string_view key, Dimension d) const;
+
+  double number(std::string_view key) const { return quantity(key, Dimension::none); }
+  double number_or(std::string_view key, double fallback) const {
+    return quantity_or(key, Dimension::none, fallback);
+  }
+  std::int64_t integer(std::string_view key) const;
+  std::int64_t integer_or(std::string_view key, std::int64_t fallback) const;
+  std::vector<std::int64_t> integer_list(std::string_view key) const;
+  bool boolean(std::string_view key) const;
+  bool boolean_or(std::string_view key, bool fallback) const;
+  std::string string(std::string_view key) const;
+  std::string string_or(std::string_view key, std::string_view fallback) const;
+  // A file name, resolved relative to the deck file that wrote it.
+  std::filesystem::path file_path(std::string_view key) const;
+
+  // One of a fixed set of names, mapped to an enum; an unknown name lists every valid one. The enum type
+  // is named for `choice` (choice<Scheme>(...)) and deduced from the fallback for `choice_or`.
+  template <class E>
+  E choice(std::string_view key, std::initializer_list<std::pair<std::string_view, E>> options) const {
+    const std::string s = string(key);
+    for (const auto& [name, value] : options)
+      if (name == s) return value;
+    fail_choice(key, s, names_of(options));
+  }
+  template <class E>
+  E choice_or(std::string_view key,
+              std::initializer_list<std::pair<std::string_view, std::type_identity_t<E>>> options,
+              E fallback) const {
+    note_known(key);
+    return has(key) ? choice(key, options) : fallback;
+  }
+
+  Table table(std::string_view key) const;                    // required [key]
+  std::optional<Table> optional_table(std::string_view key) const;
+  std::vector<Table> tables(std::string_view key) const;       // [[key]], empty when absent
+
+  // Range and consistency checks: throws "...: key: found <value as written>, expected <expected>".
+  void expect(bool ok, std::string_view key, std::string_view expected) const;
+  // Any other error about a key, located at its value (or at the table when the key is absent).
+  [[noreturn]] void fail(std::string_view key, std::string_view message) const;
+  // Rejects, now, keys of this table that no getter has asked for (Deck::finish does it for all tables
+  // at the end); for a table read in full before others depend on it.
+  void reject_unknown() const;
+  // The value as written in the file, for messages.
+  std::string raw(std::string_view key) const;
+
+  const toml::table& toml() const { return *m_table; }
+
+ private:
+  template <class E>
+  static std::vector<std::string_view> names_of(std::initializer_list<std::pair<std::string_view, E>> o) {
+    std::vector<std::string_view> v;
+    for (const auto& p : o) v.push_back(p.first);
+    return v;
+  }
+  [[noreturn]] void fail_choice(std::string_view key, std::string_view found,
+                                const std::vector<std::string_view>& names) const;
+  void note_known(std::string_view key) const;
+  const toml::node& required(std::string_view key) const;
+  double quantity_from(const toml::node& n, std::string_view key, Dimension d) const;
+
+  const Deck* m_deck;
+  const toml::table* m_table;
+  std::string m_path;
+};
+
+// A parsed deck with its includes merged. Owns the TOML tree; Tables point into it.
+class Deck {
+ public:
+  // Reads and parses `file`, following `include = ["other.toml", ...]` (relative to the including file;
+  // keys of the including file win over those it includes). Throws InputError on a syntax error.
+  static std::unique_ptr<Deck> load(const std::filesystem::path& file);
+  // Parses text as if read from `name` (tests).
+  static std::unique_ptr<Deck> parse(std::string_view text, const std::filesystem::path& name);
+  ~Deck();
+
+  Table root() const;
+  const std::filesystem::path& file() const { return m_file; }
+  // Rejects every key present in a visited table that no getter asked for, naming the nearest known key.
+  void finish() const;
+
+  // Location "file:line:col" of a node, for messages.
+  std::string where(const toml::node& n) const;
+  std::string where(const toml::table& t) const;
+
+ private:
+  friend class Table;
+  Deck();
+  std::filesystem::path m_file;
+  std::unique_ptr<toml::table> m_root;
+  mutable std::map<const toml::table*, std::pair<std::string, std::set<std::string, std::less<>>>> m_known;
+};
+
+}  // namespace freeflight::deck

@@ -1,0 +1,48 @@
+#pragma once
+// A CSV file written row by row: a header of column names, then rows of numbers at full precision
+// (17 significant digits, so a history re-read gives the same doubles). Rank 0 only opens one.
+
+#include <cstdio>
+#include <filesystem>
+#include <initializer_list>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace freeflight::io {
+
+class CsvTable {
+ public:
+  CsvTable() = default;
+  // Creates (truncates) `file` and writes the header. Throws RunError when the file cannot be opened.
+  CsvTable(const std::filesystem::path& file, std::vector<std::string> columns);
+  // Opens an existing file for appending (restart), without writing the header again.
+  static CsvTable append(const std::filesystem::path& file, std::vector<std::string> columns);
+  CsvTable(CsvTable&& other) noexcept;
+  CsvTable& operator=(CsvTable&& other) noexcept;
+  CsvTable(const CsvTable&) = delete;
+  CsvTable& operator=(const CsvTable&) = delete;
+  ~CsvTable();
+
+  bool is_open() const { return m_file != nullptr; }
+  const std::vector<std::string>& columns() const { return m_columns; }
+  // One row; its length must equal the number of columns.
+  void row(std::span<const double> values);
+  void row(std::initializer_list<double> values) { row(std::span<const double>(values.begin(), values.size())); }
+  void flush();
+
+ private:
+  std::FILE* m_file = nullptr;
+  std::filesystem::path m_path;
+  std::vector<std::string> m_columns;
+};
+
+// Reads a numeric CSV with a header line (tests and restarts). Throws std::runtime_error on a bad file.
+struct CsvData {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const;  // -1 when absent
+};
+CsvData read_csv(const std::filesystem::path& file);
+
+}  // namespace freeflight::io
