@@ -1,0 +1,217 @@
+#include "grid/metrics.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/error.hpp"
+
+namespace freeflight::grid {
+
+namespace {
+
+constexpr std::array<int, 3> unit(int d) { return {d == 0 ? 1 : 0, d == 1 ? 1 : 0, d == 2 ? 1 : 0}; }
+
+template <class T>
+Vec3 get3(const ArrayView<T>& a, int i, int j, int k) {
+  return {a(i, j, k, 0), a(i, j, k, 1), a(i, j, k, 2)};
+}
+void put3(const ArrayView<double>& a, int i, int j, int k, const Vec3& v) {
+  a(i, j, k, 0) = v.x;
+  a(i, j, k, 1) = v.y;
+  a(i, j, k, 2) = v.z;
+}
+
+void check_sizes(const StructuredBlock& block, const BlockMetrics& m) {
+  if (m.cells != block.cells() || m.volume.layout().n != block.cells())
+    throw RunError(describe(block) + ": metrics were built for a block of another size");
+}
+
+}  // namespace
+
+ArrayLayout face_layout(std::array<int, 3> cells, int dir) {
+  std::array<int, 3> n = cells;
+  n[dir] += 1;
+  return ArrayLayout{n, block_ghosts, 3};
+}
+
+BlockMetrics compute_metrics(const StructuredBlock& block) {
+  BlockMetrics m;
+  m.cells = block.cells();
+  for (int d = 0; d < 3; ++d) {
+    const ArrayLayout l = face_layout(m.cells, d);
+    m.face_area[d] = GhostedArray<double>(l.n, block_ghosts, 3, 0.0);
+    m.face_centroid[d] = GhostedArray<double>(l.n, block_ghosts, 3, 0.0);
+  }
+  m.volume = GhostedArray<double>(m.cells, block_ghosts, 1, 0.0);
+  m.cell_centroid = GhostedArray<double>(m.cells, block_ghosts, 3, 0.0);
+  update_metrics(block, m);
+  return m;
+}
+
+void update_metrics(const StructuredBlock& block, BlockMetrics& m) {
+  check_sizes(block, m);
+  const ArrayView<const double> x = block.vertices().view();
+
+  // Faces: vertex (i,j,k) is the lower corner; e1, e2 are the other two directions in cyclic order, so
+  // (v2 - v0) x (v3 - v1) / 2 points toward +d for a right-handed (i, j, k).
+  for (int d = 0; d < 3; ++d) {
+    const auto e1 = unit((d + 1) % 3);
+    const auto e2 = unit((d + 2) % 3);
+    const ArrayView<double> s = m.face_area[d].view();
+    const ArrayView<double> c = m.face_centroid[d].view();
+    for_each_index(m.face_area[d].layout().with_ghosts(), [&](int i, int j, int k) {
+      const Vec3 v0 = get3(x, i, j, k);
+      const Vec3 v1 = get3(x, i + e1[0], j + e1[1], k + e1[2]);
+      const Vec3 v2 = get3(x, i + e1[0] + e2[0], j + e1[1] + e2[1], k + e1[2] + e2[2]);
+      const Vec3 v3 = get3(x, i + e2[0], j + e2[1], k + e2[2]);
+      put3(s, i, j, k, 0.5 * cross(v2 - v0, v3 - v1));
+      put3(c, i, j, k, 0.25 * ((v0 + v1) + (v2 + v3)));
+    });
+  }
+
+  // Cells: V = (1/3) sum_f (x_f - x0) . S_f,out with x0 the vertex average (subtracting x0 changes
+  // nothing in exact arithmetic, as sum S_f,out = 0, and keeps round-off relative to the cell size).
+  const ArrayView<double> vol = m.volume.view();
+  const ArrayView<double> xc = m.cell_centroid.view();
+  std::array<ArrayView<const double>, 3> s, c;
+  for (int d = 0; d < 3; ++d) {
+    s[d] = std::as_const(m.face_area[d]).view();
+    c[d] = std::as_const(m.face_centroid[d]).view();
+  }
+  for_each_index(m.volume.layout().with_ghosts(), [&](int i, int j, int k) {
+    Vec3 x0{};
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) x0 += get3(x, i + di, j + dj, k + dk);
+    x0 *= 0.125;
+    double v = 0.0;
+    Vec3 moment{};  // sum over pyramids of V_f * (3/4)(x_f - x0)
+    for (int d = 0; d < 3; ++d) {
+      const auto e = unit(d);
+      const Vec3 rlo = get3(c[d], i, j, k) - x0;
+      const Vec3 rhi = get3(c[d], i + e[0], j + e[1], k + e[2]) - x0;
+      const double vlo = -dot(rlo, get3(s[d], i, j, k)) / 3.0;  // outward S on the low face is -S
+      const double vhi = dot(rhi, get3(s[d], i + e[0], j + e[1], k + e[2])) / 3.0;
+      v += vlo + vhi;
+      moment += (0.75 * vlo) * rlo + (0.75 * vhi) * rhi;
+    }
+    vol(i, j, k) = v;
+    put3(xc, i, j, k, std::abs(v) > 1e-300 ? x0 + moment / v : x0);
+  });
+}
+
+void apply_transform(StructuredBlock& block, const RigidTransform& t) {
+  const ArrayView<double> x = block.vertices().view();
+  for_each_index(block.vertices().layout().with_ghosts(),
+                 [&](int i, int j, int k) { put3(x, i, j, k, t.apply(get3(x, i, j, k))); });
+}
+
+void transform_metrics(BlockMetrics& m, const RigidTransform& t) {
+  for (int d = 0; d < 3; ++d) {
+    const ArrayView<double> s = m.face_area[d].view();
+    const ArrayView<double> c = m.face_centroid[d].view();
+    for_each_index(m.face_area[d].layout().with_ghosts(), [&](int i, int j, int k) {
+      put3(s, i, j, k, t.apply_vector(get3(s, i, j, k)));
+      put3(c, i, j, k, t.apply(get3(c, i, j, k)));
+    });
+  }
+  const ArrayView<double> xc = m.cell_centroid.view();
+  for_each_index(m.cell_centroid.layout().with_ghosts(),
+                 [&](int i, int j, int k) { put3(xc, i, j, k, t.apply(get3(xc, i, j, k))); });
+}
+
+namespace {
+
+// Longest of the 12 edges of cell (i, j, k).
+double longest_edge(const ArrayView<const double>& x, int i, int j, int k) {
+  double h2 = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const auto e = unit(d), e1 = unit((d + 1) % 3), e2 = unit((d + 2) % 3);
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) {
+        const int i0 = i + a * e1[0] + b * e2[0], j0 = j + a * e1[1] + b * e2[1],
+                  k0 = k + a * e1[2] + b * e2[2];
+        h2 = std::max(h2, norm2(get3(x, i0 + e[0], j0 + e[1], k0 + e[2]) - get3(x, i0, j0, k0)));
+      }
+  }
+  return std::sqrt(h2);
+}
+
+// Smallest triple product of the three edges at a corner, over the eight corners, each edge pointing
+// into the cell along +i, +j, +k as seen from that corner (positive for a right-handed, unfolded cell).
+double min_corner_triple(const ArrayView<const double>& x, int i, int j, int k) {
+  double t = 1e300;
+  for (int c = 0; c < 2; ++c)
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a) {
+        const Vec3 p = get3(x, i + a, j + b, k + c);
+        const Vec3 ei = (get3(x, i + 1 - a, j + b, k + c) - p) * (a ? -1.0 : 1.0);
+        const Vec3 ej = (get3(x, i + a, j + 1 - b, k + c) - p) * (b ? -1.0 : 1.0);
+        const Vec3 ek = (get3(x, i + a, j + b, k + 1 - c) - p) * (c ? -1.0 : 1.0);
+        t = std::min(t, dot(ei, cross(ej, ek)));
+      }
+  return t;
+}
+
+std::string cell_name(int i, int j, int k) {
+  return fmt::format("cell (i, j, k) = ({}, {}, {}) (1-based, Plot3D numbering)", i + 1, j + 1, k + 1);
+}
+
+}  // namespace
+
+void validate_geometry(const StructuredBlock& block, const BlockMetrics& m) {
+  check_sizes(block, m);
+  const ArrayView<const double> x = block.vertices().view();
+  const ArrayView<const double> vol = m.volume.view();
+  // A relative threshold: 1e-12 h^3 is far below any usable cell (aspect ratios of 1e4 in two
+  // directions give 1e-8 h^3) and far above the round-off of V (~1e-16 h^3).
+  constexpr double degenerate_fraction = 1e-12;
+
+  std::int64_t negative = 0;
+  std::array<int, 3> first_negative{-1, -1, -1};
+  for_each_index(block.cell_box(), [&](int i, int j, int k) {
+    const double h = longest_edge(x, i, j, k);
+    if (vol(i, j, k) < -degenerate_fraction * h * h * h) {
+      if (negative++ == 0) first_negative = {i, j, k};
+    }
+  });
+  if (2 * negative > block.cell_count()) {
+    const auto [i, j, k] = first_negative;
+    throw InputError(fmt::format(
+        "{}: left-handed grid: {} of {} cells have negative volume ({} has V = {:.6g}); the index "
+        "directions (i, j, k) must form a right-handed system: reverse one of them",
+        describe(block), negative, block.cell_count(), cell_name(i, j, k), vol(i, j, k)));
+  }
+
+  for (int k = 0; k < block.cells()[2]; ++k)
+    for (int j = 0; j < block.cells()[1]; ++j)
+      for (int i = 0; i < block.cells()[0]; ++i) {
+        const double h = longest_edge(x, i, j, k);
+        const double h3 = h * h * h;
+        const double v = vol(i, j, k);
+        if (!(std::abs(v) > degenerate_fraction * h3))  // also catches NaN coordinates
+          throw InputError(
+              fmt::format("{}: degenerate {}: volume {:.6g} is zero for its size (longest edge {:.6g})",
+                          describe(block), cell_name(i, j, k), v, h));
+        if (v < 0.0)
+          throw InputError(fmt::format("{}: inverted {}: negative volume {:.6g} in a right-handed block",
+                                       describe(block), cell_name(i, j, k), v));
+        const double t = min_corner_triple(x, i, j, k);
+        if (t < -degenerate_fraction * h3)
+          throw InputError(
+              fmt::format("{}: inverted (folded) {}: at one corner its edges along i, j, k are left-handed "
+                          "(triple product {:.6g}) although its volume {:.6g} is positive",
+                          describe(block), cell_name(i, j, k), t, v));
+      }
+}
+
+BlockMetrics checked_metrics(const StructuredBlock& block) {
+  BlockMetrics m = compute_metrics(block);
+  validate_geometry(block, m);
+  return m;
+}
+
+}  // namespace freeflight::grid
