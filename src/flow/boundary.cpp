@@ -1,0 +1,124 @@
+#include "flow/boundary.hpp"
+
+#include <cmath>
+
+#include "flow/gas.hpp"
+
+namespace freeflight::flow {
+
+std::string_view to_string(BcKind k) {
+  switch (k) {
+    case BcKind::tangent_wall:
+      return "tangent_wall";
+    case BcKind::farfield:
+      return "farfield";
+    case BcKind::supersonic_inflow:
+      return "supersonic_inflow";
+    case BcKind::extrapolation:
+      return "extrapolation";
+    case BcKind::symmetry:
+      return "symmetry";
+    case BcKind::periodic:
+      return "periodic";
+  }
+  return "?";
+}
+
+std::string_view to_string(Side s) {
+  static constexpr std::string_view names[] = {"imin", "imax", "jmin", "jmax", "kmin", "kmax"};
+  return names[static_cast<int>(s)];
+}
+
+Vec5 farfield_state(const Vec5& wi, const Vec5& winf, const Vec3& n, double at, double gamma) {
+  const double gm1 = gamma - 1.0;
+  const double ai = sound_speed(wi, gamma), ainf = sound_speed(winf, gamma);
+  const double ui = velocity_of(wi).x * n.x + velocity_of(wi).y * n.y + velocity_of(wi).z * n.z - at;
+  const double uinf = dot(velocity_of(winf), n) - at;
+  if (std::abs(ui) >= ai) return ui < 0.0 ? winf : wi;  // supersonic relative to the grid: all waves one way
+  const double rplus = ui + 2.0 * ai / gm1;             // leaves the domain: from the interior
+  const double rminus = uinf - 2.0 * ainf / gm1;        // enters: from the free stream
+  const double ub = 0.5 * (rplus + rminus);
+  const double ab = 0.25 * gm1 * (rplus - rminus);
+  // Inflow takes entropy and tangential velocity from the free stream, outflow from the interior.
+  const Vec5& src = ub < 0.0 ? winf : wi;
+  const double usrc = ub < 0.0 ? uinf : ui;
+  const double entropy = src[p_p] / std::pow(src[p_rho], gamma);
+  const double rho = std::pow(ab * ab / (gamma * entropy), 1.0 / gm1);
+  const Vec3 v = velocity_of(src) + (ub - usrc) * n;
+  return {rho, v.x, v.y, v.z, rho * ab * ab / gamma};
+}
+
+namespace {
+
+Vec5 get5(const ArrayView<double>& w, int i, int j, int k) {
+  return {w(i, j, k, 0), w(i, j, k, 1), w(i, j, k, 2), w(i, j, k, 3), w(i, j, k, 4)};
+}
+void put5(const ArrayView<double>& w, int i, int j, int k, const Vec5& v) {
+  for (int c = 0; c < 5; ++c) w(i, j, k, c) = v[c];
+}
+
+}  // namespace
+
+void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
+  const int d = side_dir(region.side);
+  const bool high = side_is_high(region.side);
+  const int nd = ctx.n[d];
+  IndexBox face = region.cells;
+  face.lo[d] = high ? nd - 1 : 0;  // the boundary cells
+  face.hi[d] = face.lo[d] + 1;
+  const int out = high ? 1 : -1;  // index step out of the domain
+  const ArrayView<double>& w = ctx.w;
+
+  for_each_index(face, [&](int i, int j, int k) {
+    std::array<int, 3> c{i, j, k};
+    // The boundary face (index n_d on the high side, 0 on the low side), outward normal and grid speed.
+    std::array<int, 3> f = c;
+    f[d] = high ? nd : 0;
+    const auto& s = ctx.area[d];
+    Vec3 sv{s(f[0], f[1], f[2], 0), s(f[0], f[1], f[2], 1), s(f[0], f[1], f[2], 2)};
+    double g = ctx.gflux[d](f[0], f[1], f[2]);
+    if (!high) {
+      sv = -sv;
+      g = -g;
+    }
+    const double area = norm(sv);
+    const Vec3 nrm = sv / area;
+    const double at = g / area;
+
+    for (int layer = 1; layer <= 2; ++layer) {
+      std::array<int, 3> gh = c, src = c;
+      gh[d] = c[d] + out * layer;         // ghost cell
+      src[d] = c[d] - out * (layer - 1);  // its mirror image inside
+      Vec5 v{};
+      switch (region.kind) {
+        case BcKind::tangent_wall:
+        case BcKind::symmetry: {
+          v = get5(w, src[0], src[1], src[2]);
+          const double un = v[p_u] * nrm.x + v[p_v] * nrm.y + v[p_w] * nrm.z - at;
+          v[p_u] -= 2.0 * un * nrm.x;
+          v[p_v] -= 2.0 * un * nrm.y;
+          v[p_w] -= 2.0 * un * nrm.z;
+          break;
+        }
+        case BcKind::farfield:
+          v = farfield_state(get5(w, c[0], c[1], c[2]), ctx.freestream, nrm, at, ctx.gamma);
+          break;
+        case BcKind::supersonic_inflow:
+          v = ctx.freestream;
+          break;
+        case BcKind::extrapolation:
+          v = get5(w, c[0], c[1], c[2]);
+          break;
+        case BcKind::periodic: {
+          std::array<int, 3> p = gh;
+          p[d] = high ? gh[d] - nd : gh[d] + nd;  // the same cell one period away
+          v = get5(w, p[0], p[1], p[2]);
+          break;
+        }
+      }
+      put5(w, gh[0], gh[1], gh[2], v);
+    }
+  });
+}
+
+}  // namespace freeflight::flow

@@ -1,0 +1,58 @@
+#pragma once
+// Boundary conditions as data (DESIGN.md "Flow solver"; thesis §2.1.3): each a kind and a region of one
+// block face given by index ranges, applied by a switch outside the hot loops. A condition fills the two
+// ghost layers of primitive states next to its region; the residual then treats every face alike.
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "core/block5.hpp"
+#include "core/ghosted_array.hpp"
+#include "core/index_box.hpp"
+#include "core/vec3.hpp"
+
+namespace freeflight::flow {
+
+enum class BcKind {
+  tangent_wall,       // zero normal velocity relative to the (moving) wall: mirror of the relative velocity
+  farfield,           // characteristic, Riemann invariants with the normal velocity relative to the grid
+  supersonic_inflow,  // free stream in both ghost layers
+  extrapolation,      // zeroth-order extrapolation of the boundary cell (supersonic outflow)
+  symmetry,           // mirror plane (for the Euler equations the same ghost states as a tangent wall)
+  periodic,           // ghost layers copied from the opposite face of the same block
+};
+std::string_view to_string(BcKind k);
+
+// A block face: direction d = 0, 1, 2 (i, j, k), low (index 0) or high (index n_d) side.
+enum class Side { imin, imax, jmin, jmax, kmin, kmax };
+constexpr int side_dir(Side s) { return static_cast<int>(s) / 2; }
+constexpr bool side_is_high(Side s) { return static_cast<int>(s) % 2 == 1; }
+std::string_view to_string(Side s);
+
+struct BoundaryRegion {
+  BcKind kind = BcKind::farfield;
+  Side side = Side::imin;
+  // Interior cells (0-based, hi exclusive) whose face on `side` the condition covers; the range along the
+  // side's own direction is ignored.
+  IndexBox cells;
+};
+
+// Everything the conditions need from the block, as plain views (no grid types in kernels).
+struct BcContext {
+  ArrayView<double> w;                           // primitives, 5 comps, cells with ghosts
+  std::array<ArrayView<const double>, 3> area;   // face area vectors per direction, 3 comps
+  std::array<ArrayView<const double>, 3> gflux;  // grid flux x_t . S per direction, 1 comp
+  std::array<int, 3> n{0, 0, 0};                 // interior cells
+  Vec5 freestream{};                             // primitive free stream
+  double gamma = 1.4;
+};
+
+// Fills the ghost layers of one region.
+void apply_boundary(const BoundaryRegion& region, const BcContext& ctx);
+
+// The characteristic far-field state at a face of outward unit normal n and outward normal grid speed
+// a_t, from the interior state wi and the free stream winf (thesis §2.1.3).
+Vec5 farfield_state(const Vec5& wi, const Vec5& winf, const Vec3& n, double at, double gamma);
+
+}  // namespace freeflight::flow

@@ -1,0 +1,37 @@
+#include "flow/flow_block.hpp"
+
+#include "flow/gas.hpp"
+
+namespace freeflight::flow {
+
+void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
+  const auto n = fb.grid.cells();
+  const int g = grid::block_ghosts;
+  fb.metrics = grid::compute_metrics(fb.grid);
+  fb.vertices0 = fb.grid.vertices();
+  for (int d = 0; d < 3; ++d) {
+    const ArrayLayout fl = grid::face_layout(n, d);
+    fb.gflux[d] = GhostedArray<double>(fl.n, g, 1, 0.0);
+    fb.face_flux[d] = GhostedArray<double>(fl.n, g, 5, 0.0);
+    fb.jac_plus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5{});
+    fb.jac_minus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5{});
+  }
+  fb.grid_velocity = GhostedArray<double>(n, g, 3, 0.0);
+  const Vec5 q0 = to_conserved(w_init, gamma);
+  fb.q = GhostedArray<double>(n, g, 5, 0.0);
+  fb.w = GhostedArray<double>(n, g, 5, 0.0);
+  for_each_index(fb.q.layout().with_ghosts(), [&](int i, int j, int k) {
+    put5(fb.q, i, j, k, q0);
+    put5(fb.w, i, j, k, w_init);
+  });
+  fb.q_n = fb.q;
+  fb.q_nm1 = fb.q;
+  fb.res = GhostedArray<double>(n, g, 5, 0.0);
+  fb.rhs = GhostedArray<double>(n, g, 5, 0.0);
+  fb.dq = GhostedArray<double>(n, g, 5, 0.0);
+  fb.dt = GhostedArray<double>(n, g, 1, 1.0);
+  fb.diag.assign(static_cast<std::size_t>(fb.q.layout().stride_comp()), Block5Lu{});
+  update_grid_motion(fb.motion, 0.0, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
+}
+
+}  // namespace freeflight::flow

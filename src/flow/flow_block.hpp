@@ -1,0 +1,54 @@
+#pragma once
+// One block of the flow solution: its grid (vertices, metrics), grid fluxes from the block's motion, the
+// conserved state with two ghost layers, and the work arrays of the residual and implicit operator.
+// Everything is sized once at set-up; a time step allocates nothing.
+
+#include <array>
+#include <vector>
+
+#include "core/block5.hpp"
+#include "core/ghosted_array.hpp"
+#include "flow/boundary.hpp"
+#include "flow/grid_motion.hpp"
+#include "grid/metrics.hpp"
+#include "grid/structured_block.hpp"
+
+namespace freeflight::flow {
+
+struct FlowBlock {
+  grid::StructuredBlock grid;      // current vertices (moved each step by a rotation)
+  grid::BlockMetrics metrics;      // of the current vertices
+  GhostedArray<double> vertices0;  // vertices at t = 0, for rigid rotation
+  GridMotion motion;
+  std::vector<BoundaryRegion> boundaries;
+
+  std::array<GhostedArray<double>, 3> gflux;  // x_t . S per face, 1 comp (discrete GCL, grid_motion.hpp)
+  GhostedArray<double> grid_velocity;         // x_t at cell centroids, 3 comps (output only)
+
+  GhostedArray<double> q;                         // conserved, 5 comps (interior meaningful)
+  GhostedArray<double> w;                         // primitives, 5 comps, ghosts filled by boundary conditions
+  GhostedArray<double> q_n;                       // Q at time level n
+  GhostedArray<double> q_nm1;                     // Q at time level n - 1 (BDF2)
+  GhostedArray<double> res;                       // residual sum of outgoing face fluxes, 5 comps
+  GhostedArray<double> rhs;                       // right-hand side -G of the Newton system, 5 comps
+  GhostedArray<double> dq;                        // Newton update, 5 comps; ghosts stay zero
+  GhostedArray<double> dt;                        // local (or global) time step, 1 comp
+  std::array<GhostedArray<double>, 3> face_flux;  // numerical fluxes, 5 comps, face layouts
+  std::array<std::vector<Block5>, 3> jac_plus;    // A+(W_L) per face
+  std::array<std::vector<Block5>, 3> jac_minus;   // A-(W_R) per face
+  std::vector<Block5Lu> diag;                     // factored diagonal blocks per cell
+
+  std::array<int, 3> cells() const { return grid.cells(); }
+};
+
+// Sizes every array of `fb` for its grid (metrics computed, ghosts zero) and sets Q to `w_init` everywhere.
+void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma);
+
+inline Vec5 get5(const GhostedArray<double>& a, int i, int j, int k) {
+  return {a(i, j, k, 0), a(i, j, k, 1), a(i, j, k, 2), a(i, j, k, 3), a(i, j, k, 4)};
+}
+inline void put5(GhostedArray<double>& a, int i, int j, int k, const Vec5& v) {
+  for (int c = 0; c < 5; ++c) a(i, j, k, c) = v[c];
+}
+
+}  // namespace freeflight::flow

@@ -1,0 +1,58 @@
+#pragma once
+// Perfect gas, non-dimensional (DESIGN.md "Units"): rho* = rho/rho_inf, u* = u/a_inf, p* = p/(rho_inf
+// a_inf^2), so the free stream has rho = 1, a = 1, p = 1/gamma. Primitive states W = (rho, u, v, w, p) and
+// conserved states Q = (rho, rho u, rho v, rho w, E) are both Vec5; velocities are inertial (DESIGN.md "Flow
+// solver").
+
+#include "core/block5.hpp"
+#include "core/vec3.hpp"
+
+namespace freeflight::flow {
+
+inline constexpr double default_gamma = 1.4;
+
+// Indices of the primitive components.
+enum Prim : int { p_rho = 0, p_u = 1, p_v = 2, p_w = 3, p_p = 4 };
+
+struct GasParams {
+  double gamma = default_gamma;
+};
+
+inline Vec3 velocity_of(const Vec5& w) { return {w[p_u], w[p_v], w[p_w]}; }
+
+// Q -> W. E = p / (gamma - 1) + rho |V|^2 / 2.
+inline Vec5 to_primitive(const Vec5& q, double gamma) {
+  const double rho = q[0];
+  const double inv = 1.0 / rho;
+  const double u = q[1] * inv, v = q[2] * inv, w = q[3] * inv;
+  const double p = (gamma - 1.0) * (q[4] - 0.5 * rho * (u * u + v * v + w * w));
+  return {rho, u, v, w, p};
+}
+
+// W -> Q.
+inline Vec5 to_conserved(const Vec5& w, double gamma) {
+  const double rho = w[p_rho];
+  const double ke = 0.5 * rho * (w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w]);
+  return {rho, rho * w[p_u], rho * w[p_v], rho * w[p_w], w[p_p] / (gamma - 1.0) + ke};
+}
+
+inline double sound_speed(const Vec5& w, double gamma) { return std::sqrt(gamma * w[p_p] / w[p_rho]); }
+
+// Total enthalpy H = (E + p) / rho from primitives.
+inline double total_enthalpy(const Vec5& w, double gamma) {
+  const double v2 = w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w];
+  return gamma / (gamma - 1.0) * w[p_p] / w[p_rho] + 0.5 * v2;
+}
+
+// The free stream of DESIGN.md: rho = 1, a = 1, speed = Mach, direction from angle of attack alpha (in the
+// x-y plane, positive nose up = flow towards +y) and sideslip beta (flow towards -z for positive beta: wind
+// from the right wing, z out of the left wing).
+inline Vec3 freestream_direction(double alpha, double beta) {
+  return {std::cos(alpha) * std::cos(beta), std::sin(alpha) * std::cos(beta), -std::sin(beta)};
+}
+inline Vec5 freestream_primitive(double mach, double alpha, double beta, double gamma) {
+  const Vec3 d = freestream_direction(alpha, beta);
+  return {1.0, mach * d.x, mach * d.y, mach * d.z, 1.0 / gamma};
+}
+
+}  // namespace freeflight::flow

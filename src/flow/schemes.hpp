@@ -1,0 +1,17 @@
+#pragma once
+// Runtime choices of the flow numerics (STYLE.md "One place for runtime choice"): enums chosen once at the
+// top and dispatched by a switch outside the hot loops, with plain parameter structs.
+
+namespace freeflight::flow {
+
+enum class Scheme { roe, steger_warming };
+enum class Limiter { first_order, minmod, van_albada };
+
+struct FluxParams {
+  double gamma = 1.4;
+  // Harten's entropy fix for Roe: eigenvalues below delta = entropy_fix * a are replaced by
+  // (lambda^2 + delta^2) / (2 delta). Relative to the Roe-averaged sound speed, so it is frame-invariant.
+  double entropy_fix = 0.1;
+};
+
+}  // namespace freeflight::flow

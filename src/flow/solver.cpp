@@ -1,0 +1,286 @@
+#include "flow/solver.hpp"
+
+#include <cmath>
+
+#include "flow/gas.hpp"
+#include "flow/muscl.hpp"
+#include "flow/roe.hpp"
+#include "flow/steger_warming.hpp"
+#include "grid/structured_block.hpp"
+
+namespace freeflight::flow {
+
+namespace {
+
+constexpr std::array<int, 3> unit(int d) { return {d == 0 ? 1 : 0, d == 1 ? 1 : 0, d == 2 ? 1 : 0}; }
+
+inline Vec3 get3(const GhostedArray<double>& a, int i, int j, int k) {
+  return {a(i, j, k, 0), a(i, j, k, 1), a(i, j, k, 2)};
+}
+
+inline bool physical(const Vec5& w) { return w[p_rho] > 0.0 && w[p_p] > 0.0; }
+
+// One numerical flux by the chosen scheme (the switch is on a loop-invariant value: predictable).
+inline Vec5 numerical_flux(const Vec5& wl, const Vec5& wr, const Face& f, const Numerics& num) {
+  switch (num.scheme) {
+    case Scheme::roe:
+      return roe_flux(wl, wr, f, num.flux);
+    case Scheme::steger_warming:
+      return steger_warming_flux(wl, wr, f, num.flux);
+  }
+  return {};
+}
+
+inline bool active(const FlowBlock& fb, int i, int j, int k) {
+  return fb.grid.iblank()(i, j, k) == grid::iblank_active;
+}
+
+}  // namespace
+
+TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level) {
+  if (integ == Integrator::bdf2 && have_previous_level) return {1.5, 2.0, 0.5};
+  return {1.0, 1.0, 0.0};
+}
+
+void compute_primitives(FlowBlock& fb, double gamma) {
+  const auto n = fb.cells();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) put5(fb.w, i, j, k, to_primitive(get5(fb.q, i, j, k), gamma));
+}
+
+void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma) {
+  BcContext ctx;
+  ctx.w = fb.w.view();
+  for (int d = 0; d < 3; ++d) {
+    ctx.area[d] = std::as_const(fb.metrics.face_area[d]).view();
+    ctx.gflux[d] = std::as_const(fb.gflux[d]).view();
+  }
+  ctx.n = fb.cells();
+  ctx.freestream = freestream;
+  ctx.gamma = gamma;
+  // Periodic last, so that it copies interior values only (it reads no ghost of another condition).
+  for (const BoundaryRegion& r : fb.boundaries)
+    if (r.kind != BcKind::periodic) apply_boundary(r, ctx);
+  for (const BoundaryRegion& r : fb.boundaries)
+    if (r.kind == BcKind::periodic) apply_boundary(r, ctx);
+}
+
+void compute_residual(FlowBlock& fb, const Numerics& num) {
+  const auto n = fb.cells();
+  for (int d = 0; d < 3; ++d) {
+    const auto e = unit(d);
+    GhostedArray<double>& ff = fb.face_flux[d];
+    const auto& s = fb.metrics.face_area[d];
+    const auto& g = fb.gflux[d];
+    const int nk = n[2] + e[2], nj = n[1] + e[1], ni = n[0] + e[0];
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < nj; ++j)
+        for (int i = 0; i < ni; ++i) {
+          const Vec5 wll = get5(fb.w, i - 2 * e[0], j - 2 * e[1], k - 2 * e[2]);
+          const Vec5 wl = get5(fb.w, i - e[0], j - e[1], k - e[2]);
+          const Vec5 wr = get5(fb.w, i, j, k);
+          const Vec5 wrr = get5(fb.w, i + e[0], j + e[1], k + e[2]);
+          Vec5 left = reconstruct(wll, wl, wr, num.limiter);
+          Vec5 right = reconstruct(wrr, wr, wl, num.limiter);
+          if (!physical(left) || !physical(right)) {  // first order where MUSCL would leave physics
+            left = wl;
+            right = wr;
+          }
+          const Face f{get3(s, i, j, k), g(i, j, k)};
+          put5(ff, i, j, k, numerical_flux(left, right, f, num));
+        }
+  }
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (!active(fb, i, j, k)) {
+          put5(fb.res, i, j, k, Vec5{});
+          continue;
+        }
+        Vec5 r{};
+        for (int d = 0; d < 3; ++d) {
+          const auto e = unit(d);
+          const GhostedArray<double>& ff = fb.face_flux[d];
+          r = r + (get5(ff, i + e[0], j + e[1], k + e[2]) - get5(ff, i, j, k));
+        }
+        put5(fb.res, i, j, k, r);
+      }
+}
+
+void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global) {
+  const auto n = fb.cells();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (cfl <= 0.0) {
+          fb.dt(i, j, k) = dt_global;
+          continue;
+        }
+        const Vec5 w = get5(fb.w, i, j, k);
+        double lam = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const auto e = unit(d);
+          const auto& s = fb.metrics.face_area[d];
+          const auto& g = fb.gflux[d];
+          const Face lo{get3(s, i, j, k), g(i, j, k)};
+          const Face hi{get3(s, i + e[0], j + e[1], k + e[2]), g(i + e[0], j + e[1], k + e[2])};
+          lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
+        }
+        fb.dt(i, j, k) = cfl * fb.metrics.volume(i, j, k) / lam;
+      }
+}
+
+void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady) {
+  const auto n = fb.cells();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const Vec5 r = get5(fb.res, i, j, k);
+        Vec5 out{};
+        if (unsteady && active(fb, i, j, k)) {
+          const double vdt = fb.metrics.volume(i, j, k) / fb.dt(i, j, k);
+          for (int c = 0; c < 5; ++c)
+            out[c] = -(
+                vdt * (tc.c0 * fb.q(i, j, k, c) - tc.c1 * fb.q_n(i, j, k, c) + tc.c2 * fb.q_nm1(i, j, k, c)) +
+                r[c]);
+        } else {
+          out = -1.0 * r;
+        }
+        put5(fb.rhs, i, j, k, out);
+      }
+}
+
+void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
+  const auto n = fb.cells();
+  for (int d = 0; d < 3; ++d) {
+    const auto e = unit(d);
+    const ArrayLayout& fl = fb.face_flux[d].layout();
+    const auto& s = fb.metrics.face_area[d];
+    const auto& g = fb.gflux[d];
+    const int nk = n[2] + e[2], nj = n[1] + e[1], ni = n[0] + e[0];
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < nj; ++j)
+        for (int i = 0; i < ni; ++i) {
+          const Face f{get3(s, i, j, k), g(i, j, k)};
+          const std::int64_t o = fl.offset(i, j, k);
+          fb.jac_plus[d][o] = sw_jacobian(get5(fb.w, i - e[0], j - e[1], k - e[2]), f, gamma, +1);
+          fb.jac_minus[d][o] = sw_jacobian(get5(fb.w, i, j, k), f, gamma, -1);
+        }
+  }
+  const ArrayLayout& cl = fb.q.layout();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        Block5 dgl = (c0 * fb.metrics.volume(i, j, k) / fb.dt(i, j, k)) * Block5::identity();
+        for (int d = 0; d < 3; ++d) {
+          const auto e = unit(d);
+          const ArrayLayout& fl = fb.face_flux[d].layout();
+          dgl = dgl + fb.jac_plus[d][fl.offset(i + e[0], j + e[1], k + e[2])] -
+                fb.jac_minus[d][fl.offset(i, j, k)];
+        }
+        fb.diag[cl.offset(i, j, k)] = lu_factor(dgl);
+      }
+}
+
+namespace {
+
+// One Gauss-Seidel update of cell (i, j, k) from the latest neighbour values; returns |change|^2.
+inline double relax_cell(FlowBlock& fb, int i, int j, int k) {
+  Vec5 r = get5(fb.rhs, i, j, k);
+  for (int d = 0; d < 3; ++d) {
+    const auto e = unit(d);
+    const ArrayLayout& fl = fb.face_flux[d].layout();
+    // Ghost dQ are zero: boundary neighbours drop out without a branch.
+    r = r + fb.jac_plus[d][fl.offset(i, j, k)] * get5(fb.dq, i - e[0], j - e[1], k - e[2]);
+    r = r -
+        fb.jac_minus[d][fl.offset(i + e[0], j + e[1], k + e[2])] * get5(fb.dq, i + e[0], j + e[1], k + e[2]);
+  }
+  const Vec5 x = lu_solve(fb.diag[fb.q.layout().offset(i, j, k)], r);
+  double ch = 0.0;
+  for (int c = 0; c < 5; ++c) {
+    const double dlt = x[c] - fb.dq(i, j, k, c);
+    ch += dlt * dlt;
+    fb.dq(i, j, k, c) = x[c];
+  }
+  return ch;
+}
+
+}  // namespace
+
+SweepResult sgs_solve(FlowBlock& fb, int max_sweeps, double tolerance) {
+  const auto n = fb.cells();
+  for (int c = 0; c < 5; ++c) {
+    double* p = fb.dq.view().component(c);
+    for (std::int64_t m = 0; m < fb.dq.layout().stride_comp(); ++m) p[m] = 0.0;
+  }
+  SweepResult out;
+  for (int s = 0; s < max_sweeps; ++s) {
+    double change = 0.0;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+          if (active(fb, i, j, k)) change += relax_cell(fb, i, j, k);
+    for (int k = n[2] - 1; k >= 0; --k)
+      for (int j = n[1] - 1; j >= 0; --j)
+        for (int i = n[0] - 1; i >= 0; --i)
+          if (active(fb, i, j, k)) change += relax_cell(fb, i, j, k);
+    out.sweeps = s + 1;
+    out.last_change = std::sqrt(change);
+    if (s == 0) out.first_change = out.last_change;
+    if (tolerance > 0.0 && s > 0 && out.last_change <= tolerance * out.first_change) break;
+  }
+  return out;
+}
+
+BadCell apply_update(FlowBlock& fb, double gamma) {
+  const auto n = fb.cells();
+  BadCell bad;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (!active(fb, i, j, k)) continue;
+        Vec5 q = get5(fb.q, i, j, k) + get5(fb.dq, i, j, k);
+        put5(fb.q, i, j, k, q);
+        if (bad.found) continue;
+        for (int c = 0; c < 5; ++c)
+          if (!std::isfinite(q[c])) {
+            bad = {true, {i, j, k}, c, q[c]};
+            break;
+          }
+        if (bad.found) continue;
+        if (q[0] <= 0.0) {
+          bad = {true, {i, j, k}, 0, q[0]};
+          continue;
+        }
+        const double p = to_primitive(q, gamma)[p_p];
+        if (!(p > 0.0)) bad = {true, {i, j, k}, 5, p};
+      }
+  return bad;
+}
+
+ResidualSums residual_sums(const FlowBlock& fb) {
+  const auto n = fb.cells();
+  ResidualSums out;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (!active(fb, i, j, k)) continue;
+        const double inv = 1.0 / fb.metrics.volume(i, j, k);
+        for (int c = 0; c < 5; ++c) {
+          const double r = fb.res(i, j, k, c) * inv;
+          out.sum_sq[c] += r * r;
+        }
+        ++out.cells;
+      }
+  return out;
+}
+
+}  // namespace freeflight::flow

@@ -1,0 +1,77 @@
+#pragma once
+// The residual, the implicit operator and the Newton / symmetric Gauss-Seidel update of one block
+// (DESIGN.md "Flow solver"; thesis eq. 12-23).
+//
+// Newton sub-iteration m of step n -> n+1 solves
+//   (c0 V / dt + dR/dQ) dQ = -G,   G = V / dt (c0 Q^m - c1 Q^n + c2 Q^{n-1}) + R(Q^m),
+// backward Euler c = (1, 1, 0), BDF2 c = (3/2, 2, 1/2); steady runs are backward Euler with a local dt
+// per cell from a CFL number. dR/dQ is the first-order Steger-Warming operator: the 7-point stencil of
+// 5x5 blocks A+(W_L), A-(W_R) per face, boundary neighbours (ghosts) held fixed (explicit conditions).
+//
+// Threads: residual, Jacobians and diagonal assembly are OpenMP loops over k-planes in which every value
+// is computed by the same operations whatever the thread count; the sweeps run in one fixed lexicographic
+// order on one thread. Results on 1 and 2 threads agree bit for bit (a test).
+
+#include <array>
+
+#include "flow/flow_block.hpp"
+#include "flow/schemes.hpp"
+
+namespace freeflight::flow {
+
+struct Numerics {
+  Scheme scheme = Scheme::roe;
+  Limiter limiter = Limiter::van_albada;
+  FluxParams flux;  // gamma, entropy fix
+};
+
+enum class Integrator { steady, backward_euler, bdf2 };
+
+// Time-derivative coefficients (c0, c1, c2) of the current step.
+struct TimeCoefficients {
+  double c0 = 1.0, c1 = 1.0, c2 = 0.0;
+};
+TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level);
+
+// Primitive states of the interior cells from Q.
+void compute_primitives(FlowBlock& fb, double gamma);
+// Ghost layers from every boundary region of the block.
+void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma);
+// res = sum of outgoing numerical fluxes per interior cell (MUSCL + Roe or Steger-Warming). Needs W with
+// ghosts. Cells that are not active (iblank) get zero.
+void compute_residual(FlowBlock& fb, const Numerics& num);
+// dt per cell: cfl * V / sum_d (|U| + a) |S|_d (steady), or the global dt everywhere (cfl <= 0).
+void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global);
+// rhs = -G for the current coefficients; returns nothing. Needs res and dt.
+void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady);
+// Face Jacobians A+-, then the factored diagonal blocks c0 V/dt I + sum A+ - sum A-.
+void assemble_implicit(FlowBlock& fb, double gamma, double c0);
+
+struct SweepResult {
+  int sweeps = 0;
+  double first_change = 0.0;  // L2 of dQ after the first symmetric sweep
+  double last_change = 0.0;   // L2 of the change made by the last sweep
+};
+// Symmetric Gauss-Seidel: up to `max_sweeps` forward + backward sweeps from dQ = 0, stopping when a sweep
+// changes dQ by less than `tolerance` times the first sweep's dQ (tolerance <= 0: always max_sweeps).
+SweepResult sgs_solve(FlowBlock& fb, int max_sweeps, double tolerance);
+
+// Q += dQ on interior active cells. Returns the first bad cell (non-finite, rho <= 0 or p <= 0) in
+// lexicographic order, or found = false.
+struct BadCell {
+  bool found = false;
+  std::array<int, 3> cell{0, 0, 0};
+  int equation = 0;  // the conserved equation (0 mass, 1-3 momentum, 4 energy) or 5 for pressure
+  double value = 0.0;
+};
+BadCell apply_update(FlowBlock& fb, double gamma);
+
+// Sums over interior active cells of (res / V)^2 per equation, summed plane by plane in a fixed order, and
+// the number of cells counted.
+struct ResidualSums {
+  std::array<double, 5> sum_sq{0, 0, 0, 0, 0};
+  std::int64_t cells = 0;
+};
+ResidualSums residual_sums(const FlowBlock& fb);
+
+}  // namespace freeflight::flow

@@ -1,0 +1,60 @@
+#pragma once
+// Steger-Warming flux-vector splitting in moving-grid form, and the first-order Steger-Warming flux
+// Jacobians of the implicit operator (thesis §2.1.2). Both come from one place, Eigen::apply / matrix:
+//   A+-(Q) = R diag(l+-) R^-1 . A,  l = U, U + a, U - a relative to the grid, l+- = (l +- |l|) / 2,
+//   F+-(Q) = A+-(Q) Q  (the Euler flux is homogeneous of degree one in Q, also on a moving grid),
+//   F = F+(Q_L) + F-(Q_R).
+// A+ + A- is the exact ALE Jacobian dF/dQ; A+ Q reproduces the split flux the residual uses.
+
+#include "flow/face_flux.hpp"
+#include "flow/schemes.hpp"
+
+namespace freeflight::flow {
+
+struct SplitEigen {
+  Eigen e;
+  double area;
+  double u;  // relative normal velocity
+};
+
+inline SplitEigen split_eigen(const Vec5& w, const Face& f, double gamma) {
+  const double area = norm(f.S);
+  const Vec3 n = f.S / area;
+  const double a = sound_speed(w, gamma);
+  Eigen e(velocity_of(w), total_enthalpy(w, gamma), a, n, gamma);
+  const double u = e.un - f.g / area;
+  return {e, area, u};
+}
+
+inline double plus_part(double l) { return 0.5 * (l + std::abs(l)); }
+inline double minus_part(double l) { return 0.5 * (l - std::abs(l)); }
+
+// F+ (sign = +1) or F- (sign = -1) of one state.
+inline Vec5 sw_split_flux(const Vec5& w, const Face& f, double gamma, int sign) {
+  const SplitEigen s = split_eigen(w, f, gamma);
+  const Vec5 q = to_conserved(w, gamma);
+  const double a = s.e.a;
+  if (sign > 0) return s.e.apply(plus_part(s.u), plus_part(s.u + a), plus_part(s.u - a), q, s.area);
+  return s.e.apply(minus_part(s.u), minus_part(s.u + a), minus_part(s.u - a), q, s.area);
+}
+
+inline Vec5 steger_warming_flux(const Vec5& wl, const Vec5& wr, const Face& f, const FluxParams& prm) {
+  return sw_split_flux(wl, f, prm.gamma, +1) + sw_split_flux(wr, f, prm.gamma, -1);
+}
+
+// A+ at the state w (sign = +1) or A- (sign = -1), times the face area.
+inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) {
+  const SplitEigen s = split_eigen(w, f, gamma);
+  const double a = s.e.a;
+  if (sign > 0) return s.e.matrix(plus_part(s.u), plus_part(s.u + a), plus_part(s.u - a), s.area);
+  return s.e.matrix(minus_part(s.u), minus_part(s.u + a), minus_part(s.u - a), s.area);
+}
+
+// Spectral radius (|U| + a) A of the face, for local time steps.
+inline double spectral_radius(const Vec5& w, const Face& f, double gamma) {
+  const double area = norm(f.S);
+  const double u = (w[p_u] * f.S.x + w[p_v] * f.S.y + w[p_w] * f.S.z - f.g) / area;
+  return (std::abs(u) + sound_speed(w, gamma)) * area;
+}
+
+}  // namespace freeflight::flow

@@ -1,0 +1,65 @@
+#pragma once
+// One implicit time step over all blocks of a case: grid motion to t^{n+1}, then Newton sub-iterations,
+// each a residual, an implicit operator and symmetric Gauss-Seidel sweeps (thesis eq. 18-23). The step
+// controls change at given steps by a schedule (Beggar's apply_at_iter, thesis Appendix B.3).
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "flow/flow_block.hpp"
+#include "flow/solver.hpp"
+
+namespace freeflight::flow {
+
+struct StepControls {
+  double dt = 1.0;               // non-dimensional time step (unsteady)
+  double cfl = 5.0;              // local time steps in steady runs
+  int newton = 1;                // Newton sub-iterations per step
+  int inner = 10;                // symmetric Gauss-Seidel sweeps per Newton sub-iteration, at most
+  double inner_tolerance = 0.0;  // stop sweeping once a sweep changes dQ by less than this fraction
+};
+
+// At the start of step `at_step` (1-based, as Beggar counts), the given controls replace the current ones.
+struct ScheduleEntry {
+  long at_step = 1;
+  std::optional<double> dt, cfl, inner_tolerance;
+  std::optional<int> newton, inner;
+};
+
+// The controls in force at 1-based step `step`: `base` with every entry at_step <= step applied in order.
+StepControls controls_at(const StepControls& base, const std::vector<ScheduleEntry>& schedule, long step);
+
+// Wall time spent per phase, seconds.
+struct PhaseTimes {
+  double motion = 0, bcs = 0, residual = 0, jacobians = 0, sweeps = 0, update = 0;
+  long sub_iterations = 0;   // Newton sub-iterations done (all steps)
+  long cell_iterations = 0;  // cells x sub-iterations
+};
+
+struct StepOutcome {
+  std::array<double, 5> l2{0, 0, 0, 0,
+                           0};  // L2 over all cells of R/V per equation, at the first sub-iteration
+  bool failed = false;
+  int block = 0;
+  BadCell bad;
+  int sweeps_last = 0;
+};
+
+struct StepState {
+  long steps_done = 0;         // completed steps
+  double time = 0.0;           // non-dimensional time at the end of the completed steps
+  bool have_previous = false;  // q_nm1 holds a real level (BDF2 after its first step)
+};
+
+// Advances every block by one step with `ctl`; on success updates `state`. On failure the blocks hold the
+// failed update (the caller restores the last good checkpoint or stops).
+StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, Integrator integ,
+                         const StepControls& ctl, const Vec5& freestream, StepState& state,
+                         PhaseTimes& times);
+
+// Ghost-filled primitives and the residual of the current Q, with no update (output, first norms, tests).
+std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, const Numerics& num,
+                                        const Vec5& freestream);
+
+}  // namespace freeflight::flow
