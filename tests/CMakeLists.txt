@@ -1,6 +1,11 @@
 # Unit tests, one executable per layer (tests/LAYER/*.cpp).
 freeflight_tests(core)
 freeflight_tests(parallel)
+# The same reductions on two ranks must give the same, rank-order results.
+add_test(NAME parallel.two_ranks COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                                         $<TARGET_FILE:test_parallel>)
+set_tests_properties(parallel.two_ranks PROPERTIES LABELS "mpi"
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 freeflight_tests(io)
 freeflight_tests(grid)
 freeflight_tests(motion)
@@ -9,3 +14,20 @@ freeflight_tests(overset)
 freeflight_tests(coupling)
 freeflight_tests(case)
 freeflight_tests(app)
+
+# Each bad deck under tests/case/bad/ must be refused by `freeflight check` with its expected message.
+file(GLOB bad_decks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case/bad/*.toml)
+foreach(deck ${bad_decks})
+  get_filename_component(stem ${deck} NAME_WE)
+  add_test(NAME bad_deck.${stem}
+           COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DDECK=${deck}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/case/check_bad_deck.cmake)
+  set_tests_properties(bad_deck.${stem} PROPERTIES LABELS "cli")
+endforeach()
+
+# Command-line behaviour: exit codes, results-folder protection, MPI ranks.
+add_test(NAME cli.behaviour
+         COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_behaviour.cmake)
+set_tests_properties(cli.behaviour PROPERTIES LABELS "cli")

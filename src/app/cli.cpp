@@ -1,5 +1,82 @@
 #include "app/cli.hpp"
 
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include <exception>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "parallel/mpi_env.hpp"
+
+#ifndef FREEFLIGHT_VERSION
+#define FREEFLIGHT_VERSION "unknown"
+#endif
+
 namespace freeflight::app {
-int main(int, char**) { return 0; }
+
+namespace {
+
+int dispatch(int argc, char** argv) {
+  CLI::App app{"freeflight: aircraft store free-flight simulation (implicit overset CFD + 6+DOF)",
+               "freeflight"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("freeflight ") + FREEFLIGHT_VERSION);
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "print only errors");
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "run a case deck: flow, trajectory or free flight");
+  run_cmd->add_option("case", run.deck, "the case deck (.toml)")->required();
+  run_cmd->add_option("-o,--output", run.output, "results folder (default: <deck>-results next to the deck)");
+  run_cmd->add_flag("-f,--force", run.force, "replace the results of a previous run in the results folder");
+  run_cmd->add_option("--restart", run.restart, "continue from this checkpoint file");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "print only errors");
+
+  std::filesystem::path check_deck;
+  bool check_quiet = false;
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "validate a case deck and print its summary; writes nothing");
+  check_cmd->add_option("case", check_deck, "the case deck (.toml)")->required();
+  check_cmd->add_flag("-q,--quiet", check_quiet, "print only errors");
+
+  std::filesystem::path plot_dir;
+  bool plot_quiet = false;
+  CLI::App* plot_cmd = app.add_subcommand("plot", "draw PNG plots of a run's telemetry and residuals");
+  plot_cmd->add_option("run_dir", plot_dir, "a results folder written by freeflight run")->required();
+  plot_cmd->add_flag("-q,--quiet", plot_quiet, "print only errors");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help, version or the usage error
+    return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
+  }
+
+  if (quiet || run.quiet || check_quiet || plot_quiet) log::settings().level = log::Level::quiet;
+  run.quiet = run.quiet || quiet;
+  if (*run_cmd) return run_command(run);
+  if (*check_cmd) return check_command(check_deck, check_quiet || quiet);
+  return plot_command(plot_dir, plot_quiet || quiet);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  parallel::MpiSession mpi(argc, argv);
+  try {
+    return dispatch(argc, argv);
+  } catch (const InputError& e) {
+    log::warn("error: {}", e.what());
+    return static_cast<int>(ExitCode::bad_input);
+  } catch (const RunError& e) {
+    log::warn("run failed: {}", e.what());
+    return static_cast<int>(ExitCode::run_failed);
+  } catch (const std::exception& e) {
+    log::warn("run failed (internal error): {}", e.what());
+    return static_cast<int>(ExitCode::run_failed);
+  }
+}
+
 }  // namespace freeflight::app

@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <charconv>
 #include <sstream>
-#include <toml++/toml.h>
 #include <tuple>
 
 namespace freeflight::deck {
@@ -14,16 +14,24 @@ namespace {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
     case toml::node_type::date:
     case toml::node_type::time:
-    case toml::node_type::date_time: return "a date/time";
-    case toml::node_type::none: break;
+    case toml::node_type::date_time:
+      return "a date/time";
+    case toml::node_type::none:
+      break;
   }
   return "nothing";
 }
@@ -168,8 +176,9 @@ struct Unknown {
 };
 
 // Keys of `table` not in `known`, each with a message suggesting the nearest known key.
-void collect_unknown(const toml::table& table, const std::string& path, const std::set<std::string, std::less<>>& known,
-                     const std::filesystem::path& deck_file, std::vector<Unknown>& out) {
+void collect_unknown(const toml::table& table, const std::string& path,
+                     const std::set<std::string, std::less<>>& known, const std::filesystem::path& deck_file,
+                     std::vector<Unknown>& out) {
   for (const auto& [key, node] : table) {
     if (known.contains(key.str())) continue;
     std::string best;
@@ -223,9 +232,7 @@ std::string Table::path(std::string_view key) const {
   return m_path.empty() ? std::string(key) : m_path + "." + std::string(key);
 }
 
-void Table::note_known(std::string_view key) const {
-  m_deck->m_known[m_table].second.emplace(key);
-}
+void Table::note_known(std::string_view key) const { m_deck->m_known[m_table].second.emplace(key); }
 
 void Table::fail(std::string_view key, std::string_view message) const {
   const toml::node* n = m_table->get(key);
@@ -280,7 +287,9 @@ double Table::quantity_from(const toml::node& n, std::string_view key, Dimension
   if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
   if (const auto* f = n.as_floating_point()) return f->get();
   const auto* s = n.as_string();
-  if (!s) return fail_at(fmt::format("found {} ({}), expected {}", as_written(n), type_name(n), expected_quantity(d)));
+  if (!s)
+    return fail_at(
+        fmt::format("found {} ({}), expected {}", as_written(n), type_name(n), expected_quantity(d)));
   std::string_view text = s->get();
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   double value = 0;
@@ -294,7 +303,8 @@ double Table::quantity_from(const toml::node& n, std::string_view key, Dimension
   if (d == Dimension::none)
     return fail_at(fmt::format("found {}, expected a plain number without a unit", as_written(n)));
   const std::optional<double> si = to_si(value, unit, d);
-  if (!si) return fail_at(fmt::format("unknown unit \"{}\" ({} units: {})", unit, dimension_name(d), unit_list(d)));
+  if (!si)
+    return fail_at(fmt::format("unknown unit \"{}\" ({} units: {})", unit, dimension_name(d), unit_list(d)));
   return *si;
 }
 
@@ -316,7 +326,9 @@ std::optional<double> Table::optional_quantity(std::string_view key, Dimension d
 std::vector<double> Table::quantity_list(std::string_view key, Dimension d) const {
   const toml::node& n = required(key);
   const auto* arr = n.as_array();
-  if (!arr) fail(key, fmt::format("found {} ({}), expected an array of {}", raw(key), type_name(n), expected_quantity(d)));
+  if (!arr)
+    fail(key,
+         fmt::format("found {} ({}), expected an array of {}", raw(key), type_name(n), expected_quantity(d)));
   std::vector<double> v;
   v.reserve(arr->size());
   for (const toml::node& e : *arr) v.push_back(quantity_from(e, key, d));
@@ -327,7 +339,8 @@ Vec3 Table::vec3(std::string_view key, Dimension d) const {
   const toml::node& n = required(key);
   const auto* arr = n.as_array();
   if (!arr || arr->size() != 3)
-    fail(key, fmt::format("found {}, expected an array of three values, each {}", raw(key), expected_quantity(d)));
+    fail(key,
+         fmt::format("found {}, expected an array of three values, each {}", raw(key), expected_quantity(d)));
   return {quantity_from(*arr->get(0), key, d), quantity_from(*arr->get(1), key, d),
           quantity_from(*arr->get(2), key, d)};
 }
@@ -389,7 +402,8 @@ std::filesystem::path Table::file_path(std::string_view key) const {
   const std::string name = string(key);
   const toml::node* n = m_table->get(key);
   const auto& src = n->source().path;
-  const std::filesystem::path base = src ? std::filesystem::path(*src).parent_path() : m_deck->file().parent_path();
+  const std::filesystem::path base =
+      src ? std::filesystem::path(*src).parent_path() : m_deck->file().parent_path();
   return base / name;
 }
 
@@ -413,7 +427,8 @@ std::vector<Table> Table::tables(std::string_view key) const {
   if (!n) return v;
   const auto* arr = n->as_array();
   if (!arr || !arr->is_array_of_tables())
-    fail(key, fmt::format("found {} ({}), expected an array of tables [[{}]]", raw(key), type_name(*n), path(key)));
+    fail(key, fmt::format("found {} ({}), expected an array of tables [[{}]]", raw(key), type_name(*n),
+                          path(key)));
   for (std::size_t i = 0; i < arr->size(); ++i)
     v.emplace_back(m_deck, arr->get(i)->as_table(), fmt::format("{}[{}]", path(key), i + 1));
   return v;

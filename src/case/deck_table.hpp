@@ -85,9 +85,9 @@ class Table {
     return has(key) ? choice(key, options) : fallback;
   }
 
-  Table table(std::string_view key) const;                    // required [key]
+  Table table(std::string_view key) const;  // required [key]
   std::optional<Table> optional_table(std::string_view key) const;
-  std::vector<Table> tables(std::string_view key) const;       // [[key]], empty when absent
+  std::vector<Table> tables(std::string_view key) const;  // [[key]], empty when absent
 
   // Range and consistency checks: throws "...: key: found <value as written>, expected <expected>".
   void expect(bool ok, std::string_view key, std::string_view expected) const;

@@ -12,9 +12,7 @@ struct IndexBox {
 
   constexpr int size(int d) const { return hi[d] - lo[d]; }
   constexpr std::int64_t count() const {
-    return (size(0) <= 0 || size(1) <= 0 || size(2) <= 0)
-               ? 0
-               : std::int64_t(size(0)) * size(1) * size(2);
+    return (size(0) <= 0 || size(1) <= 0 || size(2) <= 0) ? 0 : std::int64_t(size(0)) * size(1) * size(2);
   }
   constexpr bool contains(int i, int j, int k) const {
     return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2];

@@ -50,11 +50,13 @@ constexpr Mat3 operator*(double s, const Mat3& x) { return x * s; }
 constexpr Mat3 operator*(const Mat3& x, const Mat3& y) {
   Mat3 r;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.a[i][j] = x.a[i][0] * y.a[0][j] + x.a[i][1] * y.a[1][j] + x.a[i][2] * y.a[2][j];
+    for (int j = 0; j < 3; ++j)
+      r.a[i][j] = x.a[i][0] * y.a[0][j] + x.a[i][1] * y.a[1][j] + x.a[i][2] * y.a[2][j];
   return r;
 }
 constexpr Vec3 operator*(const Mat3& m, const Vec3& v) {
-  return {m.a[0][0] * v.x + m.a[0][1] * v.y + m.a[0][2] * v.z, m.a[1][0] * v.x + m.a[1][1] * v.y + m.a[1][2] * v.z,
+  return {m.a[0][0] * v.x + m.a[0][1] * v.y + m.a[0][2] * v.z,
+          m.a[1][0] * v.x + m.a[1][1] * v.y + m.a[1][2] * v.z,
           m.a[2][0] * v.x + m.a[2][1] * v.y + m.a[2][2] * v.z};
 }
 
@@ -74,8 +76,6 @@ constexpr Mat3 inverse(const Mat3& m) {
   return Mat3::from_columns(c0, c1, c2) * inv_det;
 }
 // The outer product a b^T.
-constexpr Mat3 outer(const Vec3& a, const Vec3& b) {
-  return Mat3::from_rows(a.x * b, a.y * b, a.z * b);
-}
+constexpr Mat3 outer(const Vec3& a, const Vec3& b) { return Mat3::from_rows(a.x * b, a.y * b, a.z * b); }
 
 }  // namespace freeflight

@@ -19,7 +19,7 @@ struct RigidTransform {
     return {R, point - R * point};
   }
 
-  constexpr Vec3 apply(const Vec3& x) const { return R * x + t; }       // a point
+  constexpr Vec3 apply(const Vec3& x) const { return R * x + t; }     // a point
   constexpr Vec3 apply_vector(const Vec3& v) const { return R * v; }  // a direction, no translation
 };
 

@@ -10,12 +10,12 @@ namespace freeflight::coupling {
 
 // One progress report, sent once per step (never from inside a kernel).
 struct ProgressInfo {
-  long step = 0;             // steps done so far
-  long total_steps = -1;     // -1 when the end is a condition, not a count
-  double time = 0.0;         // simulated time done, s (or non-dimensional for flow-only runs)
-  double end_time = -1.0;    // -1 when unknown
-  double residual = -1.0;    // L2 residual normalised by the first step's; -1 when not a flow run
-  std::string note;          // short, e.g. "Mach 0.82  alt 9120 m"
+  long step = 0;           // steps done so far
+  long total_steps = -1;   // -1 when the end is a condition, not a count
+  double time = 0.0;       // simulated time done, s (or non-dimensional for flow-only runs)
+  double end_time = -1.0;  // -1 when unknown
+  double residual = -1.0;  // L2 residual normalised by the first step's; -1 when not a flow run
+  std::string note;        // short, e.g. "Mach 0.82  alt 9120 m"
 };
 
 struct RunContext {

@@ -35,7 +35,9 @@ CsvTable CsvTable::append(const std::filesystem::path& file, std::vector<std::st
 }
 
 CsvTable::CsvTable(CsvTable&& o) noexcept
-    : m_file(std::exchange(o.m_file, nullptr)), m_path(std::move(o.m_path)), m_columns(std::move(o.m_columns)) {}
+    : m_file(std::exchange(o.m_file, nullptr)),
+      m_path(std::move(o.m_path)),
+      m_columns(std::move(o.m_columns)) {}
 
 CsvTable& CsvTable::operator=(CsvTable&& o) noexcept {
   if (this != &o) {
@@ -53,8 +55,8 @@ CsvTable::~CsvTable() {
 
 void CsvTable::row(std::span<const double> values) {
   if (values.size() != m_columns.size())
-    throw std::logic_error(fmt::format("{}: row of {} values for {} columns", m_path.string(), values.size(),
-                                       m_columns.size()));
+    throw std::logic_error(
+        fmt::format("{}: row of {} values for {} columns", m_path.string(), values.size(), m_columns.size()));
   std::string line;
   for (std::size_t c = 0; c < values.size(); ++c) {
     if (c) line += ',';

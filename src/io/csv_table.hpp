@@ -28,7 +28,9 @@ class CsvTable {
   const std::vector<std::string>& columns() const { return m_columns; }
   // One row; its length must equal the number of columns.
   void row(std::span<const double> values);
-  void row(std::initializer_list<double> values) { row(std::span<const double>(values.begin(), values.size())); }
+  void row(std::initializer_list<double> values) {
+    row(std::span<const double>(values.begin(), values.size()));
+  }
   void flush();
 
  private:

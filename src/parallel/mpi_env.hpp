@@ -11,7 +11,7 @@ namespace freeflight::parallel {
 class MpiSession {
  public:
   MpiSession(int& argc, char**& argv);  // MPI_Init_thread (funneled: OpenMP threads never call MPI)
-  ~MpiSession();                       // MPI_Finalize
+  ~MpiSession();                        // MPI_Finalize
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 };

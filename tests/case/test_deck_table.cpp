@@ -60,7 +60,8 @@ TEST(DeckTable, UnknownKeySuggestsTheNearest) {
   const Table body = d->root().table("body");
   body.quantity("mass", Dimension::mass);
   body.quantity_or("inertia", Dimension::inertia, 0);
-  EXPECT_EQ(error_of([&] { d->finish(); }), "store.toml:3:1: body.intertia: unknown key (did you mean \"inertia\"?)");
+  EXPECT_EQ(error_of([&] { d->finish(); }),
+            "store.toml:3:1: body.intertia: unknown key (did you mean \"inertia\"?)");
 }
 
 TEST(DeckTable, UnknownTableAtTopLevelIsReported) {
@@ -74,8 +75,10 @@ TEST(DeckTable, UnknownTableAtTopLevelIsReported) {
 TEST(DeckTable, MissingRequiredKeyAndWrongTypes) {
   const auto d = parse("[body]\nname = 3\nflag = \"yes\"\ncount = 2.5\ncg = [1, 2]\n");
   const Table body = d->root().table("body");
-  EXPECT_EQ(error_of([&] { body.quantity("mass", Dimension::mass); }), "store.toml:1:1: body.mass: missing required key");
-  EXPECT_EQ(error_of([&] { body.string("name"); }), "store.toml:2:8: body.name: found 3 (an integer), expected a string");
+  EXPECT_EQ(error_of([&] { body.quantity("mass", Dimension::mass); }),
+            "store.toml:1:1: body.mass: missing required key");
+  EXPECT_EQ(error_of([&] { body.string("name"); }),
+            "store.toml:2:8: body.name: found 3 (an integer), expected a string");
   EXPECT_EQ(error_of([&] { body.boolean("flag"); }),
             "store.toml:3:8: body.flag: found \"yes\" (a string), expected true or false");
   EXPECT_EQ(error_of([&] { body.integer("count"); }),
@@ -83,7 +86,8 @@ TEST(DeckTable, MissingRequiredKeyAndWrongTypes) {
   EXPECT_NE(error_of([&] { body.vec3("cg", Dimension::length); }).find("expected an array of three values"),
             std::string::npos);
   EXPECT_EQ(error_of([&] { body.quantity("name", Dimension::none); }), "");
-  EXPECT_NE(error_of([&] { body.quantity("flag", Dimension::mass); }).find("expected a mass"), std::string::npos);
+  EXPECT_NE(error_of([&] { body.quantity("flag", Dimension::mass); }).find("expected a mass"),
+            std::string::npos);
 }
 
 TEST(DeckTable, UnitOnADimensionlessNumberIsRefused) {
@@ -104,7 +108,9 @@ TEST(DeckTable, ChoiceListsTheValidNames) {
   enum class Scheme { roe, steger_warming };
   const auto d = parse("[numerics]\nscheme = \"rose\"\n");
   const Table n = d->root().table("numerics");
-  EXPECT_EQ(error_of([&] { n.choice<Scheme>("scheme", {{"roe", Scheme::roe}, {"steger_warming", Scheme::steger_warming}}); }),
+  EXPECT_EQ(error_of([&] {
+              n.choice<Scheme>("scheme", {{"roe", Scheme::roe}, {"steger_warming", Scheme::steger_warming}});
+            }),
             "store.toml:2:10: numerics.scheme: found \"rose\", expected one of \"roe\", \"steger_warming\"");
   EXPECT_EQ(n.choice_or("other", {{"roe", Scheme::roe}}, Scheme::steger_warming), Scheme::steger_warming);
 }
@@ -129,7 +135,8 @@ TEST(Deck, IncludesMergeWithTheIncludingFileWinning) {
   const fs::path dir = fs::temp_directory_path() / "freeflight_test_include";
   fs::create_directories(dir);
   std::ofstream(dir / "store.toml") << "[body]\nmass = \"10 kg\"\nlength = \"2 m\"\n";
-  std::ofstream(dir / "main.toml") << "include = [\"store.toml\"]\n[body]\nmass = \"20 kg\"\n[case]\nname = \"m\"\n";
+  std::ofstream(dir / "main.toml")
+      << "include = [\"store.toml\"]\n[body]\nmass = \"20 kg\"\n[case]\nname = \"m\"\n";
   const auto d = Deck::load(dir / "main.toml");
   const Table body = d->root().table("body");
   EXPECT_EQ(body.quantity("mass", Dimension::mass), 20.0);

@@ -151,5 +151,6 @@ TEST(AngleUnwrapper, AccumulatesWholeTurns) {
   EXPECT_GT(last, 5 * 2 * constants::pi);
   // And backwards through zero.
   AngleUnwrapper back;
-  for (int n = 0; n <= 50; ++n) EXPECT_NEAR(back(std::remainder(-0.5 * n, 2 * constants::pi)), -0.5 * n, 1e-12);
+  for (int n = 0; n <= 50; ++n)
+    EXPECT_NEAR(back(std::remainder(-0.5 * n, 2 * constants::pi)), -0.5 * n, 1e-12);
 }

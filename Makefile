@@ -1,0 +1,50 @@
+# freeflight — the two commands a newcomer needs (README): `make demo` and `make test`.
+# Every target installs what is missing first (scripts/install-deps, Debian packages only).
+
+JOBS ?= $(shell nproc)
+RELEASE := build/release
+BIN := $(RELEASE)/bin/freeflight
+DEMO_DECK := examples/ramp/ramp.toml
+
+.PHONY: all deps build demo test test-asan verify bench format clean
+
+all: build
+
+deps:
+	@scripts/install-deps
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+# Runs the default example (the Mach 2 compression ramp) and says where its results are.
+demo: build
+	@$(BIN) run $(DEMO_DECK) --force
+	@echo
+	@echo "Open $(abspath $(basename $(DEMO_DECK))-results)/flow.vtm in ParaView;"
+	@echo "residuals.csv and the probe CSVs are beside it."
+
+# Every fast test: unit, CLI, verification (the slow cases are in `make verify`).
+test: build
+	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS) -LE slow
+
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (CI runs this too).
+test-asan: deps
+	@cmake --preset asan-ubsan >/dev/null
+	@cmake --build --preset asan-ubsan -j $(JOBS)
+	@cd build/asan-ubsan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -L unit
+
+# The long verification cases, with a report.
+verify: build
+	@cd $(RELEASE) && ctest --output-on-failure -L 'slow|verification'
+	@scripts/verify-report $(RELEASE)
+
+bench: build
+	@scripts/run-bench $(RELEASE)
+
+format:
+	@find src tests bench verification -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+
+clean:
+	@rm -rf build

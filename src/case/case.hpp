@@ -1,0 +1,31 @@
+#pragma once
+// The whole case deck, parsed and validated. `load_case` reads the deck (and its includes), checks every
+// key, and returns typed structs for the run; any error throws InputError naming file:line:col and key.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace freeflight::coupling {
+struct FlowConfig;
+struct TrajectoryConfig;
+}  // namespace freeflight::coupling
+
+namespace freeflight::deck {
+
+enum class CaseType { flow, trajectory };
+
+struct Case {
+  std::filesystem::path deck_file;
+  std::string name;
+  std::string description;
+  CaseType type = CaseType::flow;
+  std::shared_ptr<const coupling::FlowConfig> flow;              // set when type == flow
+  std::shared_ptr<const coupling::TrajectoryConfig> trajectory;  // set when type == trajectory
+};
+
+Case load_case(const std::filesystem::path& file);
+// A few lines saying what the case will do, printed by `freeflight check` and at the start of a run.
+std::string summarize(const Case& c);
+
+}  // namespace freeflight::deck

@@ -1,0 +1,340 @@
+#include "case/flow_deck.hpp"
+
+#include <fmt/core.h>
+
+#include <cctype>
+#include <optional>
+
+#include "grid/plot3d.hpp"
+
+namespace freeflight::deck {
+
+namespace {
+
+using coupling::BlockSource;
+using flow::BcKind;
+using flow::Side;
+
+std::optional<Side> side_named(std::string_view s) {
+  static constexpr std::pair<std::string_view, Side> names[] = {{"imin", Side::imin}, {"imax", Side::imax},
+                                                                {"jmin", Side::jmin}, {"jmax", Side::jmax},
+                                                                {"kmin", Side::kmin}, {"kmax", Side::kmax}};
+  for (const auto& [n, v] : names)
+    if (n == s) return v;
+  return std::nullopt;
+}
+
+std::array<int, 3> cells_of(const Table& b, std::string_view key) {
+  const std::vector<std::int64_t> c = b.integer_list(key);
+  b.expect(c.size() == 3 && c[0] >= 1 && c[1] >= 1 && c[2] >= 1, key,
+           "three positive cell counts [ni, nj, nk]");
+  return {int(c[0]), int(c[1]), int(c[2])};
+}
+
+grid::Clustering clustering_of(const Table& b, std::string_view key, int cells) {
+  const double s = b.number_or(key, 0.0);
+  b.expect(s >= 0.0 && s * cells < 1.0, key, "a first-cell spacing fraction 0 <= s < 1 / cells (0: uniform)");
+  if (s == 0.0) return {};
+  return {grid::ClusterEnd::low, s};
+}
+
+Vec3 unit_axis(const Table& t, std::string_view key) {
+  const Vec3 a = t.vec3(key, Dimension::none);
+  t.expect(norm(a) > 0.0, key, "a non-zero axis vector");
+  return normalized(a);
+}
+
+}  // namespace
+
+flow::BoundaryRegion parse_region(const Table& t, std::string_view key, std::string_view range,
+                                  std::string_view face, std::array<int, 3> cells, flow::BcKind kind) {
+  flow::BoundaryRegion r;
+  r.kind = kind;
+  r.cells = IndexBox{{0, 0, 0}, cells};
+  std::optional<Side> side;
+  if (!face.empty()) {
+    side = side_named(face);
+    if (!side)
+      t.fail("face", fmt::format("found \"{}\", expected one of imin, imax, jmin, jmax, kmin, kmax", face));
+  }
+  if (range.empty()) {
+    if (!side) t.fail(key, "a boundary needs a range \"(i1,j1,k1) (i2,j2,k2)\" or a face");
+    r.side = *side;
+    return r;
+  }
+  // Parse "(a,b,c) (d,e,f)"; -1 stands for '*'.
+  std::array<std::array<int, 3>, 2> v{};
+  std::size_t p = 0;
+  auto skip = [&] {
+    while (p < range.size() && std::isspace(static_cast<unsigned char>(range[p]))) ++p;
+  };
+  auto bad = [&]() {
+    t.fail(key,
+           fmt::format("found \"{}\", expected a region \"(i1,j1,k1) (i2,j2,k2)\" of 1-based cell indices "
+                       "or *",
+                       range));
+  };
+  for (int c = 0; c < 2; ++c) {
+    skip();
+    if (p >= range.size() || range[p] != '(') bad();
+    ++p;
+    for (int d = 0; d < 3; ++d) {
+      skip();
+      if (p < range.size() && range[p] == '*') {
+        v[c][d] = -1;
+        ++p;
+      } else {
+        int n = 0, digits = 0;
+        while (p < range.size() && std::isdigit(static_cast<unsigned char>(range[p]))) {
+          n = n * 10 + (range[p] - '0');
+          ++p;
+          ++digits;
+        }
+        if (digits == 0 || digits > 8) bad();
+        v[c][d] = n;
+      }
+      skip();
+      if (p >= range.size() || range[p] != (d < 2 ? ',' : ')')) bad();
+      ++p;
+    }
+  }
+  skip();
+  if (p != range.size()) bad();
+  std::array<int, 3> lo{}, hi{};
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = v[0][d] == -1 ? cells[d] : v[0][d];
+    hi[d] = v[1][d] == -1 ? cells[d] : v[1][d];
+    if (lo[d] < 1 || hi[d] > cells[d] || lo[d] > hi[d])
+      t.fail(key, fmt::format("found \"{}\": index {} runs {}..{}, outside 1..{} (or reversed)", range,
+                              "ijk"[d], lo[d], hi[d], cells[d]));
+  }
+  if (!side) {
+    std::vector<Side> candidates;
+    for (int d = 0; d < 3; ++d) {
+      if (lo[d] != hi[d]) continue;
+      if (lo[d] == 1) candidates.push_back(static_cast<Side>(2 * d));
+      if (lo[d] == cells[d]) candidates.push_back(static_cast<Side>(2 * d + 1));
+    }
+    if (candidates.size() != 1)
+      t.fail(key,
+             fmt::format("found \"{}\": {} block faces fit this region; add face = \"imin\" ... \"kmax\"",
+                         range, candidates.empty() ? "no" : "several"));
+    side = candidates[0];
+  } else {
+    const int d = flow::side_dir(*side);
+    const int want = flow::side_is_high(*side) ? cells[d] : 1;
+    if (lo[d] != want || hi[d] != want)
+      t.fail(key, fmt::format("found \"{}\": on face {} index {} must be {}", range, face, "ijk"[d], want));
+  }
+  r.side = *side;
+  for (int d = 0; d < 3; ++d) {
+    r.cells.lo[d] = lo[d] - 1;
+    r.cells.hi[d] = hi[d];
+  }
+  return r;
+}
+
+coupling::FlowConfig parse_flow_case(const Table& root) {
+  coupling::FlowConfig cfg;
+  if (const auto c = root.optional_table("case")) cfg.title = c->string_or("name", "flow");
+
+  const Table fs = root.table("freestream");
+  cfg.freestream.mach = fs.number("mach");
+  fs.expect(cfg.freestream.mach >= 0.0 && cfg.freestream.mach < 50.0, "mach", "a Mach number 0 <= M < 50");
+  cfg.freestream.alpha = fs.quantity_or("alpha", Dimension::angle, 0.0);
+  cfg.freestream.beta = fs.quantity_or("beta", Dimension::angle, 0.0);
+  cfg.freestream.gamma = fs.number_or("gamma", 1.4);
+  fs.expect(cfg.freestream.gamma > 1.0 && cfg.freestream.gamma < 2.0, "gamma",
+            "a ratio of specific heats 1 < gamma < 2");
+
+  const std::vector<Table> blocks = root.tables("block");
+  if (blocks.empty()) root.fail("block", "a flow case needs at least one [[block]]");
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    const Table& b = blocks[bi];
+    coupling::FlowBlockConfig bc;
+    const std::string name = b.string_or("name", fmt::format("block{}", bi + 1));
+    bc.source = b.choice<BlockSource>("generator", {{"ramp", BlockSource::ramp},
+                                                    {"box", BlockSource::box},
+                                                    {"wavy_box", BlockSource::wavy_box},
+                                                    {"plot3d", BlockSource::plot3d}});
+    std::array<int, 3> cells{1, 1, 1};
+    switch (bc.source) {
+      case BlockSource::ramp: {
+        grid::RampParams& p = bc.ramp;
+        p.name = name;
+        p.index = int(bi);
+        p.cells = cells = cells_of(b, "cells");
+        p.upstream_length = b.number_or("upstream_length", p.upstream_length);
+        p.ramp_length = b.number_or("ramp_length", p.ramp_length);
+        p.angle = b.quantity_or("angle", Dimension::angle, p.angle);
+        p.height = b.number_or("height", p.height);
+        p.span = b.number_or("span", p.span);
+        p.upstream_cells = int(b.integer_or("upstream_cells", 0));
+        p.wall_clustering = clustering_of(b, "wall_spacing", cells[1]);
+        b.expect(p.upstream_length > 0, "upstream_length", "a positive length");
+        b.expect(p.ramp_length > 0, "ramp_length", "a positive length");
+        b.expect(p.height > 0, "height", "a positive length");
+        b.expect(p.span > 0, "span", "a positive length");
+        break;
+      }
+      case BlockSource::box: {
+        grid::BoxParams& p = bc.box;
+        p.name = name;
+        p.index = int(bi);
+        p.cells = cells = cells_of(b, "cells");
+        p.lo = b.vec3_or("lo", Dimension::none, p.lo);
+        p.hi = b.vec3_or("hi", Dimension::none, p.hi);
+        b.expect(p.hi.x > p.lo.x && p.hi.y > p.lo.y && p.hi.z > p.lo.z, "hi",
+                 "a corner above lo in x, y and z");
+        break;
+      }
+      case BlockSource::wavy_box: {
+        grid::WavyBoxParams& p = bc.wavy;
+        p.name = name;
+        p.index = int(bi);
+        p.cells = cells = cells_of(b, "cells");
+        p.lo = b.vec3_or("lo", Dimension::none, p.lo);
+        p.hi = b.vec3_or("hi", Dimension::none, p.hi);
+        p.amplitude = b.number_or("amplitude", p.amplitude);
+        p.stretching = b.number_or("stretching", p.stretching);
+        p.shear = b.number_or("shear", p.shear);
+        b.expect(p.hi.x > p.lo.x && p.hi.y > p.lo.y && p.hi.z > p.lo.z, "hi",
+                 "a corner above lo in x, y and z");
+        break;
+      }
+      case BlockSource::plot3d: {
+        bc.plot3d_file = b.file_path("file");
+        bc.plot3d_block = int(b.integer_or("block_number", 1));
+        b.expect(bc.plot3d_block >= 1, "block_number", "a 1-based block number");
+        // The grid size is needed for the boundary ranges: read it now (InputError names the file).
+        const std::vector<grid::StructuredBlock> g = grid::read_plot3d_grid(bc.plot3d_file);
+        if (bc.plot3d_block > int(g.size()))
+          b.fail("block_number",
+                 fmt::format("found {}, the file has {} block(s)", bc.plot3d_block, g.size()));
+        cells = g[std::size_t(bc.plot3d_block - 1)].cells();
+        break;
+      }
+    }
+
+    for (const Table& bt : b.tables("boundary")) {
+      const BcKind kind = bt.choice<BcKind>("kind", {{"tangent_wall", BcKind::tangent_wall},
+                                                     {"farfield", BcKind::farfield},
+                                                     {"supersonic_inflow", BcKind::supersonic_inflow},
+                                                     {"extrapolation", BcKind::extrapolation},
+                                                     {"symmetry", BcKind::symmetry},
+                                                     {"periodic", BcKind::periodic}});
+      const std::string range = bt.string_or("range", "");
+      const std::string face = bt.string_or("face", "");
+      bc.boundaries.push_back(parse_region(bt, "range", range, face, cells, kind));
+    }
+    if (bc.boundaries.empty()) b.fail("boundary", "a block needs its [[block.boundary]] conditions");
+
+    if (const auto m = b.optional_table("motion")) {
+      bc.motion.velocity = m->vec3_or("velocity", Dimension::none, Vec3{});
+      const double rate = m->number_or("rate", 0.0);
+      if (rate != 0.0) {
+        bc.motion.omega = rate * unit_axis(*m, "axis");
+        bc.motion.point = m->vec3_or("point", Dimension::none, Vec3{});
+      }
+    }
+    cfg.blocks.push_back(std::move(bc));
+  }
+
+  if (const auto n = root.optional_table("numerics")) {
+    cfg.numerics.scheme = n->choice_or<flow::Scheme>(
+        "scheme", {{"roe", flow::Scheme::roe}, {"steger_warming", flow::Scheme::steger_warming}},
+        flow::Scheme::roe);
+    cfg.numerics.limiter = n->choice_or<flow::Limiter>("limiter",
+                                                       {{"van_albada", flow::Limiter::van_albada},
+                                                        {"minmod", flow::Limiter::minmod},
+                                                        {"first_order", flow::Limiter::first_order}},
+                                                       flow::Limiter::van_albada);
+    cfg.numerics.flux.entropy_fix = n->number_or("entropy_fix", 0.1);
+    n->expect(cfg.numerics.flux.entropy_fix >= 0.0 && cfg.numerics.flux.entropy_fix < 1.0, "entropy_fix",
+              "a fraction 0 <= fix < 1 of the sound speed");
+  }
+  cfg.numerics.flux.gamma = cfg.freestream.gamma;
+
+  const Table t = root.table("time");
+  cfg.time.integrator = t.choice_or<flow::Integrator>("integrator",
+                                                      {{"steady", flow::Integrator::steady},
+                                                       {"backward_euler", flow::Integrator::backward_euler},
+                                                       {"bdf2", flow::Integrator::bdf2}},
+                                                      flow::Integrator::steady);
+  cfg.time.steps = t.integer("steps");
+  t.expect(cfg.time.steps >= 1, "steps", "a positive number of steps");
+  flow::StepControls& c = cfg.time.controls;
+  const bool steady = cfg.time.integrator == flow::Integrator::steady;
+  c.cfl = t.number_or("cfl", 5.0);
+  t.expect(c.cfl > 0.0, "cfl", "a positive CFL number");
+  if (!steady) {
+    c.dt = t.number("dt");
+    t.expect(c.dt > 0.0, "dt", "a positive non-dimensional time step");
+  }
+  c.newton = int(t.integer_or("newton_iterations", 1));
+  t.expect(c.newton >= 1 && c.newton <= 100, "newton_iterations", "1 to 100 Newton sub-iterations");
+  c.inner = int(t.integer_or("inner_iterations", 4));
+  t.expect(c.inner >= 1 && c.inner <= 1000, "inner_iterations", "1 to 1000 Gauss-Seidel sweeps");
+  c.inner_tolerance = t.number_or("inner_tolerance", 0.0);
+  t.expect(c.inner_tolerance >= 0.0 && c.inner_tolerance < 1.0, "inner_tolerance", "a fraction 0 <= tol < 1");
+  cfg.time.residual_orders = t.number_or("residual_orders", 0.0);
+  t.expect(cfg.time.residual_orders >= 0.0 && cfg.time.residual_orders < 17.0, "residual_orders",
+           "0 (never stop early) or the orders of magnitude of residual drop to stop at");
+  long prev = 0;
+  for (const Table& s : t.tables("schedule")) {
+    flow::ScheduleEntry e;
+    e.at_step = s.integer("at_step");
+    s.expect(e.at_step >= 1 && e.at_step > prev, "at_step", "a step number above the previous entry's");
+    prev = e.at_step;
+    if (s.has("dt")) {
+      e.dt = s.number("dt");
+      s.expect(*e.dt > 0, "dt", "a positive time step");
+    }
+    if (s.has("cfl")) {
+      e.cfl = s.number("cfl");
+      s.expect(*e.cfl > 0, "cfl", "a positive CFL number");
+    }
+    if (s.has("newton_iterations")) {
+      e.newton = int(s.integer("newton_iterations"));
+      s.expect(*e.newton >= 1 && *e.newton <= 100, "newton_iterations", "1 to 100 Newton sub-iterations");
+    }
+    if (s.has("inner_iterations")) {
+      e.inner = int(s.integer("inner_iterations"));
+      s.expect(*e.inner >= 1 && *e.inner <= 1000, "inner_iterations", "1 to 1000 Gauss-Seidel sweeps");
+    }
+    if (s.has("inner_tolerance")) {
+      e.inner_tolerance = s.number("inner_tolerance");
+      s.expect(*e.inner_tolerance >= 0 && *e.inner_tolerance < 1, "inner_tolerance",
+               "a fraction 0 <= tol < 1");
+    }
+    cfg.time.schedule.push_back(e);
+  }
+
+  if (const auto o = root.optional_table("output")) {
+    cfg.output.stem = o->string_or("stem", "flow");
+    o->expect(!cfg.output.stem.empty() && cfg.output.stem.find('/') == std::string::npos, "stem",
+              "a file name stem without '/'");
+    if (o->has("at_steps"))
+      for (std::int64_t s : o->integer_list("at_steps")) cfg.output.at_steps.push_back(long(s));
+    cfg.output.every = o->integer_or("every", 0);
+    o->expect(cfg.output.every >= 0, "every", "0 (never) or a positive step interval");
+    cfg.output.vtk = o->boolean_or("vtk", true);
+    cfg.output.plot3d = o->boolean_or("plot3d", true);
+    cfg.output.checkpoint_every = o->integer_or("checkpoint_every", 0);
+    o->expect(cfg.output.checkpoint_every >= 0, "checkpoint_every",
+              "0 (at the end only) or a positive interval");
+    int pn = 0;
+    for (const Table& p : o->tables("probe")) {
+      coupling::ProbeConfig pc;
+      pc.name = p.string_or("name", fmt::format("probe{}", ++pn));
+      pc.start = p.vec3("start", Dimension::none);
+      pc.end = p.vec3("end", Dimension::none);
+      pc.count = int(p.integer_or("count", 101));
+      p.expect(pc.count >= 1 && pc.count <= 1000000, "count", "1 to 1000000 sample points");
+      cfg.output.probes.push_back(pc);
+    }
+  }
+  return cfg;
+}
+
+}  // namespace freeflight::deck

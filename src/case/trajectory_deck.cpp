@@ -1,0 +1,288 @@
+#include "case/trajectory_deck.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "case/aero_table_csv.hpp"
+#include "core/euler.hpp"
+#include "core/frames.hpp"
+#include "motion/mass_properties.hpp"
+
+namespace freeflight::deck {
+
+namespace {
+
+using coupling::TrajectoryBody;
+using coupling::TrajectoryConfig;
+
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
+}
+constexpr std::string_view name_rule = "a name of letters, digits, '_', '-' or '.'";
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Mass, CG and inertia of a body or component, with the physical checks: positive mass, a positive
+// definite tensor, and principal moments obeying the triangle inequality.
+motion::MassProperties mass_properties(const Table& t) {
+  motion::MassProperties mp;
+  mp.mass = t.quantity("mass", Dimension::mass);
+  t.expect(std::isfinite(mp.mass) && mp.mass > 0.0, "mass", "a positive mass");
+  const double ixx = t.quantity("Ixx", Dimension::inertia), iyy = t.quantity("Iyy", Dimension::inertia),
+               izz = t.quantity("Izz", Dimension::inertia);
+  const double ixy = t.quantity_or("Ixy", Dimension::inertia, 0.0),
+               ixz = t.quantity_or("Ixz", Dimension::inertia, 0.0),
+               iyz = t.quantity_or("Iyz", Dimension::inertia, 0.0);
+  for (const auto& [key, v] : {std::pair{"Ixx", ixx}, {"Iyy", iyy}, {"Izz", izz}})
+    t.expect(std::isfinite(v) && v > 0.0, key, "a positive moment of inertia");
+  mp.inertia = motion::inertia_tensor(ixx, iyy, izz, ixy, ixz, iyz);
+  t.expect(motion::is_positive_definite(mp.inertia), "Ixy",
+           "products of inertia that leave the inertia tensor positive definite");
+  t.expect(motion::satisfies_triangle_inequality(mp.inertia), "Izz",
+           "principal moments of inertia obeying the triangle inequality (none larger than the sum of the "
+           "other two)");
+  return mp;
+}
+
+Vec3 unit_vector(const Table& t, std::string_view key) {
+  const Vec3 v = t.vec3(key, Dimension::none);
+  t.expect(finite(v) && norm(v) > 0.0, key, "a non-zero direction");
+  return normalized(v);
+}
+
+std::vector<motion::MotionCycle> cycles(const Table& comp) {
+  std::vector<motion::MotionCycle> out;
+  const std::vector<Table> ts = comp.tables("cycle");
+  if (ts.empty()) comp.fail("cycle", "a prescribed component needs at least one [[body.component.cycle]]");
+  for (const Table& t : ts) {
+    motion::MotionCycle c;
+    c.motion_begins = t.quantity("motion_begins", Dimension::time);
+    c.acceleration_ends = t.quantity("acceleration_ends", Dimension::time);
+    c.deceleration_begins = t.quantity("deceleration_begins", Dimension::time);
+    c.motion_ends = t.quantity("motion_ends", Dimension::time);
+    c.max_rate = t.quantity("max_rate", Dimension::angular_rate);
+    t.expect(std::isfinite(c.max_rate), "max_rate", "a finite rate");
+    if (!out.empty())
+      t.expect(
+          c.motion_begins >= out.back().motion_ends, "motion_begins",
+          fmt::format("a time at or after the previous cycle's motion_ends ({} s)", out.back().motion_ends));
+    t.expect(c.acceleration_ends > c.motion_begins, "acceleration_ends", "a time after motion_begins");
+    t.expect(c.deceleration_begins >= c.acceleration_ends, "deceleration_begins",
+             "a time at or after acceleration_ends");
+    t.expect(c.motion_ends > c.deceleration_begins, "motion_ends", "a time after deceleration_begins");
+    out.push_back(c);
+  }
+  return out;
+}
+
+motion::HingedComponent component(const Table& t) {
+  motion::HingedComponent c;
+  c.name = t.string("name");
+  t.expect(valid_name(c.name), "name", name_rule);
+  c.mass = mass_properties(t);
+  c.cg = t.vec3("cg", Dimension::length);
+  c.hinge_point = t.vec3("hinge_point", Dimension::length);
+  c.hinge_axis = unit_vector(t, "hinge_axis");
+  c.initial_angle = t.quantity_or("initial_angle", Dimension::angle, 0.0);
+  c.mode = t.choice<motion::HingeMode>(
+      "motion", {{"prescribed", motion::HingeMode::prescribed}, {"free", motion::HingeMode::free}});
+  if (c.mode == motion::HingeMode::prescribed) {
+    c.cycles = cycles(t);
+  } else {
+    motion::FreeHinge& h = c.free;
+    // Stiffness is a moment per radian and damping a moment per rad/s (SI number only).
+    h.spring_stiffness = t.quantity_or("spring_stiffness", Dimension::moment, 0.0);
+    t.expect(h.spring_stiffness >= 0.0, "spring_stiffness", "a stiffness >= 0 (moment per radian)");
+    h.spring_rest_angle = t.quantity_or("spring_rest_angle", Dimension::angle, 0.0);
+    h.damping = t.number_or("damping", 0.0);
+    t.expect(h.damping >= 0.0, "damping", "a damping coefficient >= 0 (N m s/rad)");
+    const bool has_min = t.has("min_angle"), has_max = t.has("max_angle");
+    if (has_min != has_max)
+      t.fail(has_min ? "min_angle" : "max_angle", "stops need both min_angle and max_angle");
+    if (has_min) {
+      h.has_stops = true;
+      h.min_angle = t.quantity("min_angle", Dimension::angle);
+      h.max_angle = t.quantity("max_angle", Dimension::angle);
+      t.expect(h.max_angle > h.min_angle, "max_angle", "an angle above min_angle");
+      h.stop_stiffness = t.quantity("stop_stiffness", Dimension::moment);
+      t.expect(h.stop_stiffness > 0.0, "stop_stiffness", "a positive stiffness (moment per radian)");
+      h.stop_damping = t.number_or("stop_damping", 0.0);
+      t.expect(h.stop_damping >= 0.0, "stop_damping", "a damping coefficient >= 0 (N m s/rad)");
+    }
+  }
+  return c;
+}
+
+bool increasing(const std::vector<double>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (!(v[i] > v[i - 1])) return false;
+  return true;
+}
+
+motion::Ejector ejector(const Table& t) {
+  motion::Ejector e;
+  e.name = t.string_or("name", "ejector");
+  e.point = t.vec3("point", Dimension::length);
+  e.direction = unit_vector(t, "direction");
+  e.table = t.choice<motion::EjectorTable>("table", {{"stroke", motion::EjectorTable::force_vs_stroke},
+                                                     {"time", motion::EjectorTable::force_vs_time}});
+  const bool stroke = e.table == motion::EjectorTable::force_vs_stroke;
+  const char* key = stroke ? "stroke" : "time";
+  e.abscissa = t.quantity_list(key, stroke ? Dimension::length : Dimension::time);
+  e.force = t.quantity_list("force", Dimension::force);
+  t.expect(!e.abscissa.empty() && increasing(e.abscissa), key, "a non-empty, strictly increasing list");
+  t.expect(e.abscissa.front() >= 0.0, key, "values >= 0");
+  t.expect(e.force.size() == e.abscissa.size(), "force",
+           fmt::format("{} forces, one per {} value", e.abscissa.size(), key));
+  for (const double f : e.force) t.expect(std::isfinite(f), "force", "finite forces");
+  // It ends at its stroke length or its end time; by default where its table ends.
+  e.stroke_length = t.quantity_or("stroke_length", Dimension::length, stroke ? e.abscissa.back() : INFINITY);
+  e.end_time = t.quantity_or("end_time", Dimension::time, stroke ? INFINITY : e.abscissa.back());
+  t.expect(e.stroke_length > 0.0, "stroke_length", "a positive length");
+  t.expect(e.end_time > 0.0, "end_time", "a positive time");
+  return e;
+}
+
+void aero(const Table& root, TrajectoryBody& b) {
+  const std::optional<Table> a = root.optional_table("aero");
+  if (!a) return;
+  b.loads = a->choice_or<coupling::LoadSource>(
+      "model", {{"none", coupling::LoadSource::none}, {"table", coupling::LoadSource::aero_table}},
+      coupling::LoadSource::none);
+  if (b.loads == coupling::LoadSource::none) return;
+  const std::filesystem::path table = a->file_path("table");
+  if (a->has("damping")) {
+    b.aero_table = read_aero_table(table, a->file_path("damping"));
+  } else {
+    b.aero_table = read_aero_table(table);
+  }
+  try {
+    motion::validate(b.aero_table);
+  } catch (const std::invalid_argument& e) {
+    a->fail("table", e.what());
+  }
+  b.aero_reference.area = a->quantity("reference_area", Dimension::area);
+  a->expect(b.aero_reference.area > 0.0, "reference_area", "a positive area");
+  b.aero_reference.length = a->quantity("reference_length", Dimension::length);
+  a->expect(b.aero_reference.length > 0.0, "reference_length", "a positive length");
+  b.aero_reference.moment_reference_body = a->vec3_or("moment_reference", Dimension::length, b.body.cg);
+  b.aero_update = a->choice_or<coupling::AeroUpdate>(
+      "update", {{"stage", coupling::AeroUpdate::per_stage}, {"step", coupling::AeroUpdate::per_step}},
+      coupling::AeroUpdate::per_stage);
+}
+
+}  // namespace
+
+coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
+  using constants::deg;
+  TrajectoryConfig cfg;
+  TrajectoryBody b;
+
+  const Table body = root.table("body");
+  b.body.name = body.string_or("name", "store");
+  body.expect(valid_name(b.body.name), "name", name_rule);
+  b.body.main = mass_properties(body);
+  b.body.cg = body.vec3("cg", Dimension::length);
+  b.origin = body.vec3_or("origin", Dimension::length, {});
+  // Attitude, velocity and rates are given in G&C axes (x forward, y right, z down), like the telemetry;
+  // the attitude is that of the body's G&C axes relative to the G&C inertial axes (core/frames.hpp).
+  const Euler321 e{body.quantity_or("yaw", Dimension::angle, 0.0),
+                   body.quantity_or("pitch", Dimension::angle, 0.0),
+                   body.quantity_or("roll", Dimension::angle, 0.0)};
+  b.attitude = Quat::from_matrix(cfd_to_gandc * to_matrix(e) * cfd_to_gandc);
+  b.velocity = from_gandc(body.vec3_or("velocity", Dimension::velocity, {}));
+  b.omega = from_gandc(body.vec3_or("rates", Dimension::angular_rate, {}));
+  std::set<std::string> names;
+  for (const Table& c : body.tables("component")) {
+    b.body.components.push_back(component(c));
+    c.expect(names.insert(b.body.components.back().name).second, "name",
+             "a name no other component of the body has");
+  }
+
+  if (const std::optional<Table> r = root.optional_table("release")) {
+    b.release_time = r->quantity_or("time", Dimension::time, 0.0);
+    r->expect(b.release_time >= 0.0, "time", "a time >= 0");
+    for (const Table& t : r->tables("ejector")) b.ejectors.push_back(ejector(t));
+  }
+  aero(root, b);
+
+  if (const std::optional<Table> a = root.optional_table("atmosphere")) {
+    cfg.atmosphere.model = a->choice_or<motion::AtmosphereModel>(
+        "model",
+        {{"constant", motion::AtmosphereModel::constant}, {"us1976", motion::AtmosphereModel::us1976}},
+        motion::AtmosphereModel::us1976);
+    cfg.atmosphere.release_altitude = a->quantity_or("altitude", Dimension::length, 0.0);
+    a->expect(cfg.atmosphere.release_altitude >= motion::us1976_min_altitude &&
+                  cfg.atmosphere.release_altitude <= motion::us1976_max_altitude,
+              "altitude", "an altitude from -5 km to 86 km (the US 1976 atmosphere's range)");
+  } else {
+    cfg.atmosphere.model = motion::AtmosphereModel::us1976;
+  }
+
+  if (const std::optional<Table> g = root.optional_table("gravity")) {
+    cfg.gravity.model =
+        g->choice_or<motion::GravityModel>("model",
+                                           {{"constant", motion::GravityModel::constant},
+                                            {"inverse_square", motion::GravityModel::inverse_square}},
+                                           motion::GravityModel::constant);
+    cfg.gravity.g0 = g->quantity_or("g0", Dimension::acceleration, constants::g0);
+    g->expect(cfg.gravity.g0 >= 0.0, "g0", "an acceleration >= 0");
+    cfg.gravity.mu = g->number_or("mu", cfg.gravity.mu);
+    g->expect(cfg.gravity.mu > 0.0, "mu", "a positive gravitational parameter (m^3/s^2)");
+    cfg.gravity.planet_radius = g->quantity_or("planet_radius", Dimension::length, cfg.gravity.planet_radius);
+    g->expect(cfg.gravity.planet_radius > 0.0, "planet_radius", "a positive radius");
+  }
+
+  if (const std::optional<Table> f = root.optional_table("freestream")) {
+    const double a = cfg.atmosphere.at(cfg.atmosphere.release_altitude).speed_of_sound;
+    if (f->has("mach") && f->has("speed")) f->fail("speed", "give either mach or speed, not both");
+    double speed = 0.0;
+    if (f->has("mach")) {
+      cfg.mach = f->number("mach");
+      f->expect(cfg.mach >= 0.0, "mach", "a Mach number >= 0");
+      speed = cfg.mach * a;
+    } else {
+      speed = f->quantity_or("speed", Dimension::velocity, 0.0);
+      f->expect(speed >= 0.0, "speed", "a speed >= 0");
+      cfg.mach = speed / a;
+    }
+    cfg.alpha = f->quantity_or("alpha", Dimension::angle, 0.0);
+    cfg.beta = f->quantity_or("beta", Dimension::angle, 0.0);
+    f->expect(std::abs(cfg.alpha) < 90.0 * deg, "alpha", "an angle of attack within +-90 deg");
+    f->expect(std::abs(cfg.beta) < 90.0 * deg, "beta", "a sideslip within +-90 deg");
+    cfg.air_velocity = coupling::free_stream_velocity(speed, cfg.alpha, cfg.beta);
+  }
+
+  const Table tr = root.table("trajectory");
+  cfg.dt = tr.quantity("dt", Dimension::time);
+  tr.expect(cfg.dt > 0.0, "dt", "a positive time step");
+  cfg.end_time = tr.quantity("end_time", Dimension::time);
+  tr.expect(cfg.end_time > 0.0, "end_time", "a positive time");
+  cfg.stop_at_ground = tr.boolean_or("stop_at_ground", true);
+  if (tr.has("stop_below_mach")) {
+    cfg.stop_below_mach = tr.number("stop_below_mach");
+    tr.expect(cfg.stop_below_mach >= 0.0, "stop_below_mach", "a Mach number >= 0");
+  }
+  cfg.checkpoint_every = static_cast<long>(tr.integer_or("checkpoint_every", 0));
+  tr.expect(cfg.checkpoint_every >= 0, "checkpoint_every", "a number of steps >= 0 (0: only at the end)");
+
+  if (const std::optional<Table> t = root.optional_table("telemetry")) {
+    cfg.units = t->choice_or<coupling::TelemetryUnits>(
+        "units", {{"si", coupling::TelemetryUnits::si}, {"imperial", coupling::TelemetryUnits::imperial}},
+        coupling::TelemetryUnits::si);
+    cfg.telemetry_every = static_cast<long>(t->integer_or("every", 1));
+    t->expect(cfg.telemetry_every >= 1, "every", "a number of steps >= 1");
+  }
+  cfg.bodies.push_back(std::move(b));
+  return cfg;
+}
+
+}  // namespace freeflight::deck

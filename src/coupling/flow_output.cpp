@@ -1,0 +1,250 @@
+#include "coupling/flow_output.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+
+#include "core/error.hpp"
+#include "flow/gas.hpp"
+#include "grid/plot3d.hpp"
+#include "io/csv_table.hpp"
+#include "io/vtk_writer.hpp"
+
+namespace freeflight::coupling {
+
+const std::vector<std::string>& output_names() {
+  static const std::vector<std::string> names = {"density",
+                                                 "pressure",
+                                                 "velocity_x",
+                                                 "velocity_y",
+                                                 "velocity_z",
+                                                 "velocity_relative_x",
+                                                 "velocity_relative_y",
+                                                 "velocity_relative_z",
+                                                 "mach_relative",
+                                                 "energy_relative",
+                                                 "mach"};
+  return names;
+}
+
+GhostedArray<double> output_fields(const flow::FlowBlock& fb, double gamma) {
+  GhostedArray<double> out(fb.cells(), fb.w.layout().ghosts, out_count, 0.0);
+  for_each_index(fb.w.layout().interior().grown(1), [&](int i, int j, int k) {
+    const Vec5 w = flow::get5(fb.w, i, j, k);
+    const Vec3 v = flow::velocity_of(w);
+    const Vec3 xt{fb.grid_velocity(i, j, k, 0), fb.grid_velocity(i, j, k, 1), fb.grid_velocity(i, j, k, 2)};
+    const Vec3 vr = v - xt;
+    const double a = std::sqrt(gamma * w[flow::p_p] / w[flow::p_rho]);
+    out(i, j, k, out_density) = w[flow::p_rho];
+    out(i, j, k, out_pressure) = w[flow::p_p];
+    for (int d = 0; d < 3; ++d) {
+      out(i, j, k, out_velocity + d) = v[d];
+      out(i, j, k, out_velocity_relative + d) = vr[d];
+    }
+    out(i, j, k, out_mach_relative) = norm(vr) / a;
+    out(i, j, k, out_energy_relative) = w[flow::p_p] / (gamma - 1.0) + 0.5 * w[flow::p_rho] * dot(vr, vr);
+    out(i, j, k, out_mach) = norm(v) / a;
+  });
+  return out;
+}
+
+std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std::string& stem, long step,
+                                     const std::vector<flow::FlowBlock>& blocks, double gamma, double time) {
+  std::vector<GhostedArray<double>> fields;
+  fields.reserve(blocks.size());
+  std::vector<io::VtkBlock> vb;
+  for (const flow::FlowBlock& fb : blocks) {
+    fields.push_back(output_fields(fb, gamma));
+    const ArrayView<const double> f = std::as_const(fields.back()).view();
+    io::VtkBlock b;
+    b.name = fb.grid.name();
+    b.cells = fb.cells();
+    b.vertices = fb.grid.vertices().view();
+    b.iblank = fb.grid.iblank().view();
+    b.fields = {{"density", 1, f, out_density},
+                {"pressure", 1, f, out_pressure},
+                {"velocity", 3, f, out_velocity},
+                {"velocity_relative", 3, f, out_velocity_relative},
+                {"mach_relative", 1, f, out_mach_relative},
+                {"energy_relative", 1, f, out_energy_relative},
+                {"mach", 1, f, out_mach}};
+    vb.push_back(std::move(b));
+  }
+  return io::write_vtk_multiblock(dir / fmt::format("{}_{:06d}.vtm", stem, step), vb, time);
+}
+
+namespace {
+
+class FortranFile {
+ public:
+  explicit FortranFile(const std::filesystem::path& p) : m_f(std::fopen(p.c_str(), "wb")), m_path(p) {
+    if (!m_f) throw RunError("cannot write " + p.string());
+  }
+  ~FortranFile() {
+    if (m_f) std::fclose(m_f);
+  }
+  FortranFile(const FortranFile&) = delete;
+  FortranFile& operator=(const FortranFile&) = delete;
+  template <class T>
+  void record(const std::vector<T>& v) {
+    const std::uint32_t bytes = static_cast<std::uint32_t>(v.size() * sizeof(T));
+    bool ok = std::fwrite(&bytes, 4, 1, m_f) == 1;
+    ok = ok && (v.empty() || std::fwrite(v.data(), sizeof(T), v.size(), m_f) == v.size());
+    ok = ok && std::fwrite(&bytes, 4, 1, m_f) == 1;
+    if (!ok) throw RunError("cannot write " + m_path.string());
+  }
+
+ private:
+  std::FILE* m_f;
+  std::filesystem::path m_path;
+};
+
+}  // namespace
+
+void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
+                       const std::vector<flow::FlowBlock>& blocks, double gamma, double mach, double alpha,
+                       double time) {
+  std::vector<grid::Plot3dGridBlock> centres;
+  FortranFile q(dir / fmt::format("{}_{:06d}.q", stem, step));
+  std::vector<std::int32_t> dims;
+  dims.push_back(static_cast<std::int32_t>(blocks.size()));
+  q.record(std::vector<std::int32_t>{dims[0]});
+  dims.clear();
+  for (const flow::FlowBlock& fb : blocks)
+    for (int d = 0; d < 3; ++d) dims.push_back(fb.cells()[d]);
+  q.record(dims);
+  for (const flow::FlowBlock& fb : blocks) {
+    const GhostedArray<double> f = output_fields(fb, gamma);
+    q.record(std::vector<double>{mach, alpha, 0.0, time});
+    std::vector<double> data;
+    grid::Plot3dGridBlock c;
+    c.dims = fb.cells();
+    for (int comp = 0; comp < 5; ++comp)
+      for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
+        const double rho = f(i, j, k, out_density);
+        switch (comp) {
+          case 0:
+            data.push_back(rho);
+            break;
+          case 4:
+            data.push_back(f(i, j, k, out_energy_relative));
+            break;
+          default:
+            data.push_back(rho * f(i, j, k, out_velocity_relative + comp - 1));  // thesis eq. 53
+        }
+        if (comp == 0) {
+          const Vec3 x = fb.metrics.centroid(i, j, k);
+          c.x.push_back(x.x);
+          c.y.push_back(x.y);
+          c.z.push_back(x.z);
+        }
+      });
+    q.record(data);
+    centres.push_back(std::move(c));
+  }
+  grid::write_plot3d(dir / fmt::format("{}_cells.xyz", stem), centres, grid::Plot3dFormat{});
+}
+
+namespace {
+
+// Trilinear map of 8 corner points c[a + 2b + 4c] at (s, t, r) in [0, 1]^3.
+Vec3 trilinear(const Vec3 (&c)[8], double s, double t, double r) {
+  Vec3 x{};
+  for (int m = 0; m < 8; ++m) {
+    const double ws = (m & 1) ? s : 1 - s, wt = (m & 2) ? t : 1 - t, wr = (m & 4) ? r : 1 - r;
+    x += ws * wt * wr * c[m];
+  }
+  return x;
+}
+
+// Newton inversion of the trilinear map; true when the point lies inside (with a small slack).
+bool invert_trilinear(const Vec3 (&c)[8], const Vec3& x, std::array<double, 3>& st) {
+  st = {0.5, 0.5, 0.5};
+  for (int it = 0; it < 30; ++it) {
+    const Vec3 f = trilinear(c, st[0], st[1], st[2]) - x;
+    Mat3 jac;
+    const double h = 1e-7;
+    for (int d = 0; d < 3; ++d) {
+      std::array<double, 3> p = st;
+      p[d] += h;
+      const Vec3 df = (trilinear(c, p[0], p[1], p[2]) - x - f) / h;
+      for (int r = 0; r < 3; ++r) jac(r, d) = df[r];
+    }
+    if (std::abs(determinant(jac)) < 1e-300) return false;
+    const Vec3 dlt = inverse(jac) * f;
+    for (int d = 0; d < 3; ++d) st[d] -= dlt[d];
+    if (norm(dlt) < 1e-13) break;
+  }
+  const double slack = 1e-9;
+  for (double v : st)
+    if (!(v >= -slack && v <= 1 + slack)) return false;
+  return true;
+}
+
+}  // namespace
+
+bool sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
+                  const std::vector<GhostedArray<double>>& fields, std::array<double, out_count>& values) {
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const flow::FlowBlock& fb = blocks[b];
+    const IndexBox box = fb.w.layout().interior().grown(1);
+    // Nearest centre (interior and first ghost layer), then the eight dual cells that share it.
+    double best = std::numeric_limits<double>::max();
+    std::array<int, 3> near{0, 0, 0};
+    for_each_index(box, [&](int i, int j, int k) {
+      const double d2 = norm2(fb.metrics.centroid(i, j, k) - x);
+      if (d2 < best) {
+        best = d2;
+        near = {i, j, k};
+      }
+    });
+    for (int m = 0; m < 8; ++m) {
+      const std::array<int, 3> lo{near[0] - ((m & 1) ? 1 : 0), near[1] - ((m & 2) ? 1 : 0),
+                                  near[2] - ((m & 4) ? 1 : 0)};
+      if (!box.contains(lo[0], lo[1], lo[2]) || !box.contains(lo[0] + 1, lo[1] + 1, lo[2] + 1)) continue;
+      Vec3 c[8];
+      for (int n = 0; n < 8; ++n)
+        c[n] = fb.metrics.centroid(lo[0] + (n & 1), lo[1] + ((n >> 1) & 1), lo[2] + ((n >> 2) & 1));
+      std::array<double, 3> st{};
+      if (!invert_trilinear(c, x, st)) continue;
+      for (int v = 0; v < out_count; ++v) {
+        double s = 0.0;
+        for (int n = 0; n < 8; ++n) {
+          const double ws = (n & 1) ? st[0] : 1 - st[0], wt = (n & 2) ? st[1] : 1 - st[1],
+                       wr = (n & 4) ? st[2] : 1 - st[2];
+          s += ws * wt * wr * fields[b](lo[0] + (n & 1), lo[1] + ((n >> 1) & 1), lo[2] + ((n >> 2) & 1), v);
+        }
+        values[v] = s;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+void write_probe(const std::filesystem::path& file, const Vec3& start, const Vec3& end, int count,
+                 const std::vector<flow::FlowBlock>& blocks, double gamma) {
+  std::vector<GhostedArray<double>> fields;
+  for (const flow::FlowBlock& fb : blocks) fields.push_back(output_fields(fb, gamma));
+  std::vector<std::string> cols = {"x", "y", "z", "found"};
+  for (const std::string& n : output_names()) cols.push_back(n);
+  io::CsvTable csv(file, cols);
+  std::vector<double> row(cols.size());
+  for (int p = 0; p < count; ++p) {
+    const double s = count > 1 ? double(p) / (count - 1) : 0.0;
+    const Vec3 x = start + s * (end - start);
+    std::array<double, out_count> v{};
+    const bool found = sample_point(x, blocks, fields, v);
+    row[0] = x.x;
+    row[1] = x.y;
+    row[2] = x.z;
+    row[3] = found ? 1.0 : 0.0;
+    for (int c = 0; c < out_count; ++c) row[4 + c] = found ? v[c] : std::numeric_limits<double>::quiet_NaN();
+    csv.row(row);
+  }
+}
+
+}  // namespace freeflight::coupling

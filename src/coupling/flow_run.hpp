@@ -1,0 +1,102 @@
+#pragma once
+// A flow-only run (issue 3): one or more structured blocks, prescribed grid motion, implicit time
+// stepping, output, checkpoints. Everything comes in one plain struct, filled by case/flow_deck.cpp from
+// the deck (or directly by tests); the run writes into RunContext::output_dir.
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "coupling/run_context.hpp"
+#include "flow/boundary.hpp"
+#include "flow/flow_block.hpp"
+#include "flow/grid_motion.hpp"
+#include "flow/solver.hpp"
+#include "flow/time_stepper.hpp"
+#include "grid/generators.hpp"
+
+namespace freeflight::coupling {
+
+struct FlowFreestream {
+  double mach = 0.8;   // of the air relative to the inertial frame
+  double alpha = 0.0;  // angle of attack, rad
+  double beta = 0.0;   // sideslip, rad
+  double gamma = 1.4;
+};
+
+enum class BlockSource { box, ramp, wavy_box, plot3d };
+
+struct FlowBlockConfig {
+  BlockSource source = BlockSource::box;
+  grid::BoxParams box;
+  grid::RampParams ramp;
+  grid::WavyBoxParams wavy;
+  std::filesystem::path plot3d_file;
+  int plot3d_block = 1;  // 1-based block of the file
+  std::vector<flow::BoundaryRegion> boundaries;
+  flow::GridMotion motion;
+};
+
+struct FlowTimeConfig {
+  flow::Integrator integrator = flow::Integrator::steady;
+  flow::StepControls controls;
+  std::vector<flow::ScheduleEntry> schedule;
+  long steps = 100;              // steps to take (in total, counting those before a restart)
+  double residual_orders = 0.0;  // stop early once the residual dropped this many orders (0: never)
+};
+
+struct ProbeConfig {
+  std::string name;
+  Vec3 start{}, end{};
+  int count = 2;
+};
+
+struct FlowOutputConfig {
+  std::string stem = "flow";   // file name stem
+  std::vector<long> at_steps;  // write fields after these steps (and always at the end)
+  long every = 0;              // and every so many steps (0: never)
+  bool vtk = true;
+  bool plot3d = true;
+  long checkpoint_every = 0;  // checkpoint every so many steps (0: only at the end)
+  std::vector<ProbeConfig> probes;
+};
+
+struct FlowConfig {
+  std::string title;
+  FlowFreestream freestream;
+  std::vector<FlowBlockConfig> blocks;
+  flow::Numerics numerics;
+  FlowTimeConfig time;
+  FlowOutputConfig output;
+};
+
+struct FlowResult {
+  long steps = 0;
+  double time = 0.0;
+  std::array<double, 5> first_l2{0, 0, 0, 0, 0};
+  std::array<double, 5> last_l2{0, 0, 0, 0, 0};
+  double residual_drop = 1.0;  // |L2| last / |L2| first (all equations together)
+  double wall_seconds = 0.0;
+  flow::PhaseTimes times;
+  double output_seconds = 0.0;
+  double us_per_cell_iteration = 0.0;
+  std::vector<flow::FlowBlock> blocks;  // the final solution
+  std::filesystem::path checkpoint;     // the last checkpoint written
+};
+
+// The free stream's primitive state (rho = 1, a = 1).
+Vec5 freestream_state(const FlowFreestream& fs);
+
+// Builds the blocks of `cfg` (grids generated or read, metrics, BCs, motion, uniform free stream).
+std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg);
+
+// Runs the case. Throws RunError on a non-physical state (after writing the last good checkpoint) and
+// InputError on a bad restart file.
+FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx);
+
+// A human-readable summary of the case for `freeflight check`.
+std::string summarize(const FlowConfig& cfg);
+
+}  // namespace freeflight::coupling
