@@ -29,5 +29,6 @@ endforeach()
 add_test(NAME cli.behaviour
          COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                 -DRUN_DECK=${CMAKE_CURRENT_SOURCE_DIR}/app/data/tiny_flow.toml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_behaviour.cmake)
 set_tests_properties(cli.behaviour PROPERTIES LABELS "cli")

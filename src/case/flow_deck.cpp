@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cctype>
 #include <optional>
 
@@ -140,7 +141,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
 
   const Table fs = root.table("freestream");
   cfg.freestream.mach = fs.number("mach");
-  fs.expect(cfg.freestream.mach >= 0.0 && cfg.freestream.mach < 50.0, "mach", "a Mach number 0 <= M < 50");
+  fs.expect(cfg.freestream.mach >= 0.0 && cfg.freestream.mach < 50.0, "mach", "a Mach number 0 < M < 50");
   cfg.freestream.alpha = fs.quantity_or("alpha", Dimension::angle, 0.0);
   cfg.freestream.beta = fs.quantity_or("beta", Dimension::angle, 0.0);
   cfg.freestream.gamma = fs.number_or("gamma", 1.4);
@@ -239,6 +240,13 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     }
     cfg.blocks.push_back(std::move(bc));
   }
+
+  // Still air is a valid free stream only when some grid moves through it (the translating frame).
+  const bool any_motion = std::any_of(cfg.blocks.begin(), cfg.blocks.end(), [](const coupling::FlowBlockConfig& b) {
+    return norm(b.motion.velocity) > 0.0 || norm(b.motion.omega) > 0.0;
+  });
+  fs.expect(cfg.freestream.mach > 0.0 || any_motion, "mach",
+            "a Mach number 0 < M < 50 (M = 0 only with a moving grid)");
 
   if (const auto n = root.optional_table("numerics")) {
     cfg.numerics.scheme = n->choice_or<flow::Scheme>(
