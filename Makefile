@@ -21,8 +21,8 @@ build: deps
 demo: build
 	@$(BIN) run $(DEMO_DECK) --force
 	@echo
-	@echo "Open $(abspath $(basename $(DEMO_DECK))-results)/flow.vtm in ParaView;"
-	@echo "residuals.csv and the probe CSVs are beside it."
+	@echo "Open $$(ls -t $(abspath $(basename $(DEMO_DECK))-results)/flow_*.vtm | head -1) in ParaView;"
+	@echo "residuals.csv (convergence), wall_*.csv (a probe along the wall) and the Plot3D files are beside it."
 
 # Every fast test: unit, CLI, verification (the slow cases are in `make verify`).
 test: build

@@ -19,6 +19,7 @@
 // Reached (printed by the tests): altitude within 0.001 ft, down velocity within 1e-4 ft/s, attitude within
 // 0.126 deg of sim05 (the Earth's turn) in all three cases.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -190,6 +191,14 @@ void check(int which, const std::string& reference, double attitude_allowance_de
       "Euler angles %.4f deg (allowed %.3f deg)\n",
       which, reference.c_str(), a.altitude_ft, a.down_velocity_ft_s, a.attitude_deg, a.euler_deg,
       attitude_allowance_deg);
+  // For `make verify`'s report (scripts/verify-report gathers report*.md of the build folders).
+  std::ofstream report("report-nesc" + std::to_string(which) + ".md", std::ios::app);
+  if (report.tellp() == 0)
+    report << "### NESC check case " << which
+           << "\n\n| reference | max d altitude (ft) | max d down velocity (ft/s) "
+           << "| max attitude angle (deg) | allowed (deg) |\n|---|---|---|---|---|\n";
+  report << fmt::format("| {} | {:.4f} | {:.5f} | {:.4f} | {:.3f} |\n", reference, a.altitude_ft,
+                        a.down_velocity_ft_s, a.attitude_deg, attitude_allowance_deg);
   EXPECT_LE(a.altitude_ft, 0.5);
   EXPECT_LE(a.down_velocity_ft_s, 0.05);
   EXPECT_LE(a.attitude_deg, attitude_allowance_deg);
@@ -210,8 +219,15 @@ void check_brick(int which, const std::string& stem) {
 }  // namespace
 
 TEST(Nesc, Case1DroppedSphere) {
+  fs::remove("report-nesc1.md");
   check(1, "Atmos_01_DroppedSphere_sim02.csv");
   check(1, "Atmos_01_DroppedSphere_sim05_every0.1s.csv");
 }
-TEST(Nesc, Case2TumblingBrickNoDamping) { check_brick(2, "Atmos_02_TumblingBrickNoDamping"); }
-TEST(Nesc, Case3TumblingBrickDamping) { check_brick(3, "Atmos_03_TumblingBrickDamping"); }
+TEST(Nesc, Case2TumblingBrickNoDamping) {
+  fs::remove("report-nesc2.md");
+  check_brick(2, "Atmos_02_TumblingBrickNoDamping");
+}
+TEST(Nesc, Case3TumblingBrickDamping) {
+  fs::remove("report-nesc3.md");
+  check_brick(3, "Atmos_03_TumblingBrickDamping");
+}
