@@ -14,7 +14,10 @@ column per equation's L2 residual norm), and writes PNG files into RUN_DIR/plots
     flight_conditions.png  Mach, altitude, dynamic pressure, angle of attack and sideslip vs time
     coefficients.png       body-axis force and moment coefficients vs time
     loads.png              body-axis forces and moments vs time
-    hinges.png             hinge angles of moving components (when a body has any)
+    separation.png         the first second: displacement, pitch, pitch rate, angle of attack, normal force
+                           (runs longer than 3 s)
+    hinges.png             hinge angles of moving components (when a body has any; zoomed on the motion
+                           when it ends early in the run)
     convergence.png        residual norms vs step (when residuals.csv is present)
 
 Several bodies are drawn on the same axes, one colour each. Exit status: 0 on success; 2 when RUN_DIR is not
@@ -54,6 +57,29 @@ UNIT_SUFFIXES = [
     ("_N", "N"),
     ("_s", "s"),
 ]
+
+# The smallest span an axis shows, per unit. A quantity that varies by less is drawn as the flat line it
+# is: a planar trajectory's round-off drift (1e-22 m of cross range, 1e-21 deg of yaw) would otherwise be
+# magnified to fill the plot and read as motion.
+MIN_SPAN = {
+    "m": 1.0, "ft": 3.0, "deg": 1.0, "deg/s": 1.0, "m/s": 0.1, "ft/s": 0.3, "N": 10.0, "lbf": 2.0,
+    "N·m": 10.0, "ft·lbf": 10.0, "Pa": 10.0, "lbf/ft²": 0.2, "s": 1e-3, "": 1e-3,
+}
+
+
+def readable_axis(ax, axis, unit):
+    """Widens the axis to at least MIN_SPAN of its unit and writes plain tick labels, without the
+    offset ("+6.096e3") or the multiplier ("1e-22") that matplotlib puts in the corner."""
+    get, put = (ax.get_ylim, ax.set_ylim) if axis == "y" else (ax.get_xlim, ax.set_xlim)
+    a, b = get()
+    lo, hi = min(a, b), max(a, b)
+    floor = max(MIN_SPAN.get(unit, 0.0), 1e-9 * max(abs(lo), abs(hi)))
+    if hi - lo < floor:
+        mid = 0.5 * (lo + hi)
+        lo, hi = mid - 0.5 * floor, mid + 0.5 * floor
+        put((lo, hi) if a <= b else (hi, lo))
+    if (ax.get_yscale() if axis == "y" else ax.get_xscale()) == "linear":
+        ax.ticklabel_format(axis=axis, style="plain", useOffset=False)
 
 
 class Table:
@@ -132,8 +158,28 @@ def time_axis(tables):
     return "time [s]"
 
 
-def plot_time_series(tables, quantities, title, path, written):
-    """One subplot per (label, [column bases]) entry; each base drawn for each body."""
+def clip_short_peaks(ax, series):
+    """Keeps brief peaks (an ejector stroke: 50 ms of a 40 s flight) from flattening the rest: when the
+    full range is many times that of the 0.5th-99.5th percentiles, shows the latter and says so on the plot."""
+    if not series:
+        return
+    y = np.concatenate(series)
+    y = y[np.isfinite(y)]
+    if y.size < 100:
+        return
+    lo, hi = np.percentile(y, [0.5, 99.5])
+    full_lo, full_hi = y.min(), y.max()
+    if hi - lo <= 0 or full_hi - full_lo < 4 * (hi - lo):
+        return
+    margin = 0.3 * (hi - lo)
+    ax.set_ylim(lo - margin, hi + margin)
+    ax.text(0.01, 0.97, f"brief peaks off scale (full range {full_lo:.4g} to {full_hi:.4g})",
+            transform=ax.transAxes, va="top", fontsize=8, color="0.3")
+
+
+def plot_time_series(tables, quantities, title, path, written, clip_peaks=False, end_time=None):
+    """One subplot per (label, [column bases]) entry; each base drawn for each body. clip_peaks: see
+    clip_short_peaks; end_time: draw only rows up to that time."""
     present = [(label, bases) for label, bases in quantities
                if any(t.find(b)[0] for _, t in tables for b in bases)]
     if not present:
@@ -141,10 +187,12 @@ def plot_time_series(tables, quantities, title, path, written):
     fig, axes = new_figure(len(present), title)
     for ax, (label, bases) in zip(axes, present):
         unit = ""
+        drawn = []
         for i_body, (body, t) in enumerate(tables):
             tname, _ = t.find("time")
             if tname is None:
                 continue
+            rows = t.col(tname) <= end_time if end_time is not None else slice(None)
             for i_base, base in enumerate(bases):
                 name, u = t.find(base)
                 if name is None:
@@ -158,8 +206,12 @@ def plot_time_series(tables, quantities, title, path, written):
                 else:
                     tag = base if len(tables) == 1 else f"{body}: {base}"
                     style = dict(color=f"C{i_base % 10}", linestyle=LINE_STYLES[i_body % len(LINE_STYLES)])
-                ax.plot(t.col(tname), t.col(name), label=tag, **style)
+                ax.plot(t.col(tname)[rows], t.col(name)[rows], label=tag, **style)
+                drawn.append(t.col(name)[rows])
         ax.set_ylabel(with_unit(label, unit))
+        readable_axis(ax, "y", unit)
+        if clip_peaks:
+            clip_short_peaks(ax, drawn)
     axes[-1].set_xlabel(time_axis(tables))
     finish(fig, axes, path, written)
 
@@ -181,6 +233,8 @@ def plot_trajectory(tables, out_dir, written):
     if xlabel:
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
+        readable_axis(ax, "x", ux)
+        readable_axis(ax, "y", uz)
         ax.set_title("Trajectory, side view (G&C frame, relative to the carriage aircraft; ○ = release)")
         finish(fig, [ax], os.path.join(out_dir, "trajectory_side.png"), written)
     else:
@@ -199,11 +253,26 @@ def plot_trajectory(tables, out_dir, written):
     if xlabel:
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
+        readable_axis(ax, "x", ux)
+        readable_axis(ax, "y", uy)
         ax.invert_yaxis()  # seen from above with forward to the right, the right side is down the page
         ax.set_title("Trajectory, top view (seen from above, G&C frame, relative to the carriage aircraft; ○ = release)")
         finish(fig, [ax], os.path.join(out_dir, "trajectory_top.png"), written)
     else:
         plt.close(fig)
+
+
+def plot_separation(tables, out_dir, written):
+    """The first second after the start, where a store separates from its carriage: displacement, pitch,
+    pitch rate, angle of attack and the normal load. Only for runs much longer than that."""
+    run_end = max(t.col(t.find("time")[0])[-1] for _, t in tables if t.find("time")[0])
+    if run_end < 3.0:
+        return
+    plot_time_series(tables, [("z, down from the release point", ["z"]), ("pitch θ", ["pitch"]),
+                              ("pitch rate q", ["q"]), ("angle of attack α", ["alpha"]),
+                              ("normal force Fz (body axes)", ["Fz"])],
+                     "Separation: the first second (relative to the carriage aircraft)",
+                     os.path.join(out_dir, "separation.png"), written, end_time=1.0)
 
 
 def plot_hinges(tables, out_dir, written):
@@ -212,12 +281,25 @@ def plot_hinges(tables, out_dir, written):
     if not with_hinges:
         return
     fig, axes = new_figure(len(with_hinges), "Hinge angles of moving components")
+    last_motion, run_end = 0.0, 0.0
     for ax, (body, t, cols) in zip(axes, with_hinges):
         tname, _ = t.find("time")
+        time = t.col(tname)
+        run_end = max(run_end, time[-1])
         for c in cols:
             m = re.match(r"^hinge_(.*?)(_deg)?$", c)
-            ax.plot(t.col(tname), t.col(c), label=m.group(1))
+            a = t.col(c)
+            ax.plot(time, a, label=m.group(1))
+            moving = np.nonzero(np.abs(a - a[-1]) > 1e-6 * max(1.0, np.abs(a).max()))[0]
+            if moving.size:
+                last_motion = max(last_motion, time[min(moving[-1] + 1, len(time) - 1)])
         ax.set_ylabel(with_unit(f"{body}: hinge angle", "deg"))
+        readable_axis(ax, "y", "deg")
+    # Hinges that settle early in a long flight: show their motion, not a step at the left edge.
+    if 0.0 < last_motion < 0.2 * run_end:
+        axes[-1].set_xlim(0.0, 1.5 * last_motion)
+        fig.suptitle(f"Hinge angles of moving components (first {1.5 * last_motion:.3g} s; constant after)",
+                     fontsize=14)
     axes[-1].set_xlabel(time_axis(tables))
     finish(fig, axes, os.path.join(out_dir, "hinges.png"), written)
 
@@ -284,10 +366,12 @@ def main(argv):
                          "Flight conditions", os.path.join(out_dir, "flight_conditions.png"), written)
         plot_time_series(tables, [("force coefficient", ["CX", "CY", "CZ"]),
                                   ("moment coefficient", ["Cl", "Cm", "Cn"])],
-                         "Aerodynamic coefficients, body axes (C = F/(q S), C_M = M/(q S L))",
-                         os.path.join(out_dir, "coefficients.png"), written)
+                         "Load coefficients, body axes (C = F/(q S), C_M = M/(q S L); ejectors included)",
+                         os.path.join(out_dir, "coefficients.png"), written, clip_peaks=True)
         plot_time_series(tables, [("force", ["Fx", "Fy", "Fz"]), ("moment about the CG", ["Mx", "My", "Mz"])],
-                         "External loads without gravity, body axes", os.path.join(out_dir, "loads.png"), written)
+                         "External loads without gravity (aerodynamics and ejectors), body axes",
+                         os.path.join(out_dir, "loads.png"), written, clip_peaks=True)
+        plot_separation(tables, out_dir, written)
         plot_hinges(tables, out_dir, written)
     else:
         print(f"freeflight plot: no telemetry_<body>.csv in {run_dir}; plotting convergence only",

@@ -32,3 +32,12 @@ add_test(NAME cli.behaviour
                  -DRUN_DECK=${CMAKE_CURRENT_SOURCE_DIR}/app/data/tiny_flow.toml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_behaviour.cmake)
 set_tests_properties(cli.behaviour PROPERTIES LABELS "cli")
+
+# Every example deck users are pointed at must stay valid.
+file(GLOB example_decks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/*.toml)
+foreach(deck ${example_decks})
+  get_filename_component(stem ${deck} NAME_WE)
+  get_filename_component(dir ${deck} DIRECTORY)
+  add_test(NAME example.${stem} COMMAND $<TARGET_FILE:freeflight> check ${deck} WORKING_DIRECTORY ${dir})
+  set_tests_properties(example.${stem} PROPERTIES LABELS "cli")
+endforeach()

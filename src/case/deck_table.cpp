@@ -42,7 +42,12 @@ std::string as_written(const toml::node& n) {
     s << '"' << str->get() << '"';
   else if (n.is_table())
     s << "a table";
-  else
+  else if (const auto* f = n.as_floating_point()) {
+    // Shortest form that reads back the same (-0.8, not -0.80000000000000004), still visibly a float.
+    std::string v = fmt::format("{}", f->get());
+    if (v.find_first_of(".eEin") == std::string::npos) v += ".0";
+    s << v;
+  } else
     n.visit([&](const auto& v) { s << v; });
   return s.str();
 }

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "case/aero_table_csv.hpp"
 #include "core/euler.hpp"
@@ -30,8 +32,42 @@ constexpr std::string_view name_rule = "a name of letters, digits, '_', '-' or '
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+// Getters that also refuse nan and inf (TOML has both), so that nothing non-finite reaches the motion.
+double finite_quantity(const Table& t, std::string_view key, Dimension d) {
+  const double v = t.quantity(key, d);
+  t.expect(std::isfinite(v), key, "a finite value");
+  return v;
+}
+double finite_quantity_or(const Table& t, std::string_view key, Dimension d, double fallback) {
+  const double v = t.quantity_or(key, d, fallback);
+  t.expect(std::isfinite(v), key, "a finite value");
+  return v;
+}
+// (An array's raw text spans lines, so the message shows the values read.)
+void expect_finite(const Table& t, std::string_view key, const Vec3& v) {
+  if (!finite(v))
+    t.fail(key, fmt::format("found [{}, {}, {}] (SI), expected three finite values", v.x, v.y, v.z));
+}
+Vec3 finite_vec3(const Table& t, std::string_view key, Dimension d) {
+  const Vec3 v = t.vec3(key, d);
+  expect_finite(t, key, v);
+  return v;
+}
+Vec3 finite_vec3_or(const Table& t, std::string_view key, Dimension d, const Vec3& fallback) {
+  const Vec3 v = t.vec3_or(key, d, fallback);
+  expect_finite(t, key, v);
+  return v;
+}
+
+std::string principal_moments(const Mat3& inertia) {
+  const auto e = motion::symmetric_eigenvalues(inertia);
+  return fmt::format("{:.6g}, {:.6g}, {:.6g} kg m^2", e[0], e[1], e[2]);
+}
+
 // Mass, CG and inertia of a body or component, with the physical checks: positive mass, a positive
-// definite tensor, and principal moments obeying the triangle inequality.
+// definite tensor, and principal moments obeying the triangle inequality. A bad tensor is reported at the
+// key most likely to be wrong: the product of inertia largest relative to its two moments, or the largest
+// moment.
 motion::MassProperties mass_properties(const Table& t) {
   motion::MassProperties mp;
   mp.mass = t.quantity("mass", Dimension::mass);
@@ -43,12 +79,27 @@ motion::MassProperties mass_properties(const Table& t) {
                iyz = t.quantity_or("Iyz", Dimension::inertia, 0.0);
   for (const auto& [key, v] : {std::pair{"Ixx", ixx}, {"Iyy", iyy}, {"Izz", izz}})
     t.expect(std::isfinite(v) && v > 0.0, key, "a positive moment of inertia");
+  for (const auto& [key, v] : {std::pair{"Ixy", ixy}, {"Ixz", ixz}, {"Iyz", iyz}})
+    t.expect(std::isfinite(v), key, "a finite product of inertia");
   mp.inertia = motion::inertia_tensor(ixx, iyy, izz, ixy, ixz, iyz);
-  t.expect(motion::is_positive_definite(mp.inertia), "Ixy",
-           "products of inertia that leave the inertia tensor positive definite");
-  t.expect(motion::satisfies_triangle_inequality(mp.inertia), "Izz",
-           "principal moments of inertia obeying the triangle inequality (none larger than the sum of the "
-           "other two)");
+  if (!motion::is_positive_definite(mp.inertia)) {
+    const std::pair<const char*, double> products[] = {
+        {"Ixy", ixy * ixy / (ixx * iyy)}, {"Ixz", ixz * ixz / (ixx * izz)}, {"Iyz", iyz * iyz / (iyy * izz)}};
+    const char* key = std::max_element(std::begin(products), std::end(products), [](auto a, auto b) {
+                        return a.second < b.second;
+                      })->first;
+    t.expect(false, key,
+             fmt::format("products of inertia that leave the inertia tensor positive definite (its "
+                         "eigenvalues are {})",
+                         principal_moments(mp.inertia)));
+  }
+  if (!motion::satisfies_triangle_inequality(mp.inertia)) {
+    const char* key = ixx >= iyy && ixx >= izz ? "Ixx" : (iyy >= izz ? "Iyy" : "Izz");
+    t.expect(false, key,
+             fmt::format("principal moments of inertia obeying the triangle inequality, none larger than "
+                         "the sum of the other two (they are {})",
+                         principal_moments(mp.inertia)));
+  }
   return mp;
 }
 
@@ -64,12 +115,11 @@ std::vector<motion::MotionCycle> cycles(const Table& comp) {
   if (ts.empty()) comp.fail("cycle", "a prescribed component needs at least one [[body.component.cycle]]");
   for (const Table& t : ts) {
     motion::MotionCycle c;
-    c.motion_begins = t.quantity("motion_begins", Dimension::time);
-    c.acceleration_ends = t.quantity("acceleration_ends", Dimension::time);
-    c.deceleration_begins = t.quantity("deceleration_begins", Dimension::time);
-    c.motion_ends = t.quantity("motion_ends", Dimension::time);
-    c.max_rate = t.quantity("max_rate", Dimension::angular_rate);
-    t.expect(std::isfinite(c.max_rate), "max_rate", "a finite rate");
+    c.motion_begins = finite_quantity(t, "motion_begins", Dimension::time);
+    c.acceleration_ends = finite_quantity(t, "acceleration_ends", Dimension::time);
+    c.deceleration_begins = finite_quantity(t, "deceleration_begins", Dimension::time);
+    c.motion_ends = finite_quantity(t, "motion_ends", Dimension::time);
+    c.max_rate = finite_quantity(t, "max_rate", Dimension::angular_rate);
     if (!out.empty())
       t.expect(
           c.motion_begins >= out.back().motion_ends, "motion_begins",
@@ -88,10 +138,10 @@ motion::HingedComponent component(const Table& t) {
   c.name = t.string("name");
   t.expect(valid_name(c.name), "name", name_rule);
   c.mass = mass_properties(t);
-  c.cg = t.vec3("cg", Dimension::length);
-  c.hinge_point = t.vec3("hinge_point", Dimension::length);
+  c.cg = finite_vec3(t, "cg", Dimension::length);
+  c.hinge_point = finite_vec3(t, "hinge_point", Dimension::length);
   c.hinge_axis = unit_vector(t, "hinge_axis");
-  c.initial_angle = t.quantity_or("initial_angle", Dimension::angle, 0.0);
+  c.initial_angle = finite_quantity_or(t, "initial_angle", Dimension::angle, 0.0);
   c.mode = t.choice<motion::HingeMode>(
       "motion", {{"prescribed", motion::HingeMode::prescribed}, {"free", motion::HingeMode::free}});
   if (c.mode == motion::HingeMode::prescribed) {
@@ -100,22 +150,25 @@ motion::HingedComponent component(const Table& t) {
     motion::FreeHinge& h = c.free;
     // Stiffness is a moment per radian and damping a moment per rad/s (SI number only).
     h.spring_stiffness = t.quantity_or("spring_stiffness", Dimension::moment, 0.0);
-    t.expect(h.spring_stiffness >= 0.0, "spring_stiffness", "a stiffness >= 0 (moment per radian)");
-    h.spring_rest_angle = t.quantity_or("spring_rest_angle", Dimension::angle, 0.0);
+    t.expect(std::isfinite(h.spring_stiffness) && h.spring_stiffness >= 0.0, "spring_stiffness",
+             "a finite stiffness >= 0 (moment per radian)");
+    h.spring_rest_angle = finite_quantity_or(t, "spring_rest_angle", Dimension::angle, 0.0);
     h.damping = t.number_or("damping", 0.0);
-    t.expect(h.damping >= 0.0, "damping", "a damping coefficient >= 0 (N m s/rad)");
+    t.expect(std::isfinite(h.damping) && h.damping >= 0.0, "damping",
+             "a finite damping coefficient >= 0 (N m s/rad)");
     const bool has_min = t.has("min_angle"), has_max = t.has("max_angle");
     if (has_min != has_max)
       t.fail(has_min ? "min_angle" : "max_angle", "stops need both min_angle and max_angle");
     if (has_min) {
       h.has_stops = true;
-      h.min_angle = t.quantity("min_angle", Dimension::angle);
-      h.max_angle = t.quantity("max_angle", Dimension::angle);
+      h.min_angle = finite_quantity(t, "min_angle", Dimension::angle);
+      h.max_angle = finite_quantity(t, "max_angle", Dimension::angle);
       t.expect(h.max_angle > h.min_angle, "max_angle", "an angle above min_angle");
-      h.stop_stiffness = t.quantity("stop_stiffness", Dimension::moment);
+      h.stop_stiffness = finite_quantity(t, "stop_stiffness", Dimension::moment);
       t.expect(h.stop_stiffness > 0.0, "stop_stiffness", "a positive stiffness (moment per radian)");
       h.stop_damping = t.number_or("stop_damping", 0.0);
-      t.expect(h.stop_damping >= 0.0, "stop_damping", "a damping coefficient >= 0 (N m s/rad)");
+      t.expect(std::isfinite(h.stop_damping) && h.stop_damping >= 0.0, "stop_damping",
+               "a finite damping coefficient >= 0 (N m s/rad)");
     }
   }
   return c;
@@ -130,7 +183,7 @@ bool increasing(const std::vector<double>& v) {
 motion::Ejector ejector(const Table& t) {
   motion::Ejector e;
   e.name = t.string_or("name", "ejector");
-  e.point = t.vec3("point", Dimension::length);
+  e.point = finite_vec3(t, "point", Dimension::length);
   e.direction = unit_vector(t, "direction");
   e.table = t.choice<motion::EjectorTable>("table", {{"stroke", motion::EjectorTable::force_vs_stroke},
                                                      {"time", motion::EjectorTable::force_vs_time}});
@@ -169,11 +222,12 @@ void aero(const Table& root, TrajectoryBody& b) {
   } catch (const std::invalid_argument& e) {
     a->fail("table", e.what());
   }
-  b.aero_reference.area = a->quantity("reference_area", Dimension::area);
+  b.aero_reference.area = finite_quantity(*a, "reference_area", Dimension::area);
   a->expect(b.aero_reference.area > 0.0, "reference_area", "a positive area");
-  b.aero_reference.length = a->quantity("reference_length", Dimension::length);
+  b.aero_reference.length = finite_quantity(*a, "reference_length", Dimension::length);
   a->expect(b.aero_reference.length > 0.0, "reference_length", "a positive length");
-  b.aero_reference.moment_reference_body = a->vec3_or("moment_reference", Dimension::length, b.body.cg);
+  b.aero_reference.moment_reference_body =
+      finite_vec3_or(*a, "moment_reference", Dimension::length, b.body.cg);
   b.aero_update = a->choice_or<coupling::AeroUpdate>(
       "update", {{"stage", coupling::AeroUpdate::per_stage}, {"step", coupling::AeroUpdate::per_step}},
       coupling::AeroUpdate::per_stage);
@@ -190,16 +244,16 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
   b.body.name = body.string_or("name", "store");
   body.expect(valid_name(b.body.name), "name", name_rule);
   b.body.main = mass_properties(body);
-  b.body.cg = body.vec3("cg", Dimension::length);
-  b.origin = body.vec3_or("origin", Dimension::length, {});
+  b.body.cg = finite_vec3(body, "cg", Dimension::length);
+  b.origin = finite_vec3_or(body, "origin", Dimension::length, {});
   // Attitude, velocity and rates are given in G&C axes (x forward, y right, z down), like the telemetry;
   // the attitude is that of the body's G&C axes relative to the G&C inertial axes (core/frames.hpp).
-  const Euler321 e{body.quantity_or("yaw", Dimension::angle, 0.0),
-                   body.quantity_or("pitch", Dimension::angle, 0.0),
-                   body.quantity_or("roll", Dimension::angle, 0.0)};
+  const Euler321 e{finite_quantity_or(body, "yaw", Dimension::angle, 0.0),
+                   finite_quantity_or(body, "pitch", Dimension::angle, 0.0),
+                   finite_quantity_or(body, "roll", Dimension::angle, 0.0)};
   b.attitude = Quat::from_matrix(cfd_to_gandc * to_matrix(e) * cfd_to_gandc);
-  b.velocity = from_gandc(body.vec3_or("velocity", Dimension::velocity, {}));
-  b.omega = from_gandc(body.vec3_or("rates", Dimension::angular_rate, {}));
+  b.velocity = from_gandc(finite_vec3_or(body, "velocity", Dimension::velocity, {}));
+  b.omega = from_gandc(finite_vec3_or(body, "rates", Dimension::angular_rate, {}));
   std::set<std::string> names;
   for (const Table& c : body.tables("component")) {
     b.body.components.push_back(component(c));
@@ -209,7 +263,7 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
 
   if (const std::optional<Table> r = root.optional_table("release")) {
     b.release_time = r->quantity_or("time", Dimension::time, 0.0);
-    r->expect(b.release_time >= 0.0, "time", "a time >= 0");
+    r->expect(std::isfinite(b.release_time) && b.release_time >= 0.0, "time", "a finite time >= 0");
     for (const Table& t : r->tables("ejector")) b.ejectors.push_back(ejector(t));
   }
   aero(root, b);
@@ -234,10 +288,12 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
                                             {"inverse_square", motion::GravityModel::inverse_square}},
                                            motion::GravityModel::constant);
     cfg.gravity.g0 = g->quantity_or("g0", Dimension::acceleration, constants::g0);
-    g->expect(cfg.gravity.g0 >= 0.0, "g0", "an acceleration >= 0");
+    g->expect(std::isfinite(cfg.gravity.g0) && cfg.gravity.g0 >= 0.0, "g0", "a finite acceleration >= 0");
     cfg.gravity.mu = g->number_or("mu", cfg.gravity.mu);
-    g->expect(cfg.gravity.mu > 0.0, "mu", "a positive gravitational parameter (m^3/s^2)");
-    cfg.gravity.planet_radius = g->quantity_or("planet_radius", Dimension::length, cfg.gravity.planet_radius);
+    g->expect(std::isfinite(cfg.gravity.mu) && cfg.gravity.mu > 0.0, "mu",
+              "a finite, positive gravitational parameter (m^3/s^2)");
+    cfg.gravity.planet_radius =
+        finite_quantity_or(*g, "planet_radius", Dimension::length, cfg.gravity.planet_radius);
     g->expect(cfg.gravity.planet_radius > 0.0, "planet_radius", "a positive radius");
   }
 
@@ -247,11 +303,11 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
     double speed = 0.0;
     if (f->has("mach")) {
       cfg.mach = f->number("mach");
-      f->expect(cfg.mach >= 0.0, "mach", "a Mach number >= 0");
+      f->expect(std::isfinite(cfg.mach) && cfg.mach >= 0.0, "mach", "a finite Mach number >= 0");
       speed = cfg.mach * a;
     } else {
       speed = f->quantity_or("speed", Dimension::velocity, 0.0);
-      f->expect(speed >= 0.0, "speed", "a speed >= 0");
+      f->expect(std::isfinite(speed) && speed >= 0.0, "speed", "a finite speed >= 0");
       cfg.mach = speed / a;
     }
     cfg.alpha = f->quantity_or("alpha", Dimension::angle, 0.0);
@@ -262,10 +318,11 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
   }
 
   const Table tr = root.table("trajectory");
-  cfg.dt = tr.quantity("dt", Dimension::time);
+  cfg.dt = finite_quantity(tr, "dt", Dimension::time);
   tr.expect(cfg.dt > 0.0, "dt", "a positive time step");
-  cfg.end_time = tr.quantity("end_time", Dimension::time);
+  cfg.end_time = finite_quantity(tr, "end_time", Dimension::time);
   tr.expect(cfg.end_time > 0.0, "end_time", "a positive time");
+  tr.expect(cfg.dt <= cfg.end_time, "dt", "a time step no longer than end_time");
   cfg.stop_at_ground = tr.boolean_or("stop_at_ground", true);
   if (tr.has("stop_below_mach")) {
     cfg.stop_below_mach = tr.number("stop_below_mach");
