@@ -1,6 +1,6 @@
 #pragma once
-// The sections of a `[case] type = "flow"` deck (docs/case-reference-flow.md): [freestream], [[block]]
-// with its generator parameters, [[block.boundary]] and [block.motion], [numerics], [time] with
+// The sections of a `[case] type = "flow"` deck (docs/case-reference.md, "Flow cases"): [freestream],
+// [[block]] with its generator parameters, [[block.boundary]] and [block.motion], [numerics], [time] with
 // [[time.schedule]], [output] with [[output.probe]]. The flow solver is non-dimensional (DESIGN.md
 // "Units"): lengths are in grid units, speeds in free-stream speeds of sound, times in grid units per
 // speed of sound; angles take a unit ("15 deg"; a bare number is radians). Errors name file:line:col and

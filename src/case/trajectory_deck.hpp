@@ -1,5 +1,6 @@
 #pragma once
-// The sections of a `[case] type = "trajectory"` deck (docs/case-reference-trajectory.md): [body] with
+// The sections of a `[case] type = "trajectory"` deck (docs/case-reference.md, "Trajectory cases"): [body]
+// with
 // [[body.component]] and their [[body.component.cycle]], [release] with [[release.ejector]], [aero],
 // [atmosphere], [gravity], [freestream], [trajectory], [telemetry]. Everything is converted to SI and
 // validated here; errors name file:line:col and the key.
