@@ -10,6 +10,7 @@
 #include "core/log.hpp"
 #include "coupling/flow_run.hpp"
 #include "coupling/trajectory_run.hpp"
+#include "parallel/collective_error.hpp"
 #include "parallel/mpi_env.hpp"
 
 namespace freeflight::app {
@@ -22,10 +23,14 @@ int run_command(const RunOptions& o) {
   if (restart && !std::filesystem::exists(o.restart))
     throw InputError(o.restart.string() + ": no such checkpoint");
   check_output_dir(out, o.force, restart);
+  // Every rank has checked the folder before rank 0 changes it (else a late rank finds rank 0's results
+  // there, stops, and leaves rank 0 waiting), and a failure to prepare it stops every rank.
+  parallel::barrier();
 
   log::info("{}", deck::summarize(c));
-  if (parallel::is_root()) prepare_output_dir(out, o.deck, o.force, restart);
-  parallel::barrier();
+  parallel::collectively([&] {
+    if (parallel::is_root()) prepare_output_dir(out, o.deck, o.force, restart);
+  });
 
   ProgressDisplay display(isatty(fileno(stdout)) != 0);
   coupling::RunContext ctx;

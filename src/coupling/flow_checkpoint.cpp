@@ -3,8 +3,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <optional>
+#include <span>
 
 #include "core/error.hpp"
+#include "parallel/block_gather.hpp"
+#include "parallel/collective_error.hpp"
 
 namespace freeflight::coupling {
 
@@ -29,7 +34,7 @@ class Writer {
   void value(const T& v) {
     bytes(&v, sizeof(T));
   }
-  void doubles(const std::vector<double>& v) {
+  void doubles(std::span<const double> v) {
     value<std::uint64_t>(v.size());
     bytes(v.data(), v.size() * sizeof(double));
   }
@@ -70,52 +75,91 @@ class Reader {
     bytes(v.data(), n * sizeof(double));
     return v;
   }
+  void skip_doubles() {
+    const auto n = value<std::uint64_t>();
+    if (n > (std::uint64_t(1) << 36) || std::fseek(m_f, long(n * sizeof(double)), SEEK_CUR) != 0)
+      throw InputError("checkpoint " + m_path.string() + " is corrupt");
+  }
 
  private:
   std::FILE* m_f;
   std::filesystem::path m_path;
 };
 
-}  // namespace
-
-void write_flow_checkpoint(const std::filesystem::path& file, const FlowCheckpoint& cp) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    Writer w(tmp);
-    w.bytes(magic, sizeof magic);
-    w.value<std::int64_t>(cp.state.steps_done);
-    w.value<double>(cp.state.time);
-    w.value<std::int32_t>(cp.state.have_previous ? 1 : 0);
-    for (double v : cp.first_l2) w.value<double>(v);
-    w.value<std::uint64_t>(cp.history.size());
-    for (const ResidualRow& r : cp.history) {
-      w.value<std::int64_t>(r.step);
-      w.value<double>(r.time);
-      for (double v : r.l2) w.value<double>(v);
-    }
-    w.value<std::uint64_t>(cp.q.size());
-    for (std::size_t b = 0; b < cp.q.size(); ++b) {
-      w.doubles(cp.q[b]);
-      w.doubles(cp.q_prev[b]);
-    }
-    w.close();
+void write_header(Writer& w, const FlowRunState& run, std::size_t blocks) {
+  w.bytes(magic, sizeof magic);
+  w.value<std::int64_t>(run.state.steps_done);
+  w.value<double>(run.state.time);
+  w.value<std::int32_t>(run.state.have_previous ? 1 : 0);
+  for (double v : run.first_l2) w.value<double>(v);
+  w.value<std::uint64_t>(run.history.size());
+  for (const ResidualRow& r : run.history) {
+    w.value<std::int64_t>(r.step);
+    w.value<double>(r.time);
+    for (double v : r.l2) w.value<double>(v);
   }
+  w.value<std::uint64_t>(blocks);
+}
+
+void commit(Writer& w, const std::filesystem::path& tmp, const std::filesystem::path& file) {
+  w.close();
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
   if (ec) throw RunError("cannot write checkpoint " + file.string() + ": " + ec.message());
 }
 
-FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file) {
+std::filesystem::path temporary(const std::filesystem::path& file) { return file.string() + ".tmp"; }
+
+}  // namespace
+
+void write_flow_checkpoint(const std::filesystem::path& file, const FlowCheckpoint& cp) {
+  Writer w(temporary(file));
+  write_header(w, cp.run, cp.q.size());
+  for (std::size_t b = 0; b < cp.q.size(); ++b) {
+    w.doubles(cp.q[b]);
+    w.doubles(cp.q_prev[b]);
+  }
+  commit(w, temporary(file), file);
+}
+
+void write_flow_checkpoint(const std::filesystem::path& file, const FlowRunState& run,
+                           const parallel::BlockDistribution& d,
+                           const std::function<std::vector<double>(std::size_t)>& levels) {
+  std::optional<Writer> w;
+  std::exception_ptr open_error;
+  if (d.rank == 0) {
+    try {
+      w.emplace(temporary(file));
+      write_header(*w, run, d.blocks());
+    } catch (...) {
+      open_error = std::current_exception();
+      w.reset();
+    }
+  }
+  parallel::gather_blocks_to_root(d, levels, [&](std::size_t, std::span<const double> both) {
+    if (!w) return;
+    const std::size_t half = both.size() / 2;
+    w->doubles(both.first(half));
+    w->doubles(both.subspan(half));
+  });
+  parallel::collectively([&] {
+    if (open_error) std::rethrow_exception(open_error);
+    if (w) commit(*w, temporary(file), file);
+  });
+}
+
+FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
+                                    const std::function<bool(std::size_t)>& wanted) {
   Reader r(file);
   char m[8];
   r.bytes(m, sizeof m);
   if (std::memcmp(m, magic, sizeof m) != 0)
     throw InputError(file.string() + " is not a freeflight flow checkpoint");
   FlowCheckpoint cp;
-  cp.state.steps_done = r.value<std::int64_t>();
-  cp.state.time = r.value<double>();
-  cp.state.have_previous = r.value<std::int32_t>() != 0;
-  for (double& v : cp.first_l2) v = r.value<double>();
+  cp.run.state.steps_done = r.value<std::int64_t>();
+  cp.run.state.time = r.value<double>();
+  cp.run.state.have_previous = r.value<std::int32_t>() != 0;
+  for (double& v : cp.run.first_l2) v = r.value<double>();
   const auto nh = r.value<std::uint64_t>();
   if (nh > (std::uint64_t(1) << 32)) throw InputError("checkpoint " + file.string() + " is corrupt");
   for (std::uint64_t h = 0; h < nh; ++h) {
@@ -123,13 +167,20 @@ FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file) {
     row.step = r.value<std::int64_t>();
     row.time = r.value<double>();
     for (double& v : row.l2) v = r.value<double>();
-    cp.history.push_back(row);
+    cp.run.history.push_back(row);
   }
   const auto nb = r.value<std::uint64_t>();
   if (nb > 100000) throw InputError("checkpoint " + file.string() + " is corrupt");
+  cp.q.resize(nb);
+  cp.q_prev.resize(nb);
   for (std::uint64_t b = 0; b < nb; ++b) {
-    cp.q.push_back(r.doubles());
-    cp.q_prev.push_back(r.doubles());
+    if (!wanted || wanted(b)) {
+      cp.q[b] = r.doubles();
+      cp.q_prev[b] = r.doubles();
+    } else {
+      r.skip_doubles();
+      r.skip_doubles();
+    }
   }
   return cp;
 }

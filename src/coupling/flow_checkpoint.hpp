@@ -6,10 +6,12 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "flow/flow_block.hpp"
 #include "flow/time_stepper.hpp"
+#include "parallel/block_distribution.hpp"
 
 namespace freeflight::coupling {
 
@@ -19,17 +21,33 @@ struct ResidualRow {
   std::array<double, 5> l2{0, 0, 0, 0, 0};
 };
 
-struct FlowCheckpoint {
+// The run's own state: where it is and its residual history.
+struct FlowRunState {
   flow::StepState state;
   std::array<double, 5> first_l2{0, 0, 0, 0, 0};
   std::vector<ResidualRow> history;
+};
+
+struct FlowCheckpoint {
+  FlowRunState run;
   std::vector<std::vector<double>> q;       // per block, Q^n (whole ghosted storage)
   std::vector<std::vector<double>> q_prev;  // per block, Q^{n-1}
 };
 
 // Writes atomically (a temporary file renamed over `file`). Throws RunError on an I/O failure.
 void write_flow_checkpoint(const std::filesystem::path& file, const FlowCheckpoint& cp);
-// Throws InputError when the file is missing, truncated or not a flow checkpoint.
-FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file);
+
+// The same file from a run whose blocks are spread over the ranks. Collective: each block's two levels
+// (levels(b) = Q^n then Q^{n-1}, equal sizes, concatenated) come from its owner to rank 0, which writes
+// them in block order; one file for any rank count, so a restart may use another. Throws RunError on
+// every rank when rank 0 cannot write.
+void write_flow_checkpoint(const std::filesystem::path& file, const FlowRunState& run,
+                           const parallel::BlockDistribution& d,
+                           const std::function<std::vector<double>(std::size_t)>& levels);
+
+// Throws InputError when the file is missing, truncated or not a flow checkpoint. Blocks for which
+// `wanted` is false are skipped and left empty (each rank reads only its own).
+FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
+                                    const std::function<bool(std::size_t)>& wanted = {});
 
 }  // namespace freeflight::coupling

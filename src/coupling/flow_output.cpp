@@ -2,16 +2,23 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <limits>
+#include <optional>
+#include <span>
 
 #include "core/error.hpp"
 #include "flow/gas.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
 #include "io/vtk_writer.hpp"
+#include "parallel/block_gather.hpp"
+#include "parallel/collective_error.hpp"
+#include "parallel/mpi_env.hpp"
 
 namespace freeflight::coupling {
 
@@ -52,28 +59,40 @@ GhostedArray<double> output_fields(const flow::FlowBlock& fb, double gamma) {
 }
 
 std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std::string& stem, long step,
-                                     const std::vector<flow::FlowBlock>& blocks, double gamma, double time) {
-  std::vector<GhostedArray<double>> fields;
-  fields.reserve(blocks.size());
-  std::vector<io::VtkBlock> vb;
-  for (const flow::FlowBlock& fb : blocks) {
-    fields.push_back(output_fields(fb, gamma));
-    const ArrayView<const double> f = std::as_const(fields.back()).view();
-    io::VtkBlock b;
-    b.name = fb.grid.name();
-    b.cells = fb.cells();
-    b.vertices = fb.grid.vertices().view();
-    b.iblank = fb.grid.iblank().view();
-    b.fields = {{"density", 1, f, out_density},
-                {"pressure", 1, f, out_pressure},
-                {"velocity", 3, f, out_velocity},
-                {"velocity_relative", 3, f, out_velocity_relative},
-                {"mach_relative", 1, f, out_mach_relative},
-                {"energy_relative", 1, f, out_energy_relative},
-                {"mach", 1, f, out_mach}};
-    vb.push_back(std::move(b));
-  }
-  return io::write_vtk_multiblock(dir / fmt::format("{}_{:06d}.vtm", stem, step), vb, time);
+                                     const FlowBlockSet& set, double gamma, double time) {
+  const std::string name = fmt::format("{}_{:06d}", stem, step);
+  const std::filesystem::path vtm = dir / (name + ".vtm");
+  auto piece = [&](std::size_t b) { return std::filesystem::path(name) / fmt::format("{}_{}.vts", name, b); };
+  // Rank 0 makes the pieces' folder before anyone writes into it.
+  parallel::collectively([&] {
+    if (set.distribution.rank == 0) std::filesystem::create_directories(dir / name);
+  });
+  parallel::collectively([&] {
+    for (std::size_t i = 0; i < set.local.size(); ++i) {
+      const flow::FlowBlock& fb = set.local[i];
+      const GhostedArray<double> fields = output_fields(fb, gamma);
+      const ArrayView<const double> f = fields.view();
+      io::VtkBlock vb;
+      vb.name = fb.grid.name();
+      vb.cells = fb.cells();
+      vb.vertices = fb.grid.vertices().view();
+      vb.iblank = fb.grid.iblank().view();
+      vb.fields = {{"density", 1, f, out_density},
+                   {"pressure", 1, f, out_pressure},
+                   {"velocity", 3, f, out_velocity},
+                   {"velocity_relative", 3, f, out_velocity_relative},
+                   {"mach_relative", 1, f, out_mach_relative},
+                   {"energy_relative", 1, f, out_energy_relative},
+                   {"mach", 1, f, out_mach}};
+      io::write_vts(dir / piece(set.distribution.local[i]), vb, time);
+    }
+    if (set.distribution.rank == 0) {
+      std::vector<std::filesystem::path> pieces;
+      for (std::size_t b = 0; b < set.names.size(); ++b) pieces.push_back(piece(b));
+      io::write_vtm(vtm, set.names, pieces);
+    }
+  });
+  return vtm;
 }
 
 namespace {
@@ -105,47 +124,68 @@ class FortranFile {
 }  // namespace
 
 void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
-                       const std::vector<flow::FlowBlock>& blocks, double gamma, double mach, double alpha,
-                       double time) {
-  std::vector<grid::Plot3dGridBlock> centres;
-  FortranFile q(dir / fmt::format("{}_{:06d}.q", stem, step));
-  std::vector<std::int32_t> dims;
-  dims.push_back(static_cast<std::int32_t>(blocks.size()));
-  q.record(std::vector<std::int32_t>{dims[0]});
-  dims.clear();
-  for (const flow::FlowBlock& fb : blocks)
-    for (int d = 0; d < 3; ++d) dims.push_back(fb.cells()[d]);
-  q.record(dims);
-  for (const flow::FlowBlock& fb : blocks) {
-    const GhostedArray<double> f = output_fields(fb, gamma);
-    q.record(std::vector<double>{mach, alpha, 0.0, time});
-    std::vector<double> data;
-    grid::Plot3dGridBlock c;
-    c.dims = fb.cells();
-    for (int comp = 0; comp < 5; ++comp)
-      for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
-        const double rho = f(i, j, k, out_density);
-        switch (comp) {
-          case 0:
-            data.push_back(rho);
-            break;
-          case 4:
-            data.push_back(f(i, j, k, out_energy_relative));
-            break;
-          default:
-            data.push_back(rho * f(i, j, k, out_velocity_relative + comp - 1));  // thesis eq. 53
-        }
-        if (comp == 0) {
-          const Vec3 x = fb.metrics.centroid(i, j, k);
-          c.x.push_back(x.x);
-          c.y.push_back(x.y);
-          c.z.push_back(x.z);
-        }
-      });
-    q.record(data);
-    centres.push_back(std::move(c));
+                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time) {
+  const parallel::BlockDistribution& d = set.distribution;
+  std::optional<FortranFile> q;
+  std::exception_ptr open_error;
+  if (d.rank == 0) {
+    try {
+      q.emplace(dir / fmt::format("{}_{:06d}.q", stem, step));
+      q->record(std::vector<std::int32_t>{static_cast<std::int32_t>(d.blocks())});
+      std::vector<std::int32_t> dims;
+      for (const std::array<int, 3>& n : set.cells)
+        for (int dd = 0; dd < 3; ++dd) dims.push_back(n[dd]);
+      q->record(dims);
+    } catch (...) {
+      open_error = std::current_exception();
+      q.reset();
+    }
   }
-  grid::write_plot3d(dir / fmt::format("{}_cells.xyz", stem), centres, grid::Plot3dFormat{});
+  std::vector<std::size_t> local_of(d.blocks(), 0);
+  for (std::size_t i = 0; i < d.local.size(); ++i) local_of[d.local[i]] = i;
+
+  // Per block: the 5 q variables, then the centres' x, y, z, each over the cells, i fastest.
+  auto produce = [&](std::size_t b) {
+    const flow::FlowBlock& fb = set.local[local_of[b]];
+    const GhostedArray<double> f = output_fields(fb, gamma);
+    const std::int64_t n = fb.grid.cell_count();
+    std::vector<double> data(static_cast<std::size_t>(8 * n));
+    std::size_t m = 0;
+    for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
+      const double rho = f(i, j, k, out_density);
+      const Vec3 x = fb.metrics.centroid(i, j, k);
+      const double v[8] = {rho,
+                           rho * f(i, j, k, out_velocity_relative + 0),  // thesis eq. 53
+                           rho * f(i, j, k, out_velocity_relative + 1),
+                           rho * f(i, j, k, out_velocity_relative + 2),
+                           f(i, j, k, out_energy_relative),
+                           x.x,
+                           x.y,
+                           x.z};
+      for (int c = 0; c < 8; ++c) data[static_cast<std::size_t>(c * n) + m] = v[c];
+      ++m;
+    });
+    return data;
+  };
+  std::vector<grid::Plot3dGridBlock> centres;
+  parallel::gather_blocks_to_root(d, produce, [&](std::size_t b, std::span<const double> data) {
+    if (!q) return;
+    const std::size_t n = data.size() / 8;
+    q->record(std::vector<double>{mach, alpha, 0.0, time});
+    q->record(std::vector<double>(data.begin(), data.begin() + std::ptrdiff_t(5 * n)));
+    grid::Plot3dGridBlock c;
+    c.dims = set.cells[b];
+    c.x.assign(data.begin() + std::ptrdiff_t(5 * n), data.begin() + std::ptrdiff_t(6 * n));
+    c.y.assign(data.begin() + std::ptrdiff_t(6 * n), data.begin() + std::ptrdiff_t(7 * n));
+    c.z.assign(data.begin() + std::ptrdiff_t(7 * n), data.end());
+    centres.push_back(std::move(c));
+  });
+  parallel::collectively([&] {
+    if (open_error) std::rethrow_exception(open_error);
+    if (!q) return;
+    q.reset();  // closed before the centres are written
+    grid::write_plot3d(dir / fmt::format("{}_cells.xyz", stem), centres, grid::Plot3dFormat{});
+  });
 }
 
 namespace {
@@ -186,8 +226,8 @@ bool invert_trilinear(const Vec3 (&c)[8], const Vec3& x, std::array<double, 3>& 
 
 }  // namespace
 
-bool sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
-                  const std::vector<GhostedArray<double>>& fields, std::array<double, out_count>& values) {
+int sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
+                 const std::vector<GhostedArray<double>>& fields, std::array<double, out_count>& values) {
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const flow::FlowBlock& fb = blocks[b];
     const IndexBox box = fb.w.layout().interior().grown(1);
@@ -219,32 +259,58 @@ bool sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
         }
         values[v] = s;
       }
-      return true;
+      return static_cast<int>(b);
     }
   }
-  return false;
+  return -1;
 }
 
 void write_probe(const std::filesystem::path& file, const Vec3& start, const Vec3& end, int count,
-                 const std::vector<flow::FlowBlock>& blocks, double gamma) {
+                 const FlowBlockSet& set, double gamma) {
+  const parallel::BlockDistribution& d = set.distribution;
   std::vector<GhostedArray<double>> fields;
-  for (const flow::FlowBlock& fb : blocks) fields.push_back(output_fields(fb, gamma));
-  std::vector<std::string> cols = {"x", "y", "z", "found"};
-  for (const std::string& n : output_names()) cols.push_back(n);
-  io::CsvTable csv(file, cols);
-  std::vector<double> row(cols.size());
-  for (int p = 0; p < count; ++p) {
+  for (const flow::FlowBlock& fb : set.local) fields.push_back(output_fields(fb, gamma));
+  const std::size_t np = static_cast<std::size_t>(std::max(count, 0));
+  auto point = [&](std::size_t p) {
     const double s = count > 1 ? double(p) / (count - 1) : 0.0;
-    const Vec3 x = start + s * (end - start);
-    std::array<double, out_count> v{};
-    const bool found = sample_point(x, blocks, fields, v);
-    row[0] = x.x;
-    row[1] = x.y;
-    row[2] = x.z;
-    row[3] = found ? 1.0 : 0.0;
-    for (int c = 0; c < out_count; ++c) row[4 + c] = found ? v[c] : std::numeric_limits<double>::quiet_NaN();
-    csv.row(row);
+    return start + s * (end - start);
+  };
+  // Each rank samples in its own blocks; the lowest block number containing a point wins, as in one
+  // rank's search in block order, and only its owner contributes the values (an exact merge).
+  const double none = double(d.blocks());
+  std::vector<double> found(np, none);
+  std::vector<std::array<double, out_count>> local(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    const int i = sample_point(point(p), set.local, fields, local[p]);
+    if (i >= 0) found[p] = double(d.local[static_cast<std::size_t>(i)]);
   }
+  std::vector<double> winner = found;
+  parallel::min(winner);
+  std::vector<double> values(np * out_count, 0.0);
+  for (std::size_t p = 0; p < np; ++p)
+    if (winner[p] < none && found[p] == winner[p])
+      for (int c = 0; c < out_count; ++c) values[p * out_count + std::size_t(c)] = local[p][std::size_t(c)];
+  parallel::merge_disjoint(values);
+
+  parallel::collectively([&] {
+    if (d.rank != 0) return;
+    std::vector<std::string> cols = {"x", "y", "z", "found"};
+    for (const std::string& n : output_names()) cols.push_back(n);
+    io::CsvTable csv(file, cols);
+    std::vector<double> row(cols.size());
+    for (std::size_t p = 0; p < np; ++p) {
+      const Vec3 x = point(p);
+      const bool hit = winner[p] < none;
+      row[0] = x.x;
+      row[1] = x.y;
+      row[2] = x.z;
+      row[3] = hit ? 1.0 : 0.0;
+      for (int c = 0; c < out_count; ++c)
+        row[4 + std::size_t(c)] =
+            hit ? values[p * out_count + std::size_t(c)] : std::numeric_limits<double>::quiet_NaN();
+      csv.row(row);
+    }
+  });
 }
 
 }  // namespace freeflight::coupling

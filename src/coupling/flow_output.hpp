@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/ghosted_array.hpp"
+#include "coupling/flow_block_set.hpp"
 #include "flow/flow_block.hpp"
 
 namespace freeflight::coupling {
@@ -31,25 +32,31 @@ const std::vector<std::string>& output_names();
 // Output fields of one block on its interior and one ghost layer (ghost primitives must be filled).
 GhostedArray<double> output_fields(const flow::FlowBlock& fb, double gamma);
 
-// <dir>/<stem>_<step>.vtm (+ .vts per block). Returns the .vtm path.
+// The writers below are collective: every rank calls them with its part of the run's blocks.
+
+// <dir>/<stem>_<step>.vtm and <dir>/<stem>_<step>/<stem>_<step>_<b>.vts per block b (0-based). Each rank
+// writes the .vts of the blocks it owns (no field leaves its rank; the folder is shared), rank 0 the .vtm
+// listing every block. Returns the .vtm path.
 std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std::string& stem, long step,
-                                     const std::vector<flow::FlowBlock>& blocks, double gamma, double time);
+                                     const FlowBlockSet& set, double gamma, double time);
 
 // <dir>/<stem>_<step>.q (relative variables at cell centres) and <dir>/<stem>_cells.xyz (the cell
 // centres, written once per call: the grid may rotate): multi-grid, binary, Fortran records, little
 // endian, double precision. The q header holds (Mach relative to the first block's grid, alpha, 0, time).
+// One file holds every block: rank 0 writes it, each block's data coming from its owner in block order.
 void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
-                       const std::vector<flow::FlowBlock>& blocks, double gamma, double mach, double alpha,
-                       double time);
+                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time);
 
 // A line probe: `count` points from start to end, each value trilinearly interpolated from the cell
-// centres around the point (the dual cell found by Newton inversion of its trilinear map). A CSV of
+// centres around the point (the dual cell found by Newton inversion of its trilinear map) of the
+// lowest-numbered block that contains it, whichever rank owns that block. Rank 0 writes a CSV of
 // x, y, z, found (1 / 0) and every output variable.
 void write_probe(const std::filesystem::path& file, const Vec3& start, const Vec3& end, int count,
-                 const std::vector<flow::FlowBlock>& blocks, double gamma);
+                 const FlowBlockSet& set, double gamma);
 
-// The value of every output variable at point x (false when no block contains it).
-bool sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
-                  const std::vector<GhostedArray<double>>& fields, std::array<double, out_count>& values);
+// The value of every output variable at point x from the first of `blocks` that contains it: its index,
+// or -1 when none does.
+int sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
+                 const std::vector<GhostedArray<double>>& fields, std::array<double, out_count>& values);
 
 }  // namespace freeflight::coupling

@@ -5,15 +5,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "coupling/flow_block_set.hpp"
 #include "coupling/flow_checkpoint.hpp"
 #include "coupling/flow_output.hpp"
 #include "flow/gas.hpp"
 #include "grid/metrics.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
+#include "parallel/collective_error.hpp"
+#include "parallel/mpi_env.hpp"
 
 namespace freeflight::coupling {
 
@@ -48,19 +52,144 @@ void write_residual_row(io::CsvTable& csv, const ResidualRow& r, const std::arra
   csv.row(row);
 }
 
-FlowCheckpoint make_checkpoint(const std::vector<flow::FlowBlock>& blocks, const flow::StepState& st,
-                               const std::array<double, 5>& first, const std::vector<ResidualRow>& hist,
-                               bool from_previous_level) {
-  FlowCheckpoint cp;
-  cp.state = st;
-  cp.first_l2 = first;
-  cp.history = hist;
-  for (const flow::FlowBlock& fb : blocks) {
-    // After a failed step the last good level is (q_n, q_nm1); after a good one it is (q, q_n).
-    cp.q.push_back(from_previous_level ? fb.q_n.storage() : fb.q.storage());
-    cp.q_prev.push_back(from_previous_level ? fb.q_nm1.storage() : fb.q_n.storage());
+// Q^n and Q^{n-1} of one block, concatenated, as a checkpoint holds them. After a failed step the last
+// good level is (q_n, q_nm1); after a good one it is (q, q_n).
+std::vector<double> checkpoint_levels(const flow::FlowBlock& fb, bool from_previous_level) {
+  const std::vector<double>& a = from_previous_level ? fb.q_n.storage() : fb.q.storage();
+  const std::vector<double>& b = from_previous_level ? fb.q_nm1.storage() : fb.q_n.storage();
+  std::vector<double> both(a);
+  both.insert(both.end(), b.begin(), b.end());
+  return both;
+}
+
+void write_checkpoint(const std::filesystem::path& file, const FlowBlockSet& set, const FlowRunState& run,
+                      bool from_previous_level) {
+  std::vector<std::size_t> local_of(set.distribution.blocks(), 0);
+  for (std::size_t i = 0; i < set.distribution.local.size(); ++i) local_of[set.distribution.local[i]] = i;
+  write_flow_checkpoint(file, run, set.distribution, [&](std::size_t b) {
+    return checkpoint_levels(set.local[local_of[b]], from_previous_level);
+  });
+}
+
+grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b) {
+  grid::StructuredBlock g;
+  switch (bc.source) {
+    case BlockSource::box:
+      g = grid::make_box(bc.box);
+      break;
+    case BlockSource::ramp:
+      g = grid::make_ramp(bc.ramp);
+      break;
+    case BlockSource::wavy_box:
+      g = grid::make_wavy_box(bc.wavy);
+      break;
+    case BlockSource::plot3d: {
+      std::vector<grid::StructuredBlock> all = grid::read_plot3d_grid(bc.plot3d_file, int(b));
+      if (bc.plot3d_block < 1 || bc.plot3d_block > int(all.size()))
+        throw InputError(fmt::format("{}: has {} block(s), block {} was asked for", bc.plot3d_file.string(),
+                                     all.size(), bc.plot3d_block));
+      g = std::move(all[std::size_t(bc.plot3d_block - 1)]);
+      break;
+    }
   }
-  return cp;
+  g.set_index(int(b));
+  return g;
+}
+
+// Everything of a block but its grid: geometry checked, boundaries, motion, uniform free stream.
+void set_up_block(flow::FlowBlock& fb, const FlowBlockConfig& bc, const Vec5& w_inf, double gamma) {
+  grid::validate_geometry(fb.grid, grid::compute_metrics(fb.grid));
+  fb.boundaries = bc.boundaries;
+  fb.motion = bc.motion;
+  flow::initialise_block(fb, w_inf, gamma);
+}
+
+// Every rank makes every grid (cheap next to a block's flow arrays) to learn the sizes and names, takes
+// its share (parallel/block_distribution.hpp) and sets up only those blocks.
+FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg) {
+  FlowBlockSet set;
+  std::vector<grid::StructuredBlock> grids;
+  parallel::collectively([&] {
+    for (std::size_t b = 0; b < cfg.blocks.size(); ++b) grids.push_back(make_grid(cfg.blocks[b], b));
+  });
+  std::vector<std::int64_t> counts;
+  for (const grid::StructuredBlock& g : grids) {
+    counts.push_back(g.cell_count());
+    set.names.push_back(g.name());
+    set.labels.push_back(grid::describe(g));
+    set.cells.push_back(g.cells());
+  }
+  set.distribution = parallel::distribute_blocks(counts, parallel::size(), parallel::rank());
+  const Vec5 w_inf = freestream_state(cfg.freestream);
+  parallel::collectively([&] {
+    for (std::size_t b : set.distribution.local) {
+      flow::FlowBlock fb;
+      fb.grid = std::move(grids[b]);
+      set_up_block(fb, cfg.blocks[b], w_inf, cfg.freestream.gamma);
+      set.local.push_back(std::move(fb));
+    }
+  });
+  return set;
+}
+
+// What every rank learns after a step: the global L2 norms and the first failure, if any.
+struct GlobalStep {
+  std::array<double, 5> l2{0, 0, 0, 0, 0};
+  bool threw = false;  // a rank's step threw (not a bad cell): every rank rethrows
+  bool failed = false;
+  long failure = 0;  // (sub-iteration) * blocks + block of the first failure, as one rank would find it
+};
+
+// Per-block residual sums of every rank merged exactly and added in block order, whoever owns which
+// block: the norms are bit for bit those of one rank stepping every block (flow::l2_of). The failures
+// travel in the same message: one collective call per step.
+GlobalStep reduce_step(const FlowBlockSet& set, const flow::StepOutcome& o, int failed_sub_iteration,
+                       bool threw) {
+  const parallel::BlockDistribution& d = set.distribution;
+  const std::size_t nb = d.blocks(), nr = std::size_t(d.ranks);
+  std::vector<double> table(nb * 6 + 2 * nr, 0.0);
+  if (threw) table[nb * 6 + nr + std::size_t(d.rank)] = 1.0;
+  for (std::size_t i = 0; i < o.block_sums.size() && i < d.local.size(); ++i) {
+    const flow::ResidualSums& s = o.block_sums[i];
+    for (int c = 0; c < 5; ++c) table[d.local[i] * 6 + std::size_t(c)] = s.sum_sq[std::size_t(c)];
+    table[d.local[i] * 6 + 5] = double(s.cells);
+  }
+  if (o.failed)
+    table[nb * 6 + std::size_t(d.rank)] =
+        1.0 + double(failed_sub_iteration) * double(nb) + double(d.local[std::size_t(o.block)]);
+  parallel::merge_disjoint(table);
+  std::vector<flow::ResidualSums> sums(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (int c = 0; c < 5; ++c) sums[b].sum_sq[std::size_t(c)] = table[b * 6 + std::size_t(c)];
+    sums[b].cells = std::int64_t(table[b * 6 + 5]);
+  }
+  GlobalStep g;
+  g.l2 = flow::l2_of(sums);
+  for (std::size_t r = 0; r < nr; ++r) g.threw = g.threw || table[nb * 6 + nr + r] != 0.0;
+  for (int r = 0; r < d.ranks; ++r) {
+    const double key = table[nb * 6 + std::size_t(r)];
+    if (key > 0.0 && (!g.failed || long(key) - 1 < g.failure)) {
+      g.failed = true;
+      g.failure = long(key) - 1;
+    }
+  }
+  return g;
+}
+
+// Phase times and cell counts summed over the ranks (CPU seconds, so us per cell compares with 1 rank).
+flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
+  std::vector<double> v = {
+      t.motion, t.bcs, t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations)};
+  parallel::sum(v);
+  flow::PhaseTimes s = t;
+  s.motion = v[0];
+  s.bcs = v[1];
+  s.residual = v[2];
+  s.jacobians = v[3];
+  s.sweeps = v[4];
+  s.update = v[5];
+  s.cell_iterations = long(v[6]);
+  return s;
 }
 
 }  // namespace
@@ -73,32 +202,8 @@ std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg) {
   std::vector<flow::FlowBlock> blocks(cfg.blocks.size());
   const Vec5 w_inf = freestream_state(cfg.freestream);
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
-    const FlowBlockConfig& bc = cfg.blocks[b];
-    flow::FlowBlock& fb = blocks[b];
-    switch (bc.source) {
-      case BlockSource::box:
-        fb.grid = grid::make_box(bc.box);
-        break;
-      case BlockSource::ramp:
-        fb.grid = grid::make_ramp(bc.ramp);
-        break;
-      case BlockSource::wavy_box:
-        fb.grid = grid::make_wavy_box(bc.wavy);
-        break;
-      case BlockSource::plot3d: {
-        std::vector<grid::StructuredBlock> all = grid::read_plot3d_grid(bc.plot3d_file, int(b));
-        if (bc.plot3d_block < 1 || bc.plot3d_block > int(all.size()))
-          throw InputError(fmt::format("{}: has {} block(s), block {} was asked for", bc.plot3d_file.string(),
-                                       all.size(), bc.plot3d_block));
-        fb.grid = std::move(all[std::size_t(bc.plot3d_block - 1)]);
-        break;
-      }
-    }
-    fb.grid.set_index(int(b));
-    grid::validate_geometry(fb.grid, grid::compute_metrics(fb.grid));
-    fb.boundaries = bc.boundaries;
-    fb.motion = bc.motion;
-    flow::initialise_block(fb, w_inf, cfg.freestream.gamma);
+    blocks[b].grid = make_grid(cfg.blocks[b], b);
+    set_up_block(blocks[b], cfg.blocks[b], w_inf, cfg.freestream.gamma);
   }
   return blocks;
 }
@@ -110,31 +215,48 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   const Vec5 w_inf = freestream_state(cfg.freestream);
   flow::Numerics num = cfg.numerics;
   num.flux.gamma = gamma;
+  const bool root = parallel::is_root();
 
   FlowResult res;
-  res.blocks = build_flow_blocks(cfg);
-  std::vector<flow::FlowBlock>& blocks = res.blocks;
-  flow::StepState st;
-  std::array<double, 5> first{0, 0, 0, 0, 0};
-  std::vector<ResidualRow> history;
+  FlowBlockSet set = distribute_flow_blocks(cfg);
+  const parallel::BlockDistribution& dist = set.distribution;
+  std::vector<flow::FlowBlock>& blocks = set.local;  // this rank's
+  if (dist.ranks > 1) {
+    const std::vector<std::int64_t> load = parallel::cells_per_rank(dist, [&] {
+      std::vector<std::int64_t> c;
+      for (const std::array<int, 3>& n : set.cells) c.push_back(std::int64_t(n[0]) * n[1] * n[2]);
+      return c;
+    }());
+    std::string s;
+    for (std::size_t r = 0; r < load.size(); ++r) s += fmt::format("{}{}", r ? ", " : "", load[r]);
+    log::info("{} block(s) on {} ranks, cells per rank: {}", dist.blocks(), dist.ranks, s);
+  }
+  FlowRunState run;
+  flow::StepState& st = run.state;
+  std::array<double, 5>& first = run.first_l2;
+  std::vector<ResidualRow>& history = run.history;
   bool have_first = false;
 
   if (!ctx.restart_from.empty()) {
-    FlowCheckpoint cp = read_flow_checkpoint(ctx.restart_from);
-    if (cp.q.size() != blocks.size())
-      throw InputError(fmt::format("{}: holds {} block(s), the case has {}", ctx.restart_from.string(),
-                                   cp.q.size(), blocks.size()));
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      if (cp.q[b].size() != blocks[b].q.storage().size() ||
-          cp.q_prev[b].size() != blocks[b].q.storage().size())
-        throw InputError(
-            fmt::format("{}: block {} has another size than in the case", ctx.restart_from.string(), b + 1));
-      blocks[b].q.storage() = cp.q[b];
-      blocks[b].q_n.storage() = cp.q_prev[b];
-    }
-    st = cp.state;
-    first = cp.first_l2;
-    history = cp.history;
+    // Each rank reads the shared checkpoint's header and its own blocks: any rank count may continue.
+    FlowCheckpoint cp;
+    parallel::collectively([&] {
+      cp = read_flow_checkpoint(ctx.restart_from,
+                                [&](std::size_t b) { return b < dist.blocks() && dist.owns(b); });
+      if (cp.q.size() != dist.blocks())
+        throw InputError(fmt::format("{}: holds {} block(s), the case has {}", ctx.restart_from.string(),
+                                     cp.q.size(), dist.blocks()));
+      for (std::size_t i = 0; i < blocks.size(); ++i) {
+        const std::size_t b = dist.local[i];
+        if (cp.q[b].size() != blocks[i].q.storage().size() ||
+            cp.q_prev[b].size() != blocks[i].q.storage().size())
+          throw InputError(fmt::format("{}: block {} has another size than in the case",
+                                       ctx.restart_from.string(), b + 1));
+        blocks[i].q.storage() = std::move(cp.q[b]);
+        blocks[i].q_n.storage() = std::move(cp.q_prev[b]);
+      }
+    });
+    run = std::move(cp.run);
     have_first = !history.empty();
     for (flow::FlowBlock& fb : blocks)
       if (fb.motion.rotates())
@@ -145,20 +267,24 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
 
   const std::filesystem::path& dir = ctx.output_dir;
   const std::filesystem::path ckpt = dir / (cfg.output.stem + ".checkpoint");
-  io::CsvTable csv(dir / "residuals.csv", residual_columns());
-  for (const ResidualRow& r : history) write_residual_row(csv, r, first);
+  io::CsvTable csv;  // rank 0's
+  parallel::collectively([&] {
+    if (!root) return;
+    csv = io::CsvTable(dir / "residuals.csv", residual_columns());
+    for (const ResidualRow& r : history) write_residual_row(csv, r, first);
+  });
 
   auto write_fields = [&](long step) {
     const auto t0 = clock::now();
     flow::evaluate_residual(blocks, num, w_inf);  // ghost primitives for output and probes
-    if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, blocks, gamma, st.time);
+    if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time);
     if (cfg.output.plot3d)
-      write_flow_plot3d(dir, cfg.output.stem, step, blocks, gamma, cfg.freestream.mach, cfg.freestream.alpha,
+      write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, cfg.freestream.mach, cfg.freestream.alpha,
                         st.time);
     for (std::size_t p = 0; p < cfg.output.probes.size(); ++p) {
       const ProbeConfig& pc = cfg.output.probes[p];
       const std::string name = pc.name.empty() ? fmt::format("probe{}", p + 1) : pc.name;
-      write_probe(dir / fmt::format("{}_{:06d}.csv", name, step), pc.start, pc.end, pc.count, blocks, gamma);
+      write_probe(dir / fmt::format("{}_{:06d}.csv", name, step), pc.start, pc.end, pc.count, set, gamma);
     }
     res.output_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   };
@@ -167,28 +293,45 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   while (st.steps_done < cfg.time.steps) {
     const long step = st.steps_done + 1;
     const flow::StepControls ctl = flow::controls_at(base, cfg.time.schedule, step);
-    const flow::StepOutcome o =
-        flow::advance_step(blocks, num, cfg.time.integrator, ctl, w_inf, st, res.times);
-    if (o.failed) {
-      write_flow_checkpoint(ckpt, make_checkpoint(blocks, st, first, history, true));
-      const flow::FlowBlock& fb = blocks[std::size_t(o.block)];
-      const auto& c = o.bad.cell;
-      throw RunError(fmt::format(
-          "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}",
-          grid::describe(fb.grid), c[0] + 1, c[1] + 1, c[2] + 1, step, equation_name(o.bad.equation),
-          o.bad.value,
-          o.bad.equation == 5 ? "negative pressure"
-                              : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
-          st.steps_done, ckpt.string()));
+    const FlowRunState before = run;
+    const long sub_before = res.times.sub_iterations;
+    flow::StepOutcome o;
+    std::exception_ptr step_error;
+    try {
+      o = flow::advance_step(blocks, num, cfg.time.integrator, ctl, w_inf, st, res.times);
+    } catch (...) {
+      step_error = std::current_exception();
+    }
+    const GlobalStep g =
+        reduce_step(set, o, int(res.times.sub_iterations - sub_before - 1), step_error != nullptr);
+    if (g.threw) parallel::rethrow_first_error(step_error);
+    if (g.failed) {
+      // Every rank stops here: the last good level goes to the checkpoint, and the owner of the first bad
+      // block (the block one rank stepping all of them would have named) says what went wrong.
+      run = before;
+      write_checkpoint(ckpt, set, run, true);
+      const std::size_t bad_block = std::size_t(g.failure % long(dist.blocks()));
+      parallel::collectively([&] {
+        if (!o.failed || dist.local[std::size_t(o.block)] != bad_block) return;
+        const auto& c = o.bad.cell;
+        throw RunError(fmt::format(
+            "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}",
+            set.labels[bad_block], c[0] + 1, c[1] + 1, c[2] + 1, step, equation_name(o.bad.equation),
+            o.bad.value,
+            o.bad.equation == 5 ? "negative pressure"
+                                : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
+            st.steps_done, ckpt.string()));
+      });
+      throw RunError("a step failed but no rank reported it");  // unreachable: the owner threw above
     }
     if (!have_first) {
-      first = o.l2;
+      first = g.l2;
       have_first = true;
     }
-    history.push_back({step, st.time, o.l2});
-    write_residual_row(csv, history.back(), first);
+    history.push_back({step, st.time, g.l2});
+    if (root) write_residual_row(csv, history.back(), first);
     const double t0 = total(first);
-    const double drop = total(o.l2) / (t0 > 0.0 ? t0 : 1.0);
+    const double drop = total(g.l2) / (t0 > 0.0 ? t0 : 1.0);
     res.residual_drop = drop;
 
     ProgressInfo pi;
@@ -196,9 +339,10 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     pi.total_steps = cfg.time.steps;
     pi.time = st.time;
     pi.residual = drop;
-    pi.note = fmt::format("L2 {:.3e}", total(o.l2));
-    ctx.progress(pi);
+    pi.note = fmt::format("L2 {:.3e}", total(g.l2));
+    if (root) ctx.progress(pi);
 
+    // Every rank holds the same norms, so every rank takes the same decision.
     const bool converged =
         cfg.time.residual_orders > 0.0 && drop <= std::pow(10.0, -cfg.time.residual_orders);
     const bool last = converged || st.steps_done >= cfg.time.steps;
@@ -208,7 +352,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       write_fields(step);
     if (!last && cfg.output.checkpoint_every > 0 && step % cfg.output.checkpoint_every == 0) {
       csv.flush();
-      write_flow_checkpoint(ckpt, make_checkpoint(blocks, st, first, history, false));
+      write_checkpoint(ckpt, set, run, false);
     }
     if (converged) {
       log::info("residual dropped {:.2f} orders at step {}", -std::log10(drop), step);
@@ -217,20 +361,25 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   }
   csv.flush();
   write_fields(st.steps_done);
-  write_flow_checkpoint(ckpt, make_checkpoint(blocks, st, first, history, false));
+  write_checkpoint(ckpt, set, run, false);
 
   res.steps = st.steps_done;
   res.time = st.time;
   res.first_l2 = first;
   res.last_l2 = history.empty() ? first : history.back().l2;
   res.checkpoint = ckpt;
+  res.distribution = dist;
+  res.blocks.resize(dist.blocks());
+  for (std::size_t i = 0; i < blocks.size(); ++i) res.blocks[dist.local[i]] = std::move(blocks[i]);
+  res.times = sum_over_ranks(res.times);
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t_start).count();
   const flow::PhaseTimes& t = res.times;
   const double solve = t.bcs + t.residual + t.jacobians + t.sweeps + t.update + t.motion;
   res.us_per_cell_iteration = t.cell_iterations > 0 ? 1e6 * solve / double(t.cell_iterations) : 0.0;
   log::info(
-      "phases (wall s): residual {:.3f}  jacobians {:.3f}  sweeps {:.3f}  boundary conditions {:.3f}  "
+      "phases ({} s{}): residual {:.3f}  jacobians {:.3f}  sweeps {:.3f}  boundary conditions {:.3f}  "
       "update {:.3f}  motion {:.3f}  output {:.3f}",
+      dist.ranks > 1 ? "rank" : "wall", dist.ranks > 1 ? ", summed over ranks; output: rank 0" : "",
       t.residual, t.jacobians, t.sweeps, t.bcs, t.update, t.motion, res.output_seconds);
   log::info("{} steps, {} Newton sub-iterations, {:.3f} us per cell per sub-iteration, residual drop {:.3e}",
             res.steps, t.sub_iterations, res.us_per_cell_iteration, res.residual_drop);

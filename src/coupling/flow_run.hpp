@@ -16,6 +16,7 @@
 #include "flow/solver.hpp"
 #include "flow/time_stepper.hpp"
 #include "grid/generators.hpp"
+#include "parallel/block_distribution.hpp"
 
 namespace freeflight::coupling {
 
@@ -79,11 +80,13 @@ struct FlowResult {
   std::array<double, 5> last_l2{0, 0, 0, 0, 0};
   double residual_drop = 1.0;  // |L2| last / |L2| first (all equations together)
   double wall_seconds = 0.0;
-  flow::PhaseTimes times;
+  flow::PhaseTimes times;  // summed over the ranks
   double output_seconds = 0.0;
   double us_per_cell_iteration = 0.0;
-  std::vector<flow::FlowBlock> blocks;  // the final solution
-  std::filesystem::path checkpoint;     // the last checkpoint written
+  // The final solution: one entry per block; a block another rank owns is left empty (default).
+  std::vector<flow::FlowBlock> blocks;
+  parallel::BlockDistribution distribution;  // which rank owned which block
+  std::filesystem::path checkpoint;          // the last checkpoint written
 };
 
 // The free stream's primitive state (rho = 1, a = 1).
@@ -92,8 +95,9 @@ Vec5 freestream_state(const FlowFreestream& fs);
 // Builds the blocks of `cfg` (grids generated or read, metrics, BCs, motion, uniform free stream).
 std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg);
 
-// Runs the case. Throws RunError on a non-physical state (after writing the last good checkpoint) and
-// InputError on a bad restart file.
+// Runs the case; collective: every rank calls it, and the blocks are shared out over the ranks
+// (parallel/block_distribution.hpp). Throws RunError on a non-physical state (after writing the last good
+// checkpoint) and InputError on a bad restart file, on every rank alike.
 FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx);
 
 // A human-readable summary of the case for `freeflight check`.

@@ -13,6 +13,8 @@
 #include "core/frames.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
 #include "motion/telemetry_frame.hpp"
+#include "parallel/collective_error.hpp"
+#include "parallel/mpi_env.hpp"
 
 namespace freeflight::coupling {
 
@@ -43,6 +45,7 @@ struct BodyRun {
   TelemetryWriter writer;
   std::vector<double> hinge_angles;
   Vec3 release_cg;
+  double mach = 0.0;  // at the last step that computed it (for the progress line between telemetry rows)
 };
 
 class Runner {
@@ -183,7 +186,7 @@ void Runner::sample(BodyRun& b, double t, double* mach_out) {
   const motion::TelemetrySample s = b.telemetry.sample(in);
   if (mach_out) *mach_out = s.mach;
   for (std::size_t j = 0; j < b.hinge_angles.size(); ++j) b.hinge_angles[j] = b.state.components[j].angle;
-  b.writer.write(s, b.hinge_angles);
+  if (parallel::is_root()) b.writer.write(s, b.hinge_angles);
 }
 
 void Runner::checkpoint(long step) const {
@@ -192,7 +195,10 @@ void Runner::checkpoint(long step) const {
   c.dt = m_cfg.dt;
   for (const BodyRun& b : m_bodies)
     c.bodies.push_back({b.cfg->body.name, b.released, b.state, b.ejectors, b.telemetry.last_roll()});
-  write_trajectory_checkpoint(trajectory_checkpoint_file(m_ctx.output_dir), c);
+  // Every rank integrates the same motion; rank 0 alone writes, and a failure to write stops them all.
+  parallel::collectively([&] {
+    if (parallel::is_root()) write_trajectory_checkpoint(trajectory_checkpoint_file(m_ctx.output_dir), c);
+  });
 }
 
 void Runner::restore() {
@@ -224,25 +230,29 @@ TrajectoryResult Runner::run() {
   m_bodies.reserve(m_cfg.bodies.size());
   for (const TrajectoryBody& b : m_cfg.bodies) setup_body(b);
   const bool restart = !m_ctx.restart_from.empty();
-  if (restart) restore();
+  if (restart) parallel::collectively([&] { restore(); });
   const double dt = m_cfg.dt;
 
-  for (BodyRun& b : m_bodies) {
-    std::vector<std::string> hinges;
-    for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
-    const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
-    if (restart) {
-      // A restart into a new directory carries the telemetry written so far along.
-      const std::filesystem::path old = telemetry_file(m_ctx.restart_from.parent_path(), b.cfg->body.name);
-      if (!std::filesystem::exists(file) && std::filesystem::exists(old))
-        std::filesystem::copy_file(old, file);
-      b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges, static_cast<double>(m_step) * dt);
-    } else {
-      b.writer = TelemetryWriter(file, m_cfg.units, hinges);
-      sample(b, 0.0, nullptr);
+  // The telemetry files are rank 0's (every rank samples, so all take the same stop decisions).
+  parallel::collectively([&] {
+    for (BodyRun& b : m_bodies) {
+      std::vector<std::string> hinges;
+      for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
+      const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
+      if (restart) {
+        // A restart into a new directory carries the telemetry written so far along.
+        const std::filesystem::path old = telemetry_file(m_ctx.restart_from.parent_path(), b.cfg->body.name);
+        if (parallel::is_root()) {
+          if (!std::filesystem::exists(file) && std::filesystem::exists(old))
+            std::filesystem::copy_file(old, file);
+          b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges, static_cast<double>(m_step) * dt);
+        }
+      } else {
+        if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges);
+        sample(b, 0.0, nullptr);
+      }
     }
-  }
-
+  });
   const long total = static_cast<long>(std::ceil(m_cfg.end_time / dt - 1e-9));
   TrajectoryResult result;
   while (true) {
@@ -284,7 +294,7 @@ TrajectoryResult Runner::run() {
     double mach = 0.0, altitude = 0.0;
     bool any_released = false;
     for (BodyRun& b : m_bodies) {
-      double m = 0.0;
+      double m = b.mach;
       const bool write = m_step % std::max(1L, m_cfg.telemetry_every) == 0 || m_step >= total;
       if (write) {
         sample(b, t1, &m);
@@ -292,6 +302,7 @@ TrajectoryResult Runner::run() {
         const motion::AeroLoads a = aero(b, b.state.main);
         m = a.mach;
       }
+      b.mach = m;
       if (&b == &m_bodies.front()) {
         mach = m;
         altitude = b.integ->gravity().altitude(b.state.main.position);
@@ -302,6 +313,9 @@ TrajectoryResult Runner::run() {
       if (m_cfg.stop_below_mach >= 0.0 && b.released && m < m_cfg.stop_below_mach)
         result.stop_reason = fmt::format("Mach below {}", m_cfg.stop_below_mach);
     }
+    // A stop between telemetry rows: the last row is still the state the run stopped at.
+    if (!result.stop_reason.empty() && m_step % std::max(1L, m_cfg.telemetry_every) != 0 && m_step < total)
+      for (BodyRun& b : m_bodies) sample(b, t1, nullptr);
     if (m_cfg.checkpoint_every > 0 && m_step % m_cfg.checkpoint_every == 0) checkpoint(m_step);
     ProgressInfo p;
     p.step = m_step;

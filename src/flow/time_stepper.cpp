@@ -19,19 +19,25 @@ class Stopwatch {
   std::chrono::steady_clock::time_point m_t0;
 };
 
-std::array<double, 5> l2_of(const std::vector<FlowBlock>& blocks) {
-  std::array<double, 5> sum{0, 0, 0, 0, 0};
-  std::int64_t cells = 0;
-  for (const FlowBlock& fb : blocks) {  // block order fixed: a deterministic reduction
-    const ResidualSums s = residual_sums(fb);
-    for (int c = 0; c < 5; ++c) sum[c] += s.sum_sq[c];
-    cells += s.cells;
-  }
-  for (int c = 0; c < 5; ++c) sum[c] = cells > 0 ? std::sqrt(sum[c] / double(cells)) : 0.0;
-  return sum;
+std::vector<ResidualSums> sums_of(const std::vector<FlowBlock>& blocks) {
+  std::vector<ResidualSums> sums;
+  sums.reserve(blocks.size());
+  for (const FlowBlock& fb : blocks) sums.push_back(residual_sums(fb));
+  return sums;
 }
 
 }  // namespace
+
+std::array<double, 5> l2_of(const std::vector<ResidualSums>& sums) {
+  std::array<double, 5> l2{0, 0, 0, 0, 0};
+  std::int64_t cells = 0;
+  for (const ResidualSums& s : sums) {  // block order fixed: a deterministic reduction
+    for (int c = 0; c < 5; ++c) l2[c] += s.sum_sq[c];
+    cells += s.cells;
+  }
+  for (int c = 0; c < 5; ++c) l2[c] = cells > 0 ? std::sqrt(l2[c] / double(cells)) : 0.0;
+  return l2;
+}
 
 StepControls controls_at(const StepControls& base, const std::vector<ScheduleEntry>& schedule, long step) {
   StepControls c = base;
@@ -53,7 +59,7 @@ std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, const Nu
     apply_boundaries(fb, freestream, num.flux.gamma);
     compute_residual(fb, num);
   }
-  return l2_of(blocks);
+  return l2_of(sums_of(blocks));
 }
 
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, Integrator integ,
@@ -89,7 +95,10 @@ StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, In
         compute_rhs(fb, tc, unsteady || m > 0);
       }
     }
-    if (m == 0) out.l2 = l2_of(blocks);
+    if (m == 0) {
+      out.block_sums = sums_of(blocks);
+      out.l2 = l2_of(out.block_sums);
+    }
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       FlowBlock& fb = blocks[b];
       {

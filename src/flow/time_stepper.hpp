@@ -39,7 +39,8 @@ struct PhaseTimes {
 
 struct StepOutcome {
   std::array<double, 5> l2{0, 0, 0, 0,
-                           0};  // L2 over all cells of R/V per equation, at the first sub-iteration
+                           0};           // L2 over all cells of R/V per equation, at the first sub-iteration
+  std::vector<ResidualSums> block_sums;  // per block, the sums behind l2 (for reductions over ranks)
   bool failed = false;
   int block = 0;
   BadCell bad;
@@ -57,6 +58,9 @@ struct StepState {
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, Integrator integ,
                          const StepControls& ctl, const Vec5& freestream, StepState& state,
                          PhaseTimes& times);
+
+// The L2 norm per equation of R/V over all cells of these blocks' sums, added in the order given.
+std::array<double, 5> l2_of(const std::vector<ResidualSums>& sums);
 
 // Ghost-filled primitives and the residual of the current Q, with no update (output, first norms, tests).
 std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, const Numerics& num,

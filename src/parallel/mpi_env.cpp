@@ -2,7 +2,10 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 
 #include "core/log.hpp"
 
@@ -95,16 +98,58 @@ bool any(bool local) {
   return g != 0;
 }
 
-void broadcast(std::span<double> values) {
-  if (initialized()) MPI_Bcast(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+void min(std::span<double> values) {
+  if (!initialized() || size() == 1 || values.empty()) return;
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MIN,
+                MPI_COMM_WORLD);
 }
 
-void broadcast(std::vector<char>& bytes) {
+void merge_disjoint(std::span<double> values) {
+  if (!initialized() || size() == 1 || values.empty()) return;
+  // A bitwise OR of the 64-bit patterns: every other rank contributes all-zero bits, so the owner's
+  // bits arrive unchanged (even -0.0 and NaN payloads, which a sum would not keep).
+  static_assert(sizeof(double) == sizeof(std::uint64_t));
+  std::vector<std::uint64_t> bits(values.size());
+  std::memcpy(bits.data(), values.data(), values.size() * sizeof(double));
+  MPI_Allreduce(MPI_IN_PLACE, bits.data(), static_cast<int>(bits.size()), MPI_UINT64_T, MPI_BOR,
+                MPI_COMM_WORLD);
+  std::memcpy(values.data(), bits.data(), values.size() * sizeof(double));
+}
+
+namespace {
+
+// MPI counts are int: larger arrays go in pieces of this many elements.
+constexpr std::size_t chunk = std::size_t(1) << 28;
+
+}  // namespace
+
+void broadcast(std::span<double> values, int root) {
+  if (!initialized()) return;
+  for (std::size_t o = 0; o < values.size(); o += chunk)
+    MPI_Bcast(values.data() + o, static_cast<int>(std::min(chunk, values.size() - o)), MPI_DOUBLE, root,
+              MPI_COMM_WORLD);
+}
+
+void broadcast(std::vector<char>& bytes, int root) {
   if (!initialized()) return;
   unsigned long long n = bytes.size();
-  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, root, MPI_COMM_WORLD);
   bytes.resize(n);
-  MPI_Bcast(bytes.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  for (std::size_t o = 0; o < n; o += chunk)
+    MPI_Bcast(bytes.data() + o, static_cast<int>(std::min<std::size_t>(chunk, n - o)), MPI_CHAR, root,
+              MPI_COMM_WORLD);
+}
+
+void send(std::span<const double> values, int to, int tag) {
+  for (std::size_t o = 0; o < values.size(); o += chunk)
+    MPI_Send(values.data() + o, static_cast<int>(std::min(chunk, values.size() - o)), MPI_DOUBLE, to, tag,
+             MPI_COMM_WORLD);
+}
+
+void receive(std::span<double> values, int from, int tag) {
+  for (std::size_t o = 0; o < values.size(); o += chunk)
+    MPI_Recv(values.data() + o, static_cast<int>(std::min(chunk, values.size() - o)), MPI_DOUBLE, from, tag,
+             MPI_COMM_WORLD, MPI_STATUS_IGNORE);
 }
 
 }  // namespace freeflight::parallel

@@ -31,8 +31,17 @@ void sum(std::span<double> values);
 double max(double local);
 double min(double local);
 bool any(bool local);
-// Broadcast from rank 0.
-void broadcast(std::span<double> values);
-void broadcast(std::vector<char>& bytes);
+// Element-wise minimum over ranks, the same on every rank (exact: no rounding).
+void min(std::span<double> values);
+// Every rank ends with every entry, bit for bit, when each entry is set on exactly one rank and is +0.0
+// on all the others. For small per-block tables (residual sums, probe samples), not for fields.
+void merge_disjoint(std::span<double> values);
+// Broadcast from `root`.
+void broadcast(std::span<double> values, int root = 0);
+void broadcast(std::vector<char>& bytes, int root = 0);
+// Blocking point-to-point transfer of a known number of doubles (block data to rank 0 for output;
+// later halo exchange). Messages between two ranks with the same tag arrive in the order sent.
+void send(std::span<const double> values, int to, int tag);
+void receive(std::span<double> values, int from, int tag);
 
 }  // namespace freeflight::parallel

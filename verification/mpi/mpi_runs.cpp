@@ -1,0 +1,252 @@
+// Flow and trajectory runs under MPI (DESIGN.md "Parallelism"): run_mpi_comparison.cmake runs this on 1
+// rank, then on 2, then on 1 again, and compares what the runs wrote byte for byte. The tests here check
+// what each run must do by itself: finish, or fail on every rank with one and the same message.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "coupling/flow_run.hpp"
+#include "coupling/trajectory_run.hpp"
+#include "parallel/collective_error.hpp"
+#include "parallel/mpi_env.hpp"
+
+namespace freeflight::coupling {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path out_root() {
+  const char* env = std::getenv("FF_MPI_OUT");
+  return env ? fs::path(env) : fs::temp_directory_path() / "ff_verify_mpi";
+}
+
+std::string tag(int ranks) { return "np" + std::to_string(ranks); }
+
+// A fresh folder for this rank count, made by rank 0 while the others wait.
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = out_root() / (name + "_" + tag(parallel::size()));
+  if (parallel::is_root()) {
+    fs::remove_all(d);
+    fs::create_directories(d);
+  }
+  parallel::barrier();
+  return d;
+}
+
+// A run's message with its folder (which names the rank count) left out, to compare across rank counts.
+void write_message(const fs::path& dir, std::string text) {
+  const std::string d = dir.string();
+  for (std::size_t at; (at = text.find(d)) != std::string::npos;) text.replace(at, d.size(), "<dir>");
+  if (parallel::is_root()) std::ofstream(dir / "message.txt") << text << '\n';
+}
+
+using flow::BcKind;
+using flow::Side;
+
+// Three blocks of equal size, dealt round-robin (rank 0 owns blocks 1 and 3 on 2 ranks, so a rank-order
+// sum of the residual would differ from the block-order one in the last bits): a translating 15 degree
+// ramp in a Mach 1.5 stream and, downstream, a rotating and a fixed box whose floors are walls the
+// stream (at 6 degrees incidence) runs into. BDF2 with two Newton sub-iterations.
+FlowConfig three_blocks() {
+  FlowConfig cfg;
+  cfg.title = "two blocks";
+  cfg.freestream.mach = 1.5;
+  cfg.freestream.alpha = 0.1;
+  FlowBlockConfig ramp;
+  ramp.source = BlockSource::ramp;
+  ramp.ramp.cells = {24, 10, 2};
+  ramp.ramp.height = 1.5;
+  ramp.ramp.span = 0.1;
+  const IndexBox all{{0, 0, 0}, {24, 10, 2}};
+  ramp.boundaries = {{BcKind::farfield, Side::imin, all},     {BcKind::extrapolation, Side::imax, all},
+                     {BcKind::tangent_wall, Side::jmin, all}, {BcKind::farfield, Side::jmax, all},
+                     {BcKind::symmetry, Side::kmin, all},     {BcKind::symmetry, Side::kmax, all}};
+  ramp.motion.velocity = {-0.5, 0.0, 0.0};
+  FlowBlockConfig box;
+  box.source = BlockSource::box;
+  box.box.lo = {2.5, 0.0, 0.0};
+  box.box.hi = {3.5, 1.0, 0.1};
+  box.box.cells = {24, 10, 2};
+  box.box.name = "box";
+  box.boundaries = {{BcKind::farfield, Side::imin, all},     {BcKind::farfield, Side::imax, all},
+                    {BcKind::tangent_wall, Side::jmin, all}, {BcKind::farfield, Side::jmax, all},
+                    {BcKind::symmetry, Side::kmin, all},     {BcKind::symmetry, Side::kmax, all}};
+  box.motion.omega = {0.0, 0.0, 0.05};
+  box.motion.point = {3.0, 0.5, 0.05};
+  FlowBlockConfig still = box;  // a third, fixed box: on 2 ranks rank 0 owns blocks 1 and 3
+  still.box.lo = {4.0, 0.0, 0.0};
+  still.box.hi = {5.0, 1.0, 0.1};
+  still.box.name = "still";
+  still.motion = {};
+  cfg.blocks = {ramp, box, still};
+  cfg.time.integrator = flow::Integrator::bdf2;
+  cfg.time.controls.dt = 0.05;
+  cfg.time.controls.newton = 2;
+  cfg.time.controls.inner = 3;
+  cfg.time.steps = 12;
+  cfg.output.every = 6;
+  cfg.output.checkpoint_every = 4;
+  // Through the ramp block, the gaps between the blocks (not found) and both boxes.
+  cfg.output.probes.push_back({"line", {-0.4, 0.6, 0.05}, {4.9, 0.6, 0.05}, 27});
+  return cfg;
+}
+
+TEST(MpiFlow, ThreeBlocksRunToTheEnd) {
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("flow");
+  const FlowResult r = run_flow(three_blocks(), ctx);
+  EXPECT_EQ(r.steps, 12);
+  ASSERT_EQ(r.distribution.blocks(), 3u);
+  if (parallel::size() == 2) {
+    EXPECT_EQ(r.distribution.owner, (std::vector<int>{0, 1, 0}));
+  }
+  // Both blocks carry a real residual (neither is a trivially uniform flow).
+  EXPECT_GT(r.first_l2[0], 1e-6);
+}
+
+TEST(MpiFlow, FirstHalfForARestart) {
+  FlowConfig cfg = three_blocks();
+  cfg.time.steps = 5;
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("half");
+  EXPECT_EQ(run_flow(cfg, ctx).steps, 5);
+}
+
+// Continues the other rank count's 5-step checkpoint to step 12: the result must be the straight run's.
+TEST(MpiFlowRestart, ContinuesTheOtherRankCountsCheckpoint) {
+  const int other = parallel::size() == 1 ? 2 : 1;
+  const fs::path from = out_root() / ("half_" + tag(other)) / "flow.checkpoint";
+  ASSERT_TRUE(fs::exists(from)) << from << ": run the other rank count first";
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("restart");
+  ctx.restart_from = from;
+  EXPECT_EQ(run_flow(three_blocks(), ctx).steps, 12);
+}
+
+// A Mach 6 stream, a uniform block 1 and a steep ramp block 2 driven to a negative pressure by a huge
+// step: every rank must stop with the message of block 2 (owned by rank 1 on 2 ranks).
+TEST(MpiFlow, ABadCellInOneRanksBlockStopsEveryRankWithOneMessage) {
+  FlowConfig cfg;
+  cfg.freestream.mach = 6.0;
+  FlowBlockConfig box;
+  box.source = BlockSource::box;
+  box.box.cells = {24, 10, 2};
+  box.box.hi = {1.0, 1.0, 0.1};
+  const IndexBox all{{0, 0, 0}, {24, 10, 2}};
+  for (Side s : {Side::imin, Side::imax, Side::jmin, Side::jmax})
+    box.boundaries.push_back({BcKind::farfield, s, all});
+  box.boundaries.push_back({BcKind::symmetry, Side::kmin, all});
+  box.boundaries.push_back({BcKind::symmetry, Side::kmax, all});
+  FlowBlockConfig ramp;
+  ramp.source = BlockSource::ramp;
+  ramp.ramp.cells = {24, 10, 2};
+  ramp.ramp.height = 1.5;
+  ramp.ramp.span = 0.1;
+  ramp.ramp.angle = 0.5;
+  ramp.boundaries = {{BcKind::farfield, Side::imin, all},     {BcKind::extrapolation, Side::imax, all},
+                     {BcKind::tangent_wall, Side::jmin, all}, {BcKind::farfield, Side::jmax, all},
+                     {BcKind::symmetry, Side::kmin, all},     {BcKind::symmetry, Side::kmax, all}};
+  ramp.motion.velocity = {-6.0, 0.0, 0.0};
+  cfg.blocks = {box, ramp};
+  cfg.time.controls.cfl = 1e4;
+  cfg.time.controls.inner = 1;
+  cfg.time.steps = 12;
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("fail");
+  try {
+    run_flow(cfg, ctx);
+    FAIL() << "the run did not fail";
+  } catch (const RunError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("block 2"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cell ("), std::string::npos) << msg;
+    write_message(ctx.output_dir, msg);
+  }
+  EXPECT_TRUE(fs::exists(ctx.output_dir / "flow.checkpoint"));
+}
+
+TEST(MpiFlow, AFileOnlyRankZeroWritesFailsOnEveryRank) {
+  RunContext ctx;
+  ctx.output_dir = out_root() / "no_such_folder";  // residuals.csv cannot be made
+  EXPECT_THROW(run_flow(three_blocks(), ctx), RunError);
+}
+
+// A store on aerodynamic tables, released with an ejector: every rank integrates it, rank 0 writes.
+TrajectoryConfig store_drop() {
+  TrajectoryConfig c;
+  TrajectoryBody b;
+  b.body.name = "store";
+  b.body.main = {500.0, motion::inertia_tensor(20.0, 300.0, 310.0, 0.0, 0.0, 0.0)};
+  b.body.cg = {1.2, 0.0, 0.0};
+  b.release_time = 0.02;
+  b.loads = LoadSource::aero_table;
+  motion::AeroTable& t = b.aero_table;
+  t.mach = {0.3, 1.2};
+  t.alpha_total = {0.0, 0.6};
+  for (double m : t.mach)
+    for (double a : t.alpha_total)
+      t.coefficients.push_back({0.25 + 0.05 * m, 3.0 * a, 0.0, 0.0, -1.5 * a, 0.0});
+  t.damping_mach = {0.3, 1.2};
+  t.damping = {{-4.0, -40.0, -40.0}, {-3.0, -30.0, -30.0}};
+  b.aero_reference = {0.15, 0.4, {1.1, 0.0, 0.0}};
+  motion::Ejector e;
+  e.name = "piston";
+  e.point = {1.0, 0.15, 0.0};
+  e.direction = {0.0, -1.0, 0.0};
+  e.table = motion::EjectorTable::force_vs_time;
+  e.abscissa = {0.0, 0.05};
+  e.force = {30000.0, 30000.0};
+  e.end_time = 0.05;
+  b.ejectors = {e};
+  c.bodies = {b};
+  c.atmosphere = {motion::AtmosphereModel::us1976, 3000.0};
+  c.air_velocity = free_stream_velocity(250.0, 0.03, 0.0);
+  c.dt = 1e-3;
+  c.end_time = 0.4;
+  c.checkpoint_every = 100;
+  return c;
+}
+
+TEST(MpiTrajectory, StoreDropRunsToTheEnd) {
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("trajectory");
+  const TrajectoryResult r = run_trajectory(store_drop(), ctx);
+  EXPECT_EQ(r.steps, 400);
+  // Only rank 0 wrote, and it wrote every row (header, t = 0 and 400 steps).
+  if (parallel::is_root()) {
+    std::ifstream f(telemetry_file(ctx.output_dir, "store"));
+    long lines = 0;
+    for (std::string l; std::getline(f, l);) ++lines;
+    EXPECT_EQ(lines, 402);
+  }
+}
+
+TEST(MpiTrajectory, NonFiniteMotionStopsEveryRankWithOneMessage) {
+  TrajectoryConfig c = store_drop();
+  c.bodies[0].ejectors[0].force = {1e306, 1e306};  // overflows the rates within a step
+  c.bodies[0].loads = LoadSource::none;            // in vacuum: no atmosphere to leave first
+  c.atmosphere.model = motion::AtmosphereModel::constant;
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("trajectory_fail");
+  try {
+    run_trajectory(c, ctx);
+    FAIL() << "no RunError";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("no longer finite"), std::string::npos) << e.what();
+    write_message(ctx.output_dir, e.what());
+  }
+  EXPECT_TRUE(fs::exists(trajectory_checkpoint_file(ctx.output_dir)));
+}
+
+TEST(MpiTrajectory, AFileOnlyRankZeroWritesFailsOnEveryRank) {
+  RunContext ctx;
+  ctx.output_dir = out_root() / "no_such_folder";  // the telemetry file cannot be made
+  EXPECT_THROW(run_trajectory(store_drop(), ctx), RunError);
+}
+
+}  // namespace
+}  // namespace freeflight::coupling
