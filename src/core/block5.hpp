@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace freeflight {
 
@@ -131,6 +133,42 @@ constexpr Vec5 lu_solve(const Block5Lu& f, const Vec5& b) {
     x[i] = s / f.lu.a[i][i];
   }
   return x;
+}
+
+// The inverse by Gauss-Jordan elimination with partial pivoting on [A | I]; a singular block gives NaN
+// entries. The implicit sweeps apply inverted diagonal blocks as matrix-vector products (five independent
+// dot products, ~8 ns) instead of LU substitutions (~70 ns, a division per row) on the Gauss-Seidel
+// recurrence from cell to cell; inverting costs ~35 ns more than factoring, once per sub-iteration.
+inline Block5 inverse(const Block5& a) {
+  double m[5][10];
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) {
+      m[r][c] = a.a[r][c];
+      m[r][5 + c] = r == c ? 1.0 : 0.0;
+    }
+  Block5 inv;
+  for (int k = 0; k < 5; ++k) {
+    int p = k;
+    for (int r = k + 1; r < 5; ++r)
+      if (std::abs(m[r][k]) > std::abs(m[p][k])) p = r;
+    if (m[p][k] == 0.0) {
+      for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 5; ++c) inv.a[r][c] = std::numeric_limits<double>::quiet_NaN();
+      return inv;
+    }
+    if (p != k)
+      for (int c = 0; c < 10; ++c) std::swap(m[k][c], m[p][c]);
+    const double rp = 1.0 / m[k][k];
+    for (int c = 0; c < 10; ++c) m[k][c] *= rp;
+    for (int r = 0; r < 5; ++r) {
+      if (r == k) continue;
+      const double l = m[r][k];
+      for (int c = 0; c < 10; ++c) m[r][c] -= l * m[k][c];
+    }
+  }
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) inv.a[r][c] = m[r][5 + c];
+  return inv;
 }
 
 }  // namespace freeflight

@@ -13,8 +13,8 @@ void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
     const ArrayLayout fl = grid::face_layout(n, d);
     fb.gflux[d] = GhostedArray<double>(fl.n, g, 1, 0.0);
     fb.face_flux[d] = GhostedArray<double>(fl.n, g, 5, 0.0);
-    fb.jac_plus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5{});
-    fb.jac_minus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5{});
+    fb.jac_plus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5f{});
+    fb.jac_minus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5f{});
   }
   fb.grid_velocity = GhostedArray<double>(n, g, 3, 0.0);
   const Vec5 q0 = to_conserved(w_init, gamma);
@@ -30,7 +30,7 @@ void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
   fb.rhs = GhostedArray<double>(n, g, 5, 0.0);
   fb.dq = GhostedArray<double>(n, g, 5, 0.0);
   fb.dt = GhostedArray<double>(n, g, 1, 1.0);
-  fb.diag.assign(static_cast<std::size_t>(fb.q.layout().stride_comp()), Block5Lu{});
+  fb.diag.assign(static_cast<std::size_t>(fb.q.layout().stride_comp()), Block5f{});
   update_grid_motion(fb.motion, 0.0, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/block5.hpp"
 #include "core/ghosted_array.hpp"
+#include "flow/block5f.hpp"
 #include "flow/boundary.hpp"
 #include "flow/grid_motion.hpp"
 #include "grid/metrics.hpp"
@@ -34,9 +35,9 @@ struct FlowBlock {
   GhostedArray<double> dq;                        // Newton update, 5 comps; ghosts stay zero
   GhostedArray<double> dt;                        // local (or global) time step, 1 comp
   std::array<GhostedArray<double>, 3> face_flux;  // numerical fluxes, 5 comps, face layouts
-  std::array<std::vector<Block5>, 3> jac_plus;    // A+(W_L) per face
-  std::array<std::vector<Block5>, 3> jac_minus;   // A-(W_R) per face
-  std::vector<Block5Lu> diag;                     // factored diagonal blocks per cell
+  std::array<std::vector<Block5f>, 3> jac_plus;   // A+(W_L) per face (single precision: block5f.hpp)
+  std::array<std::vector<Block5f>, 3> jac_minus;  // A-(W_R) per face
+  std::vector<Block5f> diag;                      // inverses of the diagonal blocks per cell
 
   std::array<int, 3> cells() const { return grid.cells(); }
 };

@@ -170,8 +170,8 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
         for (int i = 0; i < ni; ++i) {
           const Face f{get3(s, i, j, k), g(i, j, k)};
           const std::int64_t o = fl.offset(i, j, k);
-          fb.jac_plus[d][o] = sw_jacobian(get5(fb.w, i - e[0], j - e[1], k - e[2]), f, gamma, +1);
-          fb.jac_minus[d][o] = sw_jacobian(get5(fb.w, i, j, k), f, gamma, -1);
+          fb.jac_plus[d][o] = to_single(sw_jacobian(get5(fb.w, i - e[0], j - e[1], k - e[2]), f, gamma, +1));
+          fb.jac_minus[d][o] = to_single(sw_jacobian(get5(fb.w, i, j, k), f, gamma, -1));
         }
   }
   const ArrayLayout& cl = fb.q.layout();
@@ -183,10 +183,10 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
         for (int d = 0; d < 3; ++d) {
           const auto e = unit(d);
           const ArrayLayout& fl = fb.face_flux[d].layout();
-          dgl = dgl + fb.jac_plus[d][fl.offset(i + e[0], j + e[1], k + e[2])] -
-                fb.jac_minus[d][fl.offset(i, j, k)];
+          dgl = dgl + to_double(fb.jac_plus[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -
+                to_double(fb.jac_minus[d][fl.offset(i, j, k)]);
         }
-        fb.diag[cl.offset(i, j, k)] = lu_factor(dgl);
+        fb.diag[cl.offset(i, j, k)] = to_single(inverse(dgl));
       }
 }
 
@@ -199,11 +199,11 @@ inline double relax_cell(FlowBlock& fb, int i, int j, int k) {
     const auto e = unit(d);
     const ArrayLayout& fl = fb.face_flux[d].layout();
     // Ghost dQ are zero: boundary neighbours drop out without a branch.
-    r = r + fb.jac_plus[d][fl.offset(i, j, k)] * get5(fb.dq, i - e[0], j - e[1], k - e[2]);
-    r = r -
-        fb.jac_minus[d][fl.offset(i + e[0], j + e[1], k + e[2])] * get5(fb.dq, i + e[0], j + e[1], k + e[2]);
+    r = r + mul(fb.jac_plus[d][fl.offset(i, j, k)], get5(fb.dq, i - e[0], j - e[1], k - e[2]));
+    r = r - mul(fb.jac_minus[d][fl.offset(i + e[0], j + e[1], k + e[2])],
+                get5(fb.dq, i + e[0], j + e[1], k + e[2]));
   }
-  const Vec5 x = lu_solve(fb.diag[fb.q.layout().offset(i, j, k)], r);
+  const Vec5 x = mul(fb.diag[fb.q.layout().offset(i, j, k)], r);
   double ch = 0.0;
   for (int c = 0; c < 5; ++c) {
     const double dlt = x[c] - fb.dq(i, j, k, c);

@@ -6,7 +6,8 @@
 //   (c0 V / dt + dR/dQ) dQ = -G,   G = V / dt (c0 Q^m - c1 Q^n + c2 Q^{n-1}) + R(Q^m),
 // backward Euler c = (1, 1, 0), BDF2 c = (3/2, 2, 1/2); steady runs are backward Euler with a local dt
 // per cell from a CFL number. dR/dQ is the first-order Steger-Warming operator: the 7-point stencil of
-// 5x5 blocks A+(W_L), A-(W_R) per face, boundary neighbours (ghosts) held fixed (explicit conditions).
+// 5x5 blocks A+(W_L), A-(W_R) per face (stored in single precision: block5f.hpp), boundary neighbours
+// (ghosts) held fixed (explicit conditions).
 //
 // Threads: residual, Jacobians and diagonal assembly are OpenMP loops over k-planes in which every value
 // is computed by the same operations whatever the thread count; the sweeps run in one fixed lexicographic
@@ -44,7 +45,7 @@ void compute_residual(FlowBlock& fb, const Numerics& num);
 void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global);
 // rhs = -G for the current coefficients; returns nothing. Needs res and dt.
 void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady);
-// Face Jacobians A+-, then the factored diagonal blocks c0 V/dt I + sum A+ - sum A-.
+// Face Jacobians A+-, then the inverses of the diagonal blocks c0 V/dt I + sum A+ - sum A-.
 void assemble_implicit(FlowBlock& fb, double gamma, double c0);
 
 struct SweepResult {

@@ -34,6 +34,19 @@ TEST(Block5, LuSolveInvertsAFluxJacobianLikeBlock) {
 TEST(Block5, SingularBlockIsFlagged) {
   Block5 a;  // all zeros
   EXPECT_TRUE(lu_factor(a).singular);
+  EXPECT_TRUE(std::isnan(inverse(a)(0, 0)));
+}
+
+TEST(Block5, InverseNeedsPivotingAndAgreesWithLu) {
+  // The pivoting system above: A A^-1 = I to round-off (condition ~10), and A^-1 b = the LU solution.
+  const Block5 a{{{0, 2, 1, 0, 3}, {4, 1, 0, 2, 1}, {1, 0, 5, 1, 0}, {2, 3, 1, 6, 1}, {1, 1, 2, 0, 7}}};
+  const Block5 inv = inverse(a);
+  const Block5 id = a * inv;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) EXPECT_NEAR(id(i, j), i == j ? 1.0 : 0.0, 1e-14);
+  const Vec5 b{1, -2, 3, -4, 5};
+  const Vec5 x = inv * b, y = lu_solve(lu_factor(a), b);
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(x[i], y[i], 1e-13);
 }
 
 TEST(GhostedArray, IsContiguousInIWithGhosts) {

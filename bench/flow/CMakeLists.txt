@@ -1,0 +1,5 @@
+# One Newton sub-iteration of the flow solver on a 64^3-cell block, Roe and Steger-Warming, 1 and 2
+# OpenMP threads: microseconds per cell per sub-iteration.
+add_executable(bench_flow bench_flow.cpp)
+target_link_libraries(bench_flow PRIVATE freeflight::flow freeflight::grid benchmark::benchmark
+                                         OpenMP::OpenMP_CXX)

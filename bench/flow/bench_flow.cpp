@@ -1,0 +1,190 @@
+// Cost of one Newton sub-iteration of the implicit flow solver on a 64^3-cell block (issue 3,
+// "Performance"): primitives and boundary conditions, residual (MUSCL + Roe or Steger-Warming), the
+// right-hand side of BDF2, the Steger-Warming Jacobians and inverted diagonal blocks, one symmetric
+// Gauss-Seidel sweep and the update - the phases advance_step (src/flow/time_stepper.cpp) runs per
+// sub-iteration. Reported as "us_per_cell": microseconds per cell per sub-iteration (wall clock), at 1
+// and 2 OpenMP threads; the sweep is sequential by design (solver.hpp), so it does not speed up. The
+// "phase" benchmarks time the parts alone on one thread. Repetitions (--benchmark_repetitions=N) add a
+// "min" row, the figure least disturbed by other work on a shared machine.
+//
+// The grid is the wavy box (non-orthogonal, non-planar faces: general metrics) with far field all
+// round, and the state a smooth, O(10 %) perturbation of a Mach 0.8 stream, so the limiter, both flux
+// schemes and the far-field branches see ordinary data rather than a uniform field.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <vector>
+
+#include "flow/flow_block.hpp"
+#include "flow/gas.hpp"
+#include "flow/solver.hpp"
+#include "grid/generators.hpp"
+
+namespace freeflight {
+namespace {
+
+constexpr int cells_per_side = 64;
+constexpr double gam = 1.4;
+
+double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Times the benchmark loop itself: wall clock and the process's CPU time (all threads), per cell and
+// iteration, in microseconds. On a shared machine the wall figure includes waiting for a core; at one
+// thread the CPU figure is what an idle core would take.
+class PerCellTimer {
+ public:
+  PerCellTimer() : m_wall0(std::chrono::steady_clock::now()), m_cpu0(process_cpu_seconds()) {}
+  void report(benchmark::State& state, double cells) const {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_wall0).count();
+    const double cpu = process_cpu_seconds() - m_cpu0;
+    const double per = 1e6 / (cells * double(state.iterations()));
+    state.counters["us_per_cell"] = wall * per;
+    state.counters["cpu_us_per_cell"] = cpu * per;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point m_wall0;
+  double m_cpu0;
+};
+
+flow::FlowBlock make_block(const Vec5& w_inf, int n = cells_per_side) {
+  grid::WavyBoxParams p;
+  p.cells = {n, n, n};
+  p.lo = {-1.0, -1.0, -1.0};
+  p.hi = {1.0, 1.0, 1.0};
+  flow::FlowBlock fb;
+  fb.grid = grid::make_wavy_box(p);
+  for (int s = 0; s < 6; ++s)
+    fb.boundaries.push_back({flow::BcKind::farfield, static_cast<flow::Side>(s), fb.grid.cell_box()});
+  flow::initialise_block(fb, w_inf, gam);
+  for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
+    const Vec3 x = fb.metrics.centroid(i, j, k);
+    const double bump = 0.1 * std::sin(3.0 * x.x) * std::cos(2.0 * x.y) * std::cos(2.5 * x.z);
+    Vec5 w = w_inf;
+    w[flow::p_rho] *= 1.0 + bump;
+    w[flow::p_u] += 0.5 * bump;
+    w[flow::p_v] -= 0.3 * bump;
+    w[flow::p_p] *= 1.0 + 1.4 * bump;
+    flow::put5(fb.q, i, j, k, flow::to_conserved(w, gam));
+  });
+  fb.q_n = fb.q;
+  fb.q_nm1 = fb.q;
+  return fb;
+}
+
+void newton_sub_iteration(benchmark::State& state) {
+  const flow::Scheme scheme = state.range(0) == 0 ? flow::Scheme::roe : flow::Scheme::steger_warming;
+  const int threads = int(state.range(1));
+  const int saved_threads = omp_get_max_threads();
+  omp_set_num_threads(threads);
+
+  const Vec5 w_inf = flow::freestream_primitive(0.8, 0.05, 0.03, gam);
+  flow::FlowBlock fb = make_block(w_inf);
+  flow::Numerics num;
+  num.scheme = scheme;
+  num.flux.gamma = gam;
+  const flow::TimeCoefficients tc = flow::time_coefficients(flow::Integrator::bdf2, true);
+  const double dt = 0.02;  // acoustic CFL ~1 on these cells: an ordinary unsteady step
+
+  const PerCellTimer timer;
+  for (auto _ : state) {
+    flow::compute_primitives(fb, gam);
+    flow::apply_boundaries(fb, w_inf, gam);
+    flow::compute_residual(fb, num);
+    flow::compute_time_steps(fb, gam, 0.0, dt);
+    flow::compute_rhs(fb, tc, true);
+    flow::assemble_implicit(fb, gam, tc.c0);
+    benchmark::DoNotOptimize(flow::sgs_solve(fb, 1, 0.0));
+    benchmark::DoNotOptimize(flow::apply_update(fb, gam));
+    benchmark::ClobberMemory();
+  }
+  timer.report(state, double(fb.grid.cell_count()));
+  state.SetLabel(scheme == flow::Scheme::roe ? "roe" : "steger_warming");
+  omp_set_num_threads(saved_threads);
+}
+
+// The phases one at a time, on one thread (where the time goes; the state is not updated).
+enum Phase : int { bcs = 0, residual = 1, jacobians = 2, sweep = 3 };
+
+void phase(benchmark::State& state) {
+  const Phase ph = static_cast<Phase>(state.range(0));
+  const flow::Scheme scheme = state.range(1) == 0 ? flow::Scheme::roe : flow::Scheme::steger_warming;
+  const int saved_threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const Vec5 w_inf = flow::freestream_primitive(0.8, 0.05, 0.03, gam);
+  flow::FlowBlock fb = make_block(w_inf, int(state.range(2)));
+  flow::Numerics num;
+  num.scheme = scheme;
+  const flow::TimeCoefficients tc = flow::time_coefficients(flow::Integrator::bdf2, true);
+  flow::compute_primitives(fb, gam);
+  flow::apply_boundaries(fb, w_inf, gam);
+  flow::compute_residual(fb, num);
+  flow::compute_time_steps(fb, gam, 0.0, 0.02);
+  flow::compute_rhs(fb, tc, true);
+  flow::assemble_implicit(fb, gam, tc.c0);
+  const PerCellTimer timer;
+  for (auto _ : state) {
+    switch (ph) {
+      case bcs:
+        flow::compute_primitives(fb, gam);
+        flow::apply_boundaries(fb, w_inf, gam);
+        break;
+      case residual:
+        flow::compute_residual(fb, num);
+        flow::compute_time_steps(fb, gam, 0.0, 0.02);
+        flow::compute_rhs(fb, tc, true);
+        break;
+      case jacobians:
+        flow::assemble_implicit(fb, gam, tc.c0);
+        break;
+      case sweep:
+        benchmark::DoNotOptimize(flow::sgs_solve(fb, 1, 0.0));
+        break;
+    }
+    benchmark::ClobberMemory();
+  }
+  timer.report(state, double(fb.grid.cell_count()));
+  static const char* names[] = {"primitives+bcs", "residual+rhs", "jacobians+diagonal", "sgs sweep"};
+  state.SetLabel(names[ph]);
+  omp_set_num_threads(saved_threads);
+}
+
+BENCHMARK(phase)
+    ->ArgNames({"phase", "scheme", "n"})
+    ->Args({bcs, 0, 64})
+    ->Args({residual, 0, 64})
+    ->Args({residual, 1, 64})
+    ->Args({jacobians, 0, 64})
+    ->Args({sweep, 0, 64})
+    ->Args({residual, 0, 12})
+    ->Args({jacobians, 0, 12})
+    ->Args({sweep, 0, 12})
+    ->ComputeStatistics("min", min_of)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK(newton_sub_iteration)
+    ->ArgNames({"scheme", "threads"})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0)
+    ->ComputeStatistics("min", min_of);
+
+}  // namespace
+}  // namespace freeflight
+
+BENCHMARK_MAIN();

@@ -1,0 +1,11 @@
+# Free-stream preservation on a wavy grid, static, translating and rotating about an oblique axis: three
+# decks run through deck::load_case and coupling::run_flow.
+add_executable(verify_freestream free_stream_decks.cpp)
+target_link_libraries(verify_freestream PRIVATE freeflight::case freeflight::coupling GTest::gtest
+                                                GTest::gtest_main)
+target_compile_definitions(verify_freestream PRIVATE FREEFLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME verification.freestream.static COMMAND verify_freestream --gtest_filter=*StaticWavyGrid)
+add_test(NAME verification.freestream.translating COMMAND verify_freestream --gtest_filter=*TranslatingWavyGrid)
+add_test(NAME verification.freestream.rotating COMMAND verify_freestream --gtest_filter=*RotatingAboutAnObliqueAxis)
+set_tests_properties(verification.freestream.static verification.freestream.translating
+                     verification.freestream.rotating PROPERTIES LABELS verification)

@@ -1,0 +1,104 @@
+// Free-stream preservation as decks (issue 3, verification): static.toml, translating.toml and
+// rotating.toml in this folder are loaded with deck::load_case, run with coupling::run_flow, and after
+// their 50 BDF2 steps every conserved variable of every cell must equal the free stream's to 1e-12,
+// relative to the free stream's scales (rho_inf for mass, rho_inf a_inf for momentum, E_inf for energy).
+//
+// Why 1e-12: a preserved stream is disturbed only by round-off in the sum of six O(1) face fluxes per
+// cell (~1e-16 each), which the implicit steps carry and accumulate; after 50 steps it is 1.2e-15.
+// A grid flux that does not close over a cell (a GCL error) disturbs the stream in proportion: spoiling
+// the grid flux of a single face of translating.toml by 1e-6 of itself (a scratch experiment) leaves a
+// deviation of 1.3e-7 after one step and 2.2e-7 after 50, five orders above the bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "case/case.hpp"
+#include "coupling/flow_run.hpp"
+#include "flow/gas.hpp"
+
+namespace freeflight {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  double deviation = 0.0;    // largest relative deviation from the free stream, all cells and equations
+  double grid_flux = 0.0;    // largest |x_t . S| of any face at the end: shows the motion was applied
+  double vertex_move = 0.0;  // largest vertex displacement from t = 0
+  long steps = 0;
+};
+
+Outcome run_deck(const std::string& name) {
+  const deck::Case c = deck::load_case(fs::path(FREEFLIGHT_SOURCE_DIR) / "verification/freestream" / name);
+  EXPECT_TRUE(c.flow);
+  coupling::RunContext ctx;
+  ctx.output_dir = fs::temp_directory_path() / ("ff_verify_freestream_" + c.name);
+  fs::remove_all(ctx.output_dir);
+  fs::create_directories(ctx.output_dir);
+  ctx.quiet = true;
+  const coupling::FlowResult r = coupling::run_flow(*c.flow, ctx);
+
+  const double gamma = c.flow->freestream.gamma;
+  const Vec5 q_inf = flow::to_conserved(coupling::freestream_state(c.flow->freestream), gamma);
+  const double scale[5] = {1.0, 1.0, 1.0, 1.0, q_inf[4]};
+  Outcome out;
+  out.steps = r.steps;
+  for (const flow::FlowBlock& fb : r.blocks) {
+    for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
+      for (int e = 0; e < 5; ++e)
+        out.deviation = std::max(out.deviation, std::abs(fb.q(i, j, k, e) - q_inf[e]) / scale[e]);
+    });
+    for (int d = 0; d < 3; ++d)
+      for_each_index(fb.gflux[d].layout().interior(), [&](int i, int j, int k) {
+        out.grid_flux = std::max(out.grid_flux, std::abs(fb.gflux[d](i, j, k)));
+      });
+    for_each_index(fb.grid.vertex_box(), [&](int i, int j, int k) {
+      const Vec3 x0{fb.vertices0(i, j, k, 0), fb.vertices0(i, j, k, 1), fb.vertices0(i, j, k, 2)};
+      out.vertex_move = std::max(out.vertex_move, norm(fb.grid.vertex(i, j, k) - x0));
+    });
+  }
+  std::printf(
+      "%s: %ld steps, largest deviation from the free stream %.3e (relative), largest face grid "
+      "flux %.3f, largest vertex displacement %.3f\n",
+      name.c_str(), out.steps, out.deviation, out.grid_flux, out.vertex_move);
+  // For scripts/verify-report, which gathers report*.md from the build folders.
+  std::ofstream md("report_freestream_" + c.name + ".md");
+  md << "## Free-stream preservation: " << name << "\n\n"
+     << out.steps << " BDF2 steps; largest deviation from the free stream " << out.deviation
+     << " (relative; bound 1e-12); largest face grid flux " << out.grid_flux
+     << ", largest vertex displacement " << out.vertex_move << ".\n";
+  return out;
+}
+
+constexpr double tolerance = 1e-12;
+
+TEST(FreeStreamDecks, StaticWavyGrid) {
+  const Outcome o = run_deck("static.toml");
+  EXPECT_EQ(o.steps, 50);
+  EXPECT_EQ(o.grid_flux, 0.0);
+  EXPECT_LT(o.deviation, tolerance);
+}
+
+TEST(FreeStreamDecks, TranslatingWavyGrid) {
+  const Outcome o = run_deck("translating.toml");
+  EXPECT_EQ(o.steps, 50);
+  EXPECT_GT(o.grid_flux, 0.01);   // the grid speed is in the fluxes...
+  EXPECT_EQ(o.vertex_move, 0.0);  // ...and the vertices stay (pinned translation)
+  EXPECT_LT(o.deviation, tolerance);
+}
+
+TEST(FreeStreamDecks, RotatingAboutAnObliqueAxis) {
+  const Outcome o = run_deck("rotating.toml");
+  EXPECT_EQ(o.steps, 50);
+  EXPECT_GT(o.grid_flux, 0.01);
+  EXPECT_GT(o.vertex_move, 0.5);  // 2 rad about an axis through a point near the grid: vertices move O(1)
+  EXPECT_LT(o.deviation, tolerance);
+}
+
+}  // namespace
+}  // namespace freeflight
