@@ -36,8 +36,12 @@ test-asan: deps
 	  ctest --output-on-failure -j $(JOBS) -L unit
 
 # The long verification cases, with a report.
+# With FREEFLIGHT_WITH_PEERS=1 (install-deps then adds OpenFOAM) the report also holds the side-by-side
+# run with the OpenFOAM peer on the ramp (scripts/compare-peer).
 verify: build
 	@cd $(RELEASE) && ctest --output-on-failure -L 'slow|verification'
+	@if [ "$${FREEFLIGHT_WITH_PEERS:-0}" = 1 ]; then \
+	  scripts/compare-peer $(RELEASE)/verification/ramp/report_ramp_peer.md $(RELEASE); fi
 	@scripts/verify-report $(RELEASE)
 
 bench: build
