@@ -48,6 +48,17 @@ Mat3 inertia_in_main_axes(const HingedComponent& c) {
   return c.mount.R * c.mass.inertia * transpose(c.mount.R);
 }
 
+// Hinge angle, rate and acceleration of component c now: from its prescribed profile, or from its state
+// (a free hinge's acceleration is an unknown of the system, left 0 here).
+struct HingeMotion {
+  double angle, rate, accel;
+};
+HingeMotion hinge_motion(const HingedComponent& c, const ComponentState& cs, double t, double phase_time) {
+  if (c.mode != HingeMode::prescribed) return {cs.angle, cs.rate, 0.0};
+  const HingeKinematics k = prescribed_kinematics(c.cycles, t, phase_time);
+  return {c.initial_angle + k.angle, k.rate, k.acceleration};
+}
+
 }  // namespace
 
 ComponentPose component_pose(const HingedComponent& c, double angle) {
@@ -162,13 +173,7 @@ void MultibodyIntegrator::evaluate_in_phase(double t, double phase_time, const M
     const HingedComponent& c = m_def.components[j];
     const double mj = c.mass.mass;
     const Vec3& ax = c.hinge_axis;
-    double angle = s.components[j].angle, rate = s.components[j].rate, accel = 0.0;
-    if (c.mode == HingeMode::prescribed) {
-      const HingeKinematics k = prescribed_kinematics(c.cycles, t, phase_time);
-      angle = c.initial_angle + k.angle;
-      rate = k.rate;
-      accel = k.acceleration;
-    }
+    const auto [angle, rate, accel] = hinge_motion(c, s.components[j], t, phase_time);
     const Geometry geo = geometry(c, m_cg0[j], m_inertia0[j], angle);
     const Vec3 d = geo.r - c.hinge_point;
     const Vec3 rho = geo.r - m_def.cg;
@@ -241,15 +246,8 @@ void MultibodyIntegrator::evaluate_in_phase(double t, double phase_time, const M
       const HingedComponent& c = m_def.components[j];
       const double mj = c.mass.mass;
       const Vec3& ax = c.hinge_axis;
-      double angle = s.components[j].angle, rate = s.components[j].rate, accel = 0.0;
-      if (c.mode == HingeMode::prescribed) {
-        const HingeKinematics k = prescribed_kinematics(c.cycles, t, phase_time);
-        angle = c.initial_angle + k.angle;
-        rate = k.rate;
-        accel = k.acceleration;
-      } else {
-        accel = b[m_free_index[j]];
-      }
+      auto [angle, rate, accel] = hinge_motion(c, s.components[j], t, phase_time);
+      if (c.mode != HingeMode::prescribed) accel = b[m_free_index[j]];
       const Geometry geo = geometry(c, m_cg0[j], m_inertia0[j], angle);
       const Vec3 d = geo.r - c.hinge_point, rho = geo.r - m_def.cg, u = cross(ax, d);
       const Vec3 wj = w + rate * ax;
