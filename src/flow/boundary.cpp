@@ -48,6 +48,49 @@ Vec5 farfield_state(const Vec5& wi, const Vec5& winf, const Vec3& n, double at, 
   return {rho, v.x, v.y, v.z, rho * ab * ab / gamma};
 }
 
+OutwardFace outward_face(const ArrayView<const double>& area, const ArrayView<const double>& gflux,
+                         const std::array<int, 3>& f, bool high) {
+  Vec3 sv{area(f[0], f[1], f[2], 0), area(f[0], f[1], f[2], 1), area(f[0], f[1], f[2], 2)};
+  double g = gflux(f[0], f[1], f[2]);
+  if (!high) {
+    sv = -sv;
+    g = -g;
+  }
+  const double a = norm(sv);
+  return {sv / a, g / a};
+}
+
+bool ghost_jacobian(BcKind kind, const OutwardFace& face, Block5& dqg_dqi) {
+  switch (kind) {
+    case BcKind::tangent_wall:
+    case BcKind::symmetry: {
+      // u_g = u - 2 (u . n - a_t) n with rho, p kept: (rho u)_g = R (rho u) + 2 a_t rho n with
+      // R = I - 2 n n^T, and |u_g|^2 = |u|^2 - 4 a_t (u . n - a_t), so E_g = E - 2 a_t (rho u) . n + 2 a_t^2
+      // rho.
+      const double nv[3] = {face.n.x, face.n.y, face.n.z};
+      const double at = face.at;
+      dqg_dqi = Block5{};
+      dqg_dqi(0, 0) = 1.0;
+      for (int r = 0; r < 3; ++r) {
+        dqg_dqi(1 + r, 0) = 2.0 * at * nv[r];
+        for (int c = 0; c < 3; ++c) dqg_dqi(1 + r, 1 + c) = (r == c ? 1.0 : 0.0) - 2.0 * nv[r] * nv[c];
+        dqg_dqi(4, 1 + r) = -2.0 * at * nv[r];
+      }
+      dqg_dqi(4, 0) = 2.0 * at * at;
+      dqg_dqi(4, 4) = 1.0;
+      return true;
+    }
+    case BcKind::extrapolation:
+      dqg_dqi = Block5::identity();
+      return true;
+    case BcKind::farfield:
+    case BcKind::supersonic_inflow:
+    case BcKind::periodic:
+      return false;
+  }
+  return false;
+}
+
 namespace {
 
 Vec5 get5(const ArrayView<double>& w, int i, int j, int k) {
@@ -74,16 +117,9 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
     // The boundary face (index n_d on the high side, 0 on the low side), outward normal and grid speed.
     std::array<int, 3> f = c;
     f[d] = high ? nd : 0;
-    const auto& s = ctx.area[d];
-    Vec3 sv{s(f[0], f[1], f[2], 0), s(f[0], f[1], f[2], 1), s(f[0], f[1], f[2], 2)};
-    double g = ctx.gflux[d](f[0], f[1], f[2]);
-    if (!high) {
-      sv = -sv;
-      g = -g;
-    }
-    const double area = norm(sv);
-    const Vec3 nrm = sv / area;
-    const double at = g / area;
+    const OutwardFace of = outward_face(ctx.area[d], ctx.gflux[d], f, high);
+    const Vec3 nrm = of.n;
+    const double at = of.at;
 
     for (int layer = 1; layer <= 2; ++layer) {
       std::array<int, 3> gh = c, src = c;

@@ -48,6 +48,22 @@ struct BcContext {
   double gamma = 1.4;
 };
 
+// The boundary face of a region's cell: outward unit normal and outward normal grid speed x_t . n.
+struct OutwardFace {
+  Vec3 n;
+  double at = 0.0;
+};
+// `f` is the face index (n_d on the high side, 0 on the low side).
+OutwardFace outward_face(const ArrayView<const double>& area, const ArrayView<const double>& gflux,
+                         const std::array<int, 3>& f, bool high);
+
+// The Jacobian dQ_g/dQ_i of the first ghost layer's conserved state with respect to the adjacent
+// interior cell's, for the conditions whose ghost is a function of that cell alone (wall and symmetry
+// reflection, extrapolation). Both rules are affine in Q, so the Jacobian is constant and exact. Returns
+// false for the others: far field (a nonlinear characteristic state, held fixed in the implicit operator),
+// supersonic inflow (constant ghost: zero Jacobian), periodic (the ghost belongs to another cell).
+bool ghost_jacobian(BcKind kind, const OutwardFace& face, Block5& dqg_dqi);
+
 // Fills the ghost layers of one region.
 void apply_boundary(const BoundaryRegion& region, const BcContext& ctx);
 

@@ -156,6 +156,60 @@ void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady) {
       }
 }
 
+namespace {
+
+// The diagonal-block terms of the ghost cells' dependence on cell (i, j, k), which must be a boundary
+// cell. A low face's flux holds A+(W_ghost) dQ_ghost and enters the residual with a minus sign, a high
+// face's A-(W_ghost) dQ_ghost with a plus sign; with dQ_ghost = (dQg/dQi) dQ_i both move onto the
+// diagonal. Without them the ghosts are held fixed in the solve, which on a grid one cell thick between
+// two symmetry planes leaves the span faces' full |A| on the diagonal and caps the effective CFL.
+Block5 ghost_diagonal_terms(const FlowBlock& fb, int i, int j, int k) {
+  const auto n = fb.cells();
+  const std::array<int, 3> c{i, j, k};
+  Block5 out{};
+  for (int s = 0; s < 6; ++s) {
+    const Side side = static_cast<Side>(s);
+    const int d = side_dir(side);
+    const bool high = side_is_high(side);
+    if (c[d] != (high ? n[d] - 1 : 0)) continue;
+    // The condition that fills this face's ghosts: the last non-periodic region covering it, unless a
+    // periodic one does (apply_boundaries applies periodic last).
+    const BoundaryRegion* bc = nullptr;
+    bool periodic = false;
+    for (const BoundaryRegion& r : fb.boundaries) {
+      if (r.side != side) continue;
+      std::array<int, 3> p = c;
+      p[d] = r.cells.lo[d];  // the range along the side's own direction is ignored
+      if (!r.cells.contains(p[0], p[1], p[2])) continue;
+      if (r.kind == BcKind::periodic)
+        periodic = true;
+      else
+        bc = &r;
+    }
+    if (bc == nullptr || periodic) continue;
+    // A tangent wall's reflected ghost is held fixed: made implicit, the wall face's operator becomes
+    // A+(W) + R A-(W), which has no acoustic damping of the wall pressure (in 1-D acoustics it is
+    // [[0, rho a^2], [0, a]] on (p, u_n)), while the fixed ghost keeps |A| there. Measured slower on the
+    // ramp (CI frames 385 -> 427 steps to 12 orders, peer deck 628 -> 721 to 4 orders). A symmetry plane is
+    // made implicit: with dQ_ghost = G dQ the plane acts exactly like an interior face to the mirror image.
+    if (bc->kind == BcKind::tangent_wall) continue;
+    std::array<int, 3> f = c;
+    f[d] = high ? n[d] : 0;
+    const OutwardFace face = outward_face(std::as_const(fb.metrics.face_area[d]).view(),
+                                          std::as_const(fb.gflux[d]).view(), f, high);
+    Block5 dg;
+    if (!ghost_jacobian(bc->kind, face, dg)) continue;
+    const std::int64_t o = fb.face_flux[d].layout().offset(f[0], f[1], f[2]);
+    if (high)
+      out = out + to_double(fb.jac_minus[d][o]) * dg;
+    else
+      out = out - to_double(fb.jac_plus[d][o]) * dg;
+  }
+  return out;
+}
+
+}  // namespace
+
 void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
   const auto n = fb.cells();
   for (int d = 0; d < 3; ++d) {
@@ -186,6 +240,8 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
           dgl = dgl + to_double(fb.jac_plus[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -
                 to_double(fb.jac_minus[d][fl.offset(i, j, k)]);
         }
+        if (i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1)
+          dgl = dgl + ghost_diagonal_terms(fb, i, j, k);
         fb.diag[cl.offset(i, j, k)] = to_single(inverse(dgl));
       }
 }
@@ -198,7 +254,8 @@ inline double relax_cell(FlowBlock& fb, int i, int j, int k) {
   for (int d = 0; d < 3; ++d) {
     const auto e = unit(d);
     const ArrayLayout& fl = fb.face_flux[d].layout();
-    // Ghost dQ are zero: boundary neighbours drop out without a branch.
+    // Ghost dQ are zero: boundary neighbours drop out without a branch (their dependence on this cell
+    // is on the diagonal, ghost_diagonal_terms).
     r = r + mul(fb.jac_plus[d][fl.offset(i, j, k)], get5(fb.dq, i - e[0], j - e[1], k - e[2]));
     r = r - mul(fb.jac_minus[d][fl.offset(i + e[0], j + e[1], k + e[2])],
                 get5(fb.dq, i + e[0], j + e[1], k + e[2]));

@@ -45,7 +45,9 @@ void compute_residual(FlowBlock& fb, const Numerics& num);
 void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global);
 // rhs = -G for the current coefficients; returns nothing. Needs res and dt.
 void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady);
-// Face Jacobians A+-, then the inverses of the diagonal blocks c0 V/dt I + sum A+ - sum A-.
+// Face Jacobians A+-, then the inverses of the diagonal blocks c0 V/dt I + sum A+ - sum A-, with the
+// linearised dependence of symmetry and extrapolation ghosts on their interior cell (boundary.hpp
+// ghost_jacobian) folded in.
 void assemble_implicit(FlowBlock& fb, double gamma, double c0);
 
 struct SweepResult {
