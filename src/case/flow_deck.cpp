@@ -242,9 +242,10 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   }
 
   // Still air is a valid free stream only when some grid moves through it (the translating frame).
-  const bool any_motion = std::any_of(cfg.blocks.begin(), cfg.blocks.end(), [](const coupling::FlowBlockConfig& b) {
-    return norm(b.motion.velocity) > 0.0 || norm(b.motion.omega) > 0.0;
-  });
+  const bool any_motion =
+      std::any_of(cfg.blocks.begin(), cfg.blocks.end(), [](const coupling::FlowBlockConfig& b) {
+        return norm(b.motion.velocity) > 0.0 || norm(b.motion.omega) > 0.0;
+      });
   fs.expect(cfg.freestream.mach > 0.0 || any_motion, "mach",
             "a Mach number 0 < M < 50 (M = 0 only with a moving grid)");
 
