@@ -39,6 +39,13 @@ grid::Clustering clustering_of(const Table& b, std::string_view key, int cells) 
   return {grid::ClusterEnd::low, s};
 }
 
+// The corners of a box-like generator: lo and hi, hi above lo in every direction.
+void read_corners(const Table& b, Vec3& lo, Vec3& hi) {
+  lo = b.vec3_or("lo", Dimension::none, lo);
+  hi = b.vec3_or("hi", Dimension::none, hi);
+  b.expect(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z, "hi", "a corner above lo in x, y and z");
+}
+
 Vec3 unit_axis(const Table& t, std::string_view key) {
   const Vec3 a = t.vec3(key, Dimension::none);
   t.expect(norm(a) > 0.0, key, "a non-zero axis vector");
@@ -183,10 +190,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         p.name = name;
         p.index = int(bi);
         p.cells = cells = cells_of(b, "cells");
-        p.lo = b.vec3_or("lo", Dimension::none, p.lo);
-        p.hi = b.vec3_or("hi", Dimension::none, p.hi);
-        b.expect(p.hi.x > p.lo.x && p.hi.y > p.lo.y && p.hi.z > p.lo.z, "hi",
-                 "a corner above lo in x, y and z");
+        read_corners(b, p.lo, p.hi);
         break;
       }
       case BlockSource::wavy_box: {
@@ -194,13 +198,10 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         p.name = name;
         p.index = int(bi);
         p.cells = cells = cells_of(b, "cells");
-        p.lo = b.vec3_or("lo", Dimension::none, p.lo);
-        p.hi = b.vec3_or("hi", Dimension::none, p.hi);
+        read_corners(b, p.lo, p.hi);
         p.amplitude = b.number_or("amplitude", p.amplitude);
         p.stretching = b.number_or("stretching", p.stretching);
         p.shear = b.number_or("shear", p.shear);
-        b.expect(p.hi.x > p.lo.x && p.hi.y > p.lo.y && p.hi.z > p.lo.z, "hi",
-                 "a corner above lo in x, y and z");
         break;
       }
       case BlockSource::plot3d: {
