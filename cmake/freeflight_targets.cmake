@@ -36,7 +36,7 @@ function(freeflight_tests layer)
   add_executable(test_${layer} ${sources})
   target_link_libraries(test_${layer} PRIVATE freeflight::${layer} ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${layer} PRIVATE FREEFLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                   FREEFLIGHT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+                                                   FREEFLIGHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/verification/reference")
   gtest_discover_tests(test_${layer} PROPERTIES LABELS unit WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        DISCOVERY_TIMEOUT 60)
 endfunction()

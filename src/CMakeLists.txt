@@ -2,12 +2,12 @@
 freeflight_layer(core DEPS fmt::fmt)
 freeflight_layer(parallel DEPS freeflight::core MPI::MPI_CXX)
 freeflight_layer(io DEPS freeflight::core)
-freeflight_layer(grid DEPS freeflight::core freeflight::parallel)
+freeflight_layer(grid DEPS freeflight::core)
 freeflight_layer(motion DEPS freeflight::core)
-freeflight_layer(flow DEPS freeflight::grid freeflight::parallel OpenMP::OpenMP_CXX)
+freeflight_layer(flow DEPS freeflight::grid OpenMP::OpenMP_CXX)
 freeflight_layer(overset DEPS freeflight::grid freeflight::parallel)
-freeflight_layer(coupling DEPS freeflight::flow freeflight::motion freeflight::overset freeflight::io
-                              freeflight::parallel)
+# coupling will depend on overset once overset has code (an empty layer is not a dependency yet).
+freeflight_layer(coupling DEPS freeflight::flow freeflight::motion freeflight::io freeflight::parallel)
 freeflight_layer(case DEPS freeflight::coupling tomlplusplus::tomlplusplus)
 freeflight_layer(app DEPS freeflight::case freeflight::coupling CLI11::CLI11)
 target_compile_definitions(ff_app PUBLIC FREEFLIGHT_VERSION="${PROJECT_VERSION}")

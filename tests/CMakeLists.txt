@@ -41,3 +41,14 @@ foreach(deck ${example_decks})
   add_test(NAME example.${stem} COMMAND $<TARGET_FILE:freeflight> check ${deck} WORKING_DIRECTORY ${dir})
   set_tests_properties(example.${stem} PROPERTIES LABELS "cli")
 endforeach()
+
+# The layer order of DESIGN.md in the code and in CMake, and a repository that stands alone (no path to
+# the team's reading room). The second test proves the check can fail: a tree that breaks the rules.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME repo.layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers
+                                  ${PROJECT_SOURCE_DIR})
+add_test(NAME repo.layers_catch COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/repo/bad_layers)
+set_tests_properties(repo.layers_catch PROPERTIES PASS_REGULAR_EXPRESSION
+                     "src/flow/flux.hpp:4: includes motion/body.hpp.*motion declares a dependency on grid")
+set_tests_properties(repo.layers repo.layers_catch PROPERTIES LABELS "repo")

@@ -32,7 +32,7 @@ constexpr std::array<double, 13> molecular_weight_ratio = {1.0,      0.999996, 0
 // Base pressures [Pa] as the Standard tabulates them (its Table 4). They are the Standard's defining
 // values: integrating layer by layer from 101325 Pa with the rounded R = 287.0531 instead of
 // R*/M0 = 287.05287 drifts from them by up to 1.3e-6 relative at 71 km, so they are taken as printed, as
-// the reference tables under ../shared/reference/atmosphere/ do.
+// the reference tables under verification/reference/atmosphere/ do.
 constexpr std::array<double, n_layers> base_pressure = {101325.0, 22632.06, 5474.889, 868.0187,
                                                         110.9063, 66.93887, 3.956420};
 // Base molecular-scale temperatures [K], exact from the gradients.

@@ -37,7 +37,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 TextTable read_table(const std::string& name) {
-  const std::string path = std::string(FREEFLIGHT_SHARED_DIR) + "/reference/atmosphere/" + name;
+  const std::string path = std::string(FREEFLIGHT_REFERENCE_DIR) + "/atmosphere/" + name;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   TextTable t;

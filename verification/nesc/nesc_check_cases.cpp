@@ -1,5 +1,5 @@
 // NASA's 6-DOF check cases 1-3 (Murri et al., NASA/TM-2015-218675; the inputs are in
-// ../shared/reference/nesc/README.md): a dropped sphere without drag, a tumbling brick without damping and
+// verification/reference/README.md): a dropped sphere without drag, a tumbling brick without damping and
 // with damping, all from 30,000 ft at rest relative to the Earth, 30 s, in the 1976 atmosphere. The
 // published runs (sim02 and sim05 of the report) model a rotating WGS-84 Earth with J2 gravity at latitude
 // and longitude 0; freeflight has a flat, non-rotating Earth. What that allows:
@@ -41,7 +41,7 @@ using constants::foot;
 
 namespace {
 
-const fs::path reference_dir = fs::path(FREEFLIGHT_SHARED_DIR) / "reference" / "nesc";
+const fs::path reference_dir = fs::path(FREEFLIGHT_REFERENCE_DIR) / "nesc";
 
 // A CSV with a header row, as columns by name.
 std::map<std::string, std::vector<double>> read_csv(const fs::path& file) {

@@ -6,7 +6,7 @@ target_include_directories(ramp_shock_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(verify_ramp verify_ramp.cpp)
 target_link_libraries(verify_ramp PRIVATE ramp_shock_measure freeflight::case freeflight::coupling GTest::gtest
                                           GTest::gtest_main)
-target_compile_definitions(verify_ramp PRIVATE FREEFLIGHT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+target_compile_definitions(verify_ramp PRIVATE FREEFLIGHT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/verification/reference"
                                                FREEFLIGHT_RAMP_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # CI: the exact values and the three frames on a 99 x 25 x 2 grid. make verify: the 199 x 50 x 11 grid

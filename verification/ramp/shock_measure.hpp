@@ -1,6 +1,6 @@
 #pragma once
 // Measuring the oblique shock of the compression-ramp solution (thesis §3.2) from the cell values, the
-// way the OpenFOAM peer's tools/shock.py does (../shared/peers/openfoam-ramp/README.md):
+// way the OpenFOAM peer's tools/shock.py does (verification/peers/openfoam-ramp/README.md):
 //  - shock position on horizontal lines y = 0.2 ... 0.7: where the field first crosses the mid value
 //    (f1 + f2) / 2 coming from upstream, f1 the free stream and f2 the median of the samples 0.06 ... 0.16
 //    downstream of the exact shock on that line; the lines stay clear of the corner (the shock is not yet
@@ -21,7 +21,7 @@
 
 namespace freeflight::verification {
 
-// The exact weak oblique shock (reference table ../shared/reference/oblique_shock/).
+// The exact weak oblique shock (reference table verification/reference/oblique_shock/).
 struct ObliqueShock {
   double mach1 = 0.0, theta_deg = 0.0;
   double beta_deg = 0.0, mach2 = 0.0, p2_p1 = 0.0;

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 const fs::path deck_dir = FREEFLIGHT_RAMP_DIR;
 const fs::path exact_csv =
-    fs::path(FREEFLIGHT_SHARED_DIR) / "reference/oblique_shock/oblique_shock_exact_gamma1.4.csv";
+    fs::path(FREEFLIGHT_REFERENCE_DIR) / "oblique_shock/oblique_shock_exact_gamma1.4.csv";
 
 ObliqueShock exact() { return oblique_shock_from_table(exact_csv, 2.0, 15.0); }
 
