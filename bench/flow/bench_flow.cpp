@@ -93,7 +93,7 @@ void newton_sub_iteration(benchmark::State& state) {
   flow::Numerics num;
   num.scheme = scheme;
   num.flux.gamma = gam;
-  const flow::TimeCoefficients tc = flow::time_coefficients(flow::Integrator::bdf2, true);
+  const flow::TimeCoefficients tc = flow::time_coefficients(flow::Integrator::bdf2, true, 1.0);
   const double dt = 0.02;  // acoustic CFL ~1 on these cells: an ordinary unsteady step
 
   const PerCellTimer timer;
@@ -125,7 +125,8 @@ void phase(benchmark::State& state) {
   flow::FlowBlock fb = make_block(w_inf, int(state.range(2)));
   flow::Numerics num;
   num.scheme = scheme;
-  const flow::TimeCoefficients tc = flow::time_coefficients(flow::Integrator::bdf2, true);
+  num.flux.gamma = gam;
+  const flow::TimeCoefficients tc = flow::time_coefficients(flow::Integrator::bdf2, true, 1.0);
   flow::compute_primitives(fb, gam);
   flow::apply_boundaries(fb, w_inf, gam);
   flow::compute_residual(fb, num);

@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "flow/thread_count.hpp"
 #include "parallel/mpi_env.hpp"
 
 #ifndef FREEFLIGHT_VERSION
@@ -33,6 +34,9 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("-f,--force", run.force, "replace the results of a previous run in the results folder");
   run_cmd->add_option("--restart", run.restart, "continue from this checkpoint file");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print only errors");
+  int threads = 0;  // 0: flow::default_thread_count()
+  run_cmd->add_option("--threads", threads, "OpenMP threads per rank (default 1, or OMP_NUM_THREADS)")
+      ->check(CLI::Range(1, 1024));
 
   std::filesystem::path check_deck;
   bool check_quiet = false;
@@ -56,7 +60,10 @@ int dispatch(int argc, char** argv) {
 
   if (quiet || run.quiet || check_quiet || plot_quiet) log::settings().level = log::Level::quiet;
   run.quiet = run.quiet || quiet;
-  if (*run_cmd) return run_command(run);
+  if (*run_cmd) {
+    flow::use_threads(threads > 0 ? threads : flow::default_thread_count());
+    return run_command(run);
+  }
   if (*check_cmd) return check_command(check_deck, check_quiet || quiet);
   return plot_command(plot_dir, plot_quiet || quiet);
 }

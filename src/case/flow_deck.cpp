@@ -6,6 +6,7 @@
 #include <cctype>
 #include <optional>
 
+#include "core/constants.hpp"
 #include "grid/plot3d.hpp"
 
 namespace freeflight::deck {
@@ -151,7 +152,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   fs.expect(cfg.freestream.mach >= 0.0 && cfg.freestream.mach < 50.0, "mach", "a Mach number 0 < M < 50");
   cfg.freestream.alpha = fs.quantity_or("alpha", Dimension::angle, 0.0);
   cfg.freestream.beta = fs.quantity_or("beta", Dimension::angle, 0.0);
-  cfg.freestream.gamma = fs.number_or("gamma", 1.4);
+  cfg.freestream.gamma = fs.number_or("gamma", constants::gamma_air);
   fs.expect(cfg.freestream.gamma > 1.0 && cfg.freestream.gamma < 2.0, "gamma",
             "a ratio of specific heats 1 < gamma < 2");
 
@@ -277,6 +278,16 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   const bool steady = cfg.time.integrator == flow::Integrator::steady;
   c.cfl = t.number_or("cfl", 5.0);
   t.expect(c.cfl > 0.0, "cfl", "a positive CFL number");
+  flow::CflSettings& a = cfg.time.cfl_control;  // automatic CFL control (steady runs)
+  a.enabled = t.boolean_or("cfl_adapt", true) && steady;
+  a.growth = t.number_or("cfl_growth", a.growth);
+  t.expect(a.growth >= 1.0 && a.growth <= 10.0, "cfl_growth", "a growth factor 1 <= f <= 10");
+  a.cut = t.number_or("cfl_cut", a.cut);
+  t.expect(a.cut > 0.0 && a.cut < 1.0, "cfl_cut", "a cut-back factor 0 < f < 1");
+  a.max = t.number_or("cfl_max", std::max(a.max, c.cfl));
+  t.expect(a.max >= c.cfl, "cfl_max", "a ceiling at or above the starting cfl");
+  a.min = t.number_or("cfl_min", std::min(a.min, c.cfl));
+  t.expect(a.min > 0.0 && a.min <= c.cfl, "cfl_min", "a floor 0 < cfl_min <= cfl");
   if (!steady) {
     c.dt = t.number("dt");
     t.expect(c.dt > 0.0, "dt", "a positive non-dimensional time step");

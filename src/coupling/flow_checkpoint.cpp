@@ -15,7 +15,7 @@ namespace freeflight::coupling {
 
 namespace {
 
-constexpr char magic[8] = {'F', 'F', 'F', 'L', 'O', 'W', '0', '1'};
+constexpr char magic[8] = {'F', 'F', 'F', 'L', 'O', 'W', '0', '2'};
 
 class Writer {
  public:
@@ -91,6 +91,8 @@ void write_header(Writer& w, const FlowRunState& run, std::size_t blocks) {
   w.value<std::int64_t>(run.state.steps_done);
   w.value<double>(run.state.time);
   w.value<std::int32_t>(run.state.have_previous ? 1 : 0);
+  w.value<double>(run.state.dt_previous);
+  w.value<double>(run.state.cfl);
   for (double v : run.first_l2) w.value<double>(v);
   w.value<std::uint64_t>(run.history.size());
   for (const ResidualRow& r : run.history) {
@@ -159,6 +161,8 @@ FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
   cp.run.state.steps_done = r.value<std::int64_t>();
   cp.run.state.time = r.value<double>();
   cp.run.state.have_previous = r.value<std::int32_t>() != 0;
+  cp.run.state.dt_previous = r.value<double>();
+  cp.run.state.cfl = r.value<double>();
   for (double& v : cp.run.first_l2) v = r.value<double>();
   const auto nh = r.value<std::uint64_t>();
   if (nh > (std::uint64_t(1) << 32)) throw InputError("checkpoint " + file.string() + " is corrupt");

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -290,9 +291,20 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   };
 
   const flow::StepControls base = cfg.time.controls;
+  // Automatic CFL control (flow/cfl_controller.hpp): st.cfl is the controller's CFL; a schedule entry
+  // that gives a CFL at this step restarts it from there (not again when the step is redone).
+  const bool auto_cfl = cfg.time.integrator == flow::Integrator::steady && cfg.time.cfl_control.enabled;
+  long redoing = 0;
   while (st.steps_done < cfg.time.steps) {
     const long step = st.steps_done + 1;
-    const flow::StepControls ctl = flow::controls_at(base, cfg.time.schedule, step);
+    flow::StepControls ctl = flow::controls_at(base, cfg.time.schedule, step);
+    if (auto_cfl) {
+      const bool scheduled =
+          std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),
+                      [&](const flow::ScheduleEntry& e) { return e.at_step == step && e.cfl; });
+      if (st.cfl <= 0.0 || (scheduled && redoing != step)) st.cfl = ctl.cfl;
+      ctl.cfl = st.cfl;
+    }
     const FlowRunState before = run;
     const long sub_before = res.times.sub_iterations;
     flow::StepOutcome o;
@@ -309,18 +321,36 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       // Every rank stops here: the last good level goes to the checkpoint, and the owner of the first bad
       // block (the block one rank stepping all of them would have named) says what went wrong.
       run = before;
+      const std::optional<double> retry =
+          auto_cfl ? flow::cfl_after_failed_step(cfg.time.cfl_control, st.cfl) : std::nullopt;
+      if (retry) {  // redo the step from its saved state (q_n) with the CFL cut
+        for (flow::FlowBlock& fb : blocks) fb.q = fb.q_n;
+        log::info("step {}: non-physical update at CFL {:.3g}; redoing the step at CFL {:.3g}", step, st.cfl,
+                  *retry);
+        st.cfl = *retry;
+        redoing = step;
+        continue;
+      }
       write_checkpoint(ckpt, set, run, true);
       const std::size_t bad_block = std::size_t(g.failure % long(dist.blocks()));
       parallel::collectively([&] {
         if (!o.failed || dist.local[std::size_t(o.block)] != bad_block) return;
         const auto& c = o.bad.cell;
         throw RunError(fmt::format(
-            "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}",
+            "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}{}",
             set.labels[bad_block], c[0] + 1, c[1] + 1, c[2] + 1, step, equation_name(o.bad.equation),
             o.bad.value,
             o.bad.equation == 5 ? "negative pressure"
                                 : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
-            st.steps_done, ckpt.string()));
+            st.steps_done, ckpt.string(),
+            auto_cfl
+                ? fmt::format(
+                      "; the step failed at CFL {:.3g} of the automatic CFL control, and a further cut would "
+                      "pass its floor cfl_min = {:.3g}: lower `cfl` (the start) or `cfl_min`, try "
+                      "limiter = \"first_order\" for the start, or check the free stream and "
+                      "boundary conditions",
+                      st.cfl, cfg.time.cfl_control.min)
+                : std::string()));
       });
       throw RunError("a step failed but no rank reported it");  // unreachable: the owner threw above
     }
@@ -328,6 +358,9 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       first = g.l2;
       have_first = true;
     }
+    if (auto_cfl)
+      st.cfl = flow::cfl_after_good_step(cfg.time.cfl_control, st.cfl, total(g.l2),
+                                         history.empty() ? 0.0 : total(history.back().l2));
     history.push_back({step, st.time, g.l2});
     if (root) write_residual_row(csv, history.back(), first);
     const double t0 = total(first);
@@ -339,7 +372,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     pi.total_steps = cfg.time.steps;
     pi.time = st.time;
     pi.residual = drop;
-    pi.note = fmt::format("L2 {:.3e}", total(g.l2));
+    pi.note = fmt::format("L2 {:.3e}", total(g.l2)) + (auto_cfl ? fmt::format(", CFL {:.3g}", ctl.cfl) : "");
     if (root) ctx.progress(pi);
 
     // Every rank holds the same norms, so every rank takes the same decision.

@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/vec3.hpp"
 #include "coupling/run_context.hpp"
 #include "flow/boundary.hpp"
+#include "flow/cfl_controller.hpp"
 #include "flow/flow_block.hpp"
 #include "flow/grid_motion.hpp"
 #include "flow/solver.hpp"
@@ -21,10 +23,10 @@
 namespace freeflight::coupling {
 
 struct FlowFreestream {
-  double mach = 0.8;   // of the air relative to the inertial frame
-  double alpha = 0.0;  // angle of attack, rad
-  double beta = 0.0;   // sideslip, rad
-  double gamma = 1.4;
+  double mach = 0.8;                    // of the air relative to the inertial frame
+  double alpha = 0.0;                   // angle of attack, rad
+  double beta = 0.0;                    // sideslip, rad
+  double gamma = constants::gamma_air;  // the run's one gamma: fluxes, conditions, Jacobians, output
 };
 
 enum class BlockSource { box, ramp, wavy_box, plot3d };
@@ -44,8 +46,9 @@ struct FlowTimeConfig {
   flow::Integrator integrator = flow::Integrator::steady;
   flow::StepControls controls;
   std::vector<flow::ScheduleEntry> schedule;
-  long steps = 100;              // steps to take (in total, counting those before a restart)
-  double residual_orders = 0.0;  // stop early once the residual dropped this many orders (0: never)
+  long steps = 100;               // steps to take (in total, counting those before a restart)
+  double residual_orders = 0.0;   // stop early once the residual dropped this many orders (0: never)
+  flow::CflSettings cfl_control;  // automatic CFL control (steady runs; controls.cfl is the start)
 };
 
 struct ProbeConfig {
@@ -68,7 +71,7 @@ struct FlowConfig {
   std::string title;
   FlowFreestream freestream;
   std::vector<FlowBlockConfig> blocks;
-  flow::Numerics numerics;
+  flow::Numerics numerics;  // numerics.flux.gamma is not read: run_flow takes freestream.gamma
   FlowTimeConfig time;
   FlowOutputConfig output;
 };

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/euler.hpp"
 #include "core/frames.hpp"
+#include "core/freestream_direction.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
 #include "motion/telemetry_frame.hpp"
 #include "parallel/collective_error.hpp"
@@ -345,8 +346,7 @@ std::filesystem::path trajectory_checkpoint_file(const std::filesystem::path& ou
 }
 
 Vec3 free_stream_velocity(double speed, double alpha, double beta) {
-  return {speed * std::cos(alpha) * std::cos(beta), speed * std::sin(alpha) * std::cos(beta),
-          speed * std::sin(beta)};
+  return speed * freestream_direction(alpha, beta);
 }
 
 std::string summarize(const TrajectoryConfig& c) {

@@ -4,6 +4,7 @@
 // ghost layers of primitive states next to its region; the residual then treats every face alike.
 
 #include <array>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -40,12 +41,12 @@ struct BoundaryRegion {
 
 // Everything the conditions need from the block, as plain views (no grid types in kernels).
 struct BcContext {
-  ArrayView<double> w;                           // primitives, 5 comps, cells with ghosts
-  std::array<ArrayView<const double>, 3> area;   // face area vectors per direction, 3 comps
-  std::array<ArrayView<const double>, 3> gflux;  // grid flux x_t . S per direction, 1 comp
-  std::array<int, 3> n{0, 0, 0};                 // interior cells
-  Vec5 freestream{};                             // primitive free stream
-  double gamma = 1.4;
+  ArrayView<double> w;                                      // primitives, 5 comps, cells with ghosts
+  std::array<ArrayView<const double>, 3> area;              // face area vectors per direction, 3 comps
+  std::array<ArrayView<const double>, 3> gflux;             // grid flux x_t . S per direction, 1 comp
+  std::array<int, 3> n{0, 0, 0};                            // interior cells
+  Vec5 freestream{};                                        // primitive free stream
+  double gamma = std::numeric_limits<double>::quiet_NaN();  // set from the run's (solver.cpp)
 };
 
 // The boundary face of a region's cell: outward unit normal and outward normal grid speed x_t . n.

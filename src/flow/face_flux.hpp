@@ -39,7 +39,7 @@ inline Vec5 ale_flux(const Vec5& w, const Face& f, double gamma) {
 struct Eigen {
   Vec3 V;
   Vec3 n;
-  double H = 0.0, a = 0.0, gamma = default_gamma;
+  double H = 0.0, a = 0.0, gamma = 0.0;
   double un = 0.0;  // V . n (inertial)
   double rp[5], rm[5], lp[5], lm[5];
 

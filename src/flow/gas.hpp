@@ -5,18 +5,13 @@
 // solver").
 
 #include "core/block5.hpp"
+#include "core/freestream_direction.hpp"
 #include "core/vec3.hpp"
 
 namespace freeflight::flow {
 
-inline constexpr double default_gamma = 1.4;
-
 // Indices of the primitive components.
 enum Prim : int { p_rho = 0, p_u = 1, p_v = 2, p_w = 3, p_p = 4 };
-
-struct GasParams {
-  double gamma = default_gamma;
-};
 
 inline Vec3 velocity_of(const Vec5& w) { return {w[p_u], w[p_v], w[p_w]}; }
 
@@ -44,12 +39,8 @@ inline double total_enthalpy(const Vec5& w, double gamma) {
   return gamma / (gamma - 1.0) * w[p_p] / w[p_rho] + 0.5 * v2;
 }
 
-// The free stream of DESIGN.md: rho = 1, a = 1, speed = Mach, direction from angle of attack alpha (in the
-// x-y plane, positive nose up = flow towards +y) and sideslip beta (flow towards -z for positive beta: wind
-// from the right wing, z out of the left wing).
-inline Vec3 freestream_direction(double alpha, double beta) {
-  return {std::cos(alpha) * std::cos(beta), std::sin(alpha) * std::cos(beta), -std::sin(beta)};
-}
+// The free stream of DESIGN.md: rho = 1, a = 1, speed = Mach, direction from angle of attack alpha and
+// sideslip beta (core/freestream_direction.hpp).
 inline Vec5 freestream_primitive(double mach, double alpha, double beta, double gamma) {
   const Vec3 d = freestream_direction(alpha, beta);
   return {1.0, mach * d.x, mach * d.y, mach * d.z, 1.0 / gamma};

@@ -37,8 +37,11 @@ inline bool active(const FlowBlock& fb, int i, int j, int k) {
 
 }  // namespace
 
-TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level) {
-  if (integ == Integrator::bdf2 && have_previous_level) return {1.5, 2.0, 0.5};
+TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level, double step_ratio) {
+  if (integ == Integrator::bdf2 && have_previous_level) {
+    const double r = step_ratio;
+    return {(1.0 + 2.0 * r) / (1.0 + r), 1.0 + r, r * r / (1.0 + r)};
+  }
   return {1.0, 1.0, 0.0};
 }
 

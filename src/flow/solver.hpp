@@ -4,10 +4,11 @@
 //
 // Newton sub-iteration m of step n -> n+1 solves
 //   (c0 V / dt + dR/dQ) dQ = -G,   G = V / dt (c0 Q^m - c1 Q^n + c2 Q^{n-1}) + R(Q^m),
-// backward Euler c = (1, 1, 0), BDF2 c = (3/2, 2, 1/2); steady runs are backward Euler with a local dt
-// per cell from a CFL number. dR/dQ is the first-order Steger-Warming operator: the 7-point stencil of
-// 5x5 blocks A+(W_L), A-(W_R) per face (stored in single precision: block5f.hpp), boundary neighbours
-// (ghosts) held fixed (explicit conditions).
+// backward Euler c = (1, 1, 0), BDF2 with the step ratio r = dt_n / dt_{n-1} (variable-step BDF2, exact
+// for Q quadratic in time) c = ((1 + 2r)/(1 + r), 1 + r, r^2/(1 + r)), (3/2, 2, 1/2) at equal steps; steady
+// runs are backward Euler with a local dt per cell from a CFL number. dR/dQ is the first-order Steger-Warming
+// operator: the 7-point stencil of 5x5 blocks A+(W_L), A-(W_R) per face (stored in single precision:
+// block5f.hpp), boundary neighbours (ghosts) held fixed (explicit conditions).
 //
 // Threads: residual, Jacobians and diagonal assembly are OpenMP loops over k-planes in which every value
 // is computed by the same operations whatever the thread count; the sweeps run in one fixed lexicographic
@@ -28,11 +29,12 @@ struct Numerics {
 
 enum class Integrator { steady, backward_euler, bdf2 };
 
-// Time-derivative coefficients (c0, c1, c2) of the current step.
+// Time-derivative coefficients (c0, c1, c2) of the current step; step_ratio = dt of this step / dt of the
+// previous one (used by BDF2 once a previous level exists).
 struct TimeCoefficients {
   double c0 = 1.0, c1 = 1.0, c2 = 0.0;
 };
-TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level);
+TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level, double step_ratio);
 
 // Primitive states of the interior cells from Q.
 void compute_primitives(FlowBlock& fb, double gamma);

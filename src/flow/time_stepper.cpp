@@ -1,7 +1,12 @@
 #include "flow/time_stepper.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+
+#include "flow/gas.hpp"
 
 namespace freeflight::flow {
 
@@ -24,6 +29,15 @@ std::vector<ResidualSums> sums_of(const std::vector<FlowBlock>& blocks) {
   sums.reserve(blocks.size());
   for (const FlowBlock& fb : blocks) sums.push_back(residual_sums(fb));
   return sums;
+}
+
+// The non-dimensional free stream has p = 1 / gamma (gas.hpp): a Numerics gamma other than the one the
+// free stream was made with would mix two gases in one run.
+void check_one_gamma(const Numerics& num, const Vec5& freestream) {
+  if (!(std::abs(freestream[p_p] * num.flux.gamma - 1.0) <= 1e-12))
+    throw std::invalid_argument(fmt::format(
+        "the numerics' gamma {} is not the free stream's (p_inf = {} means gamma = {}): a run has one gamma",
+        num.flux.gamma, freestream[p_p], 1.0 / freestream[p_p]));
 }
 
 }  // namespace
@@ -54,6 +68,7 @@ StepControls controls_at(const StepControls& base, const std::vector<ScheduleEnt
 
 std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, const Numerics& num,
                                         const Vec5& freestream) {
+  check_one_gamma(num, freestream);
   for (FlowBlock& fb : blocks) {
     compute_primitives(fb, num.flux.gamma);
     apply_boundaries(fb, freestream, num.flux.gamma);
@@ -65,9 +80,11 @@ std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, const Nu
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, Integrator integ,
                          const StepControls& ctl, const Vec5& freestream, StepState& state,
                          PhaseTimes& times) {
+  check_one_gamma(num, freestream);
   const double gamma = num.flux.gamma;
   const bool unsteady = integ != Integrator::steady;
-  const TimeCoefficients tc = time_coefficients(integ, state.have_previous);
+  const TimeCoefficients tc =
+      time_coefficients(integ, state.have_previous, state.have_previous ? ctl.dt / state.dt_previous : 1.0);
   const double t_new = unsteady ? state.time + ctl.dt : state.time;
   StepOutcome out;
 
@@ -126,6 +143,7 @@ StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, In
   state.time = t_new;
   state.steps_done += 1;
   if (integ == Integrator::bdf2) state.have_previous = true;
+  if (unsteady) state.dt_previous = ctl.dt;
   return out;
 }
 

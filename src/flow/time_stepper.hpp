@@ -51,6 +51,8 @@ struct StepState {
   long steps_done = 0;         // completed steps
   double time = 0.0;           // non-dimensional time at the end of the completed steps
   bool have_previous = false;  // q_nm1 holds a real level (BDF2 after its first step)
+  double dt_previous = 0.0;    // the time step of the last completed step (variable-step BDF2)
+  double cfl = 0.0;            // the automatic CFL control's CFL for the next step (steady; 0: not started)
 };
 
 // Advances every block by one step with `ctl`; on success updates `state`. On failure the blocks hold the

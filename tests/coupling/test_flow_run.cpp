@@ -125,6 +125,7 @@ TEST(FlowRun, NonPhysicalStateStopsWithBlockCellStepAndEquation) {
   cfg.blocks[0].ramp.angle = 0.5;
   cfg.time.controls.cfl = 1e4;
   cfg.time.controls.inner = 1;
+  cfg.time.cfl_control.enabled = false;  // the failure path itself (with the control: test_flow_physics)
   cfg.numerics.limiter = flow::Limiter::van_albada;
   RunContext ctx;
   ctx.output_dir = fresh_dir("fail");

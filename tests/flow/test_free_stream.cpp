@@ -35,6 +35,7 @@ double run_free_stream(const Case& c, int steps, Scheme scheme, double dt = 0.2)
   initialise_block(blocks[0], w_inf, gam);
   Numerics num;
   num.scheme = scheme;
+  num.flux.gamma = gam;
   StepControls ctl;
   ctl.dt = dt;
   ctl.newton = 2;
@@ -108,6 +109,7 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitForBit) {
     blocks[0].boundaries[2].kind = BcKind::tangent_wall;  // a wall makes the flow non-uniform
     initialise_block(blocks[0], w_inf, gam);
     Numerics num;
+    num.flux.gamma = gam;
     StepControls ctl;
     ctl.cfl = 3.0;
     ctl.inner = 3;

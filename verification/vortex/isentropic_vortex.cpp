@@ -50,6 +50,8 @@ VortexError run_vortex(const VortexRun& run, int n, int steps) {
   fb.q_n = fb.q;
   fb.q_nm1 = fb.q;
 
+  flow::Numerics num = run.numerics;
+  num.flux.gamma = gamma;  // the vortex's gamma is the run's
   flow::StepControls ctl;
   ctl.dt = run.t_end / steps;
   ctl.newton = run.newton;
@@ -63,7 +65,7 @@ VortexError run_vortex(const VortexRun& run, int n, int steps) {
   };
   for (int s = 0; s < steps; ++s) {
     const flow::StepOutcome o =
-        flow::advance_step(blocks, run.numerics, flow::Integrator::bdf2, ctl, w_inf, st, times);
+        flow::advance_step(blocks, num, flow::Integrator::bdf2, ctl, w_inf, st, times);
     if (o.failed) {
       err.l2 = err.l1 = err.linf = std::numeric_limits<double>::infinity();
       return err;

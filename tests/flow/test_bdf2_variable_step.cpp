@@ -1,0 +1,116 @@
+// Variable-step BDF2: after the schedule changes dt the derivative must use the step ratio
+// r = dt_n / dt_{n-1}; fixed-step coefficients are wrong by the factor (1.5 - 0.5 dt_{n-1} / dt_n) at that
+// step, which leaves a first-order error in a run that halves and later doubles dt.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "flow/gas.hpp"
+#include "flow/time_stepper.hpp"
+
+namespace freeflight::flow {
+namespace {
+
+constexpr double gam = 1.4;
+
+// The coefficients reproduce dQ/dt exactly for Q quadratic in time, whatever the ratio.
+TEST(Bdf2VariableStep, CoefficientsAreExactForAQuadratic) {
+  const auto q = [](double t) { return 0.3 - 1.7 * t + 2.9 * t * t; };
+  const auto dqdt = [](double t) { return -1.7 + 5.8 * t; };
+  for (const double r : {0.5, 1.0, 2.0, 0.3}) {
+    const double h_prev = 0.2, h = r * h_prev, t = 1.1;
+    const TimeCoefficients c = time_coefficients(Integrator::bdf2, true, r);
+    const double approx = (c.c0 * q(t + h) - c.c1 * q(t) + c.c2 * q(t - h_prev)) / h;
+    EXPECT_NEAR(approx, dqdt(t + h), 1e-12) << "ratio " << r;  // a few flops of O(10) values
+    EXPECT_NEAR(c.c0 - c.c1 + c.c2, 0.0, 1e-15) << "a constant has no derivative";
+  }
+  const TimeCoefficients equal = time_coefficients(Integrator::bdf2, true, 1.0);
+  EXPECT_EQ(equal.c0, 1.5);
+  EXPECT_EQ(equal.c1, 2.0);
+  EXPECT_EQ(equal.c2, 0.5);
+}
+
+// An entropy wave (density sine, uniform velocity and pressure) on a periodic 1-D row of cells: the
+// semi-discrete system is a smooth ODE in time, so its time error is measured against the same grid
+// integrated with a tiny step, free of any spatial error.
+std::vector<FlowBlock> wave_row(int n) {
+  std::vector<FlowBlock> blocks(1);
+  FlowBlock& fb = blocks[0];
+  fb.grid = grid::StructuredBlock("row", 0, {n, 1, 1}, "test");
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= n; ++i) fb.grid.set_vertex(i, j, k, {double(i) / n, 0.1 * j, 0.1 * k});
+  grid::extrapolate_ghost_vertices(fb.grid);
+  for (int s = 0; s < 6; ++s)
+    fb.boundaries.push_back({BcKind::periodic, static_cast<Side>(s), {{0, 0, 0}, {n, 1, 1}}});
+  const Vec5 w_inf{1.0, 0.5, 0.0, 0.0, 1.0 / gam};
+  initialise_block(fb, w_inf, gam);
+  for (int i = 0; i < n; ++i) {
+    const double x = (i + 0.5) / n;
+    put5(fb.q, i, 0, 0,
+         to_conserved({1.0 + 0.2 * std::sin(2 * std::numbers::pi * x), 0.5, 0.0, 0.0, 1.0 / gam}, gam));
+  }
+  return blocks;
+}
+
+// Runs to t_end = 0.5 with a schedule that halves and doubles the step: dt = h up to t = 0.125, h/2 up
+// to 0.25, h up to 0.375, 2h to the end. Returns the density row. (With fixed coefficients a halving
+// h -> h/2 shifts the solution by about +h/4 dQ/dt and a doubling h/2 -> h by -h/4 dQ/dt; for a wave
+// that only translates these two would cancel, the last doubling h -> 2h keeps the error O(h).)
+std::vector<double> run_schedule(double h, bool change_steps) {
+  std::vector<FlowBlock> blocks = wave_row(32);
+  Numerics num;
+  num.limiter = Limiter::first_order;
+  num.flux.gamma = gam;
+  const Vec5 w_inf{1.0, 0.5, 0.0, 0.0, 1.0 / gam};
+  StepControls ctl;
+  ctl.newton = 4;  // converged sub-iterations: the iteration error stays far below the time error
+  ctl.inner = 10;
+  StepState st;
+  PhaseTimes times;
+  const auto steps_of = [&](double length, double dt) { return long(std::lround(length / dt)); };
+  const std::vector<std::pair<long, double>> segments =
+      change_steps ? std::vector<std::pair<long, double>>{{steps_of(0.125, h), h},
+                                                          {steps_of(0.125, h / 2), h / 2},
+                                                          {steps_of(0.125, h), h},
+                                                          {steps_of(0.125, 2 * h), 2 * h}}
+                   : std::vector<std::pair<long, double>>{{steps_of(0.5, h), h}};
+  for (const auto& [count, dt] : segments)
+    for (long s = 0; s < count; ++s) {
+      ctl.dt = dt;
+      EXPECT_FALSE(advance_step(blocks, num, Integrator::bdf2, ctl, w_inf, st, times).failed);
+    }
+  EXPECT_NEAR(st.time, 0.5, 1e-12);
+  std::vector<double> rho;
+  for (int i = 0; i < 32; ++i) rho.push_back(blocks[0].q(i, 0, 0, 0));
+  return rho;
+}
+
+double l2_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s / double(a.size()));
+}
+
+// Observed order 2 on the halving-and-doubling schedule. With the fixed-step coefficients the changes
+// leave an O(h) error (measured: orders 0.87 and 0.98; variable-step 1.81 and 1.91), so the bound 1.8 fails.
+// The reference (uniform dt = 1/800) has an error ~ (1/800)^2 / (1/64)^2 = 0.6 % of the finest run's.
+TEST(Bdf2VariableStep, SecondOrderAcrossHalvingAndDoublingTheStep) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);  // 32 cells: thread start-up would be all the cost
+  const std::vector<double> ref = run_schedule(1.0 / 800, false);
+  const double e1 = l2_difference(run_schedule(1.0 / 16, true), ref);
+  const double e2 = l2_difference(run_schedule(1.0 / 32, true), ref);
+  const double e3 = l2_difference(run_schedule(1.0 / 64, true), ref);
+  omp_set_num_threads(threads);
+  const double p12 = std::log2(e1 / e2), p23 = std::log2(e2 / e3);
+  std::printf("time errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e1, e2, e3, p12, p23);
+  EXPECT_GT(p23, 1.8);
+  EXPECT_LT(p23, 2.3);
+  EXPECT_GT(p12, 1.7);
+}
+
+}  // namespace
+}  // namespace freeflight::flow
