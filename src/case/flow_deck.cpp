@@ -264,7 +264,6 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     n->expect(cfg.numerics.flux.entropy_fix >= 0.0 && cfg.numerics.flux.entropy_fix < 1.0, "entropy_fix",
               "a fraction 0 <= fix < 1 of the sound speed");
   }
-  cfg.numerics.flux.gamma = cfg.freestream.gamma;
 
   const Table t = root.table("time");
   cfg.time.integrator = t.choice_or<flow::Integrator>("integrator",

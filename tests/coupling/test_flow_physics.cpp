@@ -13,12 +13,26 @@
 #include "coupling/flow_run.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "flow/gas.hpp"
+#include "flow/thread_count.hpp"
 
 namespace freeflight::coupling {
 namespace {
 
 namespace fs = std::filesystem;
 using constants::deg;
+
+// One thread, as `freeflight run` uses by default: on a busy machine the ramp runs below took 6-11 s on
+// two threads against 0.4 s on one.
+class OneThread {
+ public:
+  OneThread() : m_saved(flow::thread_count()) { flow::use_threads(1); }
+  ~OneThread() { flow::use_threads(m_saved); }
+  OneThread(const OneThread&) = delete;
+  OneThread& operator=(const OneThread&) = delete;
+
+ private:
+  int m_saved;
+};
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("ff_test_flow_physics_" + name);
@@ -170,6 +184,7 @@ FlowConfig mach4_ramp() {
 }
 
 TEST(AutomaticCfl, Mach4Over25DegreeRampFailsWithoutTheControl) {
+  const OneThread one;
   FlowConfig cfg = mach4_ramp();
   cfg.time.cfl_control.enabled = false;
   RunContext ctx;
@@ -179,6 +194,7 @@ TEST(AutomaticCfl, Mach4Over25DegreeRampFailsWithoutTheControl) {
 }
 
 TEST(AutomaticCfl, Mach4Over25DegreeRampConvergesWithTheDefaultControl) {
+  const OneThread one;
   RunContext ctx;
   ctx.output_dir = fresh_dir("m4_on");
   ctx.quiet = true;
@@ -190,6 +206,7 @@ TEST(AutomaticCfl, Mach4Over25DegreeRampConvergesWithTheDefaultControl) {
 
 // Default settings and no schedule: the deck of a user who only gave the case.
 TEST(AutomaticCfl, Mach4Over25DegreeRampConvergesFromTheDefaults) {
+  const OneThread one;
   FlowConfig cfg = mach4_ramp();
   cfg.time.controls.cfl = flow::StepControls{}.cfl;
   cfg.time.schedule.clear();
@@ -204,6 +221,7 @@ TEST(AutomaticCfl, Mach4Over25DegreeRampConvergesFromTheDefaults) {
 // When cutting cannot save the step the run stops as before (exit 3, checkpoint kept) and the message
 // says what to change.
 TEST(AutomaticCfl, BelowTheFloorTheMessageSaysWhatToChange) {
+  const OneThread one;
   FlowConfig cfg = mach4_ramp();
   cfg.time.cfl_control.min = 8.0;  // one cut from 10 would pass it
   RunContext ctx;
