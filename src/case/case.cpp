@@ -23,7 +23,7 @@ Case load_case(const std::filesystem::path& file) {
   const Table info = root.table("case");
   c.name = info.string_or("name", file.stem().string());
   c.description = info.string_or("description", "");
-  c.type = info.choice<CaseType>("type", {{"flow", CaseType::flow}, {"trajectory", CaseType::trajectory}});
+  c.type = info.choice<CaseType>("type");
   info.reject_unknown();
   switch (c.type) {
     case CaseType::flow:

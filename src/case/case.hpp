@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "core/enum_names.hpp"
+
 namespace freeflight::coupling {
 struct FlowConfig;
 struct TrajectoryConfig;
@@ -14,6 +16,8 @@ struct TrajectoryConfig;
 namespace freeflight::deck {
 
 enum class CaseType { flow, trajectory };
+inline constexpr EnumName<CaseType> case_type_names[] = {{CaseType::flow, "flow"}, {CaseType::trajectory, "trajectory"}};
+constexpr std::span<const EnumName<CaseType>> enum_names(CaseType) { return case_type_names; }
 
 struct Case {
   std::filesystem::path deck_file;

@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 #include <tuple>
 
@@ -96,13 +97,32 @@ toml::table parse_or_throw(std::string_view text, const std::filesystem::path& n
   }
 }
 
+// A deck is a short text file: a directory, a device, a pipe or anything larger than this is refused
+// before reading (a device or an endless file would never end).
+constexpr std::uintmax_t max_deck_bytes = 16u << 20;
+
 std::string read_file_or_throw(const std::filesystem::path& file, const std::string& from) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::is_directory(status))
+    throw InputError(fmt::format("{}{} is a directory, expected a deck file (.toml)", from, file.string()));
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(
+        fmt::format("{}{} is not a regular file (a device or a pipe?), expected a deck file (.toml)", from,
+                    file.string()));
   std::FILE* f = std::fopen(file.c_str(), "rb");
   if (!f) throw InputError(fmt::format("{}cannot read deck {}", from, file.string()));
   std::string text;
   char buf[65536];
   std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    text.append(buf, n);
+    if (text.size() > max_deck_bytes) {
+      std::fclose(f);
+      throw InputError(fmt::format("{}{} is larger than {} MiB, expected a deck file (.toml)", from,
+                                   file.string(), max_deck_bytes >> 20));
+    }
+  }
   std::fclose(f);
   return text;
 }
@@ -252,6 +272,8 @@ void Table::fail_choice(std::string_view key, std::string_view found,
   fail(key, fmt::format("found \"{}\", expected one of {}", found, list));
 }
 
+std::string Table::where() const { return m_deck->where(*m_table); }
+
 std::string Table::raw(std::string_view key) const {
   const toml::node* n = m_table->get(key);
   return n ? as_written(*n) : "nothing";
@@ -289,8 +311,23 @@ double Table::quantity_from(const toml::node& n, std::string_view key, Dimension
   auto fail_at = [&](const std::string& msg) -> double {
     throw InputError(fmt::format("{}: {}: {}", m_deck->where(n), path(key), msg));
   };
-  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
-  if (const auto* f = n.as_floating_point()) return f->get();
+  // TOML and from_chars both read nan and inf; no deck value means either.
+  auto checked = [&](double v) {
+    if (!std::isfinite(v))
+      fail_at(fmt::format("found {}, expected a finite {}", as_written(n),
+                          d == Dimension::none ? std::string_view("number") : dimension_name(d)));
+    return v;
+  };
+  // A bare angle was read as radians and a slip of "7.765" for 7.765 deg went unseen: the unit is required.
+  auto angle_needs_unit = [&](const std::string& number) -> double {
+    return fail_at(fmt::format("found {}, expected an angle with its unit: \"{} deg\" (or rad)",
+                               as_written(n), number));
+  };
+  if (n.is_integer() || n.is_floating_point()) {
+    const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
+    if (d == Dimension::angle) return angle_needs_unit(fmt::format("{}", v));
+    return checked(v);
+  }
   const auto* s = n.as_string();
   if (!s)
     return fail_at(
@@ -301,16 +338,20 @@ double Table::quantity_from(const toml::node& n, std::string_view key, Dimension
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc{})
     return fail_at(fmt::format("found {}, expected {}", as_written(n), expected_quantity(d)));
+  const std::string_view number(text.data(), std::size_t(end - text.data()));
   std::string_view unit(end, text.data() + text.size() - end);
   while (!unit.empty() && unit.front() == ' ') unit.remove_prefix(1);
   while (!unit.empty() && unit.back() == ' ') unit.remove_suffix(1);
-  if (unit.empty()) return value;
+  if (unit.empty()) {
+    if (d == Dimension::angle) return angle_needs_unit(std::string(number));
+    return checked(value);
+  }
   if (d == Dimension::none)
     return fail_at(fmt::format("found {}, expected a plain number without a unit", as_written(n)));
   const std::optional<double> si = to_si(value, unit, d);
   if (!si)
     return fail_at(fmt::format("unknown unit \"{}\" ({} units: {})", unit, dimension_name(d), unit_list(d)));
-  return *si;
+  return checked(*si);
 }
 
 double Table::quantity(std::string_view key, Dimension d) const {
@@ -364,6 +405,36 @@ std::int64_t Table::integer(std::string_view key) const {
 std::int64_t Table::integer_or(std::string_view key, std::int64_t fallback) const {
   note_known(key);
   return has(key) ? integer(key) : fallback;
+}
+
+std::int64_t Table::integer_in(std::string_view key, std::int64_t lo, std::int64_t hi,
+                               std::string_view expected) const {
+  const std::int64_t v = integer(key);
+  expect(v >= lo && v <= hi, key, expected);
+  return v;
+}
+
+std::int64_t Table::integer_in_or(std::string_view key, std::int64_t lo, std::int64_t hi,
+                                  std::int64_t fallback, std::string_view expected) const {
+  note_known(key);
+  return has(key) ? integer_in(key, lo, hi, expected) : fallback;
+}
+
+std::string Table::file_name_part(std::string_view key) const {
+  const std::string s = string(key);
+  const bool ok = !s.empty() && s.front() != '.' && s.size() <= 100 && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
+  expect(ok, key,
+         "a name of at most 100 letters, digits, '_', '-' or '.', not starting with '.' (it becomes part of a "
+         "file name in the results folder)");
+  return s;
+}
+
+std::string Table::file_name_part_or(std::string_view key, std::string_view fallback) const {
+  note_known(key);
+  return has(key) ? file_name_part(key) : std::string(fallback);
 }
 
 std::vector<std::int64_t> Table::integer_list(std::string_view key) const {

@@ -7,7 +7,7 @@
 //   const deck::Table body = root.table("body");
 //   params.mass = body.quantity("mass", Dimension::mass);
 //   body.expect(params.mass > 0, "mass", "a positive mass");
-//   const Scheme s = num.choice<Scheme>("scheme", {{"roe", Scheme::roe}, {"steger_warming", Scheme::sw}});
+//   const Scheme s = num.choice<Scheme>("scheme");   // the names of Scheme's table (core/enum_names.hpp)
 //   for (const deck::Table& c : body.tables("component")) ...   // [[body.component]]
 
 #include <cstdint>
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "case/units.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/vec3.hpp"
 
@@ -44,7 +45,8 @@ class Table {
   bool has(std::string_view key) const;
   std::string path(std::string_view key) const;  // "body.mass"
 
-  // Dimensional numbers: a TOML number (SI) or a string "value unit".
+  // Dimensional numbers: a TOML number (SI) or a string "value unit"; always finite (nan and inf are
+  // refused). Angles must carry their unit ("7.5 deg" or "0.13 rad"): a bare number is refused.
   double quantity(std::string_view key, Dimension d) const;
   double quantity_or(std::string_view key, Dimension d, double fallback) const;
   std::optional<double> optional_quantity(std::string_view key, Dimension d) const;
@@ -68,22 +70,31 @@ class Table {
   // A file name, resolved relative to the deck file that wrote it.
   std::filesystem::path file_path(std::string_view key) const;
 
-  // One of a fixed set of names, mapped to an enum; an unknown name lists every valid one. The enum type
-  // is named for `choice` (choice<Scheme>(...)) and deduced from the fallback for `choice_or`.
+  // One of the names of an enum's table (core/enum_names.hpp), mapped to its value; an unknown name
+  // lists every valid one.
   template <class E>
-  E choice(std::string_view key, std::initializer_list<std::pair<std::string_view, E>> options) const {
+  E choice(std::string_view key) const {
     const std::string s = string(key);
-    for (const auto& [name, value] : options)
-      if (name == s) return value;
-    fail_choice(key, s, names_of(options));
+    if (const std::optional<E> v = value_named<E>(s)) return *v;
+    std::vector<std::string_view> names;
+    for (const EnumName<E>& n : enum_names(E{})) names.push_back(n.name);
+    fail_choice(key, s, names);
   }
   template <class E>
-  E choice_or(std::string_view key,
-              std::initializer_list<std::pair<std::string_view, std::type_identity_t<E>>> options,
-              E fallback) const {
+  E choice_or(std::string_view key, E fallback) const {
     note_known(key);
-    return has(key) ? choice(key, options) : fallback;
+    return has(key) ? choice<E>(key) : fallback;
   }
+
+  // An integer within [lo, hi], checked before any narrowing ("expected" says what is wanted).
+  std::int64_t integer_in(std::string_view key, std::int64_t lo, std::int64_t hi,
+                          std::string_view expected) const;
+  std::int64_t integer_in_or(std::string_view key, std::int64_t lo, std::int64_t hi, std::int64_t fallback,
+                             std::string_view expected) const;
+
+  // A name that becomes (part of) a file name: letters, digits, '_', '-', '.', not starting with '.'.
+  std::string file_name_part(std::string_view key) const;
+  std::string file_name_part_or(std::string_view key, std::string_view fallback) const;
 
   Table table(std::string_view key) const;  // required [key]
   std::optional<Table> optional_table(std::string_view key) const;
@@ -98,16 +109,13 @@ class Table {
   void reject_unknown() const;
   // The value as written in the file, for messages.
   std::string raw(std::string_view key) const;
+  // Location "file:line:col" of this table, for messages that name several tables.
+  std::string where() const;
 
   const toml::table& toml() const { return *m_table; }
+  const Deck& deck() const { return *m_deck; }
 
  private:
-  template <class E>
-  static std::vector<std::string_view> names_of(std::initializer_list<std::pair<std::string_view, E>> o) {
-    std::vector<std::string_view> v;
-    for (const auto& p : o) v.push_back(p.first);
-    return v;
-  }
   [[noreturn]] void fail_choice(std::string_view key, std::string_view found,
                                 const std::vector<std::string_view>& names) const;
   void note_known(std::string_view key) const;

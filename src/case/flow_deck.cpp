@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <optional>
+#include <set>
 
+#include "case/flow_block_checks.hpp"
+#include "core/constants.hpp"
 #include "grid/plot3d.hpp"
 
 namespace freeflight::deck {
@@ -16,21 +20,29 @@ using coupling::BlockSource;
 using flow::BcKind;
 using flow::Side;
 
-std::optional<Side> side_named(std::string_view s) {
-  static constexpr std::pair<std::string_view, Side> names[] = {{"imin", Side::imin}, {"imax", Side::imax},
-                                                                {"jmin", Side::jmin}, {"jmax", Side::jmax},
-                                                                {"kmin", Side::kmin}, {"kmax", Side::kmax}};
-  for (const auto& [n, v] : names)
-    if (n == s) return v;
-  return std::nullopt;
-}
+std::optional<Side> side_named(std::string_view s) { return value_named<Side>(s); }
+
+// Cells per direction, bounded before they are narrowed to int (4294967336 once ran as 40 cells). A
+// million per direction is far beyond any block that fits in memory (the memory check refuses the
+// rest with an estimate).
+constexpr std::int64_t max_cells_per_direction = 1'000'000;
 
 std::array<int, 3> cells_of(const Table& b, std::string_view key) {
   const std::vector<std::int64_t> c = b.integer_list(key);
-  b.expect(c.size() == 3 && c[0] >= 1 && c[1] >= 1 && c[2] >= 1, key,
-           "three positive cell counts [ni, nj, nk]");
+  b.expect(c.size() == 3, key, "three positive cell counts [ni, nj, nk]");
+  for (const std::int64_t n : c)
+    b.expect(n >= 1 && n <= max_cells_per_direction, key,
+             fmt::format("three cell counts [ni, nj, nk], each 1 to {}", max_cells_per_direction));
   return {int(c[0]), int(c[1]), int(c[2])};
 }
+
+// Steps of a run: 10^8 steps of even the smallest block take years; more is a slip (a time step or a
+// count that implies 10^302 steps was accepted).
+constexpr std::int64_t max_steps = 100'000'000;
+
+// Angles far outside physical sense are a unit slip (degrees written as radians): a flow direction
+// needs |alpha| <= 180 deg and |beta| <= 90 deg.
+constexpr double max_alpha = 180.0 * constants::deg, max_beta = 90.0 * constants::deg;
 
 grid::Clustering clustering_of(const Table& b, std::string_view key, int cells) {
   const double s = b.number_or(key, 0.0);
@@ -151,20 +163,21 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   fs.expect(cfg.freestream.mach >= 0.0 && cfg.freestream.mach < 50.0, "mach", "a Mach number 0 < M < 50");
   cfg.freestream.alpha = fs.quantity_or("alpha", Dimension::angle, 0.0);
   cfg.freestream.beta = fs.quantity_or("beta", Dimension::angle, 0.0);
+  fs.expect(std::abs(cfg.freestream.alpha) <= max_alpha, "alpha", "an angle of attack within +-180 deg");
+  fs.expect(std::abs(cfg.freestream.beta) <= max_beta, "beta", "a sideslip within +-90 deg");
   cfg.freestream.gamma = fs.number_or("gamma", 1.4);
   fs.expect(cfg.freestream.gamma > 1.0 && cfg.freestream.gamma < 2.0, "gamma",
             "a ratio of specific heats 1 < gamma < 2");
 
   const std::vector<Table> blocks = root.tables("block");
   if (blocks.empty()) root.fail("block", "a flow case needs at least one [[block]]");
+  std::vector<BlockTables> block_tables;  // for the checks that need the grids, after the whole deck
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const Table& b = blocks[bi];
     coupling::FlowBlockConfig bc;
     const std::string name = b.string_or("name", fmt::format("block{}", bi + 1));
-    bc.source = b.choice<BlockSource>("generator", {{"ramp", BlockSource::ramp},
-                                                    {"box", BlockSource::box},
-                                                    {"wavy_box", BlockSource::wavy_box},
-                                                    {"plot3d", BlockSource::plot3d}});
+    BlockTables tables{b, {}, std::nullopt, name, std::nullopt};
+    bc.source = b.choice<BlockSource>("generator");
     std::array<int, 3> cells{1, 1, 1};
     switch (bc.source) {
       case BlockSource::ramp: {
@@ -177,12 +190,21 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         p.angle = b.quantity_or("angle", Dimension::angle, p.angle);
         p.height = b.number_or("height", p.height);
         p.span = b.number_or("span", p.span);
-        p.upstream_cells = int(b.integer_or("upstream_cells", 0));
+        p.upstream_cells = int(b.integer_in_or("upstream_cells", 0, cells[0] - 1, 0,
+                                               fmt::format("0 (in proportion) to {} cells ahead of the "
+                                                           "corner, of the {} cells in i",
+                                                           cells[0] - 1, cells[0])));
         p.wall_clustering = clustering_of(b, "wall_spacing", cells[1]);
         b.expect(p.upstream_length > 0, "upstream_length", "a positive length");
         b.expect(p.ramp_length > 0, "ramp_length", "a positive length");
         b.expect(p.height > 0, "height", "a positive length");
         b.expect(p.span > 0, "span", "a positive length");
+        // The generator's limits (grid/generators.hpp), checked here to name the key.
+        b.expect(std::abs(p.angle) < 80.0 * constants::deg, "angle",
+                 "a ramp angle between -80 and 80 deg");
+        b.expect(p.ramp_length * std::tan(p.angle) < p.height, "angle",
+                 fmt::format("a ramp that stays below the top: it rises to y = {:.6g}, above height = {:.6g}",
+                             p.ramp_length * std::tan(p.angle), p.height));
         break;
       }
       case BlockSource::box: {
@@ -206,32 +228,29 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       }
       case BlockSource::plot3d: {
         bc.plot3d_file = b.file_path("file");
-        bc.plot3d_block = int(b.integer_or("block_number", 1));
-        b.expect(bc.plot3d_block >= 1, "block_number", "a 1-based block number");
+        bc.plot3d_block = int(b.integer_in_or("block_number", 1, 1'000'000, 1, "a 1-based block number"));
         // The grid size is needed for the boundary ranges: read it now (InputError names the file).
-        const std::vector<grid::StructuredBlock> g = grid::read_plot3d_grid(bc.plot3d_file);
+        std::vector<grid::StructuredBlock> g = grid::read_plot3d_grid(bc.plot3d_file);
         if (bc.plot3d_block > int(g.size()))
           b.fail("block_number",
                  fmt::format("found {}, the file has {} block(s)", bc.plot3d_block, g.size()));
         cells = g[std::size_t(bc.plot3d_block - 1)].cells();
+        tables.grid = std::move(g[std::size_t(bc.plot3d_block - 1)]);
         break;
       }
     }
 
     for (const Table& bt : b.tables("boundary")) {
-      const BcKind kind = bt.choice<BcKind>("kind", {{"tangent_wall", BcKind::tangent_wall},
-                                                     {"farfield", BcKind::farfield},
-                                                     {"supersonic_inflow", BcKind::supersonic_inflow},
-                                                     {"extrapolation", BcKind::extrapolation},
-                                                     {"symmetry", BcKind::symmetry},
-                                                     {"periodic", BcKind::periodic}});
+      const BcKind kind = bt.choice<BcKind>("kind");
       const std::string range = bt.string_or("range", "");
       const std::string face = bt.string_or("face", "");
       bc.boundaries.push_back(parse_region(bt, "range", range, face, cells, kind));
+      tables.boundaries.push_back(bt);
     }
     if (bc.boundaries.empty()) b.fail("boundary", "a block needs its [[block.boundary]] conditions");
 
-    if (const auto m = b.optional_table("motion")) {
+    tables.motion = b.optional_table("motion");
+    if (const auto& m = tables.motion) {
       bc.motion.velocity = m->vec3_or("velocity", Dimension::none, Vec3{});
       const double rate = m->number_or("rate", 0.0);
       if (rate != 0.0) {
@@ -240,6 +259,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       }
     }
     cfg.blocks.push_back(std::move(bc));
+    block_tables.push_back(std::move(tables));
   }
 
   // Still air is a valid free stream only when some grid moves through it (the translating frame).
@@ -251,14 +271,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
             "a Mach number 0 < M < 50 (M = 0 only with a moving grid)");
 
   if (const auto n = root.optional_table("numerics")) {
-    cfg.numerics.scheme = n->choice_or<flow::Scheme>(
-        "scheme", {{"roe", flow::Scheme::roe}, {"steger_warming", flow::Scheme::steger_warming}},
-        flow::Scheme::roe);
-    cfg.numerics.limiter = n->choice_or<flow::Limiter>("limiter",
-                                                       {{"van_albada", flow::Limiter::van_albada},
-                                                        {"minmod", flow::Limiter::minmod},
-                                                        {"first_order", flow::Limiter::first_order}},
-                                                       flow::Limiter::van_albada);
+    cfg.numerics.scheme = n->choice_or("scheme", flow::Scheme::roe);
+    cfg.numerics.limiter = n->choice_or("limiter", flow::Limiter::van_albada);
     cfg.numerics.flux.entropy_fix = n->number_or("entropy_fix", 0.1);
     n->expect(cfg.numerics.flux.entropy_fix >= 0.0 && cfg.numerics.flux.entropy_fix < 1.0, "entropy_fix",
               "a fraction 0 <= fix < 1 of the sound speed");
@@ -266,13 +280,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   cfg.numerics.flux.gamma = cfg.freestream.gamma;
 
   const Table t = root.table("time");
-  cfg.time.integrator = t.choice_or<flow::Integrator>("integrator",
-                                                      {{"steady", flow::Integrator::steady},
-                                                       {"backward_euler", flow::Integrator::backward_euler},
-                                                       {"bdf2", flow::Integrator::bdf2}},
-                                                      flow::Integrator::steady);
-  cfg.time.steps = t.integer("steps");
-  t.expect(cfg.time.steps >= 1, "steps", "a positive number of steps");
+  cfg.time.integrator = t.choice_or("integrator", flow::Integrator::steady);
+  cfg.time.steps = t.integer_in("steps", 1, max_steps, fmt::format("1 to {} steps", max_steps));
   flow::StepControls& c = cfg.time.controls;
   const bool steady = cfg.time.integrator == flow::Integrator::steady;
   c.cfl = t.number_or("cfl", 5.0);
@@ -281,10 +290,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     c.dt = t.number("dt");
     t.expect(c.dt > 0.0, "dt", "a positive non-dimensional time step");
   }
-  c.newton = int(t.integer_or("newton_iterations", 1));
-  t.expect(c.newton >= 1 && c.newton <= 100, "newton_iterations", "1 to 100 Newton sub-iterations");
-  c.inner = int(t.integer_or("inner_iterations", 4));
-  t.expect(c.inner >= 1 && c.inner <= 1000, "inner_iterations", "1 to 1000 Gauss-Seidel sweeps");
+  c.newton = int(t.integer_in_or("newton_iterations", 1, 100, 1, "1 to 100 Newton sub-iterations"));
+  c.inner = int(t.integer_in_or("inner_iterations", 1, 1000, 4, "1 to 1000 Gauss-Seidel sweeps"));
   c.inner_tolerance = t.number_or("inner_tolerance", 0.0);
   t.expect(c.inner_tolerance >= 0.0 && c.inner_tolerance < 1.0, "inner_tolerance", "a fraction 0 <= tol < 1");
   cfg.time.residual_orders = t.number_or("residual_orders", 0.0);
@@ -294,7 +301,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   for (const Table& s : t.tables("schedule")) {
     flow::ScheduleEntry e;
     e.at_step = s.integer("at_step");
-    s.expect(e.at_step >= 1 && e.at_step > prev, "at_step", "a step number above the previous entry's");
+    s.expect(e.at_step >= 1 && e.at_step <= max_steps && e.at_step > prev, "at_step",
+             "a step number above the previous entry's");
     prev = e.at_step;
     if (s.has("dt")) {
       e.dt = s.number("dt");
@@ -305,12 +313,10 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       s.expect(*e.cfl > 0, "cfl", "a positive CFL number");
     }
     if (s.has("newton_iterations")) {
-      e.newton = int(s.integer("newton_iterations"));
-      s.expect(*e.newton >= 1 && *e.newton <= 100, "newton_iterations", "1 to 100 Newton sub-iterations");
+      e.newton = int(s.integer_in("newton_iterations", 1, 100, "1 to 100 Newton sub-iterations"));
     }
     if (s.has("inner_iterations")) {
-      e.inner = int(s.integer("inner_iterations"));
-      s.expect(*e.inner >= 1 && *e.inner <= 1000, "inner_iterations", "1 to 1000 Gauss-Seidel sweeps");
+      e.inner = int(s.integer_in("inner_iterations", 1, 1000, "1 to 1000 Gauss-Seidel sweeps"));
     }
     if (s.has("inner_tolerance")) {
       e.inner_tolerance = s.number("inner_tolerance");
@@ -321,29 +327,33 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   }
 
   if (const auto o = root.optional_table("output")) {
-    cfg.output.stem = o->string_or("stem", "flow");
-    o->expect(!cfg.output.stem.empty() && cfg.output.stem.find('/') == std::string::npos, "stem",
-              "a file name stem without '/'");
+    cfg.output.stem = o->file_name_part_or("stem", "flow");
     if (o->has("at_steps"))
-      for (std::int64_t s : o->integer_list("at_steps")) cfg.output.at_steps.push_back(long(s));
-    cfg.output.every = o->integer_or("every", 0);
-    o->expect(cfg.output.every >= 0, "every", "0 (never) or a positive step interval");
+      for (std::int64_t s : o->integer_list("at_steps")) {
+        o->expect(s >= 1 && s <= max_steps, "at_steps", fmt::format("step numbers 1 to {}", max_steps));
+        cfg.output.at_steps.push_back(long(s));
+      }
+    cfg.output.every = o->integer_in_or("every", 0, max_steps, 0, "0 (never) or a positive step interval");
     cfg.output.vtk = o->boolean_or("vtk", true);
     cfg.output.plot3d = o->boolean_or("plot3d", true);
-    cfg.output.checkpoint_every = o->integer_or("checkpoint_every", 0);
-    o->expect(cfg.output.checkpoint_every >= 0, "checkpoint_every",
-              "0 (at the end only) or a positive interval");
+    cfg.output.checkpoint_every = o->integer_in_or("checkpoint_every", 0, max_steps, 0,
+                                                   "0 (at the end only) or a positive interval");
     int pn = 0;
+    std::set<std::string> probe_names;
     for (const Table& p : o->tables("probe")) {
       coupling::ProbeConfig pc;
-      pc.name = p.string_or("name", fmt::format("probe{}", ++pn));
+      pc.name = p.file_name_part_or("name", fmt::format("probe{}", ++pn));
+      p.expect(probe_names.insert(pc.name).second, "name", "a name no other probe has (it names its files)");
       pc.start = p.vec3("start", Dimension::none);
       pc.end = p.vec3("end", Dimension::none);
-      pc.count = int(p.integer_or("count", 101));
-      p.expect(pc.count >= 1 && pc.count <= 1000000, "count", "1 to 1000000 sample points");
+      pc.count = int(p.integer_in_or("count", 1, 1000000, 101, "1 to 1000000 sample points"));
       cfg.output.probes.push_back(pc);
     }
   }
+
+  // Unknown keys first (a misspelt key may be why a face has no condition), then the grid checks.
+  root.deck().finish();
+  check_flow_blocks(cfg, block_tables);
   return cfg;
 }
 

@@ -3,7 +3,7 @@
 // [[block]] with its generator parameters, [[block.boundary]] and [block.motion], [numerics], [time] with
 // [[time.schedule]], [output] with [[output.probe]]. The flow solver is non-dimensional (DESIGN.md
 // "Units"): lengths are in grid units, speeds in free-stream speeds of sound, times in grid units per
-// speed of sound; angles take a unit ("15 deg"; a bare number is radians). Errors name file:line:col and
+// speed of sound; angles need their unit ("15 deg", a bare number is refused). Errors name file:line:col and
 // the key.
 
 #include <array>

@@ -22,13 +22,21 @@ using coupling::TrajectoryBody;
 using coupling::TrajectoryConfig;
 
 bool valid_name(const std::string& s) {
-  if (s.empty()) return false;
+  if (s.empty() || s.front() == '.') return false;
   return std::all_of(s.begin(), s.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
            c == '-' || c == '.';
   });
 }
-constexpr std::string_view name_rule = "a name of letters, digits, '_', '-' or '.'";
+constexpr std::string_view name_rule = "a name of letters, digits, '_', '-' or '.', not starting with '.'";
+
+// Steps of a trajectory: 10^8 is far beyond any separation (seconds at 10^-4 s), and its telemetry alone
+// would fill tens of GB; a time step that implies more (10^302 was accepted) is a slip.
+constexpr double max_steps = 1e8;
+
+// The largest surface gravity of any planet of the solar system is Jupiter's, 24.8 m/s^2: a larger g0 or
+// mu / R^2 is a unit slip (32.2, g0 in ft/s^2 read as m/s^2; mu in ft^3/s^2 read as m^3/s^2).
+constexpr double max_surface_gravity = 25.0;
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -142,8 +150,7 @@ motion::HingedComponent component(const Table& t) {
   c.hinge_point = finite_vec3(t, "hinge_point", Dimension::length);
   c.hinge_axis = unit_vector(t, "hinge_axis");
   c.initial_angle = finite_quantity_or(t, "initial_angle", Dimension::angle, 0.0);
-  c.mode = t.choice<motion::HingeMode>(
-      "motion", {{"prescribed", motion::HingeMode::prescribed}, {"free", motion::HingeMode::free}});
+  c.mode = t.choice<motion::HingeMode>("motion");
   if (c.mode == motion::HingeMode::prescribed) {
     c.cycles = cycles(t);
   } else {
@@ -185,8 +192,7 @@ motion::Ejector ejector(const Table& t) {
   e.name = t.string_or("name", "ejector");
   e.point = finite_vec3(t, "point", Dimension::length);
   e.direction = unit_vector(t, "direction");
-  e.table = t.choice<motion::EjectorTable>("table", {{"stroke", motion::EjectorTable::force_vs_stroke},
-                                                     {"time", motion::EjectorTable::force_vs_time}});
+  e.table = t.choice<motion::EjectorTable>("table");
   const bool stroke = e.table == motion::EjectorTable::force_vs_stroke;
   const char* key = stroke ? "stroke" : "time";
   e.abscissa = t.quantity_list(key, stroke ? Dimension::length : Dimension::time);
@@ -207,9 +213,7 @@ motion::Ejector ejector(const Table& t) {
 void aero(const Table& root, TrajectoryBody& b) {
   const std::optional<Table> a = root.optional_table("aero");
   if (!a) return;
-  b.loads = a->choice_or<coupling::LoadSource>(
-      "model", {{"none", coupling::LoadSource::none}, {"table", coupling::LoadSource::aero_table}},
-      coupling::LoadSource::none);
+  b.loads = a->choice_or("model", coupling::LoadSource::none);
   if (b.loads == coupling::LoadSource::none) return;
   const std::filesystem::path table = a->file_path("table");
   if (a->has("damping")) {
@@ -228,9 +232,7 @@ void aero(const Table& root, TrajectoryBody& b) {
   a->expect(b.aero_reference.length > 0.0, "reference_length", "a positive length");
   b.aero_reference.moment_reference_body =
       finite_vec3_or(*a, "moment_reference", Dimension::length, b.body.cg);
-  b.aero_update = a->choice_or<coupling::AeroUpdate>(
-      "update", {{"stage", coupling::AeroUpdate::per_stage}, {"step", coupling::AeroUpdate::per_step}},
-      coupling::AeroUpdate::per_stage);
+  b.aero_update = a->choice_or("update", coupling::AeroUpdate::per_stage);
 }
 
 }  // namespace
@@ -241,8 +243,7 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
   TrajectoryBody b;
 
   const Table body = root.table("body");
-  b.body.name = body.string_or("name", "store");
-  body.expect(valid_name(b.body.name), "name", name_rule);
+  b.body.name = body.file_name_part_or("name", "store");  // names the telemetry file
   b.body.main = mass_properties(body);
   b.body.cg = finite_vec3(body, "cg", Dimension::length);
   b.origin = finite_vec3_or(body, "origin", Dimension::length, {});
@@ -269,10 +270,7 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
   aero(root, b);
 
   if (const std::optional<Table> a = root.optional_table("atmosphere")) {
-    cfg.atmosphere.model = a->choice_or<motion::AtmosphereModel>(
-        "model",
-        {{"constant", motion::AtmosphereModel::constant}, {"us1976", motion::AtmosphereModel::us1976}},
-        motion::AtmosphereModel::us1976);
+    cfg.atmosphere.model = a->choice_or("model", motion::AtmosphereModel::us1976);
     cfg.atmosphere.release_altitude = a->quantity_or("altitude", Dimension::length, 0.0);
     a->expect(cfg.atmosphere.release_altitude >= motion::us1976_min_altitude &&
                   cfg.atmosphere.release_altitude <= motion::us1976_max_altitude,
@@ -282,19 +280,21 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
   }
 
   if (const std::optional<Table> g = root.optional_table("gravity")) {
-    cfg.gravity.model =
-        g->choice_or<motion::GravityModel>("model",
-                                           {{"constant", motion::GravityModel::constant},
-                                            {"inverse_square", motion::GravityModel::inverse_square}},
-                                           motion::GravityModel::constant);
+    cfg.gravity.model = g->choice_or("model", motion::GravityModel::constant);
     cfg.gravity.g0 = g->quantity_or("g0", Dimension::acceleration, constants::g0);
-    g->expect(std::isfinite(cfg.gravity.g0) && cfg.gravity.g0 >= 0.0, "g0", "a finite acceleration >= 0");
-    cfg.gravity.mu = g->number_or("mu", cfg.gravity.mu);
-    g->expect(std::isfinite(cfg.gravity.mu) && cfg.gravity.mu > 0.0, "mu",
-              "a finite, positive gravitational parameter (m^3/s^2)");
+    g->expect(cfg.gravity.g0 >= 0.0 && cfg.gravity.g0 <= max_surface_gravity, "g0",
+              "an acceleration from 0 to 25 m/s^2 (Jupiter's surface gravity is 24.8 m/s^2; 32.2 is g in "
+              "ft/s^2: write \"32.2 ft/s^2\")");
+    cfg.gravity.mu = g->quantity_or("mu", Dimension::gravitational_parameter, cfg.gravity.mu);
+    g->expect(cfg.gravity.mu > 0.0, "mu", "a positive gravitational parameter (m^3/s^2)");
     cfg.gravity.planet_radius =
         finite_quantity_or(*g, "planet_radius", Dimension::length, cfg.gravity.planet_radius);
     g->expect(cfg.gravity.planet_radius > 0.0, "planet_radius", "a positive radius");
+    const double surface_g = cfg.gravity.mu / (cfg.gravity.planet_radius * cfg.gravity.planet_radius);
+    g->expect(surface_g <= max_surface_gravity, "mu",
+              fmt::format("a gravitational parameter giving at most 25 m/s^2 at planet_radius (this one gives "
+                          "{:.4g} m/s^2 = {:.3g} g; a value in ft^3/s^2 needs its unit: \"... ft^3/s^2\")",
+                          surface_g, surface_g / constants::g0));
   }
 
   if (const std::optional<Table> f = root.optional_table("freestream")) {
@@ -323,20 +323,21 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
   cfg.end_time = finite_quantity(tr, "end_time", Dimension::time);
   tr.expect(cfg.end_time > 0.0, "end_time", "a positive time");
   tr.expect(cfg.dt <= cfg.end_time, "dt", "a time step no longer than end_time");
+  tr.expect(cfg.end_time / cfg.dt <= max_steps, "dt",
+            fmt::format("a time step giving at most 1e8 steps up to end_time (this one gives {:.3g})",
+                        cfg.end_time / cfg.dt));
   cfg.stop_at_ground = tr.boolean_or("stop_at_ground", true);
   if (tr.has("stop_below_mach")) {
     cfg.stop_below_mach = tr.number("stop_below_mach");
     tr.expect(cfg.stop_below_mach >= 0.0, "stop_below_mach", "a Mach number >= 0");
   }
-  cfg.checkpoint_every = static_cast<long>(tr.integer_or("checkpoint_every", 0));
-  tr.expect(cfg.checkpoint_every >= 0, "checkpoint_every", "a number of steps >= 0 (0: only at the end)");
+  cfg.checkpoint_every = static_cast<long>(tr.integer_in_or("checkpoint_every", 0, std::int64_t(max_steps), 0,
+                                                            "a number of steps >= 0 (0: only at the end)"));
 
   if (const std::optional<Table> t = root.optional_table("telemetry")) {
-    cfg.units = t->choice_or<coupling::TelemetryUnits>(
-        "units", {{"si", coupling::TelemetryUnits::si}, {"imperial", coupling::TelemetryUnits::imperial}},
-        coupling::TelemetryUnits::si);
-    cfg.telemetry_every = static_cast<long>(t->integer_or("every", 1));
-    t->expect(cfg.telemetry_every >= 1, "every", "a number of steps >= 1");
+    cfg.units = t->choice_or("units", coupling::TelemetryUnits::si);
+    cfg.telemetry_every =
+        static_cast<long>(t->integer_in_or("every", 1, std::int64_t(max_steps), 1, "a number of steps >= 1"));
   }
   cfg.bodies.push_back(std::move(b));
   return cfg;

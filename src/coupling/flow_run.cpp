@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -387,43 +388,60 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
 }
 
 std::string summarize(const FlowConfig& cfg) {
+  const FlowFreestream& fs = cfg.freestream;
   std::string s = fmt::format("flow case '{}': Mach {}, alpha {:.4g} deg, beta {:.4g} deg, gamma {}\n",
-                              cfg.title, cfg.freestream.mach, cfg.freestream.alpha * 180.0 / M_PI,
-                              cfg.freestream.beta * 180.0 / M_PI, cfg.freestream.gamma);
-  static const char* integ[] = {"steady (local time steps)", "backward Euler", "BDF2"};
-  static const char* scheme[] = {"Roe", "Steger-Warming"};
-  static const char* lim[] = {"first order", "minmod", "van Albada"};
-  s += fmt::format("numerics: {} flux, {} MUSCL, {}; {} steps, dt {}, CFL {}, {} Newton x {} sweeps\n",
-                   scheme[int(cfg.numerics.scheme)], lim[int(cfg.numerics.limiter)],
-                   integ[int(cfg.time.integrator)], cfg.time.steps, cfg.time.controls.dt,
-                   cfg.time.controls.cfl, cfg.time.controls.newton, cfg.time.controls.inner);
+                              cfg.title, fs.mach, fs.alpha * 180.0 / M_PI, fs.beta * 180.0 / M_PI, fs.gamma);
+  // Only the settings that apply: local time steps by CFL in a steady run, a fixed dt otherwise.
+  const flow::StepControls& c = cfg.time.controls;
+  const bool steady = cfg.time.integrator == flow::Integrator::steady;
+  s += fmt::format("numerics: {} flux, {} reconstruction, {}", name_of(cfg.numerics.scheme),
+                   name_of(cfg.numerics.limiter), name_of(cfg.time.integrator));
+  s += steady ? fmt::format(" (local time steps), CFL {}", c.cfl) : fmt::format(", dt {}", c.dt);
+  s += fmt::format("; {} Newton x {} sweeps; {} steps", c.newton, c.inner, cfg.time.steps);
+  if (cfg.time.residual_orders > 0.0)
+    s += fmt::format(" or {} orders of residual drop", cfg.time.residual_orders);
+  if (!cfg.time.schedule.empty()) s += fmt::format("; {} schedule entries", cfg.time.schedule.size());
+  s += "\n";
+  const Vec5 w = freestream_state(fs);
+  const Vec3 air{w[1], w[2], w[3]};  // in free-stream sound speeds: its length is the Mach number
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
     const FlowBlockConfig& bc = cfg.blocks[b];
-    static const char* src[] = {"box", "ramp", "wavy box", "plot3d"};
-    std::array<int, 3> n{0, 0, 0};
+    std::optional<std::array<int, 3>> n;
+    std::string name;
     switch (bc.source) {
       case BlockSource::box:
-        n = bc.box.cells;
+        n = bc.box.cells, name = bc.box.name;
         break;
       case BlockSource::ramp:
-        n = bc.ramp.cells;
+        n = bc.ramp.cells, name = bc.ramp.name;
         break;
       case BlockSource::wavy_box:
-        n = bc.wavy.cells;
+        n = bc.wavy.cells, name = bc.wavy.name;
         break;
       case BlockSource::plot3d:
+        try {  // the deck has checked the file; only its sizes are wanted here
+          const std::vector<grid::StructuredBlock> g = grid::read_plot3d_grid(bc.plot3d_file);
+          if (bc.plot3d_block >= 1 && bc.plot3d_block <= int(g.size()))
+            n = g[std::size_t(bc.plot3d_block - 1)].cells();
+        } catch (const std::exception&) {
+        }
         break;
     }
-    s += fmt::format("block {}: {}", b + 1, src[int(bc.source)]);
+    s += fmt::format("block {}: {}", b + 1, name_of(bc.source));
+    if (!name.empty()) s += fmt::format(" '{}'", name);
     if (bc.source == BlockSource::plot3d)
       s += fmt::format(" {} block {}", bc.plot3d_file.string(), bc.plot3d_block);
-    else
-      s += fmt::format(" {} x {} x {} cells", n[0], n[1], n[2]);
+    if (n) s += fmt::format(" {} x {} x {} cells", (*n)[0], (*n)[1], (*n)[2]);
     s += fmt::format(", {} boundary regions", bc.boundaries.size());
+    const bool moves = norm(bc.motion.velocity) > 0 || bc.motion.rotates();
     if (norm(bc.motion.velocity) > 0)
       s += fmt::format(", grid speed ({}, {}, {})", bc.motion.velocity.x, bc.motion.velocity.y,
                        bc.motion.velocity.z);
     if (bc.motion.rotates()) s += fmt::format(", rotating at {} rad per unit time", norm(bc.motion.omega));
+    // What the block's cells see: the air relative to the grid (at the rotation axis when it turns).
+    if (moves)
+      s += fmt::format(", Mach {:.4g} relative to the grid{}", norm(air - bc.motion.velocity),
+                       bc.motion.rotates() ? " at its axis" : "");
     s += "\n";
   }
   s += fmt::format("output: {}{}{} probes, to '{}_*'\n", cfg.output.vtk ? "VTK, " : "",

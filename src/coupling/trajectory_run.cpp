@@ -351,16 +351,17 @@ Vec3 free_stream_velocity(double speed, double alpha, double beta) {
 
 std::string summarize(const TrajectoryConfig& c) {
   using constants::deg;
-  std::string s = fmt::format("trajectory: dt {} s, until {} s", c.dt, c.end_time);
+  std::string s = fmt::format("trajectory: dt {} s ({:.0f} steps), until {} s", c.dt,
+                              std::ceil(c.end_time / c.dt), c.end_time);
   if (c.stop_at_ground) s += " or the ground";
   if (c.stop_below_mach >= 0.0) s += fmt::format(" or Mach below {}", c.stop_below_mach);
   s += '\n';
   s += fmt::format("  atmosphere {} at release altitude {:.1f} m; gravity {}\n",
-                   c.atmosphere.model == motion::AtmosphereModel::us1976 ? "US 1976" : "constant",
-                   c.atmosphere.release_altitude,
+                   name_of(c.atmosphere.model), c.atmosphere.release_altitude,
                    c.gravity.model == motion::GravityModel::constant
                        ? fmt::format("constant {} m/s^2", c.gravity.g0)
-                       : std::string("inverse-square"));
+                       : fmt::format("inverse_square, mu {:.6g} m^3/s^2, planet radius {:.6g} m",
+                                     c.gravity.mu, c.gravity.planet_radius));
   s += fmt::format("  free stream {:.2f} m/s (Mach {:.3f}), alpha {:.2f} deg, beta {:.2f} deg\n",
                    norm(c.air_velocity), c.mach, c.alpha / deg, c.beta / deg);
   for (const TrajectoryBody& b : c.bodies) {
@@ -382,14 +383,14 @@ std::string summarize(const TrajectoryConfig& c) {
     for (const motion::HingedComponent& h : b.body.components)
       s += fmt::format(
           "    component \"{}\": {} kg, {} hinge{}\n", h.name, h.mass.mass,
-          h.mode == motion::HingeMode::free ? "free" : "prescribed",
+          name_of(h.mode),
           h.mode == motion::HingeMode::prescribed ? fmt::format(", {} cycle(s)", h.cycles.size()) : "");
     for (const motion::Ejector& ej : b.ejectors)
       s += fmt::format("    ejector \"{}\": force vs {}\n", ej.name,
-                       ej.table == motion::EjectorTable::force_vs_stroke ? "stroke" : "time");
+                       name_of(ej.table));
   }
   s += fmt::format("  telemetry in {} units every {} step(s)\n",
-                   c.units == TelemetryUnits::si ? "SI" : "imperial", c.telemetry_every);
+                   name_of(c.units), c.telemetry_every);
   return s;
 }
 

@@ -6,28 +6,9 @@
 
 namespace freeflight::flow {
 
-std::string_view to_string(BcKind k) {
-  switch (k) {
-    case BcKind::tangent_wall:
-      return "tangent_wall";
-    case BcKind::farfield:
-      return "farfield";
-    case BcKind::supersonic_inflow:
-      return "supersonic_inflow";
-    case BcKind::extrapolation:
-      return "extrapolation";
-    case BcKind::symmetry:
-      return "symmetry";
-    case BcKind::periodic:
-      return "periodic";
-  }
-  return "?";
-}
+std::string_view to_string(BcKind k) { return name_of(k); }
 
-std::string_view to_string(Side s) {
-  static constexpr std::string_view names[] = {"imin", "imax", "jmin", "jmax", "kmin", "kmax"};
-  return names[static_cast<int>(s)];
-}
+std::string_view to_string(Side s) { return name_of(s); }
 
 Vec5 farfield_state(const Vec5& wi, const Vec5& winf, const Vec3& n, double at, double gamma) {
   const double gm1 = gamma - 1.0;

@@ -2,10 +2,16 @@
 // Runtime choices of the flow numerics (STYLE.md "One place for runtime choice"): enums chosen once at the
 // top and dispatched by a switch outside the hot loops, with plain parameter structs.
 
+#include "core/enum_names.hpp"
+
 namespace freeflight::flow {
 
 enum class Scheme { roe, steger_warming };
 enum class Limiter { first_order, minmod, van_albada };
+inline constexpr EnumName<Scheme> scheme_names[] = {{Scheme::roe, "roe"}, {Scheme::steger_warming, "steger_warming"}};
+constexpr std::span<const EnumName<Scheme>> enum_names(Scheme) { return scheme_names; }
+inline constexpr EnumName<Limiter> limiter_names[] = {{Limiter::van_albada, "van_albada"}, {Limiter::minmod, "minmod"}, {Limiter::first_order, "first_order"}};
+constexpr std::span<const EnumName<Limiter>> enum_names(Limiter) { return limiter_names; }
 
 struct FluxParams {
   double gamma = 1.4;

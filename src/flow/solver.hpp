@@ -15,6 +15,7 @@
 
 #include <array>
 
+#include "core/enum_names.hpp"
 #include "flow/flow_block.hpp"
 #include "flow/schemes.hpp"
 
@@ -27,6 +28,8 @@ struct Numerics {
 };
 
 enum class Integrator { steady, backward_euler, bdf2 };
+inline constexpr EnumName<Integrator> integrator_names[] = {{Integrator::steady, "steady"}, {Integrator::backward_euler, "backward_euler"}, {Integrator::bdf2, "bdf2"}};
+constexpr std::span<const EnumName<Integrator>> enum_names(Integrator) { return integrator_names; }
 
 // Time-derivative coefficients (c0, c1, c2) of the current step.
 struct TimeCoefficients {

@@ -8,12 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/quat.hpp"
 #include "motion/rigid_body.hpp"
 
 namespace freeflight::motion {
 
 enum class EjectorTable { force_vs_stroke, force_vs_time };
+inline constexpr EnumName<EjectorTable> ejector_table_names[] = {{EjectorTable::force_vs_stroke, "stroke"}, {EjectorTable::force_vs_time, "time"}};
+constexpr std::span<const EnumName<EjectorTable>> enum_names(EjectorTable) { return ejector_table_names; }
 
 struct Ejector {
   std::string name;

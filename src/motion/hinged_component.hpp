@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "core/rigid_transform.hpp"
 #include "motion/mass_properties.hpp"
 #include "motion/prescribed_motion.hpp"
@@ -14,6 +15,8 @@
 namespace freeflight::motion {
 
 enum class HingeMode { prescribed, free };
+inline constexpr EnumName<HingeMode> hinge_mode_names[] = {{HingeMode::prescribed, "prescribed"}, {HingeMode::free, "free"}};
+constexpr std::span<const EnumName<HingeMode>> enum_names(HingeMode) { return hinge_mode_names; }
 
 // The hinge law of a free component: Q = -k (angle - rest) - c rate, plus, outside [min, max], a stiff
 // penalty spring and damper. A penalty stop is an internal force pair, so it keeps the system's momentum

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "case/deck_table.hpp"
+#include "flow/schemes.hpp"
 
 using namespace freeflight;
 using namespace freeflight::deck;
@@ -105,14 +106,13 @@ TEST(DeckTable, RangeCheckShowsTheValueAsWritten) {
 }
 
 TEST(DeckTable, ChoiceListsTheValidNames) {
-  enum class Scheme { roe, steger_warming };
-  const auto d = parse("[numerics]\nscheme = \"rose\"\n");
+  using flow::Scheme;
+  const auto d = parse("[numerics]\nscheme = \"rose\"\nlimiter = \"minmod\"\n");
   const Table n = d->root().table("numerics");
-  EXPECT_EQ(error_of([&] {
-              n.choice<Scheme>("scheme", {{"roe", Scheme::roe}, {"steger_warming", Scheme::steger_warming}});
-            }),
+  EXPECT_EQ(error_of([&] { n.choice<Scheme>("scheme"); }),
             "store.toml:2:10: numerics.scheme: found \"rose\", expected one of \"roe\", \"steger_warming\"");
-  EXPECT_EQ(n.choice_or("other", {{"roe", Scheme::roe}}, Scheme::steger_warming), Scheme::steger_warming);
+  EXPECT_EQ(n.choice_or("other", Scheme::steger_warming), Scheme::steger_warming);
+  EXPECT_EQ(n.choice_or("limiter", flow::Limiter::van_albada), flow::Limiter::minmod);
 }
 
 TEST(DeckTable, ArraysOfTablesAreNumberedInPaths) {

@@ -1,0 +1,91 @@
+#include "case/memory_estimate.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "flow/flow_block.hpp"
+#include "grid/generators.hpp"
+
+namespace freeflight::deck {
+
+namespace {
+
+// Per array of a block: its layout relative to the block's cells (a face or vertex array has one more
+// point in a direction) and the bytes each point of that layout holds.
+struct ArrayShape {
+  std::array<int, 3> extra{0, 0, 0};
+  int ghosts = 0;
+  double bytes_per_point = 0.0;
+};
+
+template <class T>
+ArrayShape shape_of(const GhostedArray<T>& a, const std::array<int, 3>& cells) {
+  const ArrayLayout& l = a.layout();
+  return {{l.n[0] - cells[0], l.n[1] - cells[1], l.n[2] - cells[2]},
+          l.ghosts,
+          double(a.storage().size() * sizeof(T)) / double(l.stride_comp())};
+}
+
+// A per-point vector sized to the points of `like` (the Jacobian blocks).
+template <class T, class U>
+ArrayShape shape_of(const std::vector<T>& v, const GhostedArray<U>& like, const std::array<int, 3>& cells) {
+  ArrayShape s = shape_of(like, cells);
+  s.bytes_per_point = double(v.size() * sizeof(T)) / double(like.layout().stride_comp());
+  return s;
+}
+
+// The arrays of a real, initialised block, measured once. Every array member of flow::FlowBlock is
+// listed here (a new one must be added; the unit test compares with a block's actual storage).
+std::vector<ArrayShape> measured_shapes() {
+  grid::BoxParams p;
+  p.cells = {3, 4, 5};
+  flow::FlowBlock fb;
+  fb.grid = grid::make_box(p);
+  flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
+  const std::array<int, 3> n = p.cells;
+  std::vector<ArrayShape> s = {shape_of(fb.grid.vertices(), n), shape_of(fb.grid.iblank(), n),
+                               shape_of(fb.metrics.volume, n),  shape_of(fb.metrics.cell_centroid, n),
+                               shape_of(fb.vertices0, n),       shape_of(fb.grid_velocity, n),
+                               shape_of(fb.q, n),               shape_of(fb.w, n),
+                               shape_of(fb.q_n, n),             shape_of(fb.q_nm1, n),
+                               shape_of(fb.res, n),             shape_of(fb.rhs, n),
+                               shape_of(fb.dq, n),              shape_of(fb.dt, n),
+                               shape_of(fb.diag, fb.q, n)};
+  for (int d = 0; d < 3; ++d) {
+    s.push_back(shape_of(fb.metrics.face_area[std::size_t(d)], n));
+    s.push_back(shape_of(fb.metrics.face_centroid[std::size_t(d)], n));
+    s.push_back(shape_of(fb.gflux[std::size_t(d)], n));
+    s.push_back(shape_of(fb.face_flux[std::size_t(d)], n));
+    s.push_back(shape_of(fb.jac_plus[std::size_t(d)], fb.face_flux[std::size_t(d)], n));
+    s.push_back(shape_of(fb.jac_minus[std::size_t(d)], fb.face_flux[std::size_t(d)], n));
+  }
+  // A checkpoint copies two time levels of Q (5 components each) out of one block at a time.
+  s.push_back({{0, 0, 0}, grid::block_ghosts, 2.0 * 5.0 * sizeof(double)});
+  return s;
+}
+
+}  // namespace
+
+double flow_block_bytes(const std::array<int, 3>& cells) {
+  static const std::vector<ArrayShape> shapes = measured_shapes();
+  double bytes = 0.0;
+  for (const ArrayShape& s : shapes) {
+    double points = 1.0;
+    for (int d = 0; d < 3; ++d) points *= double(cells[std::size_t(d)] + s.extra[std::size_t(d)] + 2 * s.ghosts);
+    bytes += points * s.bytes_per_point;
+  }
+  return bytes;
+}
+
+std::optional<double> physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::nullopt;
+  return double(pages) * double(page);
+}
+
+std::string human_bytes(double bytes) {
+  if (bytes >= 1024.0 * 1024.0 * 1024.0) return fmt::format("{:.3g} GiB", bytes / (1024.0 * 1024.0 * 1024.0));
+  return fmt::format("{:.3g} MiB", bytes / (1024.0 * 1024.0));
+}
+
+}  // namespace freeflight::deck
