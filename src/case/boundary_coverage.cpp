@@ -101,9 +101,9 @@ std::string describe(const CoverageProblem& p, const std::array<int, 3>& cells,
                      const std::vector<std::string>& where) {
   const int d = flow::side_dir(p.side);
   const int at = flow::side_is_high(p.side) ? cells[d] : 1;
-  std::string s = fmt::format("face {} ({} = {}): cells {} {}..{}, {} {}..{}", flow::to_string(p.side),
-                              index_name(d), at, index_name(p.dirs[0]), p.lo[0], p.hi[0],
-                              index_name(p.dirs[1]), p.lo[1], p.hi[1]);
+  std::string s =
+      fmt::format("face {} ({} = {}): cells {} {}..{}, {} {}..{}", flow::to_string(p.side), index_name(d), at,
+                  index_name(p.dirs[0]), p.lo[0], p.hi[0], index_name(p.dirs[1]), p.lo[1], p.hi[1]);
   if (p.kind == CoverageProblem::Kind::uncovered) return s + " have no boundary condition";
   auto loc = [&](std::size_t r) { return r < where.size() ? fmt::format(" ({})", where[r]) : std::string(); };
   return s + fmt::format(" are covered twice: by regions {}{} and {}{}", p.first + 1, loc(p.first),

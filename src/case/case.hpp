@@ -16,7 +16,8 @@ struct TrajectoryConfig;
 namespace freeflight::deck {
 
 enum class CaseType { flow, trajectory };
-inline constexpr EnumName<CaseType> case_type_names[] = {{CaseType::flow, "flow"}, {CaseType::trajectory, "trajectory"}};
+inline constexpr EnumName<CaseType> case_type_names[] = {{CaseType::flow, "flow"},
+                                                         {CaseType::trajectory, "trajectory"}};
 constexpr std::span<const EnumName<CaseType>> enum_names(CaseType) { return case_type_names; }
 
 struct Case {

@@ -320,11 +320,12 @@ double Table::quantity_from(const toml::node& n, std::string_view key, Dimension
   };
   // A bare angle was read as radians and a slip of "7.765" for 7.765 deg went unseen: the unit is required.
   auto angle_needs_unit = [&](const std::string& number) -> double {
-    return fail_at(fmt::format("found {}, expected an angle with its unit: \"{} deg\" (or rad)",
-                               as_written(n), number));
+    return fail_at(
+        fmt::format("found {}, expected an angle with its unit: \"{} deg\" (or rad)", as_written(n), number));
   };
   if (n.is_integer() || n.is_floating_point()) {
-    const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
+    const double v =
+        n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
     if (d == Dimension::angle) return angle_needs_unit(fmt::format("{}", v));
     return checked(v);
   }
@@ -422,13 +423,15 @@ std::int64_t Table::integer_in_or(std::string_view key, std::int64_t lo, std::in
 
 std::string Table::file_name_part(std::string_view key) const {
   const std::string s = string(key);
-  const bool ok = !s.empty() && s.front() != '.' && s.size() <= 100 && std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '-' || c == '.';
-  });
-  expect(ok, key,
-         "a name of at most 100 letters, digits, '_', '-' or '.', not starting with '.' (it becomes part of a "
-         "file name in the results folder)");
+  const bool ok =
+      !s.empty() && s.front() != '.' && s.size() <= 100 && std::all_of(s.begin(), s.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+               c == '-' || c == '.';
+      });
+  expect(
+      ok, key,
+      "a name of at most 100 letters, digits, '_', '-' or '.', not starting with '.' (it becomes part of a "
+      "file name in the results folder)");
   return s;
 }
 

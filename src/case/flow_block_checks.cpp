@@ -106,7 +106,8 @@ void check_symmetry_motion(std::size_t b, const FlowBlockConfig& bc, const Block
   if (!t.motion || (norm(m.velocity) == 0.0 && !m.rotates())) return;
   // Round-off of the face normals of a plane (the generators and any planar Plot3D face): far below this.
   double extent = 0.0;
-  for_each_index(g.vertex_box(), [&](int i, int j, int k) { extent = std::max(extent, norm(g.vertex(i, j, k) - m.point)); });
+  for_each_index(g.vertex_box(),
+                 [&](int i, int j, int k) { extent = std::max(extent, norm(g.vertex(i, j, k) - m.point)); });
   const double tolerance = 1e-9 * (norm(m.velocity) + norm(m.omega) * extent);
   for (std::size_t r = 0; r < bc.boundaries.size(); ++r) {
     const flow::BoundaryRegion& reg = bc.boundaries[r];
@@ -123,11 +124,12 @@ void check_symmetry_motion(std::size_t b, const FlowBlockConfig& bc, const Block
       const bool by_translation = std::abs(through_translation) > tolerance;
       t.motion->fail(
           by_translation ? "velocity" : "rate",
-          fmt::format("{}: the grid moves through its symmetry plane (boundary region {}, face {}, normal "
-                      "({:.4g}, {:.4g}, {:.4g})) at speed {:.4g} at cell ({}, {}, {}); a symmetry plane may "
-                      "only move within itself",
-                      label(b, t), r + 1, flow::to_string(reg.side), f.normal.x + 0.0, f.normal.y + 0.0, f.normal.z + 0.0,
-                      through, i + 1, j + 1, k + 1));
+          fmt::format(
+              "{}: the grid moves through its symmetry plane (boundary region {}, face {}, normal "
+              "({:.4g}, {:.4g}, {:.4g})) at speed {:.4g} at cell ({}, {}, {}), but a symmetry plane may "
+              "only move within itself",
+              label(b, t), r + 1, flow::to_string(reg.side), f.normal.x + 0.0, f.normal.y + 0.0,
+              f.normal.z + 0.0, through, i + 1, j + 1, k + 1));
     });
   }
 }
@@ -161,7 +163,7 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
     if (bc.motion.rotates() && cfg.time.integrator == flow::Integrator::steady)
       t.motion->fail("rate",
                      fmt::format("found {}, expected no rotation in a steady run (integrator = \"steady\" "
-                                 "would freeze the grid); rotate with integrator = \"bdf2\" or "
+                                 "would freeze the grid): rotate with integrator = \"bdf2\" or "
                                  "\"backward_euler\"",
                                  t.motion->raw("rate")));
     check_coverage(b, bc, t, cells[b]);

@@ -200,8 +200,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         b.expect(p.height > 0, "height", "a positive length");
         b.expect(p.span > 0, "span", "a positive length");
         // The generator's limits (grid/generators.hpp), checked here to name the key.
-        b.expect(std::abs(p.angle) < 80.0 * constants::deg, "angle",
-                 "a ramp angle between -80 and 80 deg");
+        b.expect(std::abs(p.angle) < 80.0 * constants::deg, "angle", "a ramp angle between -80 and 80 deg");
         b.expect(p.ramp_length * std::tan(p.angle) < p.height, "angle",
                  fmt::format("a ramp that stays below the top: it rises to y = {:.6g}, above height = {:.6g}",
                              p.ramp_length * std::tan(p.angle), p.height));
@@ -336,8 +335,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     cfg.output.every = o->integer_in_or("every", 0, max_steps, 0, "0 (never) or a positive step interval");
     cfg.output.vtk = o->boolean_or("vtk", true);
     cfg.output.plot3d = o->boolean_or("plot3d", true);
-    cfg.output.checkpoint_every = o->integer_in_or("checkpoint_every", 0, max_steps, 0,
-                                                   "0 (at the end only) or a positive interval");
+    cfg.output.checkpoint_every =
+        o->integer_in_or("checkpoint_every", 0, max_steps, 0, "0 (at the end only) or a positive interval");
     int pn = 0;
     std::set<std::string> probe_names;
     for (const Table& p : o->tables("probe")) {

@@ -43,13 +43,20 @@ std::vector<ArrayShape> measured_shapes() {
   fb.grid = grid::make_box(p);
   flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
   const std::array<int, 3> n = p.cells;
-  std::vector<ArrayShape> s = {shape_of(fb.grid.vertices(), n), shape_of(fb.grid.iblank(), n),
-                               shape_of(fb.metrics.volume, n),  shape_of(fb.metrics.cell_centroid, n),
-                               shape_of(fb.vertices0, n),       shape_of(fb.grid_velocity, n),
-                               shape_of(fb.q, n),               shape_of(fb.w, n),
-                               shape_of(fb.q_n, n),             shape_of(fb.q_nm1, n),
-                               shape_of(fb.res, n),             shape_of(fb.rhs, n),
-                               shape_of(fb.dq, n),              shape_of(fb.dt, n),
+  std::vector<ArrayShape> s = {shape_of(fb.grid.vertices(), n),
+                               shape_of(fb.grid.iblank(), n),
+                               shape_of(fb.metrics.volume, n),
+                               shape_of(fb.metrics.cell_centroid, n),
+                               shape_of(fb.vertices0, n),
+                               shape_of(fb.grid_velocity, n),
+                               shape_of(fb.q, n),
+                               shape_of(fb.w, n),
+                               shape_of(fb.q_n, n),
+                               shape_of(fb.q_nm1, n),
+                               shape_of(fb.res, n),
+                               shape_of(fb.rhs, n),
+                               shape_of(fb.dq, n),
+                               shape_of(fb.dt, n),
                                shape_of(fb.diag, fb.q, n)};
   for (int d = 0; d < 3; ++d) {
     s.push_back(shape_of(fb.metrics.face_area[std::size_t(d)], n));
@@ -71,7 +78,8 @@ double flow_block_bytes(const std::array<int, 3>& cells) {
   double bytes = 0.0;
   for (const ArrayShape& s : shapes) {
     double points = 1.0;
-    for (int d = 0; d < 3; ++d) points *= double(cells[std::size_t(d)] + s.extra[std::size_t(d)] + 2 * s.ghosts);
+    for (int d = 0; d < 3; ++d)
+      points *= double(cells[std::size_t(d)] + s.extra[std::size_t(d)] + 2 * s.ghosts);
     bytes += points * s.bytes_per_point;
   }
   return bytes;

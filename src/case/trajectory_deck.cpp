@@ -283,7 +283,7 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
     cfg.gravity.model = g->choice_or("model", motion::GravityModel::constant);
     cfg.gravity.g0 = g->quantity_or("g0", Dimension::acceleration, constants::g0);
     g->expect(cfg.gravity.g0 >= 0.0 && cfg.gravity.g0 <= max_surface_gravity, "g0",
-              "an acceleration from 0 to 25 m/s^2 (Jupiter's surface gravity is 24.8 m/s^2; 32.2 is g in "
+              "an acceleration from 0 to 25 m/s^2 (Jupiter's surface gravity is 24.8 m/s^2, and 32.2 is g in "
               "ft/s^2: write \"32.2 ft/s^2\")");
     cfg.gravity.mu = g->quantity_or("mu", Dimension::gravitational_parameter, cfg.gravity.mu);
     g->expect(cfg.gravity.mu > 0.0, "mu", "a positive gravitational parameter (m^3/s^2)");
@@ -291,10 +291,11 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
         finite_quantity_or(*g, "planet_radius", Dimension::length, cfg.gravity.planet_radius);
     g->expect(cfg.gravity.planet_radius > 0.0, "planet_radius", "a positive radius");
     const double surface_g = cfg.gravity.mu / (cfg.gravity.planet_radius * cfg.gravity.planet_radius);
-    g->expect(surface_g <= max_surface_gravity, "mu",
-              fmt::format("a gravitational parameter giving at most 25 m/s^2 at planet_radius (this one gives "
-                          "{:.4g} m/s^2 = {:.3g} g; a value in ft^3/s^2 needs its unit: \"... ft^3/s^2\")",
-                          surface_g, surface_g / constants::g0));
+    g->expect(
+        surface_g <= max_surface_gravity, "mu",
+        fmt::format("a gravitational parameter giving at most 25 m/s^2 at planet_radius (this one gives "
+                    "{:.4g} m/s^2 = {:.3g} g, and a value in ft^3/s^2 needs its unit: \"... ft^3/s^2\")",
+                    surface_g, surface_g / constants::g0));
   }
 
   if (const std::optional<Table> f = root.optional_table("freestream")) {

@@ -51,8 +51,8 @@ constexpr std::array pressure_units{Unit{"Pa", 1.0},
                                     Unit{"lbf/ft^2", c::pound_force / (c::foot * c::foot)}};
 constexpr std::array temperature_units{Unit{"K", 1.0}, Unit{"degC", 1.0, 273.15}, Unit{"degR", 5.0 / 9.0},
                                        Unit{"degF", 5.0 / 9.0, 273.15 - 32.0 * 5.0 / 9.0}};
-constexpr std::array gravitational_parameter_units{
-    Unit{"m^3/s^2", 1.0}, Unit{"km^3/s^2", 1e9}, Unit{"ft^3/s^2", c::foot* c::foot* c::foot}};
+constexpr std::array gravitational_parameter_units{Unit{"m^3/s^2", 1.0}, Unit{"km^3/s^2", 1e9},
+                                                   Unit{"ft^3/s^2", c::foot* c::foot* c::foot}};
 constexpr std::array viscosity_units{Unit{"Pa*s", 1.0}, Unit{"kg/(m*s)", 1.0},
                                      Unit{"slug/(ft*s)", c::slug / c::foot}};
 
@@ -147,18 +147,35 @@ struct BaseUnit {
 
 constexpr Exponents M{1, 0, 0, 0}, L{0, 1, 0, 0}, T{0, 0, 1, 0}, A{0, 0, 0, 1}, F{1, 1, -2, 0},
     P{1, -1, -2, 0}, V{0, 1, -1, 0}, G{0, 1, -2, 0}, R{0, 0, -1, 1};
-constexpr std::array base_units{
-    BaseUnit{"m", 1.0, L},          BaseUnit{"cm", 0.01, L},           BaseUnit{"mm", 0.001, L},
-    BaseUnit{"km", 1000.0, L},      BaseUnit{"ft", c::foot, L},        BaseUnit{"in", c::inch, L},
-    BaseUnit{"kg", 1.0, M},         BaseUnit{"g", 0.001, M},           BaseUnit{"slug", c::slug, M},
-    BaseUnit{"lbm", c::pound_mass, M}, BaseUnit{"s", 1.0, T},          BaseUnit{"ms", 0.001, T},
-    BaseUnit{"min", 60.0, T},       BaseUnit{"h", 3600.0, T},          BaseUnit{"N", 1.0, F},
-    BaseUnit{"kN", 1000.0, F},      BaseUnit{"lbf", c::pound_force, F}, BaseUnit{"Pa", 1.0, P},
-    BaseUnit{"kPa", 1000.0, P},     BaseUnit{"bar", 1e5, P},           BaseUnit{"atm", 101325.0, P},
-    BaseUnit{"psi", c::pound_force / (c::inch * c::inch), P},
-    BaseUnit{"psf", c::pound_force / (c::foot * c::foot), P},
-    BaseUnit{"rad", 1.0, A},        BaseUnit{"deg", c::deg, A},        BaseUnit{"rev", 2.0 * c::pi, A},
-    BaseUnit{"rpm", 2.0 * c::pi / 60.0, R}, BaseUnit{"kt", c::knot, V}, BaseUnit{"g0", c::g0, G}};
+constexpr std::array base_units{BaseUnit{"m", 1.0, L},
+                                BaseUnit{"cm", 0.01, L},
+                                BaseUnit{"mm", 0.001, L},
+                                BaseUnit{"km", 1000.0, L},
+                                BaseUnit{"ft", c::foot, L},
+                                BaseUnit{"in", c::inch, L},
+                                BaseUnit{"kg", 1.0, M},
+                                BaseUnit{"g", 0.001, M},
+                                BaseUnit{"slug", c::slug, M},
+                                BaseUnit{"lbm", c::pound_mass, M},
+                                BaseUnit{"s", 1.0, T},
+                                BaseUnit{"ms", 0.001, T},
+                                BaseUnit{"min", 60.0, T},
+                                BaseUnit{"h", 3600.0, T},
+                                BaseUnit{"N", 1.0, F},
+                                BaseUnit{"kN", 1000.0, F},
+                                BaseUnit{"lbf", c::pound_force, F},
+                                BaseUnit{"Pa", 1.0, P},
+                                BaseUnit{"kPa", 1000.0, P},
+                                BaseUnit{"bar", 1e5, P},
+                                BaseUnit{"atm", 101325.0, P},
+                                BaseUnit{"psi", c::pound_force / (c::inch * c::inch), P},
+                                BaseUnit{"psf", c::pound_force / (c::foot * c::foot), P},
+                                BaseUnit{"rad", 1.0, A},
+                                BaseUnit{"deg", c::deg, A},
+                                BaseUnit{"rev", 2.0 * c::pi, A},
+                                BaseUnit{"rpm", 2.0 * c::pi / 60.0, R},
+                                BaseUnit{"kt", c::knot, V},
+                                BaseUnit{"g0", c::g0, G}};
 
 struct CompoundUnit {
   double factor = 1.0;
@@ -220,8 +237,8 @@ class CompoundParser {
     }
     const std::size_t start = m_pos;
     auto letter = [](char ch) { return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z'); };
-    while (m_pos < m_text.size() && (letter(m_text[m_pos]) || (m_pos > start && m_text[m_pos] >= '0' &&
-                                                                 m_text[m_pos] <= '9')))
+    while (m_pos < m_text.size() &&
+           (letter(m_text[m_pos]) || (m_pos > start && m_text[m_pos] >= '0' && m_text[m_pos] <= '9')))
       ++m_pos;
     const std::string_view name = m_text.substr(start, m_pos - start);
     for (const BaseUnit& b : base_units)
@@ -234,7 +251,9 @@ class CompoundParser {
   int m_depth = 0;
 };
 
-std::optional<CompoundUnit> parse_compound_unit(std::string_view text) { return CompoundParser(text).parse(); }
+std::optional<CompoundUnit> parse_compound_unit(std::string_view text) {
+  return CompoundParser(text).parse();
+}
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #pragma once
 // Units of the case deck. Every dimensional value may carry a unit ("62.7 slug", "20000 ft"); a bare
-// number is SI (angles excepted: they need their unit). Conversion to SI happens here, once (DESIGN.md "Units").
+// number is SI (angles excepted: they need their unit). Conversion to SI happens here, once (DESIGN.md
+// "Units").
 
 #include <optional>
 #include <string>

@@ -29,7 +29,10 @@ struct FlowFreestream {
 };
 
 enum class BlockSource { box, ramp, wavy_box, plot3d };
-inline constexpr EnumName<BlockSource> block_source_names[] = {{BlockSource::ramp, "ramp"}, {BlockSource::box, "box"}, {BlockSource::wavy_box, "wavy_box"}, {BlockSource::plot3d, "plot3d"}};
+inline constexpr EnumName<BlockSource> block_source_names[] = {{BlockSource::ramp, "ramp"},
+                                                               {BlockSource::box, "box"},
+                                                               {BlockSource::wavy_box, "wavy_box"},
+                                                               {BlockSource::plot3d, "plot3d"}};
 constexpr std::span<const EnumName<BlockSource>> enum_names(BlockSource) { return block_source_names; }
 
 struct FlowBlockConfig {

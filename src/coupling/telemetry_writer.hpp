@@ -24,8 +24,11 @@
 namespace freeflight::coupling {
 
 enum class TelemetryUnits { si, imperial };
-inline constexpr EnumName<TelemetryUnits> telemetry_units_names[] = {{TelemetryUnits::si, "si"}, {TelemetryUnits::imperial, "imperial"}};
-constexpr std::span<const EnumName<TelemetryUnits>> enum_names(TelemetryUnits) { return telemetry_units_names; }
+inline constexpr EnumName<TelemetryUnits> telemetry_units_names[] = {{TelemetryUnits::si, "si"},
+                                                                     {TelemetryUnits::imperial, "imperial"}};
+constexpr std::span<const EnumName<TelemetryUnits>> enum_names(TelemetryUnits) {
+  return telemetry_units_names;
+}
 
 // The file of body `body_name` in `dir`: dir/telemetry_<body_name>.csv.
 std::filesystem::path telemetry_file(const std::filesystem::path& dir, const std::string& body_name);

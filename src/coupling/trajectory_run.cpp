@@ -356,8 +356,8 @@ std::string summarize(const TrajectoryConfig& c) {
   if (c.stop_at_ground) s += " or the ground";
   if (c.stop_below_mach >= 0.0) s += fmt::format(" or Mach below {}", c.stop_below_mach);
   s += '\n';
-  s += fmt::format("  atmosphere {} at release altitude {:.1f} m; gravity {}\n",
-                   name_of(c.atmosphere.model), c.atmosphere.release_altitude,
+  s += fmt::format("  atmosphere {} at release altitude {:.1f} m; gravity {}\n", name_of(c.atmosphere.model),
+                   c.atmosphere.release_altitude,
                    c.gravity.model == motion::GravityModel::constant
                        ? fmt::format("constant {} m/s^2", c.gravity.g0)
                        : fmt::format("inverse_square, mu {:.6g} m^3/s^2, planet radius {:.6g} m",
@@ -382,15 +382,12 @@ std::string summarize(const TrajectoryConfig& c) {
                           b.aero_update == AeroUpdate::per_stage ? "every RK4 stage" : "once a step"));
     for (const motion::HingedComponent& h : b.body.components)
       s += fmt::format(
-          "    component \"{}\": {} kg, {} hinge{}\n", h.name, h.mass.mass,
-          name_of(h.mode),
+          "    component \"{}\": {} kg, {} hinge{}\n", h.name, h.mass.mass, name_of(h.mode),
           h.mode == motion::HingeMode::prescribed ? fmt::format(", {} cycle(s)", h.cycles.size()) : "");
     for (const motion::Ejector& ej : b.ejectors)
-      s += fmt::format("    ejector \"{}\": force vs {}\n", ej.name,
-                       name_of(ej.table));
+      s += fmt::format("    ejector \"{}\": force vs {}\n", ej.name, name_of(ej.table));
   }
-  s += fmt::format("  telemetry in {} units every {} step(s)\n",
-                   name_of(c.units), c.telemetry_every);
+  s += fmt::format("  telemetry in {} units every {} step(s)\n", name_of(c.units), c.telemetry_every);
   return s;
 }
 

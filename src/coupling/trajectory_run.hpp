@@ -23,9 +23,11 @@ enum class LoadSource { none, aero_table };
 // When table loads are evaluated: at every RK4 stage (default; a lag-free function of the state), or once
 // per step and frozen over it (Beggar's treatment of flow-solver loads, thesis §2.3.4).
 enum class AeroUpdate { per_stage, per_step };
-inline constexpr EnumName<LoadSource> load_source_names[] = {{LoadSource::none, "none"}, {LoadSource::aero_table, "table"}};
+inline constexpr EnumName<LoadSource> load_source_names[] = {{LoadSource::none, "none"},
+                                                             {LoadSource::aero_table, "table"}};
 constexpr std::span<const EnumName<LoadSource>> enum_names(LoadSource) { return load_source_names; }
-inline constexpr EnumName<AeroUpdate> aero_update_names[] = {{AeroUpdate::per_stage, "stage"}, {AeroUpdate::per_step, "step"}};
+inline constexpr EnumName<AeroUpdate> aero_update_names[] = {{AeroUpdate::per_stage, "stage"},
+                                                             {AeroUpdate::per_step, "step"}};
 constexpr std::span<const EnumName<AeroUpdate>> enum_names(AeroUpdate) { return aero_update_names; }
 
 struct TrajectoryBody {

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/enum_names.hpp"
 #include "core/block5.hpp"
+#include "core/enum_names.hpp"
 #include "core/ghosted_array.hpp"
 #include "core/index_box.hpp"
 #include "core/vec3.hpp"
@@ -24,10 +24,12 @@ enum class BcKind {
   periodic,           // ghost layers copied from the opposite face of the same block
 };
 std::string_view to_string(BcKind k);
-inline constexpr EnumName<BcKind> bc_kind_names[] = {
-    {BcKind::tangent_wall, "tangent_wall"},   {BcKind::farfield, "farfield"},
-    {BcKind::supersonic_inflow, "supersonic_inflow"}, {BcKind::extrapolation, "extrapolation"},
-    {BcKind::symmetry, "symmetry"},           {BcKind::periodic, "periodic"}};
+inline constexpr EnumName<BcKind> bc_kind_names[] = {{BcKind::tangent_wall, "tangent_wall"},
+                                                     {BcKind::farfield, "farfield"},
+                                                     {BcKind::supersonic_inflow, "supersonic_inflow"},
+                                                     {BcKind::extrapolation, "extrapolation"},
+                                                     {BcKind::symmetry, "symmetry"},
+                                                     {BcKind::periodic, "periodic"}};
 constexpr std::span<const EnumName<BcKind>> enum_names(BcKind) { return bc_kind_names; }
 
 // A block face: direction d = 0, 1, 2 (i, j, k), low (index 0) or high (index n_d) side.
@@ -35,7 +37,9 @@ enum class Side { imin, imax, jmin, jmax, kmin, kmax };
 constexpr int side_dir(Side s) { return static_cast<int>(s) / 2; }
 constexpr bool side_is_high(Side s) { return static_cast<int>(s) % 2 == 1; }
 std::string_view to_string(Side s);
-inline constexpr EnumName<Side> side_names[] = {{Side::imin, "imin"}, {Side::imax, "imax"}, {Side::jmin, "jmin"}, {Side::jmax, "jmax"}, {Side::kmin, "kmin"}, {Side::kmax, "kmax"}};
+inline constexpr EnumName<Side> side_names[] = {{Side::imin, "imin"}, {Side::imax, "imax"},
+                                                {Side::jmin, "jmin"}, {Side::jmax, "jmax"},
+                                                {Side::kmin, "kmin"}, {Side::kmax, "kmax"}};
 constexpr std::span<const EnumName<Side>> enum_names(Side) { return side_names; }
 
 struct BoundaryRegion {

@@ -8,9 +8,11 @@ namespace freeflight::flow {
 
 enum class Scheme { roe, steger_warming };
 enum class Limiter { first_order, minmod, van_albada };
-inline constexpr EnumName<Scheme> scheme_names[] = {{Scheme::roe, "roe"}, {Scheme::steger_warming, "steger_warming"}};
+inline constexpr EnumName<Scheme> scheme_names[] = {{Scheme::roe, "roe"},
+                                                    {Scheme::steger_warming, "steger_warming"}};
 constexpr std::span<const EnumName<Scheme>> enum_names(Scheme) { return scheme_names; }
-inline constexpr EnumName<Limiter> limiter_names[] = {{Limiter::van_albada, "van_albada"}, {Limiter::minmod, "minmod"}, {Limiter::first_order, "first_order"}};
+inline constexpr EnumName<Limiter> limiter_names[] = {
+    {Limiter::van_albada, "van_albada"}, {Limiter::minmod, "minmod"}, {Limiter::first_order, "first_order"}};
 constexpr std::span<const EnumName<Limiter>> enum_names(Limiter) { return limiter_names; }
 
 struct FluxParams {

@@ -28,7 +28,9 @@ struct Numerics {
 };
 
 enum class Integrator { steady, backward_euler, bdf2 };
-inline constexpr EnumName<Integrator> integrator_names[] = {{Integrator::steady, "steady"}, {Integrator::backward_euler, "backward_euler"}, {Integrator::bdf2, "bdf2"}};
+inline constexpr EnumName<Integrator> integrator_names[] = {{Integrator::steady, "steady"},
+                                                            {Integrator::backward_euler, "backward_euler"},
+                                                            {Integrator::bdf2, "bdf2"}};
 constexpr std::span<const EnumName<Integrator>> enum_names(Integrator) { return integrator_names; }
 
 // Time-derivative coefficients (c0, c1, c2) of the current step.

@@ -38,8 +38,11 @@ double geopotential_altitude(double geometric_altitude_m);
 AtmosphereState us1976(double geometric_altitude_m);
 
 enum class AtmosphereModel { constant, us1976 };
-inline constexpr EnumName<AtmosphereModel> atmosphere_model_names[] = {{AtmosphereModel::constant, "constant"}, {AtmosphereModel::us1976, "us1976"}};
-constexpr std::span<const EnumName<AtmosphereModel>> enum_names(AtmosphereModel) { return atmosphere_model_names; }
+inline constexpr EnumName<AtmosphereModel> atmosphere_model_names[] = {
+    {AtmosphereModel::constant, "constant"}, {AtmosphereModel::us1976, "us1976"}};
+constexpr std::span<const EnumName<AtmosphereModel>> enum_names(AtmosphereModel) {
+  return atmosphere_model_names;
+}
 
 // The atmosphere of a run. `constant` returns the release-altitude state whatever the altitude (Beggar);
 // `us1976` the state at the current altitude.

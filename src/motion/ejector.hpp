@@ -15,7 +15,8 @@
 namespace freeflight::motion {
 
 enum class EjectorTable { force_vs_stroke, force_vs_time };
-inline constexpr EnumName<EjectorTable> ejector_table_names[] = {{EjectorTable::force_vs_stroke, "stroke"}, {EjectorTable::force_vs_time, "time"}};
+inline constexpr EnumName<EjectorTable> ejector_table_names[] = {{EjectorTable::force_vs_stroke, "stroke"},
+                                                                 {EjectorTable::force_vs_time, "time"}};
 constexpr std::span<const EnumName<EjectorTable>> enum_names(EjectorTable) { return ejector_table_names; }
 
 struct Ejector {

@@ -3,14 +3,15 @@
 // inverse-square law g(h) = mu / (R + h)^2. It always points along -y of the inertial (CFD) frame, which is
 // "down" in DESIGN.md "Conventions".
 
-#include "core/enum_names.hpp"
 #include "core/constants.hpp"
+#include "core/enum_names.hpp"
 #include "core/vec3.hpp"
 
 namespace freeflight::motion {
 
 enum class GravityModel { constant, inverse_square };
-inline constexpr EnumName<GravityModel> gravity_model_names[] = {{GravityModel::constant, "constant"}, {GravityModel::inverse_square, "inverse_square"}};
+inline constexpr EnumName<GravityModel> gravity_model_names[] = {
+    {GravityModel::constant, "constant"}, {GravityModel::inverse_square, "inverse_square"}};
 constexpr std::span<const EnumName<GravityModel>> enum_names(GravityModel) { return gravity_model_names; }
 
 struct Gravity {

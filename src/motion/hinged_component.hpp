@@ -15,7 +15,8 @@
 namespace freeflight::motion {
 
 enum class HingeMode { prescribed, free };
-inline constexpr EnumName<HingeMode> hinge_mode_names[] = {{HingeMode::prescribed, "prescribed"}, {HingeMode::free, "free"}};
+inline constexpr EnumName<HingeMode> hinge_mode_names[] = {{HingeMode::prescribed, "prescribed"},
+                                                           {HingeMode::free, "free"}};
 constexpr std::span<const EnumName<HingeMode>> enum_names(HingeMode) { return hinge_mode_names; }
 
 // The hinge law of a free component: Q = -k (angle - rest) - c rate, plus, outside [min, max], a stiff

@@ -44,3 +44,33 @@ TEST(Units, WrongDimensionOrUnknownUnitIsRefused) {
   EXPECT_FALSE(to_si(1, "m", Dimension::none));
   EXPECT_EQ(unit_list(Dimension::mass), "kg, g, slug, lbm");
 }
+
+TEST(Units, CompoundUnitsOfTheRightDimensionAreAccepted) {
+  EXPECT_NEAR(*to_si(1, "kg*cm^2", Dimension::inertia), 1e-4, tol);
+  EXPECT_NEAR(*to_si(1, "slug*in^2", Dimension::inertia), constants::slug * 0.0254 * 0.0254, tol);
+  EXPECT_NEAR(*to_si(2, "g*mm^2", Dimension::inertia), 2e-9, 1e-24);
+  EXPECT_NEAR(*to_si(1, "kN*m", Dimension::moment), 1000.0, 1e-12);
+  EXPECT_NEAR(*to_si(1, "lbf*ft", Dimension::moment), 4.4482216152605 * 0.3048, 1e-12);
+  EXPECT_NEAR(*to_si(1, "kg/(m*s)", Dimension::viscosity), 1.0, tol);
+  EXPECT_NEAR(*to_si(1, "kg*m^-3", Dimension::density), 1.0, tol);
+  EXPECT_NEAR(*to_si(1, "lbm/ft^3", Dimension::density), 0.45359237 / (0.3048 * 0.3048 * 0.3048), 1e-12);
+  EXPECT_NEAR(*to_si(1, "ft^3/s^2", Dimension::gravitational_parameter), 0.3048 * 0.3048 * 0.3048, tol);
+  EXPECT_NEAR(*to_si(90, "deg/min", Dimension::angular_rate), constants::pi / 120.0, tol);
+  EXPECT_NEAR(*to_si(1, "km/s", Dimension::velocity), 1000.0, 1e-12);
+  EXPECT_NEAR(*to_si(1, "N/m^2", Dimension::pressure), 1.0, tol);
+  // Division binds to the next power only: kg/m*s is (kg/m)*s.
+  EXPECT_FALSE(to_si(1, "kg/m*s", Dimension::viscosity));
+}
+
+TEST(Units, CompoundUnitsOfAnotherDimensionOrMalformedAreRefused) {
+  EXPECT_FALSE(to_si(1, "kg*cm", Dimension::inertia));
+  EXPECT_FALSE(to_si(1, "N*m", Dimension::angle));
+  EXPECT_FALSE(to_si(1, "ft/s", Dimension::angular_rate));
+  EXPECT_FALSE(to_si(1, "kg**m^2", Dimension::inertia));
+  EXPECT_FALSE(to_si(1, "kg*m^", Dimension::inertia));
+  EXPECT_FALSE(to_si(1, "(kg*m^2", Dimension::inertia));
+  EXPECT_FALSE(to_si(1, "kg*m^2)", Dimension::inertia));
+  EXPECT_FALSE(to_si(1, "kg * m^2", Dimension::inertia));
+  EXPECT_FALSE(to_si(1, "K*s", Dimension::temperature));
+  EXPECT_FALSE(to_si(1, "", Dimension::length));
+}
