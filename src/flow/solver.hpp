@@ -16,6 +16,7 @@
 
 #include <array>
 
+#include "core/enum_names.hpp"
 #include "flow/flow_block.hpp"
 #include "flow/schemes.hpp"
 
@@ -28,6 +29,10 @@ struct Numerics {
 };
 
 enum class Integrator { steady, backward_euler, bdf2 };
+inline constexpr EnumName<Integrator> integrator_names[] = {{Integrator::steady, "steady"},
+                                                            {Integrator::backward_euler, "backward_euler"},
+                                                            {Integrator::bdf2, "bdf2"}};
+constexpr std::span<const EnumName<Integrator>> enum_names(Integrator) { return integrator_names; }
 
 // Time-derivative coefficients (c0, c1, c2) of the current step; step_ratio = dt of this step / dt of the
 // previous one (used by BDF2 once a previous level exists).
