@@ -291,9 +291,13 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   };
 
   const flow::StepControls base = cfg.time.controls;
-  // Automatic CFL control (flow/cfl_controller.hpp): st.cfl is the controller's CFL; a schedule entry
-  // that gives a CFL at this step restarts it from there (not again when the step is redone).
+  // Automatic CFL control (flow/cfl_controller.hpp): st.cfl is the controller's CFL. A deck's CFL
+  // schedule stays in charge: its value in force is the ceiling, and an entry at this step restarts the
+  // control from its value (not again when the step is redone). Without one the ceiling is cfl_max.
   const bool auto_cfl = cfg.time.integrator == flow::Integrator::steady && cfg.time.cfl_control.enabled;
+  const bool cfl_scheduled = std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),
+                                         [](const flow::ScheduleEntry& e) { return bool(e.cfl); });
+  flow::CflSettings cfl_rules = cfg.time.cfl_control;
   long redoing = 0;
   while (st.steps_done < cfg.time.steps) {
     const long step = st.steps_done + 1;
@@ -303,6 +307,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
           std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),
                       [&](const flow::ScheduleEntry& e) { return e.at_step == step && e.cfl; });
       if (st.cfl <= 0.0 || (scheduled && redoing != step)) st.cfl = ctl.cfl;
+      if (cfl_scheduled) cfl_rules.max = ctl.cfl;
       ctl.cfl = st.cfl;
     }
     const FlowRunState before = run;
@@ -322,7 +327,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       // block (the block one rank stepping all of them would have named) says what went wrong.
       run = before;
       const std::optional<double> retry =
-          auto_cfl ? flow::cfl_after_failed_step(cfg.time.cfl_control, st.cfl) : std::nullopt;
+          auto_cfl ? flow::cfl_after_failed_step(cfl_rules, st.cfl) : std::nullopt;
       if (retry) {  // redo the step from its saved state (q_n) with the CFL cut
         for (flow::FlowBlock& fb : blocks) fb.q = fb.q_n;
         log::info("step {}: non-physical update at CFL {:.3g}; redoing the step at CFL {:.3g}", step, st.cfl,
@@ -359,7 +364,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       have_first = true;
     }
     if (auto_cfl)
-      st.cfl = flow::cfl_after_good_step(cfg.time.cfl_control, st.cfl, total(g.l2),
+      st.cfl = flow::cfl_after_good_step(cfl_rules, st.cfl, total(g.l2),
                                          history.empty() ? 0.0 : total(history.back().l2));
     history.push_back({step, st.time, g.l2});
     if (root) write_residual_row(csv, history.back(), first);

@@ -13,7 +13,7 @@ struct CflSettings {
   bool enabled = true;      // steady runs only; unsteady runs use dt
   double growth = 1.5;      // factor after a step whose residual fell
   double cut = 0.5;         // factor after a failed step (redone) or a marked rise
-  double max = 1000.0;      // ceiling of the grown CFL
+  double max = 1000.0;      // ceiling of the grown CFL (a deck's CFL schedule replaces it: flow_run.cpp)
   double min = 0.1;         // floor: a failure that would cut below it stops the run
   double rise_limit = 1.5;  // a residual above this multiple of the previous one cuts the CFL
 };
