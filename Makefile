@@ -22,7 +22,7 @@ demo: build
 	@$(BIN) run $(DEMO_DECK) --force
 	@echo
 	@echo "Open $$(ls -t $(abspath $(basename $(DEMO_DECK))-results)/flow_*.vtm | head -1) in ParaView;"
-	@echo "residuals.csv (convergence), wall_*.csv (a probe along the wall) and the Plot3D files are beside it."
+	@echo "residuals.csv (convergence), wall_*.csv (p, cp and Mach on the ramp wall) and the Plot3D files are beside it."
 
 # Every fast test: unit, CLI, verification (the slow cases are in `make verify`).
 test: build

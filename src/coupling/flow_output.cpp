@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "flow/gas.hpp"
+#include "grid/cell_locator.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
 #include "io/vtk_writer.hpp"
@@ -123,8 +124,17 @@ class FortranFile {
 
 }  // namespace
 
-void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
-                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time) {
+RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const flow::GridMotion& motion) {
+  RelativeFreestream r;
+  r.velocity = freestream_velocity - motion.velocity;
+  r.mach = norm(r.velocity);
+  r.alpha_deg = std::atan2(r.velocity.y, r.velocity.x) * 180.0 / M_PI;
+  return r;
+}
+
+std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
+                                        const FlowBlockSet& set, double gamma,
+                                        const Vec3& freestream_velocity, double time) {
   const parallel::BlockDistribution& d = set.distribution;
   std::optional<FortranFile> q;
   std::exception_ptr open_error;
@@ -144,12 +154,14 @@ void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem
   std::vector<std::size_t> local_of(d.blocks(), 0);
   for (std::size_t i = 0; i < d.local.size(); ++i) local_of[d.local[i]] = i;
 
-  // Per block: the 5 q variables, then the centres' x, y, z, each over the cells, i fastest.
+  // Per block: the 5 q variables, then the centres' x, y, z, each over the cells, i fastest; then the
+  // header's relative Mach and alpha and whether the grid rotates (what only the owner knows).
+  constexpr std::size_t trailer = 3;
   auto produce = [&](std::size_t b) {
     const flow::FlowBlock& fb = set.local[local_of[b]];
     const GhostedArray<double> f = output_fields(fb, gamma);
     const std::int64_t n = fb.grid.cell_count();
-    std::vector<double> data(static_cast<std::size_t>(8 * n));
+    std::vector<double> data(static_cast<std::size_t>(8 * n) + trailer);
     std::size_t m = 0;
     for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
       const double rho = f(i, j, k, out_density);
@@ -165,14 +177,21 @@ void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem
       for (int c = 0; c < 8; ++c) data[static_cast<std::size_t>(c * n) + m] = v[c];
       ++m;
     });
+    const RelativeFreestream rel = relative_freestream(freestream_velocity, fb.motion);
+    data[data.size() - 3] = rel.mach;
+    data[data.size() - 2] = rel.alpha_deg;
+    data[data.size() - 1] = fb.motion.rotates() ? 1.0 : 0.0;
     return data;
   };
   std::vector<grid::Plot3dGridBlock> centres;
-  parallel::gather_blocks_to_root(d, produce, [&](std::size_t b, std::span<const double> data) {
+  bool moving = false;
+  parallel::gather_blocks_to_root(d, produce, [&](std::size_t b, std::span<const double> all) {
     if (!q) return;
+    const std::span<const double> data = all.first(all.size() - trailer);
     const std::size_t n = data.size() / 8;
-    q->record(std::vector<double>{mach, alpha, 0.0, time});
+    q->record(std::vector<double>{all[all.size() - 3], all[all.size() - 2], 0.0, time});
     q->record(std::vector<double>(data.begin(), data.begin() + std::ptrdiff_t(5 * n)));
+    moving = moving || all.back() != 0.0;
     grid::Plot3dGridBlock c;
     c.dims = set.cells[b];
     c.x.assign(data.begin() + std::ptrdiff_t(5 * n), data.begin() + std::ptrdiff_t(6 * n));
@@ -180,87 +199,34 @@ void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem
     c.z.assign(data.begin() + std::ptrdiff_t(7 * n), data.end());
     centres.push_back(std::move(c));
   });
+  std::filesystem::path grid_file;
   parallel::collectively([&] {
     if (open_error) std::rethrow_exception(open_error);
     if (!q) return;
     q.reset();  // closed before the centres are written
-    grid::write_plot3d(dir / fmt::format("{}_cells.xyz", stem), centres, grid::Plot3dFormat{});
+    // A rotating grid gets its own centres per snapshot: one shared file would pair earlier q files with
+    // the latest geometry.
+    grid_file =
+        dir / (moving ? fmt::format("{}_{:06d}_cells.xyz", stem, step) : fmt::format("{}_cells.xyz", stem));
+    grid::write_plot3d(grid_file, centres, grid::Plot3dFormat{});
   });
+  return grid_file;
 }
-
-namespace {
-
-// Trilinear map of 8 corner points c[a + 2b + 4c] at (s, t, r) in [0, 1]^3.
-Vec3 trilinear(const Vec3 (&c)[8], double s, double t, double r) {
-  Vec3 x{};
-  for (int m = 0; m < 8; ++m) {
-    const double ws = (m & 1) ? s : 1 - s, wt = (m & 2) ? t : 1 - t, wr = (m & 4) ? r : 1 - r;
-    x += ws * wt * wr * c[m];
-  }
-  return x;
-}
-
-// Newton inversion of the trilinear map; true when the point lies inside (with a small slack).
-bool invert_trilinear(const Vec3 (&c)[8], const Vec3& x, std::array<double, 3>& st) {
-  st = {0.5, 0.5, 0.5};
-  for (int it = 0; it < 30; ++it) {
-    const Vec3 f = trilinear(c, st[0], st[1], st[2]) - x;
-    Mat3 jac;
-    const double h = 1e-7;
-    for (int d = 0; d < 3; ++d) {
-      std::array<double, 3> p = st;
-      p[d] += h;
-      const Vec3 df = (trilinear(c, p[0], p[1], p[2]) - x - f) / h;
-      for (int r = 0; r < 3; ++r) jac(r, d) = df[r];
-    }
-    if (std::abs(determinant(jac)) < 1e-300) return false;
-    const Vec3 dlt = inverse(jac) * f;
-    for (int d = 0; d < 3; ++d) st[d] -= dlt[d];
-    if (norm(dlt) < 1e-13) break;
-  }
-  const double slack = 1e-9;
-  for (double v : st)
-    if (!(v >= -slack && v <= 1 + slack)) return false;
-  return true;
-}
-
-}  // namespace
 
 int sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
                  const std::vector<GhostedArray<double>>& fields, std::array<double, out_count>& values) {
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const flow::FlowBlock& fb = blocks[b];
-    const IndexBox box = fb.w.layout().interior().grown(1);
-    // Nearest centre (interior and first ghost layer), then the eight dual cells that share it.
-    double best = std::numeric_limits<double>::max();
-    std::array<int, 3> near{0, 0, 0};
-    for_each_index(box, [&](int i, int j, int k) {
-      const double d2 = norm2(fb.metrics.centroid(i, j, k) - x);
-      if (d2 < best) {
-        best = d2;
-        near = {i, j, k};
-      }
-    });
-    for (int m = 0; m < 8; ++m) {
-      const std::array<int, 3> lo{near[0] - ((m & 1) ? 1 : 0), near[1] - ((m & 2) ? 1 : 0),
-                                  near[2] - ((m & 4) ? 1 : 0)};
-      if (!box.contains(lo[0], lo[1], lo[2]) || !box.contains(lo[0] + 1, lo[1] + 1, lo[2] + 1)) continue;
-      Vec3 c[8];
-      for (int n = 0; n < 8; ++n)
-        c[n] = fb.metrics.centroid(lo[0] + (n & 1), lo[1] + ((n >> 1) & 1), lo[2] + ((n >> 2) & 1));
-      std::array<double, 3> st{};
-      if (!invert_trilinear(c, x, st)) continue;
-      for (int v = 0; v < out_count; ++v) {
-        double s = 0.0;
-        for (int n = 0; n < 8; ++n) {
-          const double ws = (n & 1) ? st[0] : 1 - st[0], wt = (n & 2) ? st[1] : 1 - st[1],
-                       wr = (n & 4) ? st[2] : 1 - st[2];
-          s += ws * wt * wr * fields[b](lo[0] + (n & 1), lo[1] + ((n >> 1) & 1), lo[2] + ((n >> 2) & 1), v);
-        }
-        values[v] = s;
-      }
-      return static_cast<int>(b);
-    }
+    // Containment by the interior cells' own hexahedra: a point between a wall and its ghost centroids
+    // (below the wall) lies in no cell, though the dual cells of centroids reach there.
+    const grid::CellLocator locator(fb.grid, fb.metrics);
+    const std::optional<grid::CellLocation> loc = locator.locate(x);
+    if (!loc) continue;
+    const auto& c = loc->cell;
+    if (fb.grid.iblank()(c[0], c[1], c[2]) == grid::iblank_hole) continue;
+    const ArrayView<const double> f = fields[b].view();
+    for (int v = 0; v < out_count; ++v) values[std::size_t(v)] = grid::interpolate(f, loc->stencil, v);
+    return static_cast<int>(b);
   }
   return -1;
 }
@@ -311,6 +277,87 @@ void write_probe(const std::filesystem::path& file, const Vec3& start, const Vec
       csv.row(row);
     }
   });
+}
+
+const std::vector<std::string>& wall_surface_columns() {
+  static const std::vector<std::string> names = {"block", "i",       "j",        "k",  "x",
+                                                 "y",     "z",       "nx",       "ny", "nz",
+                                                 "area",  "density", "pressure", "cp", "mach_relative"};
+  return names;
+}
+
+namespace {
+
+// The rows of one block's tangent-wall faces, concatenated (wall_surface_columns() values each).
+std::vector<double> wall_rows(const flow::FlowBlock& fb, std::size_t block, double gamma,
+                              const Vec3& freestream_velocity) {
+  std::vector<double> rows;
+  const GhostedArray<double> f = output_fields(fb, gamma);
+  const RelativeFreestream rel = relative_freestream(freestream_velocity, fb.motion);
+  const double q_ref = 0.5 * rel.mach * rel.mach;
+  const auto n = fb.cells();
+  for (const flow::BoundaryRegion& r : fb.boundaries) {
+    if (r.kind != flow::BcKind::tangent_wall) continue;
+    const int dir = flow::side_dir(r.side);
+    const bool high = flow::side_is_high(r.side);
+    IndexBox box = r.cells;
+    box.lo[dir] = high ? n[dir] - 1 : 0;
+    box.hi[dir] = box.lo[dir] + 1;
+    for_each_index(box, [&](int i, int j, int k) {
+      std::array<int, 3> face{i, j, k}, ghost{i, j, k};
+      if (high) face[dir] += 1;
+      ghost[dir] += high ? 1 : -1;
+      const Vec3 s = fb.metrics.area(dir, face[0], face[1], face[2]);
+      const double area = norm(s);
+      // S points towards increasing index: into the fluid on a low side, out of it on a high side.
+      const Vec3 nrm = (high ? -1.0 : 1.0) / area * s;
+      const Vec3 xc = fb.metrics.face_center(dir, face[0], face[1], face[2]);
+      const auto avg = [&](int var) {
+        return 0.5 * (f(i, j, k, var) + f(ghost[0], ghost[1], ghost[2], var));
+      };
+      const double p = avg(out_pressure);
+      const double row[] = {double(block + 1),
+                            double(i + 1),
+                            double(j + 1),
+                            double(k + 1),
+                            xc.x,
+                            xc.y,
+                            xc.z,
+                            nrm.x,
+                            nrm.y,
+                            nrm.z,
+                            area,
+                            avg(out_density),
+                            p,
+                            (p - 1.0 / gamma) / q_ref,
+                            avg(out_mach_relative)};
+      rows.insert(rows.end(), std::begin(row), std::end(row));
+    });
+  }
+  return rows;
+}
+
+}  // namespace
+
+bool write_wall_surface(const std::filesystem::path& file, const FlowBlockSet& set, double gamma,
+                        const Vec3& freestream_velocity) {
+  const parallel::BlockDistribution& d = set.distribution;
+  std::vector<std::size_t> local_of(d.blocks(), 0);
+  for (std::size_t i = 0; i < d.local.size(); ++i) local_of[d.local[i]] = i;
+  std::vector<double> all;
+  parallel::gather_blocks_to_root(
+      d, [&](std::size_t b) { return wall_rows(set.local[local_of[b]], b, gamma, freestream_velocity); },
+      [&](std::size_t, std::span<const double> rows) { all.insert(all.end(), rows.begin(), rows.end()); });
+  bool written = false;
+  parallel::collectively([&] {
+    if (d.rank != 0 || all.empty()) return;
+    const std::size_t nc = wall_surface_columns().size();
+    io::CsvTable csv(file, wall_surface_columns());
+    for (std::size_t r = 0; r + nc <= all.size(); r += nc)
+      csv.row(std::span<const double>(all.data() + r, nc));
+    written = true;
+  });
+  return written;
 }
 
 }  // namespace freeflight::coupling

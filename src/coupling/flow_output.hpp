@@ -40,23 +40,50 @@ GhostedArray<double> output_fields(const flow::FlowBlock& fb, double gamma);
 std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std::string& stem, long step,
                                      const FlowBlockSet& set, double gamma, double time);
 
-// <dir>/<stem>_<step>.q (relative variables at cell centres) and <dir>/<stem>_cells.xyz (the cell
-// centres, written once per call: the grid may rotate): multi-grid, binary, Fortran records, little
-// endian, double precision. The q header holds (Mach relative to the first block's grid, alpha, 0, time).
-// One file holds every block: rank 0 writes it, each block's data coming from its owner in block order.
-void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
-                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time);
+// The free stream as seen from a block's grid: V_inf minus the grid's translation speed (the velocity of
+// the rotation axis point), its Mach number (a_inf = 1) and angle of attack in degrees, the same angle
+// convention as flow/gas.hpp (alpha = atan2(v, u)). Plot3D readers take the q header's Mach as the
+// reference of Cp = (p - p_inf) / (rho_inf M^2 / 2) (VTK's vtkMultiBlockPLOT3DReader does), and the q
+// file holds momenta relative to the grid, so the reference is the relative stream.
+struct RelativeFreestream {
+  Vec3 velocity;
+  double mach = 0.0;
+  double alpha_deg = 0.0;
+};
+RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const flow::GridMotion& motion);
+
+// <dir>/<stem>_<step>.q (relative variables at cell centres) and the cell centres as a Plot3D grid:
+// <dir>/<stem>_cells.xyz when no block rotates, else <dir>/<stem>_<step>_cells.xyz for each snapshot, so
+// every q file keeps the geometry it was computed on. Multi-grid, binary, Fortran records, little endian,
+// double precision. Each block's q header holds (Mach relative to that block's grid, alpha relative to
+// it in degrees, 0, time) (relative_freestream). One file holds every block: rank 0 writes it, each
+// block's data coming from its owner in block order. Returns the grid file written.
+std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
+                                        const FlowBlockSet& set, double gamma,
+                                        const Vec3& freestream_velocity, double time);
 
 // A line probe: `count` points from start to end, each value trilinearly interpolated from the cell
-// centres around the point (the dual cell found by Newton inversion of its trilinear map) of the
-// lowest-numbered block that contains it, whichever rank owns that block. Rank 0 writes a CSV of
-// x, y, z, found (1 / 0) and every output variable.
+// centres around the point (grid/cell_locator.hpp: the dual cell of centroids, with the first ghost
+// layer near a boundary) of the lowest-numbered block whose cells (vertex hexahedra) contain the point,
+// whichever rank owns that block. A point outside every block (below a wall, beyond the far field) or in
+// a hole cell is not found. Rank 0 writes a CSV of x, y, z, found (1 / 0) and every output variable
+// (NaN when not found).
 void write_probe(const std::filesystem::path& file, const Vec3& start, const Vec3& end, int count,
                  const FlowBlockSet& set, double gamma);
 
-// The value of every output variable at point x from the first of `blocks` that contains it: its index,
-// or -1 when none does.
+// The value of every output variable at point x from the first of `blocks` whose interior cells contain
+// it (not a hole): its index, or -1 when none does.
 int sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
                  const std::vector<GhostedArray<double>>& fields, std::array<double, out_count>& values);
+
+// The wall-surface table: one row per face of every tangent-wall region of every block, in block and
+// region order: block (1-based), i, j, k (1-based index of the wall face's interior cell), x, y, z (face
+// centroid), nx, ny, nz (unit normal into the fluid), area, then density, pressure, cp and mach_relative
+// on the face (the average of the interior cell and its ghost, i.e. the value the wall condition
+// imposes), with cp = (p - 1/gamma) / (|V_rel|^2 / 2) against the block's relative free stream. Rank 0
+// writes the CSV; returns false (writing nothing) when the case has no tangent wall.
+bool write_wall_surface(const std::filesystem::path& file, const FlowBlockSet& set, double gamma,
+                        const Vec3& freestream_velocity);
+const std::vector<std::string>& wall_surface_columns();
 
 }  // namespace freeflight::coupling

@@ -279,8 +279,9 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     flow::evaluate_residual(blocks, num, w_inf);  // ghost primitives for output and probes
     if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time);
     if (cfg.output.plot3d)
-      write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, cfg.freestream.mach, cfg.freestream.alpha,
-                        st.time);
+      write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, flow::velocity_of(w_inf), st.time);
+    write_wall_surface(dir / fmt::format("wall_surface_{:06d}.csv", step), set, gamma,
+                       flow::velocity_of(w_inf));
     for (std::size_t p = 0; p < cfg.output.probes.size(); ++p) {
       const ProbeConfig& pc = cfg.output.probes[p];
       const std::string name = pc.name.empty() ? fmt::format("probe{}", p + 1) : pc.name;

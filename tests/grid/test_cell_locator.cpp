@@ -106,3 +106,31 @@ TEST(CellLocator, PointsOutsideTheBlockAreNotFound) {
   EXPECT_TRUE(
       loc.locate({1.0, 0.5, 0.05}, std::array<int, 3>{0, 0, 0}).has_value());  // a far hint still works
 }
+
+// The probes' containment rule (coupling/flow_output.hpp): a point on a block face, edge or corner is in
+// the block (the cell touching it), one a hair outside is not; a point below a ramp wall (inside the
+// solid) is in no cell, however close to the wall.
+TEST(CellLocator, BlockFacesBelongToTheBlockAndTheSolidDoesNot) {
+  const auto box = make_box(BoxParams{.lo = {-1.0, 0.0, 0.0}, .hi = {1.0, 2.0, 0.5}, .cells = {4, 5, 2}});
+  const auto bm = compute_metrics(box);
+  const CellLocator in_box(box, bm);
+  const auto on = [&](const Vec3& p) { return in_box.locate(p); };
+  ASSERT_TRUE(on({-1.0, 0.7, 0.2}).has_value());  // imin face
+  EXPECT_EQ(on({-1.0, 0.7, 0.2})->cell[0], 0);
+  ASSERT_TRUE(on({0.3, 2.0, 0.2}).has_value());  // jmax face
+  EXPECT_EQ(on({0.3, 2.0, 0.2})->cell[1], 4);
+  EXPECT_TRUE(on({1.0, 0.0, 0.5}).has_value());  // a corner of the block
+  EXPECT_FALSE(on({-1.0 - 1e-6, 0.7, 0.2}).has_value());
+  EXPECT_FALSE(on({0.3, 2.0 + 1e-6, 0.2}).has_value());
+  EXPECT_FALSE(on({0.3, 0.7, -1e-6}).has_value());
+
+  const auto ramp = make_ramp(RampParams{.cells = {20, 10, 2}});
+  const auto rm = compute_metrics(ramp);
+  const CellLocator in_ramp(ramp, rm);
+  const double x = 0.8, wall = x * std::tan(RampParams{}.angle);
+  EXPECT_TRUE(in_ramp.locate({x, wall, 0.05}).has_value());  // on the wall
+  EXPECT_EQ(in_ramp.locate({x, wall, 0.05})->cell[1], 0);
+  EXPECT_FALSE(in_ramp.locate({x, wall - 1e-6, 0.05}).has_value());  // just below it
+  EXPECT_FALSE(
+      in_ramp.locate({x, wall - 0.02, 0.05}).has_value());  // between the wall and the ghost centroid
+}
