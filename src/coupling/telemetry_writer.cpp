@@ -51,8 +51,8 @@ std::filesystem::path telemetry_file(const std::filesystem::path& dir, const std
   return dir / ("telemetry_" + body_name + ".csv");
 }
 
-std::vector<std::string> telemetry_columns(TelemetryUnits units,
-                                           const std::vector<std::string>& hinge_names) {
+std::vector<std::string> telemetry_columns(TelemetryUnits units, const std::vector<std::string>& hinge_names,
+                                           const std::vector<std::string>& ejector_names) {
   const UnitSet u = unit_set(units);
   const auto with = [](const char* name, const char* unit) { return fmt::format("{}_{}", name, unit); };
   std::vector<std::string> c = {"time_s"};
@@ -72,12 +72,19 @@ std::vector<std::string> telemetry_columns(TelemetryUnits units,
       throw std::invalid_argument(fmt::format("telemetry: hinge name '{}' is not a plain word", h));
     c.push_back(fmt::format("hinge_{}_deg", h));
   }
+  for (const std::string& e : ejector_names) {
+    if (!valid_hinge_name(e))
+      throw std::invalid_argument(fmt::format("telemetry: ejector name '{}' is not a plain word", e));
+    c.push_back(fmt::format("ejector_{}_force_{}", e, u.force));
+    c.push_back(fmt::format("ejector_{}_stroke_{}", e, u.length));
+    c.push_back(fmt::format("ejector_{}_phase", e));
+  }
   return c;
 }
 
 namespace {
 void fill_row(std::vector<double>& row, const motion::TelemetrySample& s, TelemetryUnits units,
-              std::span<const double> hinge_angles) {
+              std::span<const double> hinge_angles, std::span<const EjectorTelemetry> ejectors) {
   const UnitSet u = unit_set(units);
   const double to_deg = 1.0 / constants::deg;
   row.clear();
@@ -105,25 +112,36 @@ void fill_row(std::vector<double>& row, const motion::TelemetrySample& s, Teleme
   push3(s.force_coefficient, 1.0);
   push3(s.moment_coefficient, 1.0);
   for (double h : hinge_angles) row.push_back(h * to_deg);
+  for (const EjectorTelemetry& e : ejectors) {
+    row.push_back(e.force * u.per_force);
+    row.push_back(e.stroke * u.per_length);
+    row.push_back(static_cast<double>(static_cast<int>(e.phase)));
+  }
 }
 }  // namespace
 
 std::vector<double> telemetry_row(const motion::TelemetrySample& s, TelemetryUnits units,
-                                  std::span<const double> hinge_angles) {
+                                  std::span<const double> hinge_angles,
+                                  std::span<const EjectorTelemetry> ejectors) {
   std::vector<double> row;
-  fill_row(row, s, units, hinge_angles);
+  fill_row(row, s, units, hinge_angles, ejectors);
   return row;
 }
 
 TelemetryWriter::TelemetryWriter(const std::filesystem::path& file, TelemetryUnits units,
-                                 std::vector<std::string> hinge_names)
-    : m_table(file, telemetry_columns(units, hinge_names)), m_units(units), m_hinges(hinge_names.size()) {
+                                 std::vector<std::string> hinge_names,
+                                 const std::vector<std::string>& ejector_names)
+    : m_table(file, telemetry_columns(units, hinge_names, ejector_names)),
+      m_units(units),
+      m_hinges(hinge_names.size()),
+      m_ejectors(ejector_names.size()) {
   m_row.reserve(m_table.columns().size());
 }
 
 TelemetryWriter TelemetryWriter::resume(const std::filesystem::path& file, TelemetryUnits units,
-                                        std::vector<std::string> hinge_names, double restart_time) {
-  const std::vector<std::string> columns = telemetry_columns(units, hinge_names);
+                                        std::vector<std::string> hinge_names, double restart_time,
+                                        const std::vector<std::string>& ejector_names) {
+  const std::vector<std::string> columns = telemetry_columns(units, hinge_names, ejector_names);
   std::string expected_header;
   for (std::size_t c = 0; c < columns.size(); ++c) expected_header += (c ? "," : "") + columns[c];
 
@@ -155,15 +173,20 @@ TelemetryWriter TelemetryWriter::resume(const std::filesystem::path& file, Telem
   w.m_table = io::CsvTable::append(file, columns);
   w.m_units = units;
   w.m_hinges = hinge_names.size();
+  w.m_ejectors = ejector_names.size();
   w.m_row.reserve(columns.size());
   return w;
 }
 
-void TelemetryWriter::write(const motion::TelemetrySample& s, std::span<const double> hinge_angles) {
+void TelemetryWriter::write(const motion::TelemetrySample& s, std::span<const double> hinge_angles,
+                            std::span<const EjectorTelemetry> ejectors) {
   if (hinge_angles.size() != m_hinges)
     throw std::invalid_argument(
         fmt::format("telemetry: {} hinge angles for {} components", hinge_angles.size(), m_hinges));
-  fill_row(m_row, s, m_units, hinge_angles);
+  if (ejectors.size() != m_ejectors)
+    throw std::invalid_argument(
+        fmt::format("telemetry: {} ejector states for {} ejectors", ejectors.size(), m_ejectors));
+  fill_row(m_row, s, m_units, hinge_angles, ejectors);
   m_table.row(m_row);
 }
 

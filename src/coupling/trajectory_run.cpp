@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -44,9 +46,23 @@ struct BodyRun {
   motion::TelemetryFrame telemetry;
   TelemetryWriter writer;
   std::vector<double> hinge_angles;
+  std::vector<EjectorTelemetry> ejector_telemetry;
   Vec3 release_cg;
   double mach = 0.0;  // at the last step that computed it (for the progress line between telemetry rows)
 };
+
+// The telemetry's names of a body's ejectors: each one's name when it is a plain word not used by an
+// earlier ejector, else its 1-based number.
+std::vector<std::string> ejector_column_names(const TrajectoryBody& b) {
+  std::vector<std::string> names;
+  for (std::size_t e = 0; e < b.ejectors.size(); ++e) {
+    const std::string& n = b.ejectors[e].name;
+    bool plain = !n.empty() && std::find(names.begin(), names.end(), n) == names.end();
+    for (unsigned char c : n) plain = plain && (std::isalnum(c) || c == '_' || c == '-' || c == '.');
+    names.push_back(plain ? n : std::to_string(e + 1));
+  }
+  return names;
+}
 
 class Runner {
  public:
@@ -145,29 +161,82 @@ void Runner::release(BodyRun& b, double t) {
   (void)t;
 }
 
-// One piece of a step with no release or ejector end time inside it.
+// One piece of a step with no release or ejector time break inside it. A stroke level that an ejector
+// reaches inside it (a corner or the end of its force, motion/ejector.hpp) is located by bisection on
+// trial RK4 steps from the piece's start and the piece is split there, so that every RK4 step sees one
+// smooth force and the impulse keeps the integrator's fourth order.
 void Runner::advance(BodyRun& b, double t0, double t1) {
   const bool held = !b.released;
   // While held the carriage takes every load: the aerodynamics need not be evaluated.
   const bool table = b.cfg->loads == LoadSource::aero_table && !held;
   const bool per_stage = table && b.cfg->aero_update == AeroUpdate::per_stage;
-  Loads frozen{};
-  if (table && !per_stage) {
-    const motion::AeroLoads a = aero(b, b.state.main);
-    frozen = {a.force_inertial, a.moment_inertial};
+  const std::vector<motion::Ejector>& ejectors = b.cfg->ejectors;
+  const Vec3& cg = b.cfg->body.cg;
+  const double tr = b.cfg->release_time;
+  std::vector<double> next_level(ejectors.size());
+  double ta = t0;
+  while (ta < t1) {
+    Loads frozen{};
+    if (table && !per_stage) {
+      const motion::AeroLoads a = aero(b, b.state.main);
+      frozen = {a.force_inertial, a.moment_inertial};
+    }
+    const auto step_to = [&](MultibodyState& s, double tb) {
+      b.integ->step(
+          s, ta, tb - ta,
+          [&](double t, const MultibodyState& st, ExternalLoads& out) {
+            out.main = body_loads(b, st.main, t, per_stage);
+            out.main.force += frozen.force;
+            out.main.moment += frozen.moment;
+          },
+          held);
+    };
+    // The next stroke level of each pushing ejector (infinite when none is ahead).
+    bool watch = false;
+    for (std::size_t e = 0; e < ejectors.size(); ++e) {
+      next_level[e] = std::numeric_limits<double>::infinity();
+      if (!b.released || !b.ejectors[e].active) continue;
+      motion::begin_ejector_piece(ejectors[e], b.ejectors[e], b.state.main, cg, 0.5 * (ta + t1) - tr);
+      const double x = motion::ejector_stroke(ejectors[e], b.ejectors[e], b.state.main, cg);
+      for (double level : motion::ejector_stroke_levels(ejectors[e]))
+        if (level > x) {
+          next_level[e] = level;
+          watch = true;
+          break;
+        }
+    }
+    const auto reached = [&](const MultibodyState& s) {
+      for (std::size_t e = 0; e < ejectors.size(); ++e)
+        if (std::isfinite(next_level[e]) &&
+            motion::ejector_stroke(ejectors[e], b.ejectors[e], s.main, cg) >= next_level[e])
+          return true;
+      return false;
+    };
+    MultibodyState end = b.state;
+    step_to(end, t1);
+    double tb = t1;
+    if (watch && reached(end)) {
+      // The earliest time a level is reached, to a round-off fraction of the step: the state kept is the
+      // one at or just past it, so the next piece starts in the next segment.
+      double lo = ta;
+      for (int it = 0; it < 100 && tb - lo > 1e-13 * (t1 - t0); ++it) {
+        const double mid = 0.5 * (lo + tb);
+        MultibodyState s = b.state;
+        step_to(s, mid);
+        if (reached(s)) {
+          tb = mid;
+          end = s;
+        } else {
+          lo = mid;
+        }
+      }
+    }
+    b.state = end;
+    ta = tb;
+    if (b.released)
+      for (std::size_t e = 0; e < ejectors.size(); ++e)
+        motion::update_ejector(ejectors[e], b.ejectors[e], b.state.main, cg, ta - tr);
   }
-  b.integ->step(
-      b.state, t0, t1 - t0,
-      [&](double t, const MultibodyState& s, ExternalLoads& out) {
-        out.main = body_loads(b, s.main, t, per_stage);
-        out.main.force += frozen.force;
-        out.main.moment += frozen.moment;
-      },
-      held);
-  if (b.released)
-    for (std::size_t e = 0; e < b.ejectors.size(); ++e)
-      motion::update_ejector(b.cfg->ejectors[e], b.ejectors[e], b.state.main, b.cfg->body.cg,
-                             t1 - b.cfg->release_time);
 }
 
 void Runner::sample(BodyRun& b, double t, double* mach_out) {
@@ -186,7 +255,22 @@ void Runner::sample(BodyRun& b, double t, double* mach_out) {
   const motion::TelemetrySample s = b.telemetry.sample(in);
   if (mach_out) *mach_out = s.mach;
   for (std::size_t j = 0; j < b.hinge_angles.size(); ++j) b.hinge_angles[j] = b.state.components[j].angle;
-  if (parallel::is_root()) b.writer.write(s, b.hinge_angles);
+  b.ejector_telemetry.resize(b.ejectors.size());
+  for (std::size_t e = 0; e < b.ejectors.size(); ++e) {
+    const motion::Ejector& ej = b.cfg->ejectors[e];
+    motion::EjectorState es = b.ejectors[e];
+    EjectorTelemetry& out = b.ejector_telemetry[e];
+    if (!b.released) {
+      out = {};
+      continue;
+    }
+    // The segment of the state reached (a time table: of the time since release).
+    motion::begin_ejector_piece(ej, es, b.state.main, b.cfg->body.cg, t - b.cfg->release_time);
+    out.force = motion::ejector_force(ej, es, b.state.main, b.cfg->body.cg, t - b.cfg->release_time);
+    out.stroke = motion::ejector_stroke(ej, es, b.state.main, b.cfg->body.cg);
+    out.phase = es.active ? motion::EjectorPhase::pushing : motion::EjectorPhase::ended;
+  }
+  if (parallel::is_root()) b.writer.write(s, b.hinge_angles, b.ejector_telemetry);
 }
 
 void Runner::checkpoint(long step) const {
@@ -238,6 +322,7 @@ TrajectoryResult Runner::run() {
     for (BodyRun& b : m_bodies) {
       std::vector<std::string> hinges;
       for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
+      const std::vector<std::string> ejectors = ejector_column_names(*b.cfg);
       const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
       if (restart) {
         // A restart into a new directory carries the telemetry written so far along.
@@ -245,10 +330,14 @@ TrajectoryResult Runner::run() {
         if (parallel::is_root()) {
           if (!std::filesystem::exists(file) && std::filesystem::exists(old))
             std::filesystem::copy_file(old, file);
-          b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges, static_cast<double>(m_step) * dt);
+          b.writer =
+              TelemetryWriter::resume(file, m_cfg.units, hinges, static_cast<double>(m_step) * dt, ejectors);
         }
       } else {
-        if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges);
+        if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges, ejectors);
+        // Released at t = 0: the first row is the released store (its release rates, the ejectors
+        // pushing), the state the first step starts from.
+        if (b.cfg->release_time <= 0.0) release(b, 0.0);
         sample(b, 0.0, nullptr);
       }
     }
@@ -264,14 +353,13 @@ TrajectoryResult Runner::run() {
     const double t1 = static_cast<double>(m_step + 1) * dt;
     for (BodyRun& b : m_bodies) {
       const MultibodyState good = b.state;
-      // Split the step at release and at the ejectors' end times, where the loads jump.
+      // Split the step at release and at the ejectors' time breaks, where the loads jump or have a corner.
       std::vector<double> cuts;
       const double tr = b.cfg->release_time;
       if (!b.released && tr > t && tr < t1) cuts.push_back(tr);
-      for (const motion::Ejector& e : b.cfg->ejectors) {
-        const double te = tr + e.end_time;
-        if (std::isfinite(te) && te > t && te < t1) cuts.push_back(te);
-      }
+      for (const motion::Ejector& e : b.cfg->ejectors)
+        for (const double break_time : motion::ejector_time_breaks(e))
+          if (tr + break_time > t && tr + break_time < t1) cuts.push_back(tr + break_time);
       std::sort(cuts.begin(), cuts.end());
       cuts.push_back(t1);
       double ta = t;

@@ -196,3 +196,28 @@ TEST(TelemetryWriter, PlotScriptDrawsWrittenTelemetry) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
 }
+
+// Each ejector adds its force, stroke and phase after the hinges, in the file's units.
+TEST(TelemetryWriter, EjectorColumnsFollowTheHinges) {
+  const auto cols = telemetry_columns(TelemetryUnits::imperial, {"fin"}, {"fwd", "aft"});
+  const std::vector<std::string> tail(cols.end() - 6, cols.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"ejector_fwd_force_lbf", "ejector_fwd_stroke_ft",
+                                            "ejector_fwd_phase", "ejector_aft_force_lbf",
+                                            "ejector_aft_stroke_ft", "ejector_aft_phase"}));
+  EXPECT_EQ(cols[cols.size() - 7], "hinge_fin_deg");
+  const std::vector<EjectorTelemetry> ej = {
+      {constants::pound_force, constants::foot, motion::EjectorPhase::pushing},
+      {0.0, 2 * constants::foot, motion::EjectorPhase::ended}};
+  const std::vector<double> hinge = {0.0};
+  const auto row = telemetry_row(motion::TelemetrySample{}, TelemetryUnits::imperial, hinge, ej);
+  ASSERT_EQ(row.size(), cols.size());
+  EXPECT_NEAR(row[col(cols, "ejector_fwd_force_lbf")], 1.0, 1e-14);
+  EXPECT_NEAR(row[col(cols, "ejector_fwd_stroke_ft")], 1.0, 1e-14);
+  EXPECT_EQ(row[col(cols, "ejector_fwd_phase")], 1.0);
+  EXPECT_EQ(row[col(cols, "ejector_aft_phase")], 2.0);
+  EXPECT_THROW(telemetry_columns(TelemetryUnits::si, {}, {"a b"}), std::invalid_argument);
+  TelemetryWriter w(telemetry_file(scratch_dir("ejectors"), "store"), TelemetryUnits::si, {"fin"},
+                    {"fwd", "aft"});
+  EXPECT_THROW(w.write(motion::TelemetrySample{}, hinge), std::invalid_argument);  // the ejectors missing
+  w.write(motion::TelemetrySample{}, hinge, ej);
+}

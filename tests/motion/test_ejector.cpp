@@ -52,3 +52,30 @@ TEST(Ejector, ForceMomentStrokeAndEnd) {
   EXPECT_FALSE(es.active);
   EXPECT_EQ(norm(ejector_loads(e, es, s, cg, 0.02).force), 0.0);
 }
+
+// The pieces the run integrates: the segment holding x, its line continued past its ends by round-off
+// (never the next segment's value), and the breaks where the force has a corner or a jump.
+TEST(Ejector, SegmentsAndBreaks) {
+  const Ejector e = stroke_ejector();  // stroke table {0, 0.05, 0.1}, stroke length 0.08
+  EXPECT_EQ(ejector_segment(e, -0.01), -1);
+  EXPECT_EQ(ejector_segment(e, 0.0), 0);
+  EXPECT_EQ(ejector_segment(e, 0.05), 1);
+  EXPECT_EQ(ejector_segment(e, 0.1), 2);
+  EXPECT_DOUBLE_EQ(ejector_segment_force(e, 0, 0.05 + 1e-12), 3000.0 + 40000.0 * 1e-12);
+  EXPECT_DOUBLE_EQ(ejector_segment_force(e, 1, 0.075), ejector_table_force(e, 0.075));
+  EXPECT_EQ(ejector_segment_force(e, -1, 0.01), 0.0);
+  EXPECT_EQ(ejector_segment_force(e, 2, 0.1), 0.0);
+  EXPECT_EQ(ejector_stroke_levels(e), (std::vector<double>{0.0, 0.05, 0.08, 0.1}));
+  EXPECT_TRUE(ejector_time_breaks(e).empty());
+  Ejector t = e;
+  t.table = EjectorTable::force_vs_time;
+  t.end_time = 0.07;
+  EXPECT_EQ(ejector_time_breaks(t), (std::vector<double>{0.0, 0.05, 0.07, 0.1}));
+  EXPECT_EQ(ejector_stroke_levels(t), (std::vector<double>{0.08}));
+  // A time table's segment comes from the piece's middle time, not the stroke.
+  RigidBodyState s;
+  EjectorState es = start_ejector(t, s, {});
+  begin_ejector_piece(t, es, s, {}, 0.06);
+  EXPECT_EQ(es.segment, 1);
+  EXPECT_DOUBLE_EQ(ejector_force(t, es, s, {}, 0.06), ejector_table_force(t, 0.06));
+}
