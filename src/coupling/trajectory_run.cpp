@@ -212,26 +212,30 @@ void Runner::advance(BodyRun& b, double t0, double t1) {
           return true;
       return false;
     };
-    MultibodyState end = b.state;
-    step_to(end, t1);
     double tb = t1;
-    if (watch && reached(end)) {
-      // The earliest time a level is reached, to a round-off fraction of the step: the state kept is the
-      // one at or just past it, so the next piece starts in the next segment.
-      double lo = ta;
-      for (int it = 0; it < 100 && tb - lo > 1e-13 * (t1 - t0); ++it) {
-        const double mid = 0.5 * (lo + tb);
-        MultibodyState s = b.state;
-        step_to(s, mid);
-        if (reached(s)) {
-          tb = mid;
-          end = s;
-        } else {
-          lo = mid;
+    if (!watch) {
+      step_to(b.state, t1);  // no stroke event can lie ahead: no trial step, no state copy
+    } else {
+      MultibodyState end = b.state;
+      step_to(end, t1);
+      if (reached(end)) {
+        // The earliest time a level is reached, to a round-off fraction of the step: the state kept is the
+        // one at or just past it, so the next piece starts in the next segment.
+        double lo = ta;
+        for (int it = 0; it < 100 && tb - lo > 1e-13 * (t1 - t0); ++it) {
+          const double mid = 0.5 * (lo + tb);
+          MultibodyState s = b.state;
+          step_to(s, mid);
+          if (reached(s)) {
+            tb = mid;
+            end = s;
+          } else {
+            lo = mid;
+          }
         }
       }
+      b.state = end;
     }
-    b.state = end;
     ta = tb;
     if (b.released)
       for (std::size_t e = 0; e < ejectors.size(); ++e)
