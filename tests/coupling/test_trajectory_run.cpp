@@ -194,8 +194,8 @@ TEST(TrajectoryRun, HeldUntilReleaseThenEjected) {
 }
 
 // A stroke table ends when the ejector point has moved its stroke length: by work and energy the store then
-// has v = sqrt(2 F L / m) for a constant force; the end is detected at the end of a step, so the overshoot
-// is at most one step of force, F dt / m.
+// has v = sqrt(2 F L / m) for a constant force; the end is located inside its step (issue 7; before, at the
+// step's end, overshooting by up to F dt / m), so RK4 on the constant-force piece is exact to round-off.
 TEST(TrajectoryRun, StrokeEjectorEndsAtItsStrokeLength) {
   TrajectoryConfig c = vacuum(0.5);
   c.gravity.g0 = 0.0;
@@ -214,7 +214,7 @@ TEST(TrajectoryRun, StrokeEjectorEndsAtItsStrokeLength) {
   run_trajectory(c, ctx);
   const TrajectoryCheckpoint ck = read_trajectory_checkpoint(trajectory_checkpoint_file(ctx.output_dir));
   const double v = std::sqrt(2.0 * 18000.0 * 0.1 / 900.0);
-  EXPECT_NEAR(-ck.bodies[0].state.main.velocity.y, v, 18000.0 * c.dt / 900.0);
+  EXPECT_NEAR(-ck.bodies[0].state.main.velocity.y, v, 1e-12 * v);
   EXPECT_EQ(ck.bodies[0].state.main.omega, Vec3{});
 }
 
