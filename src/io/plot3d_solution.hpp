@@ -30,6 +30,9 @@ struct Plot3dSolutionFormat {
   bool multi_grid = true;
 };
 
+// Readers derive Cp = (p - 1/gamma) / (mach^2 / 2) from `mach` (VTK's vtkMultiBlockPLOT3DReader, with
+// rho_inf = a_inf = 1): it must be the free-stream Mach in the frame of the q file's velocities (for
+// freeflight's relative variables, relative to the grid; docs/plot3d.md "The q header").
 struct Plot3dQHeader {
   double mach = 0.0;
   double alpha = 0.0;  // degrees, by Plot3D convention
