@@ -13,6 +13,7 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "core/freestream_direction.hpp"
 #include "coupling/flow_output.hpp"
 #include "coupling/flow_run.hpp"
 #include "flow/gas.hpp"
@@ -184,13 +185,13 @@ TEST(FlowOutput, Plot3dQHeaderHoldsTheRelativeMachAndAlphaInDegrees) {
   run_flow(cfg, ctx);
   const std::vector<QBlock> q = read_q(ctx.output_dir / "flow_000001.q");
   ASSERT_EQ(q.size(), 1u);
-  const Vec3 rel = 1.5 * flow::freestream_direction(cfg.freestream.alpha, 0.0) - Vec3{-0.5, 0.2, 0.0};
+  const Vec3 rel = 1.5 * freestream_direction(cfg.freestream.alpha, 0.0) - Vec3{-0.5, 0.2, 0.0};
   EXPECT_NEAR(q[0].fsmach, norm(rel), 1e-15);
   EXPECT_NEAR(q[0].alpha, std::atan2(rel.y, rel.x) * 180.0 / pi, 1e-13);
   EXPECT_EQ(q[0].re, 0.0);
   EXPECT_EQ(q[0].time, 0.0);  // steady: local time steps, no physical time
   // On a fixed grid it is the deck's Mach and alpha in degrees.
-  const RelativeFreestream still = relative_freestream(2.0 * flow::freestream_direction(0.1, 0.0), {});
+  const RelativeFreestream still = relative_freestream(2.0 * freestream_direction(0.1, 0.0), {});
   EXPECT_DOUBLE_EQ(still.mach, 2.0);
   EXPECT_NEAR(still.alpha_deg, 0.1 * 180.0 / pi, 1e-13);
 }
