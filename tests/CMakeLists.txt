@@ -32,6 +32,11 @@ add_test(NAME cli.behaviour
                  -DRUN_DECK=${CMAKE_CURRENT_SOURCE_DIR}/app/data/tiny_flow.toml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_behaviour.cmake)
 set_tests_properties(cli.behaviour PROPERTIES LABELS "cli")
+# Results folders: --force removes only freeflight's files, bad input writes nothing, file system errors.
+add_test(NAME cli.results_folder
+         COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_results_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_results_folder.cmake)
+set_tests_properties(cli.results_folder PROPERTIES LABELS "cli")
 
 # Every example deck users are pointed at must stay valid.
 file(GLOB example_decks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/*.toml)

@@ -4,6 +4,10 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <filesystem>
+#include <new>
+#include <string>
+#include <string_view>
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
@@ -63,8 +67,28 @@ int dispatch(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  parallel::MpiSession mpi(argc, argv);
+namespace {
+
+std::string exit_meaning(int code) {
+  switch (code) {
+    case 0:
+      return "success";
+    case 2:
+      return "bad input";
+    case 3:
+      return "run failed";
+    case 130:
+      return "interrupted (SIGINT)";
+    case 143:
+      return "terminated (SIGTERM)";
+    default:
+      return "failure";
+  }
+}
+
+// The subcommand, with every failure turned into a plain message and an exit code: nothing reaches the
+// user as "internal error" that is the file system's or the memory's doing.
+int run_reporting_failures(int argc, char** argv) {
   try {
     return dispatch(argc, argv);
   } catch (const InputError& e) {
@@ -73,10 +97,34 @@ int main(int argc, char** argv) {
   } catch (const RunError& e) {
     log::warn("run failed: {}", e.what());
     return static_cast<int>(ExitCode::run_failed);
+  } catch (const std::filesystem::filesystem_error& e) {
+    log::warn("run failed: {}: {}", e.path1().string(), e.code().message());
+    return static_cast<int>(ExitCode::run_failed);
+  } catch (const std::bad_alloc&) {
+    log::warn("run failed: out of memory");
+    return static_cast<int>(ExitCode::run_failed);
   } catch (const std::exception& e) {
+    // A file system error from another rank arrives as its message (parallel/collective_error.hpp).
+    constexpr std::string_view fs_prefix = "filesystem error: ";
+    const std::string_view what = e.what();
+    if (what.substr(0, fs_prefix.size()) == fs_prefix) {
+      log::warn("run failed: {}", what.substr(fs_prefix.size()));
+      return static_cast<int>(ExitCode::run_failed);
+    }
     log::warn("run failed (internal error): {}", e.what());
     return static_cast<int>(ExitCode::run_failed);
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  parallel::MpiSession mpi(argc, argv);
+  const int code = run_reporting_failures(argc, argv);
+  // The run log (when a run opened one) ends with how the program ended.
+  log::run_log_line(fmt::format("exit status {} ({})", code, exit_meaning(code)));
+  log::close_run_log();
+  return code;
 }
 
 }  // namespace freeflight::app

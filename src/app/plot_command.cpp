@@ -3,8 +3,11 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
+#include <vector>
 
 #include "app/commands.hpp"
+#include "app/results_folder.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 
@@ -22,6 +25,15 @@ std::filesystem::path plot_script() {
   return FREEFLIGHT_PLOT_SCRIPT;
 }
 
+std::set<std::filesystem::path> files_in(const std::filesystem::path& dir) {
+  std::set<std::filesystem::path> files;
+  std::error_code ec;
+  for (auto it = std::filesystem::directory_iterator(dir, ec);
+       !ec && it != std::filesystem::directory_iterator(); it.increment(ec))
+    files.insert(it->path());
+  return files;
+}
+
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char ch : s) q += (ch == '\'') ? std::string("'\\''") : std::string(1, ch);
@@ -37,6 +49,10 @@ int plot_command(const std::filesystem::path& run_dir, bool quiet) {
     throw RunError(fmt::format("plot script {} not found (set FREEFLIGHT_PLOT_SCRIPT)", script.string()));
   // Debian's python3 has matplotlib from python3-matplotlib; a python3 earlier in PATH may not.
   const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  // What the script adds to plots/ goes into the results folder's marker: `run --force` removes it too.
+  const std::filesystem::path plots = run_dir / "plots";
+  const bool plots_existed = std::filesystem::exists(plots);
+  const std::set<std::filesystem::path> before = files_in(plots);
   const std::string cmd = fmt::format("{} {} {}{}", python, shell_quote(script.string()),
                                       shell_quote(run_dir.string()), quiet ? " --quiet" : "");
   const int status = std::system(cmd.c_str());
@@ -44,6 +60,10 @@ int plot_command(const std::filesystem::path& run_dir, bool quiet) {
   const int code = WEXITSTATUS(status);
   if (code == 2) return static_cast<int>(ExitCode::bad_input);
   if (code != 0) throw RunError(fmt::format("the plot script failed (exit {})", code));
+  std::vector<std::filesystem::path> made;
+  for (const std::filesystem::path& f : files_in(plots))
+    if (!before.count(f)) made.push_back(f);
+  adopt_into_marker(run_dir, plots_existed ? std::vector<std::filesystem::path>{} : std::vector{plots}, made);
   return static_cast<int>(ExitCode::success);
 }
 

@@ -1,20 +1,103 @@
 #include "app/progress_display.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "core/log.hpp"
 
 namespace freeflight::app {
 
 namespace {
+
 std::string clock_text(double seconds) {
   if (seconds < 0 || seconds > 1e7) return "--:--";
   const long s = static_cast<long>(seconds + 0.5);
   if (s >= 3600) return fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60);
   return fmt::format("{}:{:02}", s / 60, s % 60);
 }
+
+// Points of the residual trend kept: enough to smooth a noisy history, few enough to follow a change of
+// convergence rate.
+constexpr std::size_t trend_points = 50;
+// Fewer points than this give no trend yet.
+constexpr std::size_t trend_min_points = 5;
+
+// Least-squares slope of log10(residual) per step; NaN without enough points.
+double trend_slope(const std::vector<std::pair<long, double>>& pts) {
+  if (pts.size() < trend_min_points) return std::nan("");
+  double sx = 0, sy = 0;
+  for (const auto& [x, y] : pts) {
+    sx += double(x);
+    sy += y;
+  }
+  const double n = double(pts.size()), mx = sx / n, my = sy / n;
+  double sxx = 0, sxy = 0;
+  for (const auto& [x, y] : pts) {
+    sxx += (double(x) - mx) * (double(x) - mx);
+    sxy += (double(x) - mx) * (y - my);
+  }
+  return sxx > 0 ? sxy / sxx : std::nan("");
+}
+
 }  // namespace
 
-ProgressDisplay::ProgressDisplay(bool live, double log_interval_s, std::FILE* out)
-    : m_live(live), m_log_interval(log_interval_s), m_out(out) {}
+bool under_mpi_launcher() {
+  // Set by mpirun (OpenMPI) and mpiexec (MPICH, Hydra), not by a program that starts MPI alone: a
+  // singleton MPI_Init sets PMIX_RANK, so that one says nothing.
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+ConsoleProgress console_progress(bool quiet, bool stdout_is_terminal, bool stderr_is_terminal, bool launcher,
+                                 const char* term) {
+  if (quiet) return ConsoleProgress::none;
+  const bool dumb = term && std::strcmp(term, "dumb") == 0;
+  return stdout_is_terminal && stderr_is_terminal && !launcher && !dumb ? ConsoleProgress::live
+                                                                        : ConsoleProgress::lines;
+}
+
+ConsoleProgress console_progress(bool quiet) {
+  return console_progress(quiet, isatty(fileno(stdout)) != 0, isatty(fileno(stderr)) != 0,
+                          under_mpi_launcher(), std::getenv("TERM"));
+}
+
+ProgressDisplay::ProgressDisplay(ConsoleProgress mode, double log_interval_s, std::FILE* out,
+                                 LineSink log_line)
+    : m_mode(mode), m_log_interval(log_interval_s), m_out(out), m_log_line(std::move(log_line)) {}
+
+ProgressDisplay::~ProgressDisplay() { log::set_live_line(nullptr); }
+
+double ProgressDisplay::elapsed() const {
+  return std::chrono::duration<double>(Clock::now() - m_start).count();
+}
+
+double ProgressDisplay::eta_seconds(const coupling::ProgressInfo& p, double rate, std::string& label) const {
+  label.clear();
+  if (!(rate > 0)) return -1;
+  const double by_steps = p.total_steps > 0 ? double(p.total_steps - p.step) : -1;
+  if (p.residual_target > 0 && p.residual > 0) {
+    // A residual target may end the run before its step count: estimate from the residual's trend.
+    const double slope = trend_slope(m_trend);
+    const double need = std::log10(p.residual_target) - std::log10(p.residual);  // < 0 while above it
+    if (std::isfinite(slope) && slope < 0) {
+      const double to_target = std::max(0.0, need / slope);
+      if (by_steps < 0 || to_target < by_steps) {
+        label = fmt::format(" to res {:.0e}", p.residual_target);
+        return to_target / rate;
+      }
+      return by_steps / rate;  // the trend meets the target only after the last step
+    }
+    // No falling trend (yet): the step count bounds it, nothing better is known.
+    if (by_steps >= 0) label = " at most";
+    return by_steps >= 0 ? by_steps / rate : -1;
+  }
+  return by_steps >= 0 ? by_steps / rate : -1;
+}
 
 std::string ProgressDisplay::format(const coupling::ProgressInfo& p, double elapsed) const {
   const long done = p.step - m_first_step;
@@ -24,49 +107,75 @@ std::string ProgressDisplay::format(const coupling::ProgressInfo& p, double elap
   s += p.end_time > 0 ? fmt::format("  t {:.4g}/{:.4g}", p.time, p.end_time)
                       : fmt::format("  t {:.4g}", p.time);
   if (p.residual >= 0) s += fmt::format("  res {:.3e}", p.residual);
-  s += fmt::format("  {:.1f} steps/s", rate);
-  // ETA from steps when the count is known, else from simulated time.
-  double eta = -1;
-  if (rate > 0 && p.total_steps > 0) {
-    eta = (p.total_steps - p.step) / rate;
-  } else if (p.end_time > 0 && p.time > 0 && elapsed > 0) {
-    eta = elapsed * (p.end_time - p.time) / p.time;
+  if (rate > 0) s += fmt::format("  {:.1f} steps/s", rate);  // none at the first step: no interval yet
+  // ETA from steps (or the residual trend) when the count is known, else from simulated time.
+  std::string label;
+  double eta = eta_seconds(p, rate, label);
+  if (eta < 0 && rate > 0 && p.end_time > 0 && p.time > m_first_time)
+    eta = elapsed * (p.end_time - p.time) / (p.time - m_first_time);
+  if (eta >= 0) {
+    s += label == " at most" ? "  ETA at most " + clock_text(eta) : "  ETA " + clock_text(eta) + label;
   }
-  if (eta >= 0) s += "  ETA " + clock_text(eta);
   if (!p.note.empty()) s += "  " + p.note;
   return s;
+}
+
+void ProgressDisplay::plain_line() {
+  const std::string line = format(m_last, elapsed());
+  if (m_mode == ConsoleProgress::lines) {
+    fmt::print(m_out, "{}\n", line);
+    std::fflush(m_out);
+  }
+  if (m_log_line) m_log_line(line);
+  m_line_current = true;
+  m_last_line = Clock::now();
+}
+
+// Before any message prints, the live line is ended (redrawn with the latest state) and the latest state
+// goes out as a plain line, so the message follows the progress it belongs after.
+void ProgressDisplay::hook_messages() {
+  log::set_live_line([this] {
+    if (m_drawn) {
+      fmt::print(m_out, "\r{:<100}\n", format(m_last, elapsed()));
+      std::fflush(m_out);
+      m_drawn = false;
+    }
+    if (!m_line_current) plain_line();
+  });
 }
 
 void ProgressDisplay::update(const coupling::ProgressInfo& p) {
   const auto now = Clock::now();
   if (m_first_step < 0) {
-    m_first_step = p.step - 1;
+    // The rate counts from the first report on, so setting up the run does not slow it.
+    m_first_step = p.step;
+    m_first_time = p.time;
     m_start = now;
   }
   m_last = p;
-  const double since = std::chrono::duration<double>(now - m_last_print).count();
-  const bool first = m_first_step == p.step - 1;
+  m_line_current = false;
+  if (p.residual > 0) {
+    if (m_trend.size() == trend_points) m_trend.erase(m_trend.begin());
+    m_trend.emplace_back(p.step, std::log10(p.residual));
+  }
+  const bool first = m_first_step == p.step;
   const bool last = p.total_steps > 0 && p.step >= p.total_steps;
   // 10 redraws a second are plenty on a terminal; logs get a line every interval.
-  if (!first && !last && since < (m_live ? 0.1 : m_log_interval)) return;
-  m_last_print = now;
-  const std::string line = format(p, std::chrono::duration<double>(now - m_start).count());
-  if (m_live) {
-    fmt::print(m_out, "\r{:<100}", line);
+  if (m_mode == ConsoleProgress::live &&
+      (first || last || now - m_last_draw >= std::chrono::milliseconds(100))) {
+    fmt::print(m_out, "\r{:<100}", format(p, std::chrono::duration<double>(now - m_start).count()));
+    std::fflush(m_out);
     m_drawn = true;
-  } else {
-    fmt::print(m_out, "{}\n", line);
+    m_last_draw = now;
   }
-  std::fflush(m_out);
+  if (first || last || std::chrono::duration<double>(now - m_last_line).count() >= m_log_interval)
+    plain_line();
+  hook_messages();
 }
 
 void ProgressDisplay::finish() {
-  if (m_live && m_drawn) {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - m_start).count();
-    fmt::print(m_out, "\r{:<100}\n", format(m_last, elapsed));
-    std::fflush(m_out);
-  }
-  m_drawn = false;
+  if (m_first_step >= 0) log::end_live_line();
+  log::set_live_line(nullptr);
 }
 
 }  // namespace freeflight::app

@@ -34,6 +34,7 @@ Case load_case(const std::filesystem::path& file) {
       break;
   }
   deck->finish();
+  c.input_files = deck->files();
   return c;
 }
 

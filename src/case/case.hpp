@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace freeflight::coupling {
 struct FlowConfig;
@@ -17,6 +18,8 @@ enum class CaseType { flow, trajectory };
 
 struct Case {
   std::filesystem::path deck_file;
+  // The deck, its includes, and the grid and table files it names.
+  std::vector<std::filesystem::path> input_files;
   std::string name;
   std::string description;
   CaseType type = CaseType::flow;

@@ -109,11 +109,12 @@ std::string read_file_or_throw(const std::filesystem::path& file, const std::str
 
 // Parses `file` and everything it includes, depth first; `chain` detects include cycles.
 toml::table load_with_includes(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain,
-                               const std::string& from) {
+                               const std::string& from, std::vector<std::filesystem::path>& read) {
   const auto canonical = std::filesystem::weakly_canonical(file);
   if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
     throw InputError(fmt::format("{}include cycle: {} includes itself", from, file.string()));
   chain.push_back(canonical);
+  read.push_back(file);
   toml::table own = parse_or_throw(read_file_or_throw(file, from), file);
   toml::table merged;
   if (toml::node* inc = own.get("include")) {
@@ -132,7 +133,7 @@ toml::table load_with_includes(const std::filesystem::path& file, std::vector<st
       const std::string here = location(n->source(), file) + ": include: ";
       if (!std::filesystem::exists(target))
         throw InputError(fmt::format("{}no such file {}", here, target.string()));
-      merge_into(merged, load_with_includes(target, chain, here));
+      merge_into(merged, load_with_includes(target, chain, here, read));
     }
     own.erase("include");
   }
@@ -152,7 +153,7 @@ std::unique_ptr<Deck> Deck::load(const std::filesystem::path& file) {
   std::unique_ptr<Deck> d(new Deck());
   d->m_file = file;
   std::vector<std::filesystem::path> chain;
-  d->m_root = std::make_unique<toml::table>(load_with_includes(file, chain, ""));
+  d->m_root = std::make_unique<toml::table>(load_with_includes(file, chain, "", d->m_files));
   return d;
 }
 
@@ -409,6 +410,7 @@ std::filesystem::path Table::file_path(std::string_view key) const {
   const auto& src = n->source().path;
   const std::filesystem::path base =
       src ? std::filesystem::path(*src).parent_path() : m_deck->file().parent_path();
+  m_deck->m_files.push_back(base / name);
   return base / name;
 }
 

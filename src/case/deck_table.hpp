@@ -131,6 +131,8 @@ class Deck {
 
   Table root() const;
   const std::filesystem::path& file() const { return m_file; }
+  // Every file the deck read or names so far: itself, its includes, each Table::file_path() value.
+  const std::vector<std::filesystem::path>& files() const { return m_files; }
   // Rejects every key present in a visited table that no getter asked for, naming the nearest known key.
   void finish() const;
 
@@ -143,6 +145,7 @@ class Deck {
   Deck();
   std::filesystem::path m_file;
   std::unique_ptr<toml::table> m_root;
+  mutable std::vector<std::filesystem::path> m_files;
   mutable std::map<const toml::table*, std::pair<std::string, std::set<std::string, std::less<>>>> m_known;
 };
 

@@ -112,6 +112,10 @@ std::filesystem::path temporary(const std::filesystem::path& file) { return file
 
 }  // namespace
 
+std::vector<std::filesystem::path> flow_checkpoint_files(const std::filesystem::path& file) {
+  return {file, temporary(file)};
+}
+
 void write_flow_checkpoint(const std::filesystem::path& file, const FlowCheckpoint& cp) {
   Writer w(temporary(file));
   write_header(w, cp.run, cp.q.size());

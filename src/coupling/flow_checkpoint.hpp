@@ -45,6 +45,10 @@ void write_flow_checkpoint(const std::filesystem::path& file, const FlowRunState
                            const parallel::BlockDistribution& d,
                            const std::function<std::vector<double>(std::size_t)>& levels);
 
+// Every file the writers above may create for checkpoint `file` (itself and the temporary it is written
+// through), for the results folder's list of what freeflight wrote (RunContext::record_output).
+std::vector<std::filesystem::path> flow_checkpoint_files(const std::filesystem::path& file);
+
 // Throws InputError when the file is missing, truncated or not a flow checkpoint. Blocks for which
 // `wanted` is false are skipped and left empty (each rank reads only its own).
 FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,

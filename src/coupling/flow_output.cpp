@@ -59,13 +59,17 @@ GhostedArray<double> output_fields(const flow::FlowBlock& fb, double gamma) {
 }
 
 std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std::string& stem, long step,
-                                     const FlowBlockSet& set, double gamma, double time) {
+                                     const FlowBlockSet& set, double gamma, double time,
+                                     const OutputRecorder& record) {
   const std::string name = fmt::format("{}_{:06d}", stem, step);
   const std::filesystem::path vtm = dir / (name + ".vtm");
   auto piece = [&](std::size_t b) { return std::filesystem::path(name) / fmt::format("{}_{}.vts", name, b); };
   // Rank 0 makes the pieces' folder before anyone writes into it.
   parallel::collectively([&] {
-    if (set.distribution.rank == 0) std::filesystem::create_directories(dir / name);
+    if (set.distribution.rank != 0) return;
+    record(vtm);
+    for (std::size_t b = 0; b < set.names.size(); ++b) record(dir / piece(b));
+    std::filesystem::create_directories(dir / name);
   });
   parallel::collectively([&] {
     for (std::size_t i = 0; i < set.local.size(); ++i) {
@@ -124,12 +128,15 @@ class FortranFile {
 }  // namespace
 
 void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
-                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time) {
+                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time,
+                       const OutputRecorder& record) {
   const parallel::BlockDistribution& d = set.distribution;
   std::optional<FortranFile> q;
   std::exception_ptr open_error;
   if (d.rank == 0) {
     try {
+      record(dir / fmt::format("{}_{:06d}.q", stem, step));
+      record(dir / fmt::format("{}_cells.xyz", stem));
       q.emplace(dir / fmt::format("{}_{:06d}.q", stem, step));
       q->record(std::vector<std::int32_t>{static_cast<std::int32_t>(d.blocks())});
       std::vector<std::int32_t> dims;

@@ -11,6 +11,7 @@
 
 #include "core/ghosted_array.hpp"
 #include "coupling/flow_block_set.hpp"
+#include "coupling/run_context.hpp"
 #include "flow/flow_block.hpp"
 
 namespace freeflight::coupling {
@@ -32,20 +33,23 @@ const std::vector<std::string>& output_names();
 // Output fields of one block on its interior and one ghost layer (ghost primitives must be filled).
 GhostedArray<double> output_fields(const flow::FlowBlock& fb, double gamma);
 
-// The writers below are collective: every rank calls them with its part of the run's blocks.
+// The writers below are collective: every rank calls them with its part of the run's blocks. Each names
+// every file it is about to create to `record` (RunContext::record_output) first.
 
 // <dir>/<stem>_<step>.vtm and <dir>/<stem>_<step>/<stem>_<step>_<b>.vts per block b (0-based). Each rank
 // writes the .vts of the blocks it owns (no field leaves its rank; the folder is shared), rank 0 the .vtm
 // listing every block. Returns the .vtm path.
 std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std::string& stem, long step,
-                                     const FlowBlockSet& set, double gamma, double time);
+                                     const FlowBlockSet& set, double gamma, double time,
+                                     const OutputRecorder& record);
 
 // <dir>/<stem>_<step>.q (relative variables at cell centres) and <dir>/<stem>_cells.xyz (the cell
 // centres, written once per call: the grid may rotate): multi-grid, binary, Fortran records, little
 // endian, double precision. The q header holds (Mach relative to the first block's grid, alpha, 0, time).
 // One file holds every block: rank 0 writes it, each block's data coming from its owner in block order.
 void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
-                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time);
+                       const FlowBlockSet& set, double gamma, double mach, double alpha, double time,
+                       const OutputRecorder& record);
 
 // A line probe: `count` points from start to end, each value trilinearly interpolated from the cell
 // centres around the point (the dual cell found by Newton inversion of its trilinear map) of the

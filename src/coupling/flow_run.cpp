@@ -71,6 +71,8 @@ void write_checkpoint(const std::filesystem::path& file, const FlowBlockSet& set
   });
 }
 
+}  // namespace
+
 grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b) {
   grid::StructuredBlock g;
   switch (bc.source) {
@@ -95,6 +97,8 @@ grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b) {
   g.set_index(int(b));
   return g;
 }
+
+namespace {
 
 // Everything of a block but its grid: geometry checked, boundaries, motion, uniform free stream.
 void set_up_block(flow::FlowBlock& fb, const FlowBlockConfig& bc, const Vec5& w_inf, double gamma) {
@@ -270,6 +274,8 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   io::CsvTable csv;  // rank 0's
   parallel::collectively([&] {
     if (!root) return;
+    for (const std::filesystem::path& f : flow_checkpoint_files(ckpt)) ctx.record_output(f);
+    ctx.record_output(dir / "residuals.csv");
     csv = io::CsvTable(dir / "residuals.csv", residual_columns());
     for (const ResidualRow& r : history) write_residual_row(csv, r, first);
   });
@@ -277,14 +283,16 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   auto write_fields = [&](long step) {
     const auto t0 = clock::now();
     flow::evaluate_residual(blocks, num, w_inf);  // ghost primitives for output and probes
-    if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time);
+    if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time, ctx.record_output);
     if (cfg.output.plot3d)
       write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, cfg.freestream.mach, cfg.freestream.alpha,
-                        st.time);
+                        st.time, ctx.record_output);
     for (std::size_t p = 0; p < cfg.output.probes.size(); ++p) {
       const ProbeConfig& pc = cfg.output.probes[p];
       const std::string name = pc.name.empty() ? fmt::format("probe{}", p + 1) : pc.name;
-      write_probe(dir / fmt::format("{}_{:06d}.csv", name, step), pc.start, pc.end, pc.count, set, gamma);
+      const std::filesystem::path file = dir / fmt::format("{}_{:06d}.csv", name, step);
+      parallel::collectively([&] { ctx.record_output(file); });
+      write_probe(file, pc.start, pc.end, pc.count, set, gamma);
     }
     res.output_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   };
@@ -339,6 +347,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     pi.total_steps = cfg.time.steps;
     pi.time = st.time;
     pi.residual = drop;
+    if (cfg.time.residual_orders > 0.0) pi.residual_target = std::pow(10.0, -cfg.time.residual_orders);
     pi.note = fmt::format("L2 {:.3e}", total(g.l2));
     if (root) ctx.progress(pi);
 

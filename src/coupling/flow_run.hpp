@@ -92,6 +92,9 @@ struct FlowResult {
 // The free stream's primitive state (rho = 1, a = 1).
 Vec5 freestream_state(const FlowFreestream& fs);
 
+// The grid of block `b` (0-based) of the case: generated, or read from its Plot3D file. Throws InputError.
+grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b);
+
 // Builds the blocks of `cfg` (grids generated or read, metrics, BCs, motion, uniform free stream).
 std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg);
 

@@ -15,6 +15,10 @@ namespace {
 constexpr std::string_view magic = "freeflight trajectory checkpoint v1";
 }
 
+std::vector<std::filesystem::path> trajectory_checkpoint_files(const std::filesystem::path& file) {
+  return {file, file.string() + ".tmp"};
+}
+
 void write_trajectory_checkpoint(const std::filesystem::path& file, const TrajectoryCheckpoint& c) {
   motion::BinaryWriter w;
   w.put(magic);

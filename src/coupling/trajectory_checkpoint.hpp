@@ -28,6 +28,9 @@ struct TrajectoryCheckpoint {
 };
 
 void write_trajectory_checkpoint(const std::filesystem::path& file, const TrajectoryCheckpoint& c);
+// Every file the writer may create for checkpoint `file` (itself and its temporary), for the results
+// folder's list of what freeflight wrote (RunContext::record_output).
+std::vector<std::filesystem::path> trajectory_checkpoint_files(const std::filesystem::path& file);
 // Throws InputError when the file is missing, not a trajectory checkpoint, or truncated.
 TrajectoryCheckpoint read_trajectory_checkpoint(const std::filesystem::path& file);
 

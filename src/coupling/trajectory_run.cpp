@@ -62,6 +62,7 @@ class Runner {
   void advance(BodyRun& b, double t0, double t1);
   void release(BodyRun& b, double t);
   void sample(BodyRun& b, double t, double* mach_out);
+  double mach_of(const BodyRun& b) const;
   void checkpoint(long step) const;
   void restore();
 
@@ -189,6 +190,12 @@ void Runner::sample(BodyRun& b, double t, double* mach_out) {
   if (parallel::is_root()) b.writer.write(s, b.hinge_angles);
 }
 
+// The Mach number the telemetry would show now (speed relative to the air), without writing a row.
+double Runner::mach_of(const BodyRun& b) const {
+  const motion::AtmosphereState air = air_at(b.integ->gravity(), b.state.main.position);
+  return norm(b.state.main.velocity - m_cfg.air_velocity) / air.speed_of_sound;
+}
+
 void Runner::checkpoint(long step) const {
   TrajectoryCheckpoint c;
   c.step = step;
@@ -239,6 +246,11 @@ TrajectoryResult Runner::run() {
       std::vector<std::string> hinges;
       for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
       const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
+      if (&b == &m_bodies.front())
+        for (const std::filesystem::path& f :
+             trajectory_checkpoint_files(trajectory_checkpoint_file(m_ctx.output_dir)))
+          m_ctx.record_output(f);
+      m_ctx.record_output(file);
       if (restart) {
         // A restart into a new directory carries the telemetry written so far along.
         const std::filesystem::path old = telemetry_file(m_ctx.restart_from.parent_path(), b.cfg->body.name);
@@ -301,6 +313,8 @@ TrajectoryResult Runner::run() {
       } else if (m_cfg.stop_below_mach >= 0.0) {
         const motion::AeroLoads a = aero(b, b.state.main);
         m = a.mach;
+      } else if (&b == &m_bodies.front()) {
+        m = mach_of(b);  // for the progress line between telemetry rows
       }
       b.mach = m;
       if (&b == &m_bodies.front()) {

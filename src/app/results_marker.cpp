@@ -1,0 +1,87 @@
+#include "app/results_marker.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <utility>
+
+#include "core/error.hpp"
+
+namespace freeflight::app {
+
+namespace fs = std::filesystem;
+
+bool stays_inside(const fs::path& relative) {
+  if (relative.empty() || relative.is_absolute() || relative.has_root_name()) return false;
+  for (const fs::path& part : relative) {
+    const std::string s = part.string();
+    if (s.empty() || s == "." || s == "..") return false;
+  }
+  const std::string s = relative.string();
+  return s.find('\n') == std::string::npos && s.find('\r') == std::string::npos;
+}
+
+std::optional<MarkerEntries> read_marker(const fs::path& dir) {
+  const fs::path file = dir / results_marker;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line) || line != marker_signature) return std::nullopt;
+  MarkerEntries e;
+  long number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line.front() == '#') continue;
+    const std::size_t space = line.find(' ');
+    const std::string kind = line.substr(0, space);
+    const fs::path rel = space == std::string::npos ? fs::path() : fs::path(line.substr(space + 1));
+    if ((kind != "file" && kind != "folder") || !stays_inside(rel))
+      throw InputError(
+          fmt::format("{}:{}: \"{}\" is not a line freeflight writes (expected \"file NAME\" or "
+                      "\"folder NAME\" inside the folder); the marker was changed by hand",
+                      file.string(), number, line));
+    (kind == "file" ? e.files : e.folders).push_back(rel);
+  }
+  return e;
+}
+
+MarkerWriter::MarkerWriter(const fs::path& file, bool append)
+    : m_file(std::fopen(file.c_str(), append ? "a" : "w")), m_path(file) {
+  if (!m_file)
+    throw RunError(
+        fmt::format("{}: cannot write the results marker: {}", file.string(), std::strerror(errno)));
+  if (!append) line(marker_signature, "");
+}
+
+MarkerWriter::~MarkerWriter() {
+  if (m_file) std::fclose(m_file);
+}
+
+MarkerWriter::MarkerWriter(MarkerWriter&& o) noexcept
+    : m_file(std::exchange(o.m_file, nullptr)), m_path(std::move(o.m_path)) {}
+
+MarkerWriter& MarkerWriter::operator=(MarkerWriter&& o) noexcept {
+  if (this != &o) {
+    if (m_file) std::fclose(m_file);
+    m_file = std::exchange(o.m_file, nullptr);
+    m_path = std::move(o.m_path);
+  }
+  return *this;
+}
+
+void MarkerWriter::comment(std::string_view text) { line("#", text); }
+void MarkerWriter::file(const fs::path& relative) { line("file", relative.generic_string()); }
+void MarkerWriter::folder(const fs::path& relative) { line("folder", relative.generic_string()); }
+
+void MarkerWriter::line(std::string_view kind, std::string_view text) {
+  const std::string l = text.empty() ? fmt::format("{}\n", kind) : fmt::format("{} {}\n", kind, text);
+  // Flushed line by line: a run killed after this line still lists the file it was about to write.
+  if (std::fwrite(l.data(), 1, l.size(), m_file) != l.size() || std::fflush(m_file) != 0)
+    throw RunError(
+        fmt::format("{}: cannot write the results marker: {}", m_path.string(), std::strerror(errno)));
+}
+
+}  // namespace freeflight::app
