@@ -18,7 +18,8 @@ column per equation's L2 residual norm), and writes PNG files into RUN_DIR/plots
                            (runs longer than 3 s)
     hinges.png             hinge angles of moving components (when a body has any; zoomed on the motion
                            when it ends early in the run)
-    convergence.png        residual norms vs step (when residuals.csv is present)
+    convergence.png        residual norms vs step, each equation's normalised by its first value, and the
+                           total (when residuals.csv is present)
 
 Several bodies are drawn on the same axes, one colour each. Exit status: 0 on success; 2 when RUN_DIR is not
 a folder or holds neither telemetry nor residuals (nothing to plot); 1 on any other failure.
@@ -304,22 +305,53 @@ def plot_hinges(tables, out_dir, written):
     finish(fig, axes, os.path.join(out_dir, "hinges.png"), written)
 
 
+# Distinct colours (matplotlib's tab10 without grey), so no two curves of one plot look alike.
+CURVE_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink",
+                 "tab:olive", "tab:cyan"]
+# With the colours, a dash pattern per curve: equations that converge alike overlap, and stay visible.
+CURVE_DASHES = ["-", "--", "-.", ":", (0, (5, 1, 1, 1, 1, 1))]
+EQUATION_LABELS = {"mass": "mass", "xmom": "x-momentum", "ymom": "y-momentum", "zmom": "z-momentum",
+                   "energy": "energy"}
+
+
+def convergence_curves(res):
+    """(column, label) of the curves worth drawing: residuals.csv (coupling/flow_run.cpp) has each
+    equation's norm twice, raw and divided by its first value, and the total normalised norm; the raw
+    norms differ by orders of magnitude between equations, so the normalised ones and the total are
+    drawn. Any other history: every column but the step and time counters."""
+    normalised = [c for c in res.columns if re.match(r"^l2_(.+)_norm$", c)]
+    if normalised:
+        curves = [(c, EQUATION_LABELS.get(c[3:-5], c[3:-5])) for c in normalised]
+        if res.has("l2_norm"):
+            curves.append(("l2_norm", "all equations"))
+        return curves
+    skip = {"step", "iteration", "time_step", "time_s", "time", "newton", "subiteration", "inner"}
+    return [(c, c) for c in res.columns if c not in skip]
+
+
 def plot_convergence(res, out_dir, written):
     xname = next((c for c in ("step", "iteration", "time_step") if res.has(c)), None)
-    skip = {"step", "iteration", "time_step", "time_s", "time", "newton", "subiteration", "inner"}
-    cols = [c for c in res.columns if c not in skip]
-    if xname is None or not cols or len(res) == 0:
+    curves = convergence_curves(res)
+    if xname is None or not curves or len(res) == 0:
         return False
     fig, ax = plt.subplots(figsize=(10, 6))
     x = res.col(xname)
-    for c in cols:
+    for n, (c, label) in enumerate(curves):
         y = res.col(c)
         ok = y > 0  # a log axis shows positive norms only
-        if np.any(ok):
-            ax.semilogy(x[ok], y[ok], label=c)
+        if not np.any(ok):
+            continue
+        if c == "l2_norm":  # the one that decides a residual target: black and thick
+            ax.semilogy(x[ok], y[ok], color="black", linewidth=2.2, label=label)
+        else:
+            ax.semilogy(x[ok], y[ok], color=CURVE_COLOURS[n % len(CURVE_COLOURS)],
+                        linestyle=CURVE_DASHES[n % len(CURVE_DASHES)], linewidth=1.4,
+                        label=label)
     ax.set_xlabel(xname)
-    ax.set_ylabel("residual L2 norm")
-    ax.set_title("Convergence: residual norms per equation")
+    normalised = any(c.endswith("_norm") for c, _ in curves)
+    ax.set_ylabel("residual L2 norm / first step's" if normalised else "residual L2 norm")
+    ax.set_title("Convergence: residual norm of each equation, normalised by its first value"
+                 if normalised else "Convergence: residual norms")
     finish(fig, [ax], os.path.join(out_dir, "convergence.png"), written)
     return True
 

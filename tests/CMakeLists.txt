@@ -37,6 +37,10 @@ add_test(NAME cli.results_folder
          COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_results_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_results_folder.cmake)
 set_tests_properties(cli.results_folder PROPERTIES LABELS "cli")
+# The plot script's convergence plot: the meaningful curves, each distinct (Debian's python3 has matplotlib).
+add_test(NAME plot.convergence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/test_plot_convergence.py
+                                       ${PROJECT_SOURCE_DIR}/scripts/freeflight_plot.py)
+set_tests_properties(plot.convergence PROPERTIES LABELS "cli")
 
 # Every example deck users are pointed at must stay valid.
 file(GLOB example_decks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/*.toml)
