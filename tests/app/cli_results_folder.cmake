@@ -57,7 +57,8 @@ endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
-# A flow deck that writes every kind of flow output (fields twice, a probe, periodic checkpoints).
+# A flow deck that writes every kind of flow output (fields twice, a probe, periodic checkpoints) on a
+# rotating grid (whose geometry changes between snapshots).
 file(READ ${SOURCE}/tests/app/data/tiny_flow.toml tiny)
 string(REPLACE "steps = 5" "steps = 4" tiny "${tiny}")
 file(WRITE ${WORK}/flow.toml "${tiny}
@@ -69,6 +70,10 @@ checkpoint_every = 1
   start = [0.1, 0.5, 0.5]
   end = [0.9, 0.5, 0.5]
   count = 5
+[block.motion]
+rate = 0.1
+axis = [0, 0, 1]
+point = [0.5, 0.5, 0.5]
 ")
 # A short trajectory (the example's store, 0.05 s).
 file(READ ${SOURCE}/examples/mk84-ballistic/mk84.toml mk84)
