@@ -34,7 +34,9 @@ int dispatch(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "run a case deck: flow, trajectory or free flight");
   run_cmd->add_option("case", run.deck, "the case deck (.toml)")->required();
   run_cmd->add_option("-o,--output", run.output, "results folder (default: <deck>-results next to the deck)");
-  run_cmd->add_flag("-f,--force", run.force, "replace the results of a previous run in the results folder");
+  run_cmd->add_flag("-f,--force", run.force,
+                    "replace a previous run's results: removes the files freeflight wrote in the results "
+                    "folder (listed in its freeflight-run.txt), no others");
   run_cmd->add_option("--restart", run.restart, "continue from this checkpoint file");
   run_cmd->add_flag("-q,--quiet", run.quiet, "print only errors");
 

@@ -80,6 +80,12 @@ ResultsFolder::ResultsFolder(fs::path dir, FolderUse use, fs::path deck, const s
     throw InputError(fmt::format("{}: cannot read the results folder: {}", m_dir.string(), ec.message()));
   if (empty) return;
   const std::optional<MarkerEntries> marker = read_marker(m_dir);
+  if (!marker && m_use != FolderUse::fresh && has_unlisted_marker(m_dir))
+    throw InputError(fmt::format(
+        "{}: was written by an earlier freeflight version, whose marker does not list the files it wrote; "
+        "freeflight cannot tell them from yours, so it neither clears nor continues this folder: remove it "
+        "yourself, or write elsewhere with --output DIR",
+        m_dir.string()));
   switch (m_use) {
     case FolderUse::restart:
       if (!marker)

@@ -48,6 +48,13 @@ std::optional<MarkerEntries> read_marker(const fs::path& dir) {
   return e;
 }
 
+bool has_unlisted_marker(const fs::path& dir) {
+  std::ifstream in(dir / results_marker);
+  std::string line;
+  return in && std::getline(in, line) &&
+         (line.rfind("run of ", 0) == 0 || line.rfind("restarted of ", 0) == 0);
+}
+
 MarkerWriter::MarkerWriter(const fs::path& file, bool append)
     : m_file(std::fopen(file.c_str(), append ? "a" : "w")), m_path(file) {
   if (!m_file)

@@ -34,6 +34,10 @@ struct MarkerEntries {
 // an entry that would leave the folder (absolute, or with "..").
 std::optional<MarkerEntries> read_marker(const std::filesystem::path& dir);
 
+// Whether `dir` holds the marker of a freeflight version before format 2 (one "run of <deck> at <time>"
+// line per run, no list of files): its files cannot be told from anyone else's.
+bool has_unlisted_marker(const std::filesystem::path& dir);
+
 // A relative path that stays inside its folder: not empty, not absolute, no "." or ".." component, no
 // line break (it must fit on one marker line).
 bool stays_inside(const std::filesystem::path& relative);

@@ -155,6 +155,14 @@ expect_contains("${last_err}" "has no freeflight marker")
 expect_exists(stray/data.csv "--force cleared a folder freeflight did not make")
 expect_exists(stray/freeflight-run.txt "--force cleared a folder freeflight did not make")
 
+# A results folder of an earlier version (its marker lists no files) is neither cleared nor continued.
+file(MAKE_DIRECTORY ${WORK}/old-version)
+file(WRITE ${WORK}/old-version/freeflight-run.txt "run of /somewhere/flow.toml at Wed Dec  2 10:00:00 2026\n")
+file(WRITE ${WORK}/old-version/residuals.csv "step\n")
+expect_run(2 ${FREEFLIGHT} run flow.toml --output old-version --force)
+expect_contains("${last_err}" "earlier freeflight version")
+expect_exists(old-version/residuals.csv "--force cleared a folder of an earlier version")
+
 # ---- Bad input writes nothing: the grid and the checkpoint are checked before any folder is touched ----
 file(READ ${SOURCE}/examples/ramp/ramp.toml ramp)
 string(REPLACE "height = 1.0" "height = 0.3" ramp "${ramp}")  # the ramp rises above the top
