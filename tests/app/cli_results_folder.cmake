@@ -96,10 +96,30 @@ expect_contains("${log}" "step 4/4")
 expect_contains("${log}" "phases (wall s)")
 expect_contains("${log}" "results in")
 expect_contains("${log}" "exit status 0 (success)")
-expect_run(0 ${FREEFLIGHT} run fly.toml)
+expect_run(0 ${FREEFLIGHT} --quiet run fly.toml)
+if(NOT "${last_out}" STREQUAL "")
+  message(FATAL_ERROR "--quiet printed: ${last_out}")
+endif()
+file(READ ${WORK}/fly-results/run.log log)  # --quiet silences the console, not the log
+expect_contains("${log}" "step 50/50")
+expect_contains("${log}" "exit status 0 (success)")
 expect_all_recorded(fly-results)
 expect_run(0 ${FREEFLIGHT} plot fly-results --quiet)
 expect_all_recorded(fly-results)  # the plots too
+
+# A run that fails: its log holds the last progress, the failure and the exit status.
+string(REGEX REPLACE "stop_at_ground = [^\n]*" "stop_at_ground = false" falls "${mk84}")
+string(REGEX REPLACE "end_time = [^\n]*" "end_time = \"120 s\"" falls "${falls}")
+file(WRITE ${WORK}/falls.toml "${falls}")  # falls out of the atmosphere model, 11 km below
+expect_run(3 ${FREEFLIGHT} --quiet run falls.toml)
+file(READ ${WORK}/falls-results/run.log log)
+expect_contains("${log}" "run failed: ")
+expect_contains("${log}" "exit status 3 (run failed)")
+string(FIND "${log}" "step " at_step REVERSE)
+string(FIND "${log}" "run failed: " at_failure)
+if(at_step GREATER at_failure)
+  message(FATAL_ERROR "the run log does not show the last step before the failure:\n${log}")
+endif()
 
 # The trajectory progress shows the flight's Mach number from the first step on (not 0.000 between
 # telemetry rows).
