@@ -76,9 +76,9 @@ double ProgressDisplay::elapsed() const {
   return std::chrono::duration<double>(Clock::now() - m_start).count();
 }
 
-double ProgressDisplay::eta_seconds(const coupling::ProgressInfo& p, double rate, std::string& label) const {
-  label.clear();
-  if (!(rate > 0)) return -1;
+ProgressDisplay::Eta ProgressDisplay::eta(const coupling::ProgressInfo& p, double rate,
+                                          double elapsed) const {
+  if (!(rate > 0)) return {};
   const double by_steps = p.total_steps > 0 ? double(p.total_steps - p.step) : -1;
   if (p.residual_target > 0 && p.residual > 0) {
     // A residual target may end the run before its step count: estimate from the residual's trend.
@@ -86,17 +86,18 @@ double ProgressDisplay::eta_seconds(const coupling::ProgressInfo& p, double rate
     const double need = std::log10(p.residual_target) - std::log10(p.residual);  // < 0 while above it
     if (std::isfinite(slope) && slope < 0) {
       const double to_target = std::max(0.0, need / slope);
-      if (by_steps < 0 || to_target < by_steps) {
-        label = fmt::format(" to res {:.0e}", p.residual_target);
-        return to_target / rate;
-      }
-      return by_steps / rate;  // the trend meets the target only after the last step
+      if (by_steps < 0 || to_target < by_steps) return {to_target / rate, Eta::Kind::to_target};
+      return {by_steps / rate, Eta::Kind::steps};  // the trend meets the target only after the last step
     }
     // No falling trend (yet): the step count bounds it, nothing better is known.
-    if (by_steps >= 0) label = " at most";
-    return by_steps >= 0 ? by_steps / rate : -1;
+    if (by_steps >= 0) return {by_steps / rate, Eta::Kind::at_most};
+    return {};
   }
-  return by_steps >= 0 ? by_steps / rate : -1;
+  if (by_steps >= 0) return {by_steps / rate, Eta::Kind::steps};
+  // No step count: from simulated time.
+  if (p.end_time > 0 && p.time > m_first_time)
+    return {elapsed * (p.end_time - p.time) / (p.time - m_first_time), Eta::Kind::steps};
+  return {};
 }
 
 std::string ProgressDisplay::format(const coupling::ProgressInfo& p, double elapsed) const {
@@ -108,13 +109,19 @@ std::string ProgressDisplay::format(const coupling::ProgressInfo& p, double elap
                       : fmt::format("  t {:.4g}", p.time);
   if (p.residual >= 0) s += fmt::format("  res {:.3e}", p.residual);
   if (rate > 0) s += fmt::format("  {:.1f} steps/s", rate);  // none at the first step: no interval yet
-  // ETA from steps (or the residual trend) when the count is known, else from simulated time.
-  std::string label;
-  double eta = eta_seconds(p, rate, label);
-  if (eta < 0 && rate > 0 && p.end_time > 0 && p.time > m_first_time)
-    eta = elapsed * (p.end_time - p.time) / (p.time - m_first_time);
-  if (eta >= 0) {
-    s += label == " at most" ? "  ETA at most " + clock_text(eta) : "  ETA " + clock_text(eta) + label;
+  const Eta e = eta(p, rate, elapsed);
+  switch (e.kind) {
+    case Eta::Kind::none:
+      break;
+    case Eta::Kind::steps:
+      s += "  ETA " + clock_text(e.seconds);
+      break;
+    case Eta::Kind::to_target:
+      s += fmt::format("  ETA {} to res {:.0e}", clock_text(e.seconds), p.residual_target);
+      break;
+    case Eta::Kind::at_most:
+      s += "  ETA at most " + clock_text(e.seconds);
+      break;
   }
   if (!p.note.empty()) s += "  " + p.note;
   return s;

@@ -48,7 +48,14 @@ class ProgressDisplay {
   double elapsed() const;
   void plain_line();
   void hook_messages();
-  double eta_seconds(const coupling::ProgressInfo& p, double rate, std::string& label) const;
+  // When the run ends: from the step count, from the residual's trend towards its target (which may end
+  // the run first), or only bounded by the step count when the residual shows no falling trend.
+  struct Eta {
+    enum class Kind { none, steps, to_target, at_most };
+    double seconds = -1;
+    Kind kind = Kind::none;
+  };
+  Eta eta(const coupling::ProgressInfo& p, double rate, double elapsed) const;
 
   ConsoleProgress m_mode;
   double m_log_interval;
