@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/enum_names.hpp"
 
@@ -22,6 +23,8 @@ constexpr std::span<const EnumName<CaseType>> enum_names(CaseType) { return case
 
 struct Case {
   std::filesystem::path deck_file;
+  // The deck, its includes, and the grid and table files it names.
+  std::vector<std::filesystem::path> input_files;
   std::string name;
   std::string description;
   CaseType type = CaseType::flow;
