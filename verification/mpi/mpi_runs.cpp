@@ -129,7 +129,8 @@ TEST(MpiFlowRestart, ContinuesTheOtherRankCountsCheckpoint) {
 
 // A Mach 6 stream, a uniform block 1 and a steep ramp block 2 driven to a negative pressure by a huge
 // step: every rank must stop with the message of block 2 (owned by rank 1 on 2 ranks).
-TEST(MpiFlow, ABadCellInOneRanksBlockStopsEveryRankWithOneMessage) {
+// A box and a Mach 6 ramp stepped at CFL 1e4 with one sweep: the ramp's block (block 2) leaves physics.
+FlowConfig two_blocks_at_cfl_1e4() {
   FlowConfig cfg;
   cfg.freestream.mach = 6.0;
   FlowBlockConfig box;
@@ -155,6 +156,12 @@ TEST(MpiFlow, ABadCellInOneRanksBlockStopsEveryRankWithOneMessage) {
   cfg.time.controls.cfl = 1e4;
   cfg.time.controls.inner = 1;
   cfg.time.steps = 12;
+  return cfg;
+}
+
+TEST(MpiFlow, ABadCellInOneRanksBlockStopsEveryRankWithOneMessage) {
+  FlowConfig cfg = two_blocks_at_cfl_1e4();
+  cfg.time.cfl_control.enabled = false;  // the failure path itself
   RunContext ctx;
   ctx.output_dir = fresh_dir("fail");
   try {
@@ -167,6 +174,15 @@ TEST(MpiFlow, ABadCellInOneRanksBlockStopsEveryRankWithOneMessage) {
     write_message(ctx.output_dir, msg);
   }
   EXPECT_TRUE(fs::exists(ctx.output_dir / "flow.checkpoint"));
+}
+
+// The same case with the automatic CFL control: every rank redoes the same steps at the same CFL (the
+// failure flag and the norms are reduced over the ranks), so both rank counts write the same files.
+TEST(MpiFlow, TheCflControlRedoesTheSameStepsOnEveryRank) {
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("cfl_redo");
+  const FlowResult r = run_flow(two_blocks_at_cfl_1e4(), ctx);
+  EXPECT_EQ(r.steps, 12);
 }
 
 TEST(MpiFlow, AFileOnlyRankZeroWritesFailsOnEveryRank) {
