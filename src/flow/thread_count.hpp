@@ -1,7 +1,8 @@
 #pragma once
 // OpenMP threads per rank for a run. One unless the user asks (`freeflight run --threads N`, or
 // OMP_NUM_THREADS): the sweeps run on one thread, so a second thread gains little, and on a busy machine
-// threads that wait for each other at every loop's end made runs 2-3 times slower than one thread.
+// threads that spin while they wait (OpenMP's default wait policy, read before main) made runs 2 times
+// slower than one thread; with OMP_WAIT_POLICY=passive two threads were 10-20 % faster than one.
 
 namespace freeflight::flow {
 
