@@ -1,11 +1,16 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "case/case.hpp"
 #include "case/deck_table.hpp"
 #include "case/flow_deck.hpp"
 #include "core/constants.hpp"
 #include "coupling/trajectory_run.hpp"
+#include "grid/generators.hpp"
+#include "grid/plot3d.hpp"
 
 using namespace freeflight;
 using namespace freeflight::deck;
@@ -121,4 +126,38 @@ TEST(EnumNames, EveryTableIsUniqueAndRoundTrips) {
   EXPECT_EQ(name_of(static_cast<flow::Scheme>(7)), "?");  // a value missing from its table: no overrun
   EXPECT_FALSE(value_named<flow::Scheme>("hllc"));
   EXPECT_EQ(flow::to_string(flow::Side::kmax), "kmax");
+}
+
+TEST(FlowSummary, ShowsOnlyTheSettingsThatApplyAndPlot3dSizes) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "freeflight_test_flow_summary";
+  fs::create_directories(dir);
+  grid::BoxParams p;
+  p.cells = {4, 3, 2};
+  const grid::StructuredBlock g = grid::make_box(p);
+  grid::write_plot3d_grid(dir / "box.xyz", std::span(&g, 1), grid::Plot3dFormat{});
+  std::string text = deck_with("", "", "cfl = 3.5");
+  const std::string box = "generator = \"box\"\ncells = [4, 4, 2]";
+  text.replace(text.find(box), box.size(), "generator = \"plot3d\"\nfile = \"box.xyz\"");
+  {
+    std::ofstream(dir / "steady.toml") << text;
+    const std::string s = summarize(load_case(dir / "steady.toml"));
+    EXPECT_NE(s.find("block 1: plot3d " + (dir / "box.xyz").string() + " block 1 4 x 3 x 2 cells"),
+              std::string::npos)
+        << s;
+    EXPECT_NE(s.find("CFL 3.5"), std::string::npos) << s;
+    EXPECT_EQ(s.find("dt"), std::string::npos) << s;
+  }
+  {
+    std::string unsteady = text;
+    unsteady.replace(unsteady.find("cfl = 3.5"), 9, "integrator = \"bdf2\"\ndt = 0.25");
+    std::ofstream(dir / "unsteady.toml")
+        << unsteady.replace(unsteady.find("[time]"), 6, "  [block.motion]\n  velocity = [0.3, 0, 0]\n[time]");
+    const std::string s = summarize(load_case(dir / "unsteady.toml"));
+    EXPECT_NE(s.find("dt 0.25"), std::string::npos) << s;
+    EXPECT_EQ(s.find("CFL"), std::string::npos) << s;
+    // The air at Mach 0.8 along x meets a grid moving at 0.3 along x: Mach 0.5 relative to it.
+    EXPECT_NE(s.find("grid speed (0.3, 0, 0), Mach 0.5 relative to the grid"), std::string::npos) << s;
+  }
+  fs::remove_all(dir);
 }
