@@ -201,7 +201,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         b.expect(p.span > 0, "span", "a positive length");
         // The generator's limits (grid/generators.hpp), checked here to name the key.
         b.expect(std::abs(p.angle) < 80.0 * constants::deg, "angle", "a ramp angle between -80 and 80 deg");
-        b.expect(p.ramp_length * std::tan(p.angle) < p.height, "angle",
+        b.expect(p.ramp_length * std::tan(p.angle) < p.height, b.has("angle") ? "angle" : "height",
                  fmt::format("a ramp that stays below the top: it rises to y = {:.6g}, above height = {:.6g}",
                              p.ramp_length * std::tan(p.angle), p.height));
         break;

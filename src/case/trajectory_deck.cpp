@@ -304,7 +304,8 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
     double speed = 0.0;
     if (f->has("mach")) {
       cfg.mach = f->number("mach");
-      f->expect(std::isfinite(cfg.mach) && cfg.mach >= 0.0, "mach", "a finite Mach number >= 0");
+      // Mach 50 is far beyond any store release (as in flow decks); more is a slip.
+      f->expect(cfg.mach >= 0.0 && cfg.mach < 50.0, "mach", "a finite Mach number >= 0 and below 50");
       speed = cfg.mach * a;
     } else {
       speed = f->quantity_or("speed", Dimension::velocity, 0.0);

@@ -36,8 +36,8 @@ constexpr std::optional<E> value_named(std::string_view name) {
   return std::nullopt;
 }
 
-// True when every value and every name of the table appears once (checked by static_assert next to
-// each table and by the tests).
+// True when every value and every name of the table appears once (every table is checked in
+// tests/case/test_flow_deck.cpp).
 template <class E>
 constexpr bool names_unique() {
   const auto t = enum_names(E{});

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/stat.h>
+
 #include "case/deck_table.hpp"
 #include "flow/schemes.hpp"
 
@@ -151,5 +153,30 @@ TEST(Deck, IncludesMergeWithTheIncludingFileWinning) {
   EXPECT_NE(error_of([&] { Deck::load(dir / "main.toml"); }).find("include cycle"), std::string::npos);
   std::ofstream(dir / "main.toml") << "include = [\"nothere.toml\"]\n";
   EXPECT_NE(error_of([&] { Deck::load(dir / "main.toml"); }).find("no such file"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Deck, IncludesOfDirectoriesDevicesPipesAndHugeFilesAreInputErrors) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "freeflight_test_include_kinds";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  auto include_error = [&](const std::string& target) {
+    std::ofstream(dir / "main.toml") << "include = \"" << target << "\"\n";
+    return error_of([&] { Deck::load(dir / "main.toml"); });
+  };
+  EXPECT_NE(include_error("sub").find("sub is a directory, expected a deck file"), std::string::npos);
+  EXPECT_NE(include_error("/dev/zero").find("/dev/zero is not a regular file"), std::string::npos);
+  ASSERT_EQ(mkfifo((dir / "pipe").c_str(), 0600), 0);
+  EXPECT_NE(include_error("pipe").find("is not a regular file"), std::string::npos);  // no hang
+  {
+    std::ofstream big(dir / "big.toml");
+    const std::string line = "# " + std::string(1000, 'x') + "\n";
+    for (int i = 0; i < 17 * 1024; ++i) big << line;  // 17 MiB of comments
+  }
+  EXPECT_NE(include_error("big.toml").find("big.toml is larger than 16 MiB"), std::string::npos);
+  // The deck itself follows the same rules.
+  EXPECT_NE(error_of([&] { Deck::load("/dev/zero"); }).find("/dev/zero is not a regular file"),
+            std::string::npos);
   fs::remove_all(dir);
 }
