@@ -134,6 +134,23 @@ void check_symmetry_motion(std::size_t b, const FlowBlockConfig& bc, const Block
   }
 }
 
+// The fastest vertex of a rotating block: a tip at Mach 50 or more is a unit slip (a rate in degrees, or
+// a grid much larger than meant), as for the translation speed.
+void check_rotation_speed(std::size_t b, const FlowBlockConfig& bc, const BlockTables& t,
+                          const grid::StructuredBlock& g) {
+  const flow::GridMotion& m = bc.motion;
+  if (!m.rotates()) return;
+  double fastest = 0.0;
+  for_each_index(g.vertex_box(), [&](int i, int j, int k) {
+    fastest = std::max(fastest, norm(m.velocity + cross(m.omega, g.vertex(i, j, k) - m.point)));
+  });
+  if (fastest >= 50.0)
+    t.motion->fail("rate",
+                   fmt::format("found {}, expected a rate that keeps the grid below Mach 50 ({} moves at "
+                               "Mach {:.4g} at its farthest vertex: radians per unit time, not degrees?)",
+                               t.motion->raw("rate"), label(b, t), fastest));
+}
+
 }  // namespace
 
 void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>& tables) {
@@ -167,6 +184,7 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
                                  "\"backward_euler\"",
                                  t.motion->raw("rate")));
     check_coverage(b, bc, t, cells[b]);
+    check_rotation_speed(b, bc, t, g);
     check_symmetry_motion(b, bc, t, g);
   }
 }

@@ -251,6 +251,9 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     tables.motion = b.optional_table("motion");
     if (const auto& m = tables.motion) {
       bc.motion.velocity = m->vec3_or("velocity", Dimension::none, Vec3{});
+      // Grid speeds are Mach numbers: above the free stream's own limit is a unit slip (m/s written).
+      m->expect(norm(bc.motion.velocity) < 50.0, "velocity",
+                "a grid speed below Mach 50 (speeds here are Mach numbers, not m/s)");
       const double rate = m->number_or("rate", 0.0);
       if (rate != 0.0) {
         bc.motion.omega = rate * unit_axis(*m, "axis");
