@@ -25,6 +25,8 @@ TEST(MemoryEstimate, MatchesTheHeapARealBlockTakes) {
     flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
     held = double(mallinfo2().uordblks + mallinfo2().hblkhd - before);
   }
+  // A sanitizer's allocator is invisible to mallinfo2 (it reports nothing): nothing to compare then.
+  if (held < 1e5) GTEST_SKIP() << "mallinfo2 does not see this allocator";
   const double checkpoint_copy = 2.0 * 5.0 * sizeof(double) * (n[0] + 4) * (n[1] + 4) * (n[2] + 4);
   EXPECT_NEAR(flow_block_bytes(n) - checkpoint_copy, held, 0.05 * held);
 }
