@@ -28,7 +28,7 @@ std::string case_reference() {
 TEST(FreestreamDirection, DocumentedSentencesArePresent) {
   const std::string doc = case_reference();
   ASSERT_FALSE(doc.empty());
-  EXPECT_NE(doc.find("| `beta` | angle | 0 | sideslip: the stream turns towards +z |"), std::string::npos);
+  EXPECT_NE(doc.find("| `beta` | angle | 0 | sideslip: the stream turns towards +z;"), std::string::npos);
   EXPECT_NE(doc.find("sideslip: the stream turns towards +z (from the right wing)"), std::string::npos);
   EXPECT_EQ(doc.find("towards -z"), std::string::npos);
   EXPECT_EQ(doc.find("towards −z"), std::string::npos);
