@@ -41,3 +41,19 @@ foreach(deck ${example_decks})
   add_test(NAME example.${stem} COMMAND $<TARGET_FILE:freeflight> check ${deck} WORKING_DIRECTORY ${dir})
   set_tests_properties(example.${stem} PROPERTIES LABELS "cli")
 endforeach()
+
+# Run robustness from the command line: restarts that must write nothing, a full disk, stop reasons.
+add_test(NAME cli.run_safety
+         COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/app/data
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_safety_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_safety.cmake)
+set_tests_properties(cli.run_safety PROPERTIES LABELS "cli")
+
+# Runs killed (SIGKILL) at random moments, and stopped by SIGINT / SIGTERM, restart to the same final
+# answer bit for bit.
+find_program(PYTHON3_EXECUTABLE python3)
+if(PYTHON3_EXECUTABLE)
+  add_test(NAME cli.kill_restart
+           COMMAND ${PYTHON3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_restart.py $<TARGET_FILE:freeflight>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/app/data ${CMAKE_CURRENT_BINARY_DIR}/kill_work)
+  set_tests_properties(cli.kill_restart PROPERTIES LABELS "cli" TIMEOUT 180)
+endif()

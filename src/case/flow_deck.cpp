@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <optional>
 
@@ -333,6 +334,9 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     cfg.output.checkpoint_every = o->integer_or("checkpoint_every", 0);
     o->expect(cfg.output.checkpoint_every >= 0, "checkpoint_every",
               "0 (at the end only) or a positive interval");
+    cfg.output.checkpoint_minutes = o->number_or("checkpoint_minutes", 10.0);
+    o->expect(std::isfinite(cfg.output.checkpoint_minutes) && cfg.output.checkpoint_minutes >= 0.0,
+              "checkpoint_minutes", "minutes of wall time >= 0 (0: by steps only)");
     int pn = 0;
     for (const Table& p : o->tables("probe")) {
       coupling::ProbeConfig pc;

@@ -330,6 +330,9 @@ coupling::TrajectoryConfig parse_trajectory_case(const Table& root) {
   }
   cfg.checkpoint_every = static_cast<long>(tr.integer_or("checkpoint_every", 0));
   tr.expect(cfg.checkpoint_every >= 0, "checkpoint_every", "a number of steps >= 0 (0: only at the end)");
+  cfg.checkpoint_minutes = tr.number_or("checkpoint_minutes", 10.0);
+  tr.expect(std::isfinite(cfg.checkpoint_minutes) && cfg.checkpoint_minutes >= 0.0, "checkpoint_minutes",
+            "minutes of wall time >= 0 (0: by steps only)");
 
   if (const std::optional<Table> t = root.optional_table("telemetry")) {
     cfg.units = t->choice_or<coupling::TelemetryUnits>(

@@ -20,4 +20,11 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A file could not be written or closed (a full disk, a lost mount): a RunError whose message names the
+// file and the system's reason (core/output_file.hpp); the run adds which checkpoint is still good.
+class WriteError : public RunError {
+ public:
+  using RunError::RunError;
+};
+
 }  // namespace freeflight

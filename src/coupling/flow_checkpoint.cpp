@@ -1,10 +1,9 @@
 #include "coupling/flow_checkpoint.hpp"
 
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
+#include <fmt/format.h>
+
+#include <cmath>
 #include <exception>
-#include <optional>
 #include <span>
 
 #include "core/error.hpp"
@@ -15,81 +14,12 @@ namespace freeflight::coupling {
 
 namespace {
 
-constexpr char magic[8] = {'F', 'F', 'F', 'L', 'O', 'W', '0', '1'};
+constexpr std::uint64_t max_blocks = 100000;
 
-class Writer {
- public:
-  explicit Writer(const std::filesystem::path& p) : m_f(std::fopen(p.c_str(), "wb")), m_path(p) {
-    if (!m_f) throw RunError("cannot write checkpoint " + p.string());
-  }
-  ~Writer() {
-    if (m_f) std::fclose(m_f);
-  }
-  Writer(const Writer&) = delete;
-  Writer& operator=(const Writer&) = delete;
-  void bytes(const void* p, std::size_t n) {
-    if (n && std::fwrite(p, 1, n, m_f) != n) throw RunError("cannot write checkpoint " + m_path.string());
-  }
-  template <class T>
-  void value(const T& v) {
-    bytes(&v, sizeof(T));
-  }
-  void doubles(std::span<const double> v) {
-    value<std::uint64_t>(v.size());
-    bytes(v.data(), v.size() * sizeof(double));
-  }
-  void close() {
-    if (std::fclose(m_f) != 0) throw RunError("cannot write checkpoint " + m_path.string());
-    m_f = nullptr;
-  }
-
- private:
-  std::FILE* m_f;
-  std::filesystem::path m_path;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::filesystem::path& p) : m_f(std::fopen(p.c_str(), "rb")), m_path(p) {
-    if (!m_f) throw InputError("cannot read checkpoint " + p.string());
-  }
-  ~Reader() {
-    if (m_f) std::fclose(m_f);
-  }
-  Reader(const Reader&) = delete;
-  Reader& operator=(const Reader&) = delete;
-  void bytes(void* p, std::size_t n) {
-    if (n && std::fread(p, 1, n, m_f) != n)
-      throw InputError("checkpoint " + m_path.string() + " is truncated");
-  }
-  template <class T>
-  T value() {
-    T v{};
-    bytes(&v, sizeof(T));
-    return v;
-  }
-  std::vector<double> doubles() {
-    const auto n = value<std::uint64_t>();
-    if (n > (std::uint64_t(1) << 36)) throw InputError("checkpoint " + m_path.string() + " is corrupt");
-    std::vector<double> v(n);
-    bytes(v.data(), n * sizeof(double));
-    return v;
-  }
-  void skip_doubles() {
-    const auto n = value<std::uint64_t>();
-    if (n > (std::uint64_t(1) << 36) || std::fseek(m_f, long(n * sizeof(double)), SEEK_CUR) != 0)
-      throw InputError("checkpoint " + m_path.string() + " is corrupt");
-  }
-
- private:
-  std::FILE* m_f;
-  std::filesystem::path m_path;
-};
-
-void write_header(Writer& w, const FlowRunState& run, std::size_t blocks) {
-  w.bytes(magic, sizeof magic);
-  w.value<std::int64_t>(run.state.steps_done);
-  w.value<double>(run.state.time);
+void write_run_state(ByteWriter& w, CheckpointMeta meta, const FlowRunState& run, std::size_t blocks) {
+  meta.step = run.state.steps_done;
+  meta.time = run.state.time;
+  write_meta(w, meta);
   w.value<std::int32_t>(run.state.have_previous ? 1 : 0);
   for (double v : run.first_l2) w.value<double>(v);
   w.value<std::uint64_t>(run.history.size());
@@ -101,76 +31,58 @@ void write_header(Writer& w, const FlowRunState& run, std::size_t blocks) {
   w.value<std::uint64_t>(blocks);
 }
 
-void commit(Writer& w, const std::filesystem::path& tmp, const std::filesystem::path& file) {
-  w.close();
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw RunError("cannot write checkpoint " + file.string() + ": " + ec.message());
-}
-
-std::filesystem::path temporary(const std::filesystem::path& file) { return file.string() + ".tmp"; }
-
 }  // namespace
 
 void write_flow_checkpoint(const std::filesystem::path& file, const FlowCheckpoint& cp) {
-  Writer w(temporary(file));
-  write_header(w, cp.run, cp.q.size());
+  ByteWriter w;
+  write_run_state(w, cp.meta, cp.run, cp.q.size());
   for (std::size_t b = 0; b < cp.q.size(); ++b) {
     w.doubles(cp.q[b]);
     w.doubles(cp.q_prev[b]);
   }
-  commit(w, temporary(file), file);
+  write_checkpoint_file(file, CheckpointKind::flow, flow_checkpoint_version, w.buffer());
 }
 
-void write_flow_checkpoint(const std::filesystem::path& file, const FlowRunState& run,
+void write_flow_checkpoint(const std::filesystem::path& file, CheckpointMeta meta, const FlowRunState& run,
                            const parallel::BlockDistribution& d,
                            const std::function<std::vector<double>(std::size_t)>& levels) {
-  std::optional<Writer> w;
-  std::exception_ptr open_error;
-  if (d.rank == 0) {
-    try {
-      w.emplace(temporary(file));
-      write_header(*w, run, d.blocks());
-    } catch (...) {
-      open_error = std::current_exception();
-      w.reset();
-    }
-  }
+  ByteWriter w;  // rank 0's: the whole payload, then one write
+  if (d.rank == 0) write_run_state(w, std::move(meta), run, d.blocks());
   parallel::gather_blocks_to_root(d, levels, [&](std::size_t, std::span<const double> both) {
-    if (!w) return;
+    if (d.rank != 0) return;
     const std::size_t half = both.size() / 2;
-    w->doubles(both.first(half));
-    w->doubles(both.subspan(half));
+    w.doubles(both.first(half));
+    w.doubles(both.subspan(half));
   });
   parallel::collectively([&] {
-    if (open_error) std::rethrow_exception(open_error);
-    if (w) commit(*w, temporary(file), file);
+    if (d.rank == 0) write_checkpoint_file(file, CheckpointKind::flow, flow_checkpoint_version, w.buffer());
   });
 }
 
 FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
                                     const std::function<bool(std::size_t)>& wanted) {
-  Reader r(file);
-  char m[8];
-  r.bytes(m, sizeof m);
-  if (std::memcmp(m, magic, sizeof m) != 0)
-    throw InputError(file.string() + " is not a freeflight flow checkpoint");
+  const OpenedCheckpoint opened = open_checkpoint(file, CheckpointKind::flow, flow_checkpoint_version);
+  ByteReader r(opened.payload, opened.file);
   FlowCheckpoint cp;
-  cp.run.state.steps_done = r.value<std::int64_t>();
-  cp.run.state.time = r.value<double>();
-  cp.run.state.have_previous = r.value<std::int32_t>() != 0;
+  cp.meta = read_meta(r);
+  flow::StepState& st = cp.run.state;
+  st.steps_done = long(cp.meta.step);
+  st.time = cp.meta.time;
+  st.have_previous = r.value<std::int32_t>() != 0;
   for (double& v : cp.run.first_l2) v = r.value<double>();
-  const auto nh = r.value<std::uint64_t>();
-  if (nh > (std::uint64_t(1) << 32)) throw InputError("checkpoint " + file.string() + " is corrupt");
+  // One residual row per step done, steps 1..n in order.
+  const std::uint64_t nh = r.count(std::uint64_t(cp.meta.step), "the residual history length");
+  cp.run.history.reserve(nh);
   for (std::uint64_t h = 0; h < nh; ++h) {
     ResidualRow row;
-    row.step = r.value<std::int64_t>();
+    row.step = long(r.value<std::int64_t>());
     row.time = r.value<double>();
     for (double& v : row.l2) v = r.value<double>();
+    if (row.step != long(h) + 1 + long(cp.meta.step - std::int64_t(nh)))
+      r.corrupt(fmt::format("its residual history has step {} at row {}", row.step, h + 1));
     cp.run.history.push_back(row);
   }
-  const auto nb = r.value<std::uint64_t>();
-  if (nb > 100000) throw InputError("checkpoint " + file.string() + " is corrupt");
+  const std::uint64_t nb = r.count(max_blocks, "the block count");
   cp.q.resize(nb);
   cp.q_prev.resize(nb);
   for (std::uint64_t b = 0; b < nb; ++b) {
@@ -182,6 +94,7 @@ FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
       r.skip_doubles();
     }
   }
+  if (!r.at_end()) r.corrupt("it has bytes after its last block");
   return cp;
 }
 

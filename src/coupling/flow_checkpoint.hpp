@@ -3,17 +3,28 @@
 // touch"): the step count and time, whether a previous time level exists (BDF2), the reference residual
 // and the whole residual history, and per block Q^n and Q^{n-1} as raw doubles. Grid positions are not
 // stored: a rotating grid is a function of time and is recomputed from its initial vertices.
+//
+// The file is a checkpoint envelope (coupling/checkpoint_file.hpp: checksum, deck entries, atomic
+// replacement keeping `<file>.prev`) around this payload, version 2:
+//   meta | have_previous i32 | first_l2 5 x f64 | history: n, then n x (step i64, time f64, l2 5 x f64)
+//   | blocks: n, then per block Q^n and Q^{n-1} (each a count and its doubles)
+// To add a field (e.g. the previous step size of variable-step BDF2): bump flow_checkpoint_version, write
+// the field where it belongs, and read it only `if (version >= 3)` (older files get the default).
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <vector>
 
+#include "coupling/checkpoint_file.hpp"
 #include "flow/flow_block.hpp"
 #include "flow/time_stepper.hpp"
 #include "parallel/block_distribution.hpp"
 
 namespace freeflight::coupling {
+
+inline constexpr std::uint32_t flow_checkpoint_version = 2;
 
 struct ResidualRow {
   long step = 0;
@@ -29,24 +40,25 @@ struct FlowRunState {
 };
 
 struct FlowCheckpoint {
+  CheckpointMeta meta;  // its step and time are those of run.state
   FlowRunState run;
   std::vector<std::vector<double>> q;       // per block, Q^n (whole ghosted storage)
   std::vector<std::vector<double>> q_prev;  // per block, Q^{n-1}
 };
 
-// Writes atomically (a temporary file renamed over `file`). Throws RunError on an I/O failure.
+// Writes atomically. Throws WriteError on an I/O failure (the previous checkpoint intact).
 void write_flow_checkpoint(const std::filesystem::path& file, const FlowCheckpoint& cp);
 
 // The same file from a run whose blocks are spread over the ranks. Collective: each block's two levels
 // (levels(b) = Q^n then Q^{n-1}, equal sizes, concatenated) come from its owner to rank 0, which writes
-// them in block order; one file for any rank count, so a restart may use another. Throws RunError on
-// every rank when rank 0 cannot write.
-void write_flow_checkpoint(const std::filesystem::path& file, const FlowRunState& run,
+// them in block order; one file for any rank count, so a restart may use another. Throws WriteError on
+// every rank when rank 0 cannot write. meta.step and meta.time are taken from `run`.
+void write_flow_checkpoint(const std::filesystem::path& file, CheckpointMeta meta, const FlowRunState& run,
                            const parallel::BlockDistribution& d,
                            const std::function<std::vector<double>(std::size_t)>& levels);
 
-// Throws InputError when the file is missing, truncated or not a flow checkpoint. Blocks for which
-// `wanted` is false are skipped and left empty (each rank reads only its own).
+// Throws InputError when the file (and its .prev) is missing, damaged, of another kind or out of range.
+// Blocks for which `wanted` is false are skipped and left empty (each rank reads only its own).
 FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
                                     const std::function<bool(std::size_t)>& wanted = {});
 

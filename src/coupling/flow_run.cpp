@@ -5,13 +5,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <exception>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/stop_request.hpp"
 #include "coupling/flow_block_set.hpp"
 #include "coupling/flow_checkpoint.hpp"
 #include "coupling/flow_output.hpp"
+#include "coupling/restart_deck.hpp"
 #include "flow/gas.hpp"
 #include "grid/metrics.hpp"
 #include "grid/plot3d.hpp"
@@ -63,10 +66,10 @@ std::vector<double> checkpoint_levels(const flow::FlowBlock& fb, bool from_previ
 }
 
 void write_checkpoint(const std::filesystem::path& file, const FlowBlockSet& set, const FlowRunState& run,
-                      bool from_previous_level) {
+                      const CheckpointMeta& meta, bool from_previous_level) {
   std::vector<std::size_t> local_of(set.distribution.blocks(), 0);
   for (std::size_t i = 0; i < set.distribution.local.size(); ++i) local_of[set.distribution.local[i]] = i;
-  write_flow_checkpoint(file, run, set.distribution, [&](std::size_t b) {
+  write_flow_checkpoint(file, meta, run, set.distribution, [&](std::size_t b) {
     return checkpoint_levels(set.local[local_of[b]], from_previous_level);
   });
 }
@@ -106,12 +109,14 @@ void set_up_block(flow::FlowBlock& fb, const FlowBlockConfig& bc, const Vec5& w_
 
 // Every rank makes every grid (cheap next to a block's flow arrays) to learn the sizes and names, takes
 // its share (parallel/block_distribution.hpp) and sets up only those blocks.
-FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg) {
+// `hashes` gets every grid's hash (coupling/restart_deck.hpp).
+FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint64_t>& hashes) {
   FlowBlockSet set;
   std::vector<grid::StructuredBlock> grids;
   parallel::collectively([&] {
     for (std::size_t b = 0; b < cfg.blocks.size(); ++b) grids.push_back(make_grid(cfg.blocks[b], b));
   });
+  for (const grid::StructuredBlock& g : grids) hashes.push_back(grid_hash(g));
   std::vector<std::int64_t> counts;
   for (const grid::StructuredBlock& g : grids) {
     counts.push_back(g.cell_count());
@@ -137,18 +142,23 @@ struct GlobalStep {
   std::array<double, 5> l2{0, 0, 0, 0, 0};
   bool threw = false;  // a rank's step threw (not a bad cell): every rank rethrows
   bool failed = false;
-  long failure = 0;  // (sub-iteration) * blocks + block of the first failure, as one rank would find it
+  long failure = 0;     // (sub-iteration) * blocks + block of the first failure, as one rank would find it
+  int stop_signal = 0;  // the first rank's (in rank order) pending SIGINT / SIGTERM, 0: none
+  bool checkpoint_due = false;  // rank 0's wall clock says a periodic checkpoint is due
 };
 
 // Per-block residual sums of every rank merged exactly and added in block order, whoever owns which
 // block: the norms are bit for bit those of one rank stepping every block (flow::l2_of). The failures
 // travel in the same message: one collective call per step.
 GlobalStep reduce_step(const FlowBlockSet& set, const flow::StepOutcome& o, int failed_sub_iteration,
-                       bool threw) {
+                       bool threw, int stop_signal, bool checkpoint_due) {
   const parallel::BlockDistribution& d = set.distribution;
   const std::size_t nb = d.blocks(), nr = std::size_t(d.ranks);
-  std::vector<double> table(nb * 6 + 2 * nr, 0.0);
+  // Per block 6 sums, then per rank: failure key, threw, stop signal; then rank 0's checkpoint flag.
+  std::vector<double> table(nb * 6 + 3 * nr + 1, 0.0);
   if (threw) table[nb * 6 + nr + std::size_t(d.rank)] = 1.0;
+  if (stop_signal != 0) table[nb * 6 + 2 * nr + std::size_t(d.rank)] = double(stop_signal);
+  if (d.rank == 0 && checkpoint_due) table[nb * 6 + 3 * nr] = 1.0;
   for (std::size_t i = 0; i < o.block_sums.size() && i < d.local.size(); ++i) {
     const flow::ResidualSums& s = o.block_sums[i];
     for (int c = 0; c < 5; ++c) table[d.local[i] * 6 + std::size_t(c)] = s.sum_sq[std::size_t(c)];
@@ -166,6 +176,9 @@ GlobalStep reduce_step(const FlowBlockSet& set, const flow::StepOutcome& o, int 
   GlobalStep g;
   g.l2 = flow::l2_of(sums);
   for (std::size_t r = 0; r < nr; ++r) g.threw = g.threw || table[nb * 6 + nr + r] != 0.0;
+  for (std::size_t r = nr; r-- > 0;)
+    if (table[nb * 6 + 2 * nr + r] != 0.0) g.stop_signal = int(table[nb * 6 + 2 * nr + r]);
+  g.checkpoint_due = table[nb * 6 + 3 * nr] != 0.0;
   for (int r = 0; r < d.ranks; ++r) {
     const double key = table[nb * 6 + std::size_t(r)];
     if (key > 0.0 && (!g.failed || long(key) - 1 < g.failure)) {
@@ -208,6 +221,59 @@ std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg) {
   return blocks;
 }
 
+namespace {
+
+// Why a run held in `run` is already done under `cfg`; empty when it is not.
+std::string finished_reason(const FlowConfig& cfg, const FlowRunState& run) {
+  if (run.state.steps_done >= cfg.time.steps)
+    return fmt::format("it has done its {} steps", run.state.steps_done);
+  if (cfg.time.residual_orders > 0.0 && !run.history.empty()) {
+    const double t0 = total(run.first_l2);
+    const double drop = total(run.history.back().l2) / (t0 > 0.0 ? t0 : 1.0);
+    if (drop <= std::pow(10.0, -cfg.time.residual_orders))
+      return fmt::format("its residual dropped {:.2f} orders by step {}", -std::log10(drop),
+                         run.state.steps_done);
+  }
+  return {};
+}
+
+// Builds every grid (as every rank does) to learn their hashes for the deck entries.
+std::vector<std::uint64_t> grid_hashes(const FlowConfig& cfg) {
+  std::vector<std::uint64_t> h;
+  for (std::size_t b = 0; b < cfg.blocks.size(); ++b) h.push_back(grid_hash(make_grid(cfg.blocks[b], b)));
+  return h;
+}
+
+// The last sound checkpoint, named when a later write fails (a bad write never replaces it).
+struct GoodCheckpoint {
+  std::filesystem::path file;
+  long step = -1;  // -1: none yet
+  std::string note() const {
+    return step < 0 ? std::string("; no checkpoint had been written yet")
+                    : fmt::format("; the checkpoint of step {} in {} is still good", step, file.string());
+  }
+};
+
+const char* signal_name(int s) { return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "a signal"; }
+
+}  // namespace
+
+RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint) {
+  RestartCheck rc;
+  parallel::collectively([&] {
+    const FlowCheckpoint cp = read_flow_checkpoint(checkpoint, [](std::size_t) { return false; });
+    if (cp.q.size() != cfg.blocks.size())
+      throw InputError(fmt::format("{}: holds {} block(s), the case has {}", checkpoint.string(), cp.q.size(),
+                                   cfg.blocks.size()));
+    rc.allowed_changes = check_restart_deck(checkpoint.string(), cp.meta.deck,
+                                            flow_deck_entries(cfg, grid_hashes(cfg)), cp.meta.step);
+    rc.step = cp.meta.step;
+    rc.finished_note = finished_reason(cfg, cp.run);
+    rc.finished = !rc.finished_note.empty();
+  });
+  return rc;
+}
+
 FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
@@ -218,7 +284,8 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   const bool root = parallel::is_root();
 
   FlowResult res;
-  FlowBlockSet set = distribute_flow_blocks(cfg);
+  std::vector<std::uint64_t> hashes;
+  FlowBlockSet set = distribute_flow_blocks(cfg, hashes);
   const parallel::BlockDistribution& dist = set.distribution;
   std::vector<flow::FlowBlock>& blocks = set.local;  // this rank's
   if (dist.ranks > 1) {
@@ -236,16 +303,23 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   std::array<double, 5>& first = run.first_l2;
   std::vector<ResidualRow>& history = run.history;
   bool have_first = false;
+  // What the checkpoints record of this deck, so a restart with another deck is refused.
+  CheckpointMeta meta;
+  meta.deck = flow_deck_entries(cfg, hashes);
+  meta.fingerprint = physics_fingerprint(meta.deck);
+  GoodCheckpoint good;
 
   if (!ctx.restart_from.empty()) {
     // Each rank reads the shared checkpoint's header and its own blocks: any rank count may continue.
     FlowCheckpoint cp;
+    std::vector<std::string> allowed;
     parallel::collectively([&] {
       cp = read_flow_checkpoint(ctx.restart_from,
                                 [&](std::size_t b) { return b < dist.blocks() && dist.owns(b); });
       if (cp.q.size() != dist.blocks())
         throw InputError(fmt::format("{}: holds {} block(s), the case has {}", ctx.restart_from.string(),
                                      cp.q.size(), dist.blocks()));
+      allowed = check_restart_deck(ctx.restart_from.string(), cp.meta.deck, meta.deck, cp.meta.step);
       for (std::size_t i = 0; i < blocks.size(); ++i) {
         const std::size_t b = dist.local[i];
         if (cp.q[b].size() != blocks[i].q.storage().size() ||
@@ -258,6 +332,19 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     });
     run = std::move(cp.run);
     have_first = !history.empty();
+    for (const std::string& a : allowed) log::info("restart: changed since the checkpoint: {}", a);
+    const std::string done = finished_reason(cfg, run);
+    if (!done.empty()) {
+      // A restart of a finished run does nothing: no step, no file.
+      res.already_finished = true;
+      res.steps = st.steps_done;
+      res.time = st.time;
+      res.checkpoint = ctx.restart_from;
+      res.stop_reason = fmt::format("already finished: {}; nothing to do", done);
+      log::info("{}: {}", ctx.restart_from.string(), res.stop_reason);
+      return res;
+    }
+    good = {ctx.restart_from, st.steps_done};
     for (flow::FlowBlock& fb : blocks)
       if (fb.motion.rotates())
         flow::update_grid_motion(fb.motion, st.time, fb.vertices0, fb.grid, fb.metrics, fb.gflux,
@@ -268,11 +355,17 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   const std::filesystem::path& dir = ctx.output_dir;
   const std::filesystem::path ckpt = dir / (cfg.output.stem + ".checkpoint");
   io::CsvTable csv;  // rank 0's
-  parallel::collectively([&] {
-    if (!root) return;
-    csv = io::CsvTable(dir / "residuals.csv", residual_columns());
-    for (const ResidualRow& r : history) write_residual_row(csv, r, first);
-  });
+  auto t_checkpoint = clock::now();
+  // Histories reach the disk before the checkpoint that stands for them: a restart never misses a row.
+  auto checkpoint_now = [&](bool from_previous_level, const std::string& stop) {
+    parallel::collectively([&] {
+      if (root) csv.sync();
+    });
+    meta.stop_reason = stop;
+    write_checkpoint(ckpt, set, run, meta, from_previous_level);
+    good = {ckpt, st.steps_done};
+    t_checkpoint = clock::now();
+  };
 
   auto write_fields = [&](long step) {
     const auto t0 = clock::now();
@@ -289,79 +382,117 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     res.output_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   };
 
-  const flow::StepControls base = cfg.time.controls;
-  while (st.steps_done < cfg.time.steps) {
-    const long step = st.steps_done + 1;
-    const flow::StepControls ctl = flow::controls_at(base, cfg.time.schedule, step);
-    const FlowRunState before = run;
-    const long sub_before = res.times.sub_iterations;
-    flow::StepOutcome o;
-    std::exception_ptr step_error;
-    try {
-      o = flow::advance_step(blocks, num, cfg.time.integrator, ctl, w_inf, st, res.times);
-    } catch (...) {
-      step_error = std::current_exception();
-    }
-    const GlobalStep g =
-        reduce_step(set, o, int(res.times.sub_iterations - sub_before - 1), step_error != nullptr);
-    if (g.threw) parallel::rethrow_first_error(step_error);
-    if (g.failed) {
-      // Every rank stops here: the last good level goes to the checkpoint, and the owner of the first bad
-      // block (the block one rank stepping all of them would have named) says what went wrong.
-      run = before;
-      write_checkpoint(ckpt, set, run, true);
-      const std::size_t bad_block = std::size_t(g.failure % long(dist.blocks()));
-      parallel::collectively([&] {
-        if (!o.failed || dist.local[std::size_t(o.block)] != bad_block) return;
-        const auto& c = o.bad.cell;
-        throw RunError(fmt::format(
-            "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}",
-            set.labels[bad_block], c[0] + 1, c[1] + 1, c[2] + 1, step, equation_name(o.bad.equation),
-            o.bad.value,
-            o.bad.equation == 5 ? "negative pressure"
-                                : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
-            st.steps_done, ckpt.string()));
-      });
-      throw RunError("a step failed but no rank reported it");  // unreachable: the owner threw above
-    }
-    if (!have_first) {
-      first = g.l2;
-      have_first = true;
-    }
-    history.push_back({step, st.time, g.l2});
-    if (root) write_residual_row(csv, history.back(), first);
-    const double t0 = total(first);
-    const double drop = total(g.l2) / (t0 > 0.0 ? t0 : 1.0);
-    res.residual_drop = drop;
-
-    ProgressInfo pi;
-    pi.step = step;
-    pi.total_steps = cfg.time.steps;
-    pi.time = st.time;
-    pi.residual = drop;
-    pi.note = fmt::format("L2 {:.3e}", total(g.l2));
-    if (root) ctx.progress(pi);
-
-    // Every rank holds the same norms, so every rank takes the same decision.
-    const bool converged =
-        cfg.time.residual_orders > 0.0 && drop <= std::pow(10.0, -cfg.time.residual_orders);
-    const bool last = converged || st.steps_done >= cfg.time.steps;
-    if (!last && (std::find(cfg.output.at_steps.begin(), cfg.output.at_steps.end(), step) !=
-                      cfg.output.at_steps.end() ||
-                  (cfg.output.every > 0 && step % cfg.output.every == 0)))
-      write_fields(step);
-    if (!last && cfg.output.checkpoint_every > 0 && step % cfg.output.checkpoint_every == 0) {
+  // A failed write (full disk) stops the run naming the file, the system's reason and the good checkpoint.
+  try {
+    parallel::collectively([&] {
+      if (!root) return;
+      csv = io::CsvTable(dir / "residuals.csv", residual_columns());
+      for (const ResidualRow& r : history) write_residual_row(csv, r, first);
       csv.flush();
-      write_checkpoint(ckpt, set, run, false);
+    });
+
+    const flow::StepControls base = cfg.time.controls;
+    bool converged = false;
+    while (st.steps_done < cfg.time.steps) {
+      const long step = st.steps_done + 1;
+      const flow::StepControls ctl = flow::controls_at(base, cfg.time.schedule, step);
+      const FlowRunState before = run;
+      const long sub_before = res.times.sub_iterations;
+      flow::StepOutcome o;
+      std::exception_ptr step_error;
+      try {
+        o = flow::advance_step(blocks, num, cfg.time.integrator, ctl, w_inf, st, res.times);
+      } catch (...) {
+        step_error = std::current_exception();
+      }
+      // The stop request and rank 0's wall-clock checkpoint decision travel in the step's one reduction,
+      // so every rank stops, or checkpoints, after the same step.
+      const double minutes = std::chrono::duration<double>(clock::now() - t_checkpoint).count() / 60.0;
+      const bool wall_due = cfg.output.checkpoint_minutes > 0.0 && minutes >= cfg.output.checkpoint_minutes;
+      const GlobalStep g = reduce_step(set, o, int(res.times.sub_iterations - sub_before - 1),
+                                       step_error != nullptr, stop_requested(), root && wall_due);
+      if (g.threw) parallel::rethrow_first_error(step_error);
+      if (g.failed) {
+        // Every rank stops here: the last good level goes to the checkpoint, and the owner of the first bad
+        // block (the block one rank stepping all of them would have named) says what went wrong.
+        run = before;
+        checkpoint_now(true, "");
+        const std::size_t bad_block = std::size_t(g.failure % long(dist.blocks()));
+        parallel::collectively([&] {
+          if (!o.failed || dist.local[std::size_t(o.block)] != bad_block) return;
+          const auto& c = o.bad.cell;
+          throw RunError(fmt::format(
+              "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}",
+              set.labels[bad_block], c[0] + 1, c[1] + 1, c[2] + 1, step, equation_name(o.bad.equation),
+              o.bad.value,
+              o.bad.equation == 5 ? "negative pressure"
+                                  : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
+              st.steps_done, ckpt.string()));
+        });
+        throw RunError("a step failed but no rank reported it");  // unreachable: the owner threw above
+      }
+      if (!have_first) {
+        first = g.l2;
+        have_first = true;
+      }
+      history.push_back({step, st.time, g.l2});
+      // Every step's row reaches the file at once (tail -f); a failure to write stops every rank.
+      parallel::collectively([&] {
+        if (!root) return;
+        write_residual_row(csv, history.back(), first);
+        csv.flush();
+      });
+      const double t0 = total(first);
+      const double drop = total(g.l2) / (t0 > 0.0 ? t0 : 1.0);
+      res.residual_drop = drop;
+
+      ProgressInfo pi;
+      pi.step = step;
+      pi.total_steps = cfg.time.steps;
+      pi.time = st.time;
+      pi.residual = drop;
+      pi.note = fmt::format("L2 {:.3e}", total(g.l2));
+      if (root) ctx.progress(pi);
+
+      // Every rank holds the same norms, so every rank takes the same decision.
+      converged = cfg.time.residual_orders > 0.0 && drop <= std::pow(10.0, -cfg.time.residual_orders);
+      const bool last = converged || st.steps_done >= cfg.time.steps;
+      if (g.stop_signal != 0 && !last) {
+        // SIGINT / SIGTERM: this step is done; keep it and stop (no field output: a restart goes on).
+        checkpoint_now(false, "");
+        res.interrupted_by = g.stop_signal;
+        res.stop_reason = fmt::format("interrupted by {} after step {}", signal_name(g.stop_signal), step);
+        break;
+      }
+      if (!last && (std::find(cfg.output.at_steps.begin(), cfg.output.at_steps.end(), step) !=
+                        cfg.output.at_steps.end() ||
+                    (cfg.output.every > 0 && step % cfg.output.every == 0)))
+        write_fields(step);
+      if (!last &&
+          ((cfg.output.checkpoint_every > 0 && step % cfg.output.checkpoint_every == 0) || g.checkpoint_due))
+        checkpoint_now(false, "");
+      if (converged) break;
     }
-    if (converged) {
-      log::info("residual dropped {:.2f} orders at step {}", -std::log10(drop), step);
-      break;
+    if (res.interrupted_by == 0) {
+      const double orders = res.residual_drop > 0.0 ? -std::log10(res.residual_drop) : 0.0;
+      if (converged)
+        res.stop_reason = fmt::format("converged: the residual dropped {:.2f} orders (target {}) in {} steps",
+                                      orders, cfg.time.residual_orders, st.steps_done);
+      else if (cfg.time.residual_orders > 0.0) {
+        res.target_missed = true;
+        res.stop_reason = fmt::format(
+            "residual target missed: the residual dropped {:.2f} of {} orders in the {} steps allowed",
+            orders, cfg.time.residual_orders, st.steps_done);
+      } else {
+        res.stop_reason =
+            fmt::format("finished {} steps; the residual dropped {:.2f} orders", st.steps_done, orders);
+      }
+      write_fields(st.steps_done);
+      checkpoint_now(false, converged ? "converged" : "steps");
     }
+  } catch (const WriteError& e) {
+    throw WriteError(e.what() + good.note());
   }
-  csv.flush();
-  write_fields(st.steps_done);
-  write_checkpoint(ckpt, set, run, false);
 
   res.steps = st.steps_done;
   res.time = st.time;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "coupling/deck_fingerprint.hpp"
 #include "coupling/run_context.hpp"
 #include "flow/boundary.hpp"
 #include "flow/flow_block.hpp"
@@ -61,6 +62,8 @@ struct FlowOutputConfig {
   bool vtk = true;
   bool plot3d = true;
   long checkpoint_every = 0;  // checkpoint every so many steps (0: only at the end)
+  double checkpoint_minutes =
+      10.0;  // and after a step that ends this much wall time after the last one (0: never)
   std::vector<ProbeConfig> probes;
 };
 
@@ -87,6 +90,12 @@ struct FlowResult {
   std::vector<flow::FlowBlock> blocks;
   parallel::BlockDistribution distribution;  // which rank owned which block
   std::filesystem::path checkpoint;          // the last checkpoint written
+  // How the run ended, for its last line and the run log: "converged: ...", "residual target missed: ...",
+  // "step limit reached", "interrupted at step N", "already finished".
+  std::string stop_reason;
+  bool target_missed = false;     // residual_orders set and not reached
+  int interrupted_by = 0;         // the signal that stopped it (core/stop_request.hpp), 0 when none
+  bool already_finished = false;  // a restart of a finished run: nothing was done or written
 };
 
 // The free stream's primitive state (rho = 1, a = 1).
@@ -99,6 +108,10 @@ std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg);
 // (parallel/block_distribution.hpp). Throws RunError on a non-physical state (after writing the last good
 // checkpoint) and InputError on a bad restart file, on every rank alike.
 FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx);
+
+// Checks a restart of `cfg` from `checkpoint` without writing anything: InputError when the checkpoint is
+// unusable or was written by a run of another deck (naming what differs). Collective.
+RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint);
 
 // A human-readable summary of the case for `freeflight check`.
 std::string summarize(const FlowConfig& cfg);

@@ -2,13 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <utility>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 
 namespace freeflight::coupling {
 
@@ -127,29 +131,51 @@ TelemetryWriter TelemetryWriter::resume(const std::filesystem::path& file, Telem
   std::string expected_header;
   for (std::size_t c = 0; c < columns.size(); ++c) expected_header += (c ? "," : "") + columns[c];
 
-  std::vector<std::string> kept;
+  std::string text;
   {
-    std::ifstream in(file);
+    std::ifstream in(file, std::ios::binary);
     if (!in) throw RunError(fmt::format("{}: cannot read the telemetry to continue it", file.string()));
-    std::string line;
-    if (!std::getline(in, line) || line != expected_header)
-      throw RunError(
-          fmt::format("{}: its columns differ from this run's telemetry (units or components "
-                      "changed since the checkpoint?)",
-                      file.string()));
-    while (std::getline(in, line)) {
-      if (line.empty()) continue;
-      const double t = std::stod(line.substr(0, line.find(',')));
-      // Rows are written with 17 significant digits, so a row's time reads back as the exact double.
-      if (t > restart_time) break;
-      kept.push_back(std::move(line));
-    }
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  // Only whole lines count: a last line without its newline was cut by a kill in mid-write.
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) break;
+    lines.push_back(text.substr(at, nl - at));
+    at = nl + 1;
+  }
+  if (lines.empty() || lines.front() != expected_header)
+    throw RunError(file.string() +
+                   (lines.empty() ? ": holds no telemetry header to continue"
+                                  : ": its columns differ from this run's telemetry (units or components "
+                                    "changed since the checkpoint?)"));
+  std::vector<std::string> kept;
+  double last_time = -1.0;
+  for (std::size_t l = 1; l < lines.size(); ++l) {
+    const std::string& line = lines[l];
+    if (line.empty()) continue;
+    if (std::size_t(std::count(line.begin(), line.end(), ',')) + 1 != columns.size()) break;  // torn
+    // Rows are written with 17 significant digits, so a row's time reads back as the exact double.
+    const double t = std::strtod(line.c_str(), nullptr);
+    if (t > restart_time) break;
+    kept.push_back(line);
+    last_time = t;
+  }
+  if (last_time < 0.0)
+    throw RunError(fmt::format("{}: has no row up to the checkpoint's time {} s; it cannot be continued",
+                               file.string(), restart_time));
   {
-    std::ofstream out(file, std::ios::trunc);
-    if (!out) throw RunError(fmt::format("cannot open {} for writing", file.string()));
-    out << expected_header << '\n';
-    for (const std::string& l : kept) out << l << '\n';
+    const std::filesystem::path tmp = temporary_of(file);
+    OutputFile out(tmp);
+    std::string body = expected_header + '\n';
+    for (const std::string& l : kept) body += l + '\n';
+    out.write(body);
+    out.sync();
+    out.close();
+    replace_keeping_previous(tmp, file);
+    std::error_code ec;
+    std::filesystem::remove(previous_of(file), ec);  // the rows are all in the new file
   }
   TelemetryWriter w;
   w.m_table = io::CsvTable::append(file, columns);

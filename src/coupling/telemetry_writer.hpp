@@ -43,8 +43,9 @@ class TelemetryWriter {
                   std::vector<std::string> hinge_names);
   // A restart from a checkpoint taken at `restart_time`: the existing file keeps its rows up to and
   // including that time (later ones, written after the checkpoint, are dropped) and new rows are appended,
-  // so the file ends as if the run had never stopped. Throws RunError when the file is missing or its
-  // header differs from these units and components.
+  // so the file ends as if the run had never stopped; a torn last row (a kill in mid-write) is dropped.
+  // The file is rewritten atomically. Throws RunError when the file is missing or its header differs from
+  // these units and components, or when rows up to `restart_time` are missing.
   static TelemetryWriter resume(const std::filesystem::path& file, TelemetryUnits units,
                                 std::vector<std::string> hinge_names, double restart_time);
 
@@ -54,6 +55,7 @@ class TelemetryWriter {
   // Throws std::invalid_argument when hinge_angles.size() differs from the number of hinge names.
   void write(const motion::TelemetrySample& s, std::span<const double> hinge_angles = {});
   void flush() { m_table.flush(); }
+  void sync() { m_table.sync(); }  // flush, and to the disk (before a checkpoint)
 
  private:
   io::CsvTable m_table;

@@ -1,17 +1,24 @@
 #pragma once
 // The checkpoint of a trajectory run: everything that evolves (step count, each body's multibody state,
 // release flag, ejector states and unwrapped roll), written exactly (motion/state_io.hpp), so that a run
-// restarted from it continues bit for bit. Written to a temporary file and renamed, so a crash while
-// writing never leaves a torn checkpoint.
+// restarted from it continues bit for bit. The file is a checkpoint envelope (coupling/checkpoint_file.hpp:
+// checksum, deck entries, atomic replacement keeping `<file>.prev`) around this payload, version 2:
+//   meta | state bytes (motion/state_io.hpp): dt, bodies: n, then per body name, released, multibody
+//   state, ejectors: n and their states, unwrapped roll.
+// To add a field: bump trajectory_checkpoint_version and read it only when `version` is at least the new one.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "coupling/checkpoint_file.hpp"
 #include "motion/ejector.hpp"
 #include "motion/multibody.hpp"
 
 namespace freeflight::coupling {
+
+inline constexpr std::uint32_t trajectory_checkpoint_version = 2;
 
 struct TrajectoryBodyCheckpoint {
   std::string name;
@@ -22,13 +29,15 @@ struct TrajectoryBodyCheckpoint {
 };
 
 struct TrajectoryCheckpoint {
+  CheckpointMeta meta;  // meta.step is `step`; the writer fills it
   long step = 0;
   double dt = 0.0;  // to refuse a restart with another step (the time of step n is n dt)
   std::vector<TrajectoryBodyCheckpoint> bodies;
 };
 
+// Throws WriteError (the previous checkpoint intact) when it cannot be written.
 void write_trajectory_checkpoint(const std::filesystem::path& file, const TrajectoryCheckpoint& c);
-// Throws InputError when the file is missing, not a trajectory checkpoint, or truncated.
+// Throws InputError when the file (and its .prev) is missing, damaged, of another kind or out of range.
 TrajectoryCheckpoint read_trajectory_checkpoint(const std::filesystem::path& file);
 
 }  // namespace freeflight::coupling

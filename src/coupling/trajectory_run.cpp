@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <memory>
 #include <stdexcept>
 
@@ -11,6 +14,9 @@
 #include "core/error.hpp"
 #include "core/euler.hpp"
 #include "core/frames.hpp"
+#include "core/log.hpp"
+#include "core/stop_request.hpp"
+#include "coupling/restart_deck.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
 #include "motion/telemetry_frame.hpp"
 #include "parallel/collective_error.hpp"
@@ -52,6 +58,13 @@ class Runner {
  public:
   Runner(const TrajectoryConfig& cfg, const RunContext& ctx) : m_cfg(cfg), m_ctx(ctx) {}
   TrajectoryResult run();
+  // Sets the bodies up and, for a restart, restores them (InputError for a checkpoint of another deck).
+  // Writes nothing.
+  void prepare();
+  // Why the restored run is already done under this deck; empty when it is not.
+  std::string finished_reason();
+  long step() const { return m_step; }
+  const std::vector<std::string>& allowed_changes() const { return m_allowed; }
 
  private:
   void setup_body(const TrajectoryBody& b);
@@ -62,13 +75,21 @@ class Runner {
   void advance(BodyRun& b, double t0, double t1);
   void release(BodyRun& b, double t);
   void sample(BodyRun& b, double t, double* mach_out);
-  void checkpoint(long step) const;
+  void checkpoint(long step, const std::string& stop_reason);
   void restore();
+  long total_steps() const { return static_cast<long>(std::ceil(m_cfg.end_time / m_cfg.dt - 1e-9)); }
+  std::string checkpoint_note() const;
 
   const TrajectoryConfig& m_cfg;
   const RunContext& m_ctx;
   std::vector<BodyRun> m_bodies;
   long m_step = 0;
+  CheckpointMeta m_meta;  // what the checkpoints record of the deck
+  std::vector<std::string> m_allowed;
+  // The last sound checkpoint, named when a later write fails: a bad write never replaces it.
+  std::filesystem::path m_good_file;
+  long m_good_step = -1;
+  std::chrono::steady_clock::time_point m_last_checkpoint = std::chrono::steady_clock::now();
 };
 
 motion::AtmosphereState Runner::air_at(const motion::GravityField& g, const Vec3& position) const {
@@ -189,20 +210,36 @@ void Runner::sample(BodyRun& b, double t, double* mach_out) {
   if (parallel::is_root()) b.writer.write(s, b.hinge_angles);
 }
 
-void Runner::checkpoint(long step) const {
+void Runner::checkpoint(long step, const std::string& stop_reason) {
   TrajectoryCheckpoint c;
+  c.meta = m_meta;
+  c.meta.stop_reason = stop_reason;
   c.step = step;
   c.dt = m_cfg.dt;
   for (const BodyRun& b : m_bodies)
     c.bodies.push_back({b.cfg->body.name, b.released, b.state, b.ejectors, b.telemetry.last_roll()});
   // Every rank integrates the same motion; rank 0 alone writes, and a failure to write stops them all.
+  // The telemetry reaches the disk first: a checkpoint never stands for rows that could be lost.
   parallel::collectively([&] {
-    if (parallel::is_root()) write_trajectory_checkpoint(trajectory_checkpoint_file(m_ctx.output_dir), c);
+    if (!parallel::is_root()) return;
+    for (BodyRun& b : m_bodies) b.writer.sync();
+    write_trajectory_checkpoint(trajectory_checkpoint_file(m_ctx.output_dir), c);
   });
+  m_good_file = trajectory_checkpoint_file(m_ctx.output_dir);
+  m_good_step = step;
+  m_last_checkpoint = std::chrono::steady_clock::now();
+}
+
+std::string Runner::checkpoint_note() const {
+  return m_good_step < 0 ? std::string("; no checkpoint had been written yet")
+                         : fmt::format("; the checkpoint of step {} in {} is still good", m_good_step,
+                                       m_good_file.string());
 }
 
 void Runner::restore() {
   const TrajectoryCheckpoint c = read_trajectory_checkpoint(m_ctx.restart_from);
+  // The deck entries name any difference of physics; the structure checks below are a second line.
+  m_allowed = check_restart_deck(m_ctx.restart_from.string(), c.meta.deck, m_meta.deck, c.meta.step);
   const auto mismatch = [&](const std::string& what) {
     return InputError(
         fmt::format("{}: {}; the checkpoint belongs to another case", m_ctx.restart_from.string(), what));
@@ -224,113 +261,250 @@ void Runner::restore() {
   m_step = c.step;
 }
 
-TrajectoryResult Runner::run() {
+void Runner::prepare() {
   if (m_cfg.bodies.empty()) throw InputError("trajectory: no body to fly");
   if (!(m_cfg.dt > 0.0)) throw InputError("trajectory: the time step must be positive");
+  m_meta.deck = trajectory_deck_entries(m_cfg);
+  m_meta.fingerprint = physics_fingerprint(m_meta.deck);
   m_bodies.reserve(m_cfg.bodies.size());
   for (const TrajectoryBody& b : m_cfg.bodies) setup_body(b);
-  const bool restart = !m_ctx.restart_from.empty();
-  if (restart) parallel::collectively([&] { restore(); });
-  const double dt = m_cfg.dt;
+  if (!m_ctx.restart_from.empty()) parallel::collectively([&] { restore(); });
+}
 
-  // The telemetry files are rank 0's (every rank samples, so all take the same stop decisions).
-  parallel::collectively([&] {
-    for (BodyRun& b : m_bodies) {
-      std::vector<std::string> hinges;
-      for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
-      const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
-      if (restart) {
-        // A restart into a new directory carries the telemetry written so far along.
-        const std::filesystem::path old = telemetry_file(m_ctx.restart_from.parent_path(), b.cfg->body.name);
-        if (parallel::is_root()) {
-          if (!std::filesystem::exists(file) && std::filesystem::exists(old))
-            std::filesystem::copy_file(old, file);
-          b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges, static_cast<double>(m_step) * dt);
-        }
-      } else {
-        if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges);
-        sample(b, 0.0, nullptr);
-      }
-    }
-  });
-  const long total = static_cast<long>(std::ceil(m_cfg.end_time / dt - 1e-9));
-  TrajectoryResult result;
-  while (true) {
-    const double t = static_cast<double>(m_step) * dt;
-    if (m_step >= total) {
-      result.stop_reason = "end time";
-      break;
-    }
-    const double t1 = static_cast<double>(m_step + 1) * dt;
-    for (BodyRun& b : m_bodies) {
-      const MultibodyState good = b.state;
-      // Split the step at release and at the ejectors' end times, where the loads jump.
-      std::vector<double> cuts;
-      const double tr = b.cfg->release_time;
-      if (!b.released && tr > t && tr < t1) cuts.push_back(tr);
-      for (const motion::Ejector& e : b.cfg->ejectors) {
-        const double te = tr + e.end_time;
-        if (std::isfinite(te) && te > t && te < t1) cuts.push_back(te);
-      }
-      std::sort(cuts.begin(), cuts.end());
-      cuts.push_back(t1);
-      double ta = t;
-      for (const double tb : cuts) {
-        if (!b.released && tr <= ta) release(b, ta);
-        advance(b, ta, tb);
-        ta = tb;
-      }
-      if (!b.released && tr <= t1) release(b, t1);
-      if (!finite(b.state)) {
-        b.state = good;
-        checkpoint(m_step);
-        throw RunError(fmt::format(
-            "body \"{}\": the motion is no longer finite (NaN or infinity) in the step from "
-            "t = {} s to {} s (step {}); the last good state is in {}",
-            b.cfg->body.name, t, t1, m_step + 1, trajectory_checkpoint_file(m_ctx.output_dir).string()));
-      }
-    }
-    ++m_step;
-    double mach = 0.0, altitude = 0.0;
-    bool any_released = false;
-    for (BodyRun& b : m_bodies) {
-      double m = b.mach;
-      const bool write = m_step % std::max(1L, m_cfg.telemetry_every) == 0 || m_step >= total;
-      if (write) {
-        sample(b, t1, &m);
-      } else if (m_cfg.stop_below_mach >= 0.0) {
-        const motion::AeroLoads a = aero(b, b.state.main);
-        m = a.mach;
-      }
-      b.mach = m;
-      if (&b == &m_bodies.front()) {
-        mach = m;
-        altitude = b.integ->gravity().altitude(b.state.main.position);
-      }
-      any_released = any_released || b.released;
-      if (m_cfg.stop_at_ground && b.integ->gravity().altitude(b.state.main.position) <= 0.0)
-        result.stop_reason = "ground";
-      if (m_cfg.stop_below_mach >= 0.0 && b.released && m < m_cfg.stop_below_mach)
-        result.stop_reason = fmt::format("Mach below {}", m_cfg.stop_below_mach);
-    }
-    // A stop between telemetry rows: the last row is still the state the run stopped at.
-    if (!result.stop_reason.empty() && m_step % std::max(1L, m_cfg.telemetry_every) != 0 && m_step < total)
-      for (BodyRun& b : m_bodies) sample(b, t1, nullptr);
-    if (m_cfg.checkpoint_every > 0 && m_step % m_cfg.checkpoint_every == 0) checkpoint(m_step);
-    ProgressInfo p;
-    p.step = m_step;
-    p.total_steps = total;
-    p.time = t1;
-    p.end_time = m_cfg.end_time;
-    p.note = fmt::format("Mach {:.3f}  alt {:.0f} m", mach, altitude);
-    m_ctx.progress(p);
-    if (!result.stop_reason.empty()) break;
+std::string Runner::finished_reason() {
+  if (m_step >= total_steps())
+    return fmt::format("it reached its end time ({} s) at step {}", m_cfg.end_time, m_step);
+  for (BodyRun& b : m_bodies) {
+    if (m_cfg.stop_at_ground && b.integ->gravity().altitude(b.state.main.position) <= 0.0)
+      return fmt::format("body \"{}\" reached the ground at step {}", b.cfg->body.name, m_step);
+    if (m_cfg.stop_below_mach >= 0.0 && b.released && aero(b, b.state.main).mach < m_cfg.stop_below_mach)
+      return fmt::format("body \"{}\" fell below Mach {} at step {}", b.cfg->body.name, m_cfg.stop_below_mach,
+                         m_step);
   }
-  for (BodyRun& b : m_bodies) b.writer.flush();
-  checkpoint(m_step);
+  return {};
+}
+
+TrajectoryResult Runner::run() {
+  using clock = std::chrono::steady_clock;
+  const auto t_start = clock::now();
+  prepare();
+  const bool restart = !m_ctx.restart_from.empty();
+  const double dt = m_cfg.dt;
+  TrajectoryResult result;
+  result.checkpoint = trajectory_checkpoint_file(m_ctx.output_dir);
+  if (restart) {
+    for (const std::string& a : m_allowed) log::info("restart: changed since the checkpoint: {}", a);
+    const std::string done = finished_reason();
+    if (!done.empty()) {
+      // A restart of a finished run does nothing: no step, no file.
+      result.already_finished = true;
+      result.steps = m_step;
+      result.time = static_cast<double>(m_step) * dt;
+      result.checkpoint = m_ctx.restart_from;
+      result.stop_reason = "already finished";
+      result.stop_note = fmt::format("already finished: {}; nothing to do", done);
+      log::info("{}: {}", m_ctx.restart_from.string(), result.stop_note);
+      return result;
+    }
+    m_good_file = m_ctx.restart_from;
+    m_good_step = m_step;
+    log::info("restarting from {} at step {} (t = {} s)", m_ctx.restart_from.string(), m_step,
+              static_cast<double>(m_step) * dt);
+  }
+
+  const long total = total_steps();
+  try {
+    // The telemetry files are rank 0's (every rank samples, so all take the same stop decisions).
+    parallel::collectively([&] {
+      for (BodyRun& b : m_bodies) {
+        std::vector<std::string> hinges;
+        for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
+        const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
+        if (restart) {
+          // A restart into a new directory carries the telemetry written so far along.
+          const std::filesystem::path old =
+              telemetry_file(m_ctx.restart_from.parent_path(), b.cfg->body.name);
+          if (parallel::is_root()) {
+            if (!std::filesystem::exists(file) && std::filesystem::exists(old))
+              std::filesystem::copy_file(old, file);
+            b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges, static_cast<double>(m_step) * dt);
+          }
+        } else {
+          if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges);
+          sample(b, 0.0, nullptr);
+          if (parallel::is_root()) b.writer.flush();  // the header and first row at once (tail -f)
+        }
+      }
+    });
+    while (true) {
+      const double t = static_cast<double>(m_step) * dt;
+      if (m_step >= total) {
+        result.stop_reason = "end time";
+        break;
+      }
+      const double t1 = static_cast<double>(m_step + 1) * dt;
+      // The step as one unit: on a failure (motion no longer finite, altitude outside the atmosphere
+      // model) every body goes back to its state at t, which is checkpointed and named.
+      std::vector<BodyRun> good;
+      for (const BodyRun& b : m_bodies) {
+        BodyRun g;
+        g.released = b.released;
+        g.state = b.state;
+        g.ejectors = b.ejectors;
+        good.push_back(std::move(g));
+      }
+      const long step_before = m_step;
+      std::vector<double> altitude_before;
+      double mach = 0.0, altitude = 0.0;
+      bool any_released = false;
+      try {
+        for (BodyRun& b : m_bodies) {
+          altitude_before.push_back(b.integ->gravity().altitude(b.state.main.position));
+          // Split the step at release and at the ejectors' end times, where the loads jump.
+          std::vector<double> cuts;
+          const double tr = b.cfg->release_time;
+          if (!b.released && tr > t && tr < t1) cuts.push_back(tr);
+          for (const motion::Ejector& e : b.cfg->ejectors) {
+            const double te = tr + e.end_time;
+            if (std::isfinite(te) && te > t && te < t1) cuts.push_back(te);
+          }
+          std::sort(cuts.begin(), cuts.end());
+          cuts.push_back(t1);
+          double ta = t;
+          for (const double tb : cuts) {
+            if (!b.released && tr <= ta) release(b, ta);
+            advance(b, ta, tb);
+            ta = tb;
+          }
+          if (!b.released && tr <= t1) release(b, t1);
+          if (!finite(b.state))
+            throw RunError(
+                fmt::format("body \"{}\": the motion is no longer finite (NaN or infinity) in the step from "
+                            "t = {} s to {} s (step {})",
+                            b.cfg->body.name, t, t1, m_step + 1));
+        }
+        ++m_step;
+        for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+          BodyRun& b = m_bodies[i];
+          double m = b.mach;
+          const bool write = m_step % std::max(1L, m_cfg.telemetry_every) == 0 || m_step >= total;
+          if (write) {
+            sample(b, t1, &m);
+          } else if (m_cfg.stop_below_mach >= 0.0) {
+            const motion::AeroLoads a = aero(b, b.state.main);
+            m = a.mach;
+          }
+          b.mach = m;
+          const double alt = b.integ->gravity().altitude(b.state.main.position);
+          if (i == 0) {
+            mach = m;
+            altitude = alt;
+          }
+          any_released = any_released || b.released;
+          if (m_cfg.stop_at_ground && alt <= 0.0 && result.stop_reason != "ground") {
+            result.stop_reason = "ground";
+            // The impact inside the step, by linear interpolation of the CG altitude.
+            const double a0 = altitude_before[i];
+            result.impact_time = a0 > alt ? t + dt * a0 / (a0 - alt) : t1;
+            result.impact_speed = norm(b.state.main.velocity);
+            result.stop_note = fmt::format(
+                "stopped at the ground: body \"{}\" hit it at t = {:.6g} s (step {}) at {:.4g} m/s, Mach "
+                "{:.4g}",
+                b.cfg->body.name, result.impact_time, m_step, result.impact_speed, m);
+            if (m_step <= 2 && m_cfg.atmosphere.release_altitude <= 0.0)
+              result.stop_note +=
+                  "; the release altitude is 0 m: set [atmosphere] altitude to the height of the release";
+          }
+          if (m_cfg.stop_below_mach >= 0.0 && b.released && m < m_cfg.stop_below_mach &&
+              result.stop_reason.empty()) {
+            result.stop_reason = fmt::format("Mach below {}", m_cfg.stop_below_mach);
+            result.stop_note =
+                fmt::format("stopped: body \"{}\" fell below Mach {} (Mach {:.4g}) at t = {} s (step {})",
+                            b.cfg->body.name, m_cfg.stop_below_mach, m, t1, m_step);
+          }
+        }
+        // A stop between telemetry rows: the last row is still the state the run stopped at.
+        if (!result.stop_reason.empty() && m_step % std::max(1L, m_cfg.telemetry_every) != 0 &&
+            m_step < total)
+          for (BodyRun& b : m_bodies) sample(b, t1, nullptr);
+      } catch (const WriteError&) {
+        throw;
+      } catch (const RunError& e) {
+        // Back to the last good state (the start of this step), kept as the checkpoint it names.
+        for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+          m_bodies[i].released = good[i].released;
+          m_bodies[i].state = good[i].state;
+          m_bodies[i].ejectors = good[i].ejectors;
+        }
+        m_step = step_before;
+        checkpoint(m_step, "");
+        throw RunError(fmt::format("{}; the last good state (step {}, t = {} s) is kept in {}", e.what(),
+                                   m_step, t, trajectory_checkpoint_file(m_ctx.output_dir).string()));
+      }
+      // Every row of the step reaches the file at once (tail -f; a kill -9 loses no finished row).
+      parallel::collectively([&] {
+        if (parallel::is_root())
+          for (BodyRun& b : m_bodies) b.writer.flush();
+      });
+      // A stop request, and rank 0's wall-clock checkpoint decision, agreed over the ranks (one small
+      // reduction per step, only with more than one rank).
+      const double minutes = std::chrono::duration<double>(clock::now() - m_last_checkpoint).count() / 60.0;
+      std::array<double, 2> agree = {
+          -double(stop_requested()),
+          parallel::is_root() && m_cfg.checkpoint_minutes > 0.0 && minutes >= m_cfg.checkpoint_minutes ? -1.0
+                                                                                                       : 0.0};
+      if (parallel::size() > 1) parallel::min(agree);
+      const int stop_signal = int(-agree[0]);
+      const bool finishing = !result.stop_reason.empty() || m_step >= total;
+      if (!finishing && ((m_cfg.checkpoint_every > 0 && m_step % m_cfg.checkpoint_every == 0) ||
+                         agree[1] != 0.0 || stop_signal != 0))
+        checkpoint(m_step, "");
+      ProgressInfo p;
+      p.step = m_step;
+      p.total_steps = total;
+      p.time = t1;
+      p.end_time = m_cfg.end_time;
+      p.note = fmt::format("Mach {:.3f}  alt {:.0f} m", mach, altitude);
+      m_ctx.progress(p);
+      if (!finishing && stop_signal != 0) {
+        result.interrupted_by = stop_signal;
+        result.stop_reason = "interrupted";
+        result.stop_note = fmt::format("interrupted by {} after step {} (t = {} s)",
+                                       stop_signal == SIGINT    ? "SIGINT"
+                                       : stop_signal == SIGTERM ? "SIGTERM"
+                                                                : "a signal",
+                                       m_step, t1);
+        break;
+      }
+      if (!result.stop_reason.empty()) break;
+    }
+    if (result.interrupted_by == 0) {
+      if (result.stop_reason == "end time")
+        result.stop_note = fmt::format("stopped at the end time: t = {:.6g} s (step {})",
+                                       static_cast<double>(m_step) * dt, m_step);
+      checkpoint(m_step, result.stop_reason);
+    }
+  } catch (const WriteError& e) {
+    throw WriteError(e.what() + checkpoint_note());
+  }
   result.steps = m_step;
   result.time = static_cast<double>(m_step) * dt;
+  log::info("trajectory: {} steps in {:.3f} s of wall time", m_step,
+            std::chrono::duration<double>(clock::now() - t_start).count());
   return result;
+}
+
+RestartCheck check_restart(const TrajectoryConfig& config, const std::filesystem::path& checkpoint) {
+  RunContext ctx;
+  ctx.restart_from = checkpoint;
+  Runner r(config, ctx);
+  r.prepare();
+  RestartCheck rc;
+  rc.step = r.step();
+  rc.allowed_changes = r.allowed_changes();
+  rc.finished_note = r.finished_reason();
+  rc.finished = !rc.finished_note.empty();
+  return rc;
 }
 
 }  // namespace
@@ -338,6 +512,11 @@ TrajectoryResult Runner::run() {
 TrajectoryResult run_trajectory(const TrajectoryConfig& config, const RunContext& context) {
   Runner r(config, context);
   return r.run();
+}
+
+RestartCheck check_trajectory_restart(const TrajectoryConfig& config,
+                                      const std::filesystem::path& checkpoint) {
+  return check_restart(config, checkpoint);
 }
 
 std::filesystem::path trajectory_checkpoint_file(const std::filesystem::path& output_dir) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/deck_fingerprint.hpp"
 #include "coupling/run_context.hpp"
 #include "coupling/telemetry_writer.hpp"
 #include "motion/aero_model.hpp"
@@ -51,19 +52,31 @@ struct TrajectoryConfig {
   bool stop_at_ground = true;                  // stop when a body's CG altitude reaches 0
   double stop_below_mach = -1.0;               // stop when a released body's Mach falls below; < 0: never
   TelemetryUnits units = TelemetryUnits::si;
-  long telemetry_every = 1;   // steps between telemetry rows
-  long checkpoint_every = 0;  // steps between checkpoints; 0: only at the end
+  long telemetry_every = 1;          // steps between telemetry rows
+  long checkpoint_every = 0;         // steps between checkpoints; 0: only at the end
+  double checkpoint_minutes = 10.0;  // and after a step ending this much wall time after the last; 0: never
 };
 
 struct TrajectoryResult {
   long steps = 0;
   double time = 0.0;
-  std::string stop_reason;  // "end time", "ground", "Mach below ..."
+  std::string stop_reason;        // "end time", "ground", "Mach below ...", "interrupted"; see stop_note
+  std::string stop_note;          // one line for the end of the run: why it stopped, and at ground the impact
+  double impact_time = -1.0;      // s, at the ground (interpolated within the last step); -1: no impact
+  double impact_speed = -1.0;     // m/s, the first body's inertial speed at the last step
+  int interrupted_by = 0;         // the signal that stopped it (core/stop_request.hpp), 0 when none
+  bool already_finished = false;  // a restart of a finished run: nothing was done or written
+  std::filesystem::path checkpoint;
 };
 
 // Runs to a stop condition. Throws RunError (the last good state kept in checkpoint.bin) when the state
 // stops being finite, InputError when the restart checkpoint does not belong to this configuration.
 TrajectoryResult run_trajectory(const TrajectoryConfig& config, const RunContext& context);
+
+// Checks a restart of `config` from `checkpoint` without writing anything (InputError when it is unusable
+// or from a run of another deck, naming what differs).
+RestartCheck check_trajectory_restart(const TrajectoryConfig& config,
+                                      const std::filesystem::path& checkpoint);
 
 // The file the run writes its checkpoints to.
 std::filesystem::path trajectory_checkpoint_file(const std::filesystem::path& output_dir);

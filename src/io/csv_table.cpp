@@ -11,46 +11,20 @@
 
 namespace freeflight::io {
 
-namespace {
-std::FILE* open_or_throw(const std::filesystem::path& file, const char* mode) {
-  std::FILE* f = std::fopen(file.c_str(), mode);
-  if (!f) throw RunError(fmt::format("cannot open {} for writing", file.string()));
-  return f;
-}
-}  // namespace
-
 CsvTable::CsvTable(const std::filesystem::path& file, std::vector<std::string> columns)
-    : m_file(open_or_throw(file, "w")), m_path(file), m_columns(std::move(columns)) {
-  for (std::size_t c = 0; c < m_columns.size(); ++c)
-    std::fprintf(m_file, "%s%s", c ? "," : "", m_columns[c].c_str());
-  std::fputc('\n', m_file);
+    : m_file(file), m_path(file), m_columns(std::move(columns)) {
+  std::string head;
+  for (std::size_t c = 0; c < m_columns.size(); ++c) head += (c ? "," : "") + m_columns[c];
+  head += '\n';
+  m_file.write(head);
 }
 
 CsvTable CsvTable::append(const std::filesystem::path& file, std::vector<std::string> columns) {
   CsvTable t;
-  t.m_file = open_or_throw(file, "a");
+  t.m_file = OutputFile(file, OpenMode::append);
   t.m_path = file;
   t.m_columns = std::move(columns);
   return t;
-}
-
-CsvTable::CsvTable(CsvTable&& o) noexcept
-    : m_file(std::exchange(o.m_file, nullptr)),
-      m_path(std::move(o.m_path)),
-      m_columns(std::move(o.m_columns)) {}
-
-CsvTable& CsvTable::operator=(CsvTable&& o) noexcept {
-  if (this != &o) {
-    if (m_file) std::fclose(m_file);
-    m_file = std::exchange(o.m_file, nullptr);
-    m_path = std::move(o.m_path);
-    m_columns = std::move(o.m_columns);
-  }
-  return *this;
-}
-
-CsvTable::~CsvTable() {
-  if (m_file) std::fclose(m_file);
 }
 
 void CsvTable::row(std::span<const double> values) {
@@ -63,11 +37,15 @@ void CsvTable::row(std::span<const double> values) {
     fmt::format_to(std::back_inserter(line), "{:.17g}", values[c]);
   }
   line += '\n';
-  std::fputs(line.c_str(), m_file);
+  m_file.write(line);
 }
 
 void CsvTable::flush() {
-  if (m_file) std::fflush(m_file);
+  if (m_file.is_open()) m_file.flush();
+}
+
+void CsvTable::sync() {
+  if (m_file.is_open()) m_file.sync();
 }
 
 int CsvData::column(const std::string& name) const {

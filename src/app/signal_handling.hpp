@@ -1,0 +1,20 @@
+#pragma once
+// SIGINT (Ctrl-C) and SIGTERM (a batch queue at its wall-time limit) ask the run to stop after its
+// current step with a checkpoint (core/stop_request.hpp). The handler only records the signal; a second
+// one while the first is pending ends the process at once (the checkpoints are atomic, so that is safe).
+
+namespace freeflight::app {
+
+// Installs the handlers for the lifetime of the object and restores the previous ones after.
+class StopOnSignals {
+ public:
+  StopOnSignals();
+  ~StopOnSignals();
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+};
+
+// The exit code for a run stopped by `signal`: 128 + signal (130 for SIGINT, 143 for SIGTERM).
+int exit_code_for_signal(int signal);
+
+}  // namespace freeflight::app

@@ -1,0 +1,193 @@
+#include "coupling/restart_deck.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <string>
+
+#include "core/checksum.hpp"
+#include "flow/boundary.hpp"
+
+namespace freeflight::coupling {
+
+namespace {
+
+class Entries {
+ public:
+  void add(std::string key, std::string value, EntryRole role = EntryRole::physics, std::int64_t from = 0) {
+    m_e.push_back({std::move(key), std::move(value), role, from});
+  }
+  void add(std::string key, double v, EntryRole role = EntryRole::physics, std::int64_t from = 0) {
+    add(std::move(key), entry_value(v), role, from);
+  }
+  void add(const std::string& key, const Vec3& v, EntryRole role = EntryRole::physics) {
+    add(key, fmt::format("({}, {}, {})", v.x, v.y, v.z), role);
+  }
+  std::vector<DeckEntry> take() { return std::move(m_e); }
+
+ private:
+  std::vector<DeckEntry> m_e;
+};
+
+std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
+
+void push(std::vector<double>& v, const Vec3& x) { v.insert(v.end(), {x.x, x.y, x.z}); }
+void push(std::vector<double>& v, const Mat3& m) {
+  for (const auto& row : m.a) v.insert(v.end(), {row[0], row[1], row[2]});
+}
+
+}  // namespace
+
+std::uint64_t grid_hash(const grid::StructuredBlock& g) {
+  std::vector<double> v;
+  const std::array<int, 3> n = g.vertex_counts();
+  v.reserve(std::size_t(n[0]) * n[1] * n[2] * 3 + 3);
+  v.insert(v.end(), {double(n[0]), double(n[1]), double(n[2])});
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) push(v, g.vertex(i, j, k));
+  return hash_doubles(v);
+}
+
+std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
+                                         const std::vector<std::uint64_t>& grid_hashes) {
+  Entries e;
+  using R = EntryRole;
+  e.add("freestream.mach", cfg.freestream.mach);
+  e.add("freestream.alpha (rad)", cfg.freestream.alpha);
+  e.add("freestream.beta (rad)", cfg.freestream.beta);
+  e.add("freestream.gamma", cfg.freestream.gamma);
+  e.add("numerics.scheme", std::to_string(int(cfg.numerics.scheme)));
+  e.add("numerics.limiter", std::to_string(int(cfg.numerics.limiter)));
+  e.add("numerics.entropy_fix", cfg.numerics.flux.entropy_fix);
+  e.add("time.integrator", std::to_string(int(cfg.time.integrator)));
+  // The base controls act from step 1 on; a schedule entry from its step on.
+  const flow::StepControls& c = cfg.time.controls;
+  e.add("time.dt", c.dt, R::schedule, 1);
+  e.add("time.cfl", c.cfl, R::schedule, 1);
+  e.add("time.newton_iterations", double(c.newton), R::schedule, 1);
+  e.add("time.inner_iterations", double(c.inner), R::schedule, 1);
+  e.add("time.inner_tolerance", c.inner_tolerance, R::schedule, 1);
+  for (const flow::ScheduleEntry& s : cfg.time.schedule) {
+    const std::string k = fmt::format("time.schedule(at_step {})", s.at_step);
+    if (s.dt) e.add(k + ".dt", *s.dt, R::schedule, s.at_step);
+    if (s.cfl) e.add(k + ".cfl", *s.cfl, R::schedule, s.at_step);
+    if (s.newton) e.add(k + ".newton_iterations", double(*s.newton), R::schedule, s.at_step);
+    if (s.inner) e.add(k + ".inner_iterations", double(*s.inner), R::schedule, s.at_step);
+    if (s.inner_tolerance) e.add(k + ".inner_tolerance", *s.inner_tolerance, R::schedule, s.at_step);
+  }
+  e.add("time.steps", double(cfg.time.steps), R::stop);
+  e.add("time.residual_orders", cfg.time.residual_orders, R::stop);
+  e.add("blocks", double(cfg.blocks.size()));
+  for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
+    const FlowBlockConfig& bc = cfg.blocks[b];
+    const std::string k = fmt::format("block {}", b + 1);
+    if (b < grid_hashes.size()) e.add(k + ".grid (hash of its vertices)", hex(grid_hashes[b]));
+    std::string bcs;
+    for (const flow::BoundaryRegion& r : bc.boundaries)
+      bcs += fmt::format("{}{} {} [{},{},{}]-[{},{},{}]", bcs.empty() ? "" : "; ", flow::to_string(r.kind),
+                         flow::to_string(r.side), r.cells.lo[0], r.cells.lo[1], r.cells.lo[2], r.cells.hi[0],
+                         r.cells.hi[1], r.cells.hi[2]);
+    e.add(k + ".boundaries", bcs);
+    e.add(k + ".grid_speed", bc.motion.velocity);
+    e.add(k + ".rotation", bc.motion.omega);
+    e.add(k + ".rotation_point", bc.motion.point);
+  }
+  const FlowOutputConfig& o = cfg.output;
+  e.add("output.stem", o.stem, R::output);
+  std::string at;
+  for (long s : o.at_steps) at += fmt::format("{}{}", at.empty() ? "" : ", ", s);
+  e.add("output.at_steps", "[" + at + "]", R::output);
+  e.add("output.every", double(o.every), R::output);
+  e.add("output.vtk", o.vtk ? "true" : "false", R::output);
+  e.add("output.plot3d", o.plot3d ? "true" : "false", R::output);
+  e.add("output.checkpoint_every", double(o.checkpoint_every), R::output);
+  e.add("output.checkpoint_minutes", o.checkpoint_minutes, R::output);
+  e.add("output.probes", double(o.probes.size()), R::output);
+  return e.take();
+}
+
+std::vector<DeckEntry> trajectory_deck_entries(const TrajectoryConfig& cfg) {
+  Entries e;
+  using R = EntryRole;
+  e.add("trajectory.dt (s)", cfg.dt);
+  e.add("trajectory.end_time (s)", cfg.end_time, R::stop);
+  e.add("trajectory.stop_at_ground", cfg.stop_at_ground ? "true" : "false", R::stop);
+  e.add("trajectory.stop_below_mach", cfg.stop_below_mach, R::stop);
+  e.add("trajectory.checkpoint_every", double(cfg.checkpoint_every), R::output);
+  e.add("trajectory.checkpoint_minutes", cfg.checkpoint_minutes, R::output);
+  // The telemetry columns change with the units: a restart appends to the same file, so they stay.
+  e.add("telemetry.units", cfg.units == TelemetryUnits::si ? "si" : "imperial");
+  e.add("telemetry.every", double(cfg.telemetry_every), R::output);
+  e.add("atmosphere.model", std::to_string(int(cfg.atmosphere.model)));
+  e.add("atmosphere.release_altitude (m)", cfg.atmosphere.release_altitude);
+  e.add("gravity.model", std::to_string(int(cfg.gravity.model)));
+  e.add("gravity.g0 (m/s^2)", cfg.gravity.g0);
+  e.add("gravity.mu (m^3/s^2)", cfg.gravity.mu);
+  e.add("gravity.planet_radius (m)", cfg.gravity.planet_radius);
+  e.add("freestream.air_velocity (m/s)", cfg.air_velocity);
+  e.add("bodies", double(cfg.bodies.size()));
+  for (const TrajectoryBody& b : cfg.bodies) {
+    const std::string k = fmt::format("body \"{}\"", b.body.name);
+    e.add(k + ".mass (kg)", b.body.main.mass);
+    std::vector<double> inertia;
+    push(inertia, b.body.main.inertia);
+    e.add(k + ".inertia (kg m^2)", fmt::format("{}", fmt::join(inertia, ", ")));
+    e.add(k + ".cg (m)", b.body.cg);
+    e.add(k + ".origin (m)", b.origin);
+    e.add(k + ".attitude",
+          fmt::format("({}, {}, {}, {})", b.attitude.w, b.attitude.x, b.attitude.y, b.attitude.z));
+    e.add(k + ".velocity (m/s)", b.velocity);
+    e.add(k + ".omega (rad/s)", b.omega);
+    e.add(k + ".release_time (s)", b.release_time);
+    e.add(k + ".loads", std::to_string(int(b.loads)) + "/" + std::to_string(int(b.aero_update)));
+    for (const motion::HingedComponent& h : b.body.components) {
+      std::vector<double> v = {h.mass.mass,
+                               h.initial_angle,
+                               double(int(h.mode)),
+                               h.free.spring_stiffness,
+                               h.free.spring_rest_angle,
+                               h.free.damping,
+                               double(h.free.has_stops),
+                               h.free.min_angle,
+                               h.free.max_angle,
+                               h.free.stop_stiffness,
+                               h.free.stop_damping};
+      push(v, h.mass.inertia);
+      push(v, h.cg);
+      push(v, h.mount.R);
+      push(v, h.mount.t);
+      push(v, h.hinge_point);
+      push(v, h.hinge_axis);
+      for (const motion::MotionCycle& m : h.cycles)
+        v.insert(v.end(),
+                 {m.motion_begins, m.acceleration_ends, m.deceleration_begins, m.motion_ends, m.max_rate});
+      e.add(fmt::format("{}.component \"{}\" (hash)", k, h.name), hex(hash_doubles(v)));
+    }
+    for (const motion::Ejector& j : b.ejectors) {
+      std::vector<double> v = {double(int(j.table)), j.stroke_length, j.end_time};
+      push(v, j.point);
+      push(v, j.direction);
+      v.insert(v.end(), j.abscissa.begin(), j.abscissa.end());
+      v.insert(v.end(), j.force.begin(), j.force.end());
+      e.add(fmt::format("{}.ejector \"{}\" (hash)", k, j.name), hex(hash_doubles(v)));
+    }
+    if (b.loads == LoadSource::aero_table) {
+      const motion::AeroTable& t = b.aero_table;
+      std::vector<double> v(t.mach);
+      v.insert(v.end(), t.alpha_total.begin(), t.alpha_total.end());
+      for (const motion::AeroCoefficients& c : t.coefficients)
+        v.insert(v.end(), {c.CA, c.CN, c.CY, c.Cl, c.Cm, c.Cn});
+      v.insert(v.end(), t.damping_mach.begin(), t.damping_mach.end());
+      for (const motion::AeroDamping& d : t.damping) v.insert(v.end(), {d.Clp, d.Cmq, d.Cnr});
+      e.add(k + ".aero_table (hash)", hex(hash_doubles(v)));
+      e.add(k + ".aero_reference (m^2, m)",
+            fmt::format("{}, {}, ({}, {}, {})", b.aero_reference.area, b.aero_reference.length,
+                        b.aero_reference.moment_reference_body.x, b.aero_reference.moment_reference_body.y,
+                        b.aero_reference.moment_reference_body.z));
+    }
+  }
+  return e.take();
+}
+
+}  // namespace freeflight::coupling
