@@ -63,6 +63,12 @@ void OutputFile::close() {
   if (rc != 0) throw_write_error(m_path, "write", errno ? errno : EIO);
 }
 
+void write_whole_file(const std::filesystem::path& file, std::initializer_list<std::string_view> parts) {
+  OutputFile out(file);
+  for (std::string_view p : parts) out.write(p);
+  out.close();
+}
+
 std::filesystem::path temporary_of(const std::filesystem::path& file) { return file.string() + ".tmp"; }
 std::filesystem::path previous_of(const std::filesystem::path& file) { return file.string() + ".prev"; }
 

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <string_view>
 
 namespace freeflight {
@@ -38,6 +39,9 @@ class OutputFile {
   std::FILE* m_file = nullptr;
   std::filesystem::path m_path;
 };
+
+// Writes `parts` one after the other as the whole of `file` (truncated), every write and the close checked.
+void write_whole_file(const std::filesystem::path& file, std::initializer_list<std::string_view> parts);
 
 // Throws WriteError "<file>: cannot <what>: <strerror(error)>".
 [[noreturn]] void throw_write_error(const std::filesystem::path& file, const char* what, int error);

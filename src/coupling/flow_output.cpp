@@ -12,6 +12,7 @@
 #include <span>
 
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "flow/gas.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
@@ -97,28 +98,21 @@ std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std
 
 namespace {
 
+// Every write and the close checked (core/output_file.hpp): a full disk is a WriteError with its reason.
 class FortranFile {
  public:
-  explicit FortranFile(const std::filesystem::path& p) : m_f(std::fopen(p.c_str(), "wb")), m_path(p) {
-    if (!m_f) throw RunError("cannot write " + p.string());
-  }
-  ~FortranFile() {
-    if (m_f) std::fclose(m_f);
-  }
-  FortranFile(const FortranFile&) = delete;
-  FortranFile& operator=(const FortranFile&) = delete;
+  explicit FortranFile(const std::filesystem::path& p) : m_f(p) {}
   template <class T>
   void record(const std::vector<T>& v) {
     const std::uint32_t bytes = static_cast<std::uint32_t>(v.size() * sizeof(T));
-    bool ok = std::fwrite(&bytes, 4, 1, m_f) == 1;
-    ok = ok && (v.empty() || std::fwrite(v.data(), sizeof(T), v.size(), m_f) == v.size());
-    ok = ok && std::fwrite(&bytes, 4, 1, m_f) == 1;
-    if (!ok) throw RunError("cannot write " + m_path.string());
+    m_f.write(&bytes, 4);
+    m_f.write(v.data(), v.size() * sizeof(T));
+    m_f.write(&bytes, 4);
   }
+  void close() { m_f.close(); }
 
  private:
-  std::FILE* m_f;
-  std::filesystem::path m_path;
+  OutputFile m_f;
 };
 
 }  // namespace
@@ -183,7 +177,8 @@ void write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem
   parallel::collectively([&] {
     if (open_error) std::rethrow_exception(open_error);
     if (!q) return;
-    q.reset();  // closed before the centres are written
+    q->close();  // closed (and checked) before the centres are written
+    q.reset();
     grid::write_plot3d(dir / fmt::format("{}_cells.xyz", stem), centres, grid::Plot3dFormat{});
   });
 }
@@ -310,6 +305,7 @@ void write_probe(const std::filesystem::path& file, const Vec3& start, const Vec
             hit ? values[p * out_count + std::size_t(c)] : std::numeric_limits<double>::quiet_NaN();
       csv.row(row);
     }
+    csv.close();
   });
 }
 

@@ -327,7 +327,11 @@ TrajectoryResult Runner::run() {
           if (parallel::is_root()) {
             if (!std::filesystem::exists(file) && std::filesystem::exists(old))
               std::filesystem::copy_file(old, file);
-            b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges, static_cast<double>(m_step) * dt);
+            // Back to the last row an uninterrupted run has at this step: the last on the telemetry
+            // grid (a finished run's extra final row goes, it is written again when the run ends).
+            const long every = std::max(1L, m_cfg.telemetry_every);
+            b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges,
+                                               static_cast<double>(m_step - m_step % every) * dt);
           }
         } else {
           if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges);

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "grid/metrics.hpp"
 
 namespace freeflight::grid {
@@ -413,10 +414,7 @@ void write_plot3d(const std::filesystem::path& path, std::span<const Plot3dGridB
     }
     out = w.buffer();
   }
-  std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  if (!os) throw RunError(fmt::format("Plot3D file {}: cannot be written", file));
-  os.write(out.data(), std::streamsize(out.size()));
-  if (!os) throw RunError(fmt::format("Plot3D file {}: write failed", file));
+  write_whole_file(path, {out});  // every write and the close checked (full disk)
 }
 
 std::vector<StructuredBlock> to_structured_blocks(const Plot3dGrid& grid, const std::filesystem::path& path,

@@ -31,6 +31,8 @@ class CsvTable {
   // The rows so far reach the file (tail -f, a kill -9); sync: and the disk (before a checkpoint).
   void flush();
   void sync();
+  // Checked; the destructor closes unchecked (only after another error, or with nothing left buffered).
+  void close() { m_file.close(); }
 
  private:
   OutputFile m_file;

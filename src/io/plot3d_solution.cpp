@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 
 namespace freeflight::io {
 
@@ -43,10 +44,7 @@ class Sink {
   }
   void save(const std::filesystem::path& file) const {
     const std::string& out = m_f.ascii ? m_text : m_bin.buffer();
-    std::ofstream os(file, std::ios::binary | std::ios::trunc);
-    if (!os) throw RunError(fmt::format("Plot3D output: cannot write {}", file.string()));
-    os.write(out.data(), std::streamsize(out.size()));
-    if (!os) throw RunError(fmt::format("Plot3D output: write to {} failed", file.string()));
+    write_whole_file(file, {out});  // every write and the close checked (full disk)
   }
 
  private:

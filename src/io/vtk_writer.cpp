@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 
 namespace freeflight::io {
 
@@ -71,12 +72,7 @@ void check_layout(const ArrayView<T>& v, std::array<int, 3> n, int min_comp, con
 void write_file(const std::filesystem::path& file, const std::string& head, const std::string& body,
                 const std::string& tail) {
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream os(file, std::ios::binary | std::ios::trunc);
-  if (!os) throw RunError(fmt::format("VTK output: cannot write {}", file.string()));
-  os << head;
-  os.write(body.data(), std::streamsize(body.size()));
-  os << tail;
-  if (!os) throw RunError(fmt::format("VTK output: write to {} failed", file.string()));
+  write_whole_file(file, {head, body, tail});  // every write and the close checked (full disk)
 }
 
 }  // namespace

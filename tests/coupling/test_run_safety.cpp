@@ -273,6 +273,26 @@ TEST(RunSafety, TrajectoryRestartCutsTornAndLaterTelemetryRowsExactly) {
   EXPECT_EQ(slurp(telemetry_file(whole.output_dir, "store")), slurp(telemetry_file(b.output_dir, "store")));
 }
 
+// A run that ended between telemetry rows wrote a last row off the telemetry grid; continued to a later
+// end time, the file is still the uninterrupted run's.
+TEST(RunSafety, ContinuingAFinishedRunBetweenTelemetryRowsKeepsTheFileExact) {
+  TrajectoryConfig c = drop(0.3);
+  c.telemetry_every = 4;
+  RunContext whole;
+  whole.output_dir = fresh_dir("traj_grid_whole");
+  run_trajectory(c, whole);
+  TrajectoryConfig first = c;
+  first.end_time = 0.13;  // 13 steps: the last row is off the 4-step grid
+  RunContext a;
+  a.output_dir = fresh_dir("traj_grid");
+  run_trajectory(first, a);
+  RunContext b;
+  b.output_dir = a.output_dir;
+  b.restart_from = trajectory_checkpoint_file(a.output_dir);
+  run_trajectory(c, b);
+  EXPECT_EQ(slurp(telemetry_file(whole.output_dir, "store")), slurp(telemetry_file(b.output_dir, "store")));
+}
+
 // --- damaged checkpoints ---
 
 TEST(RunSafety, FlowCheckpointWithAFlippedBitIsRefusedAndThePreviousOneUsed) {
@@ -348,6 +368,24 @@ TEST(RunSafety, FullDiskForAHistoryStopsTheRunWithTheReason) {
   io::CsvTable t("/dev/full", {"a", "b"});
   t.row({1.0, 2.0});
   EXPECT_THROW(t.flush(), WriteError);
+}
+
+// Field output too: Plot3D q, the VTK multiblock file and a probe, each on a full disk.
+TEST(RunSafety, FullDiskForFieldOutputNamesTheFileTheReasonAndTheGoodCheckpoint) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  for (const char* name : {"flow_000003.q", "flow_000003.vtm", "line_000003.csv", "flow_cells.xyz"}) {
+    FlowConfig cfg = small_flow(3);
+    cfg.output.vtk = true;
+    cfg.output.checkpoint_every = 2;
+    cfg.output.probes.push_back({"line", {0.1, 0.5, 0.5}, {0.9, 0.5, 0.5}, 3});
+    RunContext ctx;
+    ctx.output_dir = fresh_dir("flow_full_output");
+    fs::create_symlink("/dev/full", ctx.output_dir / name);
+    const std::string m = message_of([&] { run_flow(cfg, ctx); });
+    EXPECT_NE(m.find(std::string(name) + ": cannot write: No space left on device"), std::string::npos) << m;
+    EXPECT_NE(m.find("the checkpoint of step 2 in"), std::string::npos) << m;
+    EXPECT_EQ(read_flow_checkpoint(ctx.output_dir / "flow.checkpoint").run.state.steps_done, 2);
+  }
 }
 
 // --- run failures keep and name the checkpoint; every stop is said ---
