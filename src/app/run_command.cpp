@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdio>
 #include <optional>
 
@@ -87,8 +88,21 @@ int run_command(const RunOptions& o) {
   ctx.output_dir = out;
   ctx.quiet = o.quiet;
   ctx.restart_from = o.restart;
-  if (!o.quiet && parallel::is_root())
-    ctx.progress = [&](const coupling::ProgressInfo& p) { display.update(p); };
+  // The live line is the display's; the run log gets a plain copy of it at most every 10 s of wall time.
+  auto last_logged = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  if (parallel::is_root())
+    ctx.progress = [&, quiet = o.quiet](const coupling::ProgressInfo& p) {
+      if (!quiet) display.update(p);
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_logged < std::chrono::seconds(10)) return;
+      last_logged = now;
+      std::string line = p.total_steps > 0 ? fmt::format("step {}/{}", p.step, p.total_steps)
+                                           : fmt::format("step {}", p.step);
+      line += fmt::format("  t {:.6g}", p.time);
+      if (p.residual >= 0.0) line += fmt::format("  res {:.3e}", p.residual);
+      if (!p.note.empty()) line += "  " + p.note;
+      log::copy_to_run_log(line);
+    };
 
   Ending end;
   try {
