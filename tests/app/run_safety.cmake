@@ -36,6 +36,17 @@ expect_contains("${log}" "exit status 0 (success)")
 expect_run(0 ${FREEFLIGHT} run tiny_flow.toml)
 expect_contains("${last_out}" "finished 5 steps")
 
+# A residual target the run misses is said in its last line and in the run log.
+file(READ ${WORK}/tiny_flow.toml tiny)
+string(REPLACE "steps = 5" "steps = 3\nresidual_orders = 12" missed "${tiny}")
+file(WRITE ${WORK}/missed.toml "${missed}")
+expect_run(0 ${FREEFLIGHT} run missed.toml)
+expect_contains("${last_out}" "residual target missed: the residual dropped")
+expect_contains("${last_out}" "of 12 orders in the 3 steps allowed; results in")
+file(READ ${WORK}/missed-results/run.log log)
+expect_contains("${log}" "residual target missed")
+expect_contains("${log}" "phases (wall s)")
+
 # A flow checkpoint given to a trajectory deck: exit 2, and no folder is made.
 expect_run(2 ${FREEFLIGHT} run short.toml --restart tiny_flow-results/flow.checkpoint --output fresh)
 expect_contains("${last_err}" "is a flow checkpoint, this case is a trajectory case")
