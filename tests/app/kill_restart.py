@@ -107,7 +107,7 @@ def main():
         shutil.copy(os.path.join(DATA, f), WORK)
     cases = [
         ("flow", "kill_flow.toml", "flow.checkpoint",
-         ["residuals.csv", "flow_000040.q", "flow_000040.vtm", "line_000040.csv", "flow.checkpoint"]),
+         ["residuals.csv", "flow_000030.q", "flow_000030.vtm", "line_000030.csv", "flow.checkpoint"]),
         ("trajectory", "kill_trajectory.toml", "checkpoint.bin", ["telemetry_store.csv", "checkpoint.bin"]),
     ]
     t_all = time.time()

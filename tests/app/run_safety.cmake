@@ -26,7 +26,7 @@ file(COPY ${DATA}/tiny_flow.toml ${DATA}/kill_trajectory.toml ${DATA}/kill_aero.
 
 # A short trajectory (0.05 s) and the tiny flow case.
 file(READ ${WORK}/kill_trajectory.toml traj)
-string(REPLACE "end_time = \"1.5 s\"" "end_time = \"0.05 s\"" short "${traj}")
+string(REPLACE "end_time = \"1 s\"" "end_time = \"0.05 s\"" short "${traj}")
 file(WRITE ${WORK}/short.toml "${short}")
 expect_run(0 ${FREEFLIGHT} run short.toml)
 expect_contains("${last_out}" "stopped at the end time: t = 0.05 s (step 1000); results in")
@@ -66,7 +66,7 @@ endif()
 # A full disk: the next checkpoint's temporary file is /dev/full. Exit 3, the system's reason, and the
 # checkpoint of step 1000 stays good: without /dev/full the same restart then finishes.
 if(EXISTS /dev/full)
-  string(REPLACE "end_time = \"1.5 s\"" "end_time = \"0.3 s\"" longer "${traj}")
+  string(REPLACE "end_time = \"1 s\"" "end_time = \"0.3 s\"" longer "${traj}")
   file(WRITE ${WORK}/short.toml "${longer}")
   file(CREATE_LINK /dev/full ${WORK}/short-results/checkpoint.bin.tmp SYMBOLIC)
   expect_run(3 ${FREEFLIGHT} run short.toml --restart short-results/checkpoint.bin)
