@@ -336,6 +336,21 @@ TEST(RunSafety, CheckpointOfTheOtherKindIsRefusedAndCountersAreRangeChecked) {
   EXPECT_NE(n.find("step counter -9223372036854775808 is out of range"), std::string::npos) << n;
 }
 
+// A checkpoint of the format before checksums is refused with a plain reason, not parsed.
+TEST(RunSafety, CheckpointOfTheOldFormatIsRefusedPlainly) {
+  const fs::path dir = fresh_dir("old_format");
+  {
+    std::ofstream(dir / "flow.checkpoint", std::ios::binary)
+        << std::string("FFFLOW01") + std::string(64, '\x7f');
+  }
+  const std::string m = message_of([&] { read_flow_checkpoint(dir / "flow.checkpoint"); });
+  EXPECT_NE(m.find("older freeflight"), std::string::npos) << m;
+  { std::ofstream(dir / "empty.bin", std::ios::binary); }
+  EXPECT_NE(
+      message_of([&] { read_trajectory_checkpoint(dir / "empty.bin"); }).find("not a freeflight checkpoint"),
+      std::string::npos);
+}
+
 // --- full disk: every write checked, the good checkpoint kept and named ---
 
 TEST(RunSafety, FullDiskDuringACheckpointKeepsTheGoodOneAndNamesTheReason) {
