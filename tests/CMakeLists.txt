@@ -61,3 +61,19 @@ add_test(NAME repo.layers_catch COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_D
 set_tests_properties(repo.layers_catch PROPERTIES PASS_REGULAR_EXPRESSION
                      "src/flow/flux.hpp:4: includes motion/body.hpp.*motion declares a dependency on grid")
 set_tests_properties(repo.layers repo.layers_catch PROPERTIES LABELS "repo")
+
+# Run robustness from the command line: restarts that must write nothing, a full disk, stop reasons.
+add_test(NAME cli.run_safety
+         COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/app/data
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_safety_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_safety.cmake)
+set_tests_properties(cli.run_safety PROPERTIES LABELS "cli")
+
+# Runs killed (SIGKILL) at random moments, and stopped by SIGINT / SIGTERM, restart to the same final
+# answer bit for bit.
+find_program(PYTHON3_EXECUTABLE python3)
+if(PYTHON3_EXECUTABLE)
+  add_test(NAME cli.kill_restart
+           COMMAND ${PYTHON3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_restart.py $<TARGET_FILE:freeflight>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/app/data ${CMAKE_CURRENT_BINARY_DIR}/kill_work)
+  set_tests_properties(cli.kill_restart PROPERTIES LABELS "cli" TIMEOUT 180)
+endif()

@@ -1,13 +1,18 @@
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include "app/commands.hpp"
 #include "app/progress_display.hpp"
 #include "app/results_folder.hpp"
 #include "app/run_checks.hpp"
+#include "app/signal_handling.hpp"
 #include "case/case.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/stop_request.hpp"
 #include "coupling/flow_run.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "parallel/collective_error.hpp"
@@ -17,9 +22,36 @@ namespace freeflight::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A path as a shell reads it back: quoted when it holds anything but plain characters.
+std::string shell_word(const std::filesystem::path& p) {
+  const std::string s = p.string();
+  if (s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./+=:,@") ==
+      std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// How a run ended, as run_command reports it.
+struct Ending {
+  std::string line;  // the stop reason ("converged: ...", "stopped at the ground: ...")
+  int signal = 0;    // interrupted by
+  bool already_finished = false;
+  std::filesystem::path checkpoint;
+};
+
+}  // namespace
+
 int run_command(const RunOptions& o) {
+  // From here on Ctrl-C and SIGTERM stop the run after a step, with a checkpoint (before the run starts:
+  // at once, having written nothing).
+  StopOnSignals signals;
   // Everything the run reads is checked before any file is made, in this order: the deck, every grid,
-  // the checkpoint to continue from, the results folder. Bad input leaves nothing behind.
+  // the checkpoint to continue from (kind, checksum, deck), the results folder. Bad input leaves nothing
+  // behind, and a restart of a finished run does nothing at all.
   const deck::Case c = deck::load_case(o.deck);
   const fs::path out = o.output.empty() ? default_output_dir(o.deck) : o.output;
   const bool restart = !o.restart.empty();
@@ -28,6 +60,18 @@ int run_command(const RunOptions& o) {
     check_grids(c);
     if (restart) check_restart_checkpoint(c, o.restart);
   });
+  if (restart) {
+    coupling::RestartCheck rc;
+    parallel::collectively([&] {
+      rc = c.type == deck::CaseType::flow ? coupling::check_flow_restart(*c.flow, o.restart)
+                                          : coupling::check_trajectory_restart(*c.trajectory, o.restart);
+    });
+    if (rc.finished) {
+      log::info("{}: the run is already finished: {}; nothing to do", o.restart.string(), rc.finished_note);
+      return static_cast<int>(ExitCode::success);
+    }
+  }
+  if (parallel::any(stop_requested() != 0)) return exit_code_for_signal(stop_requested());
   const FolderUse use = restart ? FolderUse::restart : (o.force ? FolderUse::replace : FolderUse::fresh);
   std::optional<ResultsFolder> folder;
   parallel::collectively([&] { folder.emplace(out, use, o.deck, c.input_files); });
@@ -49,14 +93,19 @@ int run_command(const RunOptions& o) {
   };
   if (parallel::is_root()) ctx.progress = [&](const coupling::ProgressInfo& p) { display.update(p); };
 
+  Ending end;
   try {
     switch (c.type) {
-      case deck::CaseType::flow:
-        coupling::run_flow(*c.flow, ctx);
+      case deck::CaseType::flow: {
+        const coupling::FlowResult r = coupling::run_flow(*c.flow, ctx);
+        end = {r.stop_reason, r.interrupted_by, r.already_finished, r.checkpoint};
         break;
-      case deck::CaseType::trajectory:
-        coupling::run_trajectory(*c.trajectory, ctx);
+      }
+      case deck::CaseType::trajectory: {
+        const coupling::TrajectoryResult r = coupling::run_trajectory(*c.trajectory, ctx);
+        end = {r.stop_note, r.interrupted_by, r.already_finished, r.checkpoint};
         break;
+      }
     }
   } catch (...) {
     display.finish();
@@ -66,7 +115,17 @@ int run_command(const RunOptions& o) {
   parallel::collectively([&] {
     if (parallel::is_root()) folder->open();
   });
-  log::info("results in {}", fs::absolute(out).lexically_normal().string());
+  const std::string results = fs::absolute(out).lexically_normal().string();
+  if (end.signal != 0) {
+    std::string again =
+        fmt::format("freeflight run {} --restart {}", shell_word(o.deck), shell_word(end.checkpoint));
+    if (!o.output.empty()) again += " --output " + shell_word(o.output);
+    if (parallel::size() > 1) again = fmt::format("mpirun -np {} ", parallel::size()) + again;
+    log::warn("{}; the checkpoint is {}. To continue the run:\n  {}", end.line, end.checkpoint.string(),
+              again);
+    return exit_code_for_signal(end.signal);
+  }
+  log::info("{}; results in {}", end.line, results);
   return static_cast<int>(ExitCode::success);
 }
 
