@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FREEFLIGHT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FREEFLIGHT_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 option(FREEFLIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FREEFLIGHT_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
 
 # MPI is always linked: a serial run is one rank. OpenMP threads work inside a rank.
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -27,6 +28,11 @@ if(FREEFLIGHT_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
   add_subdirectory(verification)
+endif()
+
+# The reader fuzz targets: libFuzzer binaries in the fuzz preset, their short replays as tests otherwise.
+if(FREEFLIGHT_FUZZ OR FREEFLIGHT_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 
 if(FREEFLIGHT_BUILD_BENCH)

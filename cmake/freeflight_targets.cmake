@@ -7,6 +7,12 @@ if(FREEFLIGHT_SANITIZE)
                                                       -fno-sanitize-recover=undefined)
   target_link_options(freeflight_options INTERFACE -fsanitize=address,undefined)
 endif()
+# The fuzz build: every layer instrumented for libFuzzer's coverage and checked by ASan and UBSan.
+if(FREEFLIGHT_FUZZ)
+  target_compile_options(freeflight_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(freeflight_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 # freeflight_layer(NAME DEPS ...): a static library from every .cpp in src/NAME (one CMake target per
 # layer, DESIGN.md "Layers"). Headers are included as "NAME/file.hpp" from src/.

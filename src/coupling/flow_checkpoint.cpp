@@ -6,6 +6,7 @@
 #include <exception>
 #include <optional>
 #include <span>
+#include <string>
 
 #include "core/error.hpp"
 #include "parallel/block_gather.hpp"
@@ -52,6 +53,9 @@ class Reader {
  public:
   explicit Reader(const std::filesystem::path& p) : m_f(std::fopen(p.c_str(), "rb")), m_path(p) {
     if (!m_f) throw InputError("cannot read checkpoint " + p.string());
+    if (std::fseek(m_f, 0, SEEK_END) != 0 || (m_size = std::ftell(m_f)) < 0 ||
+        std::fseek(m_f, 0, SEEK_SET) != 0)
+      throw InputError("cannot read checkpoint " + p.string());
   }
   ~Reader() {
     if (m_f) std::fclose(m_f);
@@ -68,22 +72,36 @@ class Reader {
     bytes(&v, sizeof(T));
     return v;
   }
-  std::vector<double> doubles() {
+  // Bytes from the read position to the end: a count read from the file is checked against it before
+  // anything is allocated for it, so a corrupt count is refused, never allocated.
+  std::uint64_t left() const {
+    const long at = std::ftell(m_f);
+    return at < 0 || at > m_size ? 0 : std::uint64_t(m_size - at);
+  }
+  // A count of items of `item_bytes` each that must all lie in the rest of the file.
+  std::uint64_t count(std::uint64_t item_bytes) {
     const auto n = value<std::uint64_t>();
-    if (n > (std::uint64_t(1) << 36)) throw InputError("checkpoint " + m_path.string() + " is corrupt");
+    if (n > left() / item_bytes)
+      throw InputError("checkpoint " + m_path.string() + " is corrupt: a count of " + std::to_string(n) +
+                       " items needs more bytes than the file has left");
+    return n;
+  }
+  std::vector<double> doubles() {
+    const auto n = count(sizeof(double));
     std::vector<double> v(n);
     bytes(v.data(), n * sizeof(double));
     return v;
   }
   void skip_doubles() {
-    const auto n = value<std::uint64_t>();
-    if (n > (std::uint64_t(1) << 36) || std::fseek(m_f, long(n * sizeof(double)), SEEK_CUR) != 0)
+    const auto n = count(sizeof(double));
+    if (std::fseek(m_f, long(n * sizeof(double)), SEEK_CUR) != 0)
       throw InputError("checkpoint " + m_path.string() + " is corrupt");
   }
 
  private:
   std::FILE* m_f;
   std::filesystem::path m_path;
+  long m_size = 0;
 };
 
 void write_header(Writer& w, const FlowRunState& run, std::size_t blocks) {
@@ -160,8 +178,7 @@ FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
   cp.run.state.time = r.value<double>();
   cp.run.state.have_previous = r.value<std::int32_t>() != 0;
   for (double& v : cp.run.first_l2) v = r.value<double>();
-  const auto nh = r.value<std::uint64_t>();
-  if (nh > (std::uint64_t(1) << 32)) throw InputError("checkpoint " + file.string() + " is corrupt");
+  const auto nh = r.count(sizeof(std::int64_t) + 6 * sizeof(double));  // step, time, 5 residuals
   for (std::uint64_t h = 0; h < nh; ++h) {
     ResidualRow row;
     row.step = r.value<std::int64_t>();
@@ -169,8 +186,7 @@ FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
     for (double& v : row.l2) v = r.value<double>();
     cp.run.history.push_back(row);
   }
-  const auto nb = r.value<std::uint64_t>();
-  if (nb > 100000) throw InputError("checkpoint " + file.string() + " is corrupt");
+  const auto nb = r.count(2 * sizeof(std::uint64_t));  // each block: two level sizes at least
   cp.q.resize(nb);
   cp.q_prev.resize(nb);
   for (std::uint64_t b = 0; b < nb; ++b) {

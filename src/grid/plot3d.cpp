@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <optional>
 
 #include "core/error.hpp"
@@ -232,7 +233,14 @@ std::optional<Plot3dGrid> parse_stream(const Bytes& b, ByteOrder order, bool mul
 
 // ---- ASCII ---------------------------------------------------------------------------------------
 
+// A Fortran list-directed repeat "n*value" lets a few bytes stand for many numbers; a grid file never
+// needs more than 8 numbers per byte of it (a grid has at most one vertex per byte whatever its encoding:
+// each step along i changes a coordinate, so it starts a new number or run of 2 characters at least;
+// with iblank and the dims that is under 8 numbers per vertex). More is refused before it is expanded.
+constexpr std::int64_t max_ascii_numbers_per_byte = 8;
+
 std::vector<double> ascii_numbers(const Bytes& b, const std::string& file) {
+  const std::int64_t max_numbers = max_ascii_numbers_per_byte * std::int64_t(b.size());
   std::vector<double> out;
   std::string tok;
   std::size_t i = 0;
@@ -243,17 +251,25 @@ std::vector<double> ascii_numbers(const Bytes& b, const std::string& file) {
     while (i < b.size() && !std::isspace(b[i]) && b[i] != ',') tok.push_back(char(b[i++]));
     std::replace(tok.begin(), tok.end(), 'D', 'E');  // Fortran double-precision exponent
     std::replace(tok.begin(), tok.end(), 'd', 'e');
-    long repeat = 1;
+    std::int64_t repeat = 1;
     std::string value = tok;
+    bool repeat_ok = true;
     if (const auto star = tok.find('*'); star != std::string::npos) {  // list-directed "n*value"
-      repeat = std::strtol(tok.substr(0, star).c_str(), nullptr, 10);
+      const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + star, repeat);
+      repeat_ok = ec == std::errc() && ptr == tok.data() + star && repeat >= 1;
+      if (ec == std::errc::result_out_of_range) repeat_ok = true, repeat = max_numbers + 1;  // refused below
       value = tok.substr(star + 1);
     }
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size() || repeat < 1)
+    if (value.empty() || end != value.c_str() + value.size() || !repeat_ok)
       throw InputError(fmt::format("Plot3D file {}: '{}' is not a number (number {} of the file)", file, tok,
                                    out.size() + 1));
+    if (repeat > max_numbers - std::int64_t(out.size()))
+      throw InputError(fmt::format(
+          "Plot3D file {}: the repeat count '{}' (number {} of the file) makes more numbers than a "
+          "grid file of {} bytes can hold ({} per byte)",
+          file, tok, out.size() + 1, b.size(), max_ascii_numbers_per_byte));
     out.insert(out.end(), static_cast<std::size_t>(repeat), v);
   }
   return out;
@@ -302,7 +318,9 @@ std::optional<Plot3dGrid> parse_ascii(const std::vector<double>& t, bool multi, 
       blk.iblank.resize(n);
       for (std::size_t m = 0; m < n; ++m) {
         const double v = t[p++];
-        if (v != std::floor(v))
+        // Negated comparisons, so that NaN is refused too; infinity fails the range.
+        if (!(v == std::floor(v) && v >= std::numeric_limits<int>::min() &&
+              v <= std::numeric_limits<int>::max()))
           throw InputError(fmt::format("Plot3D file {}: iblank value {} is not an integer", file, v));
         blk.iblank[m] = int(v);
       }
