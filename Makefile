@@ -6,7 +6,7 @@ RELEASE := build/release
 BIN := $(RELEASE)/bin/freeflight
 DEMO_DECK := examples/ramp/ramp.toml
 
-.PHONY: all deps build demo test test-asan verify bench format clean
+.PHONY: all deps build demo test test-asan fuzz verify bench format clean
 
 all: build
 
@@ -28,12 +28,21 @@ demo: build
 test: build
 	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS) -LE slow
 
-# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (CI runs this too).
+# The unit tests and the short reader-fuzz replays under AddressSanitizer + UndefinedBehaviorSanitizer
+# (CI runs this too).
 test-asan: deps
 	@cmake --preset asan-ubsan >/dev/null
 	@cmake --build --preset asan-ubsan -j $(JOBS)
 	@cd build/asan-ubsan && UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS) -L unit
+	  ctest --output-on-failure -j $(JOBS) -L 'unit|fuzz'
+
+# Every reader of user files fuzzed with libFuzzer under ASan + UBSan (clang), 10^6 inputs per target
+# (FUZZ_RUNS=... for more or fewer); a report per target, exit 1 on any finding (fuzz/README.md).
+fuzz:
+	@FREEFLIGHT_WITH_FUZZ=1 scripts/install-deps
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@scripts/run-fuzz build/fuzz
 
 # The long verification cases, with a report.
 # With FREEFLIGHT_WITH_PEERS=1 (install-deps then adds OpenFOAM) the report also holds the side-by-side
@@ -48,7 +57,7 @@ bench: build
 	@scripts/run-bench $(RELEASE)
 
 format:
-	@find src tests bench verification -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
+	@find src tests bench verification fuzz -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
 
 clean:
 	@rm -rf build

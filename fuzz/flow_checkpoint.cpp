@@ -18,6 +18,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)coupling::read_flow_checkpoint(file, [](std::size_t b) { return b % 2 == 0; });
   } catch (const InputError&) {
   }
-  dir.clear();
   return 0;
 }

@@ -16,6 +16,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)grid::read_plot3d_grid(file);
   } catch (const InputError&) {
   }
-  dir.clear();
   return 0;
 }

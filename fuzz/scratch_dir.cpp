@@ -52,6 +52,7 @@ ScratchDir::~ScratchDir() {
 
 std::filesystem::path ScratchDir::write(std::string_view name, std::span<const std::uint8_t> bytes) {
   const std::filesystem::path file = m_path / name;
+  if (std::find(m_written.begin(), m_written.end(), name) == m_written.end()) m_written.emplace_back(name);
   std::FILE* f = std::fopen(file.c_str(), "wb");
   if (!f) throw std::runtime_error("fuzz: cannot write " + file.string());
   const bool ok = bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
@@ -60,9 +61,9 @@ std::filesystem::path ScratchDir::write(std::string_view name, std::span<const s
 }
 
 void ScratchDir::clear() {
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(m_path, ec))
-    std::filesystem::remove_all(e.path(), ec);
+  // Only what was written: listing the folder each time would cost more than the reading it serves.
+  for (const std::string& name : m_written) ::unlink((m_path / name).c_str());
+  m_written.clear();
 }
 
 Bundle split_bundle(std::span<const std::uint8_t> input) {
@@ -98,7 +99,7 @@ Bundle split_bundle(std::span<const std::uint8_t> input) {
 }
 
 bool names_system_paths(std::span<const std::uint8_t> input) {
-  for (std::string_view s : {"dev", "proc", "sys", "\\u", "\\U"})
+  for (std::string_view s : {"..", "/dev", "/proc", "/sys", "\\"})
     if (contains(input, s)) return true;
   return false;
 }

@@ -23,12 +23,14 @@ class ScratchDir {
   const std::filesystem::path& path() const { return m_path; }
   // Writes `bytes` to the file `name` (a plain file name) in the folder; returns its path.
   std::filesystem::path write(std::string_view name, std::span<const std::uint8_t> bytes);
-  // Removes every file written for the current input (and anything a reader left beside them).
+  // Removes every file written for the current input. A target that writes one file of the same name
+  // for every input need not call it: each write replaces the last.
   void clear();
 
  private:
   ScratchDir();
   std::filesystem::path m_path;
+  std::vector<std::string> m_written;
 };
 
 // One fuzz input as several files (a deck with its includes, grids and tables): a main part, then parts
@@ -44,9 +46,10 @@ struct Bundle {
 };
 Bundle split_bundle(std::span<const std::uint8_t> input);
 
-// Whether `input` holds text that could make a reader open a path outside the scratch folder that never
-// ends or blocks (/dev, /proc, /sys) or spell one with TOML's \u escapes. Such inputs are skipped: the
-// fuzz targets must not read devices of the machine they run on.
+// Whether `input` could make a reader open a path outside the scratch folder ("..", which from a folder
+// under /dev/shm reaches /dev) or a device or kernel file that never ends or blocks (/dev, /proc, /sys),
+// or spell one with TOML escapes (any backslash). Such inputs are skipped: a fuzz target must not read
+// the devices of the machine it runs on. (Literal strings still give the deck code every character.)
 bool names_system_paths(std::span<const std::uint8_t> input);
 
 }  // namespace freeflight::fuzz

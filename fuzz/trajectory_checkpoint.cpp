@@ -14,6 +14,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)coupling::read_trajectory_checkpoint(file);
   } catch (const InputError&) {
   }
-  dir.clear();
   return 0;
 }

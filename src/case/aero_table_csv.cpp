@@ -175,6 +175,12 @@ bool read_coefficients(const std::filesystem::path& file, motion::AeroTable& t) 
         r.fail(
             fmt::format("{} {} after {} at mach {}: expected strictly increasing angles within a Mach group",
                         alpha_col, alpha, alphas_of_group.back(), mach));
+      // Adjacent doubles in degrees can round to one double in radians, the unit the table holds.
+      if (!(alpha * alpha_scale > alphas_of_group.back() * alpha_scale))
+        r.fail(
+            fmt::format("{} {} after {} at mach {}: the same angle in radians ({:.17g}); expected angles "
+                        "that differ after conversion",
+                        alpha_col, alpha, alphas_of_group.back(), mach, alpha * alpha_scale));
       if (damping && (d.Clp != group_damping.Clp || d.Cmq != group_damping.Cmq || d.Cnr != group_damping.Cnr))
         r.fail(
             fmt::format("Clp, Cmq, Cnr differ from the first row of mach {}: expected damping that depends "

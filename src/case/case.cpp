@@ -11,8 +11,11 @@
 namespace freeflight::deck {
 
 Case load_case(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw InputError(fmt::format("{}: no such case deck", file.string()));
-  if (std::filesystem::is_directory(file))
+  std::error_code ec;  // (a name too long for the file system threw std::filesystem::filesystem_error)
+  if (!std::filesystem::exists(file, ec))
+    throw InputError(ec ? fmt::format("{}: cannot read the case deck: {}", file.string(), ec.message())
+                        : fmt::format("{}: no such case deck", file.string()));
+  if (std::filesystem::is_directory(file, ec))
     throw InputError(fmt::format("{}: is a directory, expected a case deck (.toml)", file.string()));
   const std::unique_ptr<Deck> deck = Deck::load(file);
   const Table root = deck->root();

@@ -110,7 +110,9 @@ std::string read_file_or_throw(const std::filesystem::path& file, const std::str
 // Parses `file` and everything it includes, depth first; `chain` detects include cycles.
 toml::table load_with_includes(const std::filesystem::path& file, std::vector<std::filesystem::path>& chain,
                                const std::string& from) {
-  const auto canonical = std::filesystem::weakly_canonical(file);
+  std::error_code ec;  // (a name too long for the file system threw std::filesystem::filesystem_error)
+  const auto canonical = std::filesystem::weakly_canonical(file, ec);
+  if (ec) throw InputError(fmt::format("{}cannot read deck {}: {}", from, file.string(), ec.message()));
   if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
     throw InputError(fmt::format("{}include cycle: {} includes itself", from, file.string()));
   chain.push_back(canonical);
@@ -130,8 +132,9 @@ toml::table load_with_includes(const std::filesystem::path& file, std::vector<st
                                      location(n->source(), file), as_written(*n)));
       const std::filesystem::path target = file.parent_path() / s->get();
       const std::string here = location(n->source(), file) + ": include: ";
-      if (!std::filesystem::exists(target))
-        throw InputError(fmt::format("{}no such file {}", here, target.string()));
+      if (!std::filesystem::exists(target, ec))
+        throw InputError(ec ? fmt::format("{}cannot read {}: {}", here, target.string(), ec.message())
+                            : fmt::format("{}no such file {}", here, target.string()));
       merge_into(merged, load_with_includes(target, chain, here));
     }
     own.erase("include");

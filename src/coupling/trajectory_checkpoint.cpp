@@ -41,7 +41,12 @@ void write_trajectory_checkpoint(const std::filesystem::path& file, const Trajec
 TrajectoryCheckpoint read_trajectory_checkpoint(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot read the checkpoint", file.string()));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  try {  // (a directory opens, then throws std::ios_base::failure on the first read)
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure& e) {
+    throw InputError(fmt::format("{}: cannot read the checkpoint: {}", file.string(), e.what()));
+  }
   try {
     motion::BinaryReader r(bytes);
     if (r.get_string() != magic) throw std::runtime_error("not a trajectory checkpoint");

@@ -24,9 +24,23 @@ using Bytes = std::vector<unsigned char>;
 std::int64_t product(const std::array<int, 3>& d) { return std::int64_t(d[0]) * d[1] * d[2]; }
 
 Bytes read_bytes(const std::filesystem::path& file) {
+  // Only a regular file: a directory made the stream throw std::ios_base::failure, and a device or a
+  // pipe may never end.
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(fmt::format("Plot3D file {}: cannot be opened: {}", file.string(), ec.message()));
+  if (!ec && status.type() != std::filesystem::file_type::regular)
+    throw InputError(fmt::format(
+        "Plot3D file {}: is {}, expected a grid file", file.string(),
+        status.type() == std::filesystem::file_type::directory ? "a directory" : "not a regular file"));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(fmt::format("Plot3D file {}: cannot be opened", file.string()));
-  return Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  try {
+    return Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure& e) {
+    throw InputError(fmt::format("Plot3D file {}: cannot be read: {}", file.string(), e.what()));
+  }
 }
 
 bool looks_like_text(const Bytes& b) {

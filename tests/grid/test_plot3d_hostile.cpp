@@ -77,3 +77,11 @@ TEST(Plot3dHostile, AnIblankOutsideTheIntegersIsRefused) {
                 .iblank[5],
             2147483647);
 }
+
+// A directory opens as a stream, then threw std::ios_base::failure ("internal error") on the first read.
+TEST(Plot3dHostile, ADirectoryIsRefusedAsNotAGridFile) {
+  const fs::path dir = write_text("x.fmt", "").parent_path() / "a_directory.xyz";
+  fs::create_directories(dir);
+  const std::string e = read_error(dir);
+  EXPECT_NE(e.find(dir.string() + ": is a directory, expected a grid file"), std::string::npos) << e;
+}

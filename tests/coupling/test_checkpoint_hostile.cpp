@@ -1,6 +1,7 @@
-// Counts read from a corrupt checkpoint (a flipped bit, another file) are checked against the bytes the
-// file has left before anything is allocated for them: an InputError naming the file, never
-// std::bad_alloc (found by the flow_checkpoint fuzz target, fuzz/README.md).
+// Checkpoints made to break their readers (found by the checkpoint fuzz targets, fuzz/README.md): counts
+// read from a corrupt file (a flipped bit, another file) are checked against the bytes the file has left
+// before anything is allocated for them, and a directory given as a checkpoint is refused: each an
+// InputError naming the file, never std::bad_alloc or another exception.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "coupling/flow_checkpoint.hpp"
+#include "coupling/trajectory_checkpoint.hpp"
 
 using namespace freeflight;
 using namespace freeflight::coupling;
@@ -97,4 +99,12 @@ TEST(FlowCheckpointCounts, MoreBlocksOrHistoryRowsThanTheFileHoldsAreRefused) {
   const fs::path rows = small_checkpoint("many_rows.checkpoint");
   patch_count(rows, history_count_at, std::uint64_t(1) << 31);
   expect_corrupt(rows);
+}
+
+// A directory opens as a stream, then threw std::ios_base::failure ("internal error") on the first read.
+TEST(CheckpointHostile, ADirectoryIsRefusedByBothReaders) {
+  const fs::path dir = scratch("a_directory");
+  fs::create_directories(dir);
+  EXPECT_THROW((void)read_trajectory_checkpoint(dir), InputError);
+  EXPECT_THROW((void)read_flow_checkpoint(dir), InputError);
 }
