@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <span>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/output_file.hpp"
