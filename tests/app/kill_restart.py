@@ -74,12 +74,28 @@ def kill_and_restart(case, deck, ckpt_name, files, wall, kills):
         compare(case, os.path.join(WORK, f"{case}-ref"), os.path.join(WORK, out), files)
 
 
-def stop_by_signal(case, deck, files, wall, startup, sig, code):
+def progress_rows(path):
+    try:
+        with open(path, "rb") as f:
+            return f.read().count(b"\n") - 1  # the header line
+    except OSError:
+        return 0
+
+
+def stop_by_signal(case, deck, history, files, sig, code):
+    """Signals the run once its history shows steps done (not at a guessed time: a signal during MPI's
+    start-up, before the handlers exist, kills at once), while it still has many steps to go."""
     out = f"{case}-{sig.name}"
     shutil.rmtree(os.path.join(WORK, out), ignore_errors=True)
     p = subprocess.Popen([FF, "run", deck, "--output", out], cwd=WORK, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
-    time.sleep(rng.uniform(startup + 0.1 * (wall - startup), wall - 0.2 * (wall - startup)))
+    wanted = rng.randint(2, 20)
+    deadline = time.time() + 60
+    while p.poll() is None and progress_rows(os.path.join(WORK, out, history)) < wanted and time.time() < deadline:
+        time.sleep(0.002)
+    if p.poll() is not None:
+        failures.append(f"{case}: {sig.name}: the run ended before it was signalled (make its deck longer)")
+        return
     p.send_signal(sig)
     o, e = p.communicate(timeout=120)
     if p.returncode != code:
@@ -110,10 +126,19 @@ def main():
          ["residuals.csv", "flow_000030.q", "flow_000030.vtm", "line_000030.csv", "flow.checkpoint"]),
         ("trajectory", "kill_trajectory.toml", "checkpoint.bin", ["telemetry_store.csv", "checkpoint.bin"]),
     ]
+    # The signal tests need runs that are still going when their history shows the first steps: the
+    # same decks, longer.
+    longer = [
+        ("flow-long", "kill_flow.toml", {"steps = 30": "steps = 600", "every = 4": "every = 200"},
+         "residuals.csv", ["residuals.csv", "flow_000600.q", "flow_000600.vtm", "line_000600.csv",
+                           "flow.checkpoint"]),
+        ("trajectory-long", "kill_trajectory.toml", {'end_time = "1 s"': 'end_time = "4 s"'},
+         "telemetry_store.csv", ["telemetry_store.csv", "checkpoint.bin"]),
+    ]
     t_all = time.time()
     t0 = time.time()
     run(["--version"], WORK)
-    startup = time.time() - t0  # MPI's start-up: signals before the handlers are installed kill at once
+    startup = time.time() - t0
     for case, deck, ckpt, files in cases:
         t0 = time.time()
         rc, o, e = run(["run", deck, "--output", f"{case}-ref"], WORK)
@@ -123,8 +148,21 @@ def main():
             continue
         print(f"{case}: uninterrupted run {wall:.2f} s (start-up {startup:.2f} s)")
         kill_and_restart(case, deck, ckpt, files, wall, 3)
-        stop_by_signal(case, deck, files, wall, startup, signal.SIGINT, 130)
-        stop_by_signal(case, deck, files, wall, startup, signal.SIGTERM, 143)
+    for case, deck, edits, history, files in longer:
+        text = read(os.path.join(WORK, deck)).decode()
+        for a, b in edits.items():
+            if a not in text:
+                failures.append(f"{case}: {deck} has no line '{a}' to lengthen")
+            text = text.replace(a, b)
+        long_deck = f"{case}.toml"
+        with open(os.path.join(WORK, long_deck), "w") as f:
+            f.write(text)
+        rc, o, e = run(["run", long_deck, "--output", f"{case}-ref"], WORK)
+        if rc != 0:
+            failures.append(f"{case}: the uninterrupted run exited {rc}: {e}")
+            continue
+        stop_by_signal(case, long_deck, history, files, signal.SIGINT, 130)
+        stop_by_signal(case, long_deck, history, files, signal.SIGTERM, 143)
     print(f"total {time.time() - t_all:.1f} s")
     for f in failures:
         print("FAIL:", f)

@@ -1,7 +1,8 @@
 // Checkpoints made to break their readers (found by the checkpoint fuzz targets, fuzz/README.md): counts
-// read from a corrupt file (a flipped bit, another file) are checked against the bytes the file has left
-// before anything is allocated for them, and a directory given as a checkpoint is refused: each an
-// InputError naming the file, never std::bad_alloc or another exception.
+// read from a corrupt file are checked against the bytes the file has left before anything is allocated
+// for them, and a directory given as a checkpoint is refused: each an InputError naming the file, never
+// std::bad_alloc or another exception. The patched files get a valid checksum again, as a buggy writer's
+// file would have, so that these checks behind the checksum are what is tested.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <iterator>
 #include <string>
 
+#include "core/checksum.hpp"
 #include "core/error.hpp"
 #include "coupling/flow_checkpoint.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
@@ -37,11 +39,22 @@ void spit(const fs::path& f, const std::string& bytes) {
   std::ofstream(f, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(bytes.size()));
 }
 
-// One block of 4 doubles per level and no residual history: the header is magic (8), steps (8), time (8),
-// have_previous (4), first_l2 (5 x 8), history count (8), block count (8); then the first level's count.
-constexpr std::size_t history_count_at = 8 + 8 + 8 + 4 + 40;
-constexpr std::size_t block_count_at = history_count_at + 8;
-constexpr std::size_t first_level_count_at = block_count_at + 8;
+// One block of 4 doubles per level and no residual history: the payload ends in ... history count (0),
+// block count (1), the first level's count (4), its first value (1.0); found by that pattern, since the
+// deck entries before it have no fixed size.
+struct Offsets {
+  std::size_t history_count = 0, block_count = 0, first_level_count = 0;
+};
+Offsets offsets_of(const std::string& bytes) {
+  std::string pattern(32, '\0');
+  const std::uint64_t counts[3] = {0, 1, 4};
+  const double first = 1.0;
+  std::memcpy(pattern.data(), counts, 24);
+  std::memcpy(pattern.data() + 24, &first, 8);
+  const std::size_t at = bytes.find(pattern);
+  EXPECT_NE(at, std::string::npos) << "the checkpoint layout changed: update this test";
+  return {at, at + 8, at + 16};
+}
 
 fs::path small_checkpoint(const std::string& name) {
   FlowCheckpoint cp;
@@ -53,10 +66,19 @@ fs::path small_checkpoint(const std::string& name) {
   return f;
 }
 
-void patch_count(const fs::path& f, std::size_t at, std::uint64_t value) {
+enum class Count { history, blocks, first_level };
+
+// Sets a count and makes the checksum (the last 8 bytes, coupling/checkpoint_file.hpp) valid again.
+void patch_count(const fs::path& f, Count which, std::uint64_t value) {
   std::string b = slurp(f);
-  ASSERT_GE(b.size(), at + 8);
+  const Offsets o = offsets_of(b);
+  const std::size_t at = which == Count::history  ? o.history_count
+                         : which == Count::blocks ? o.block_count
+                                                  : o.first_level_count;
+  ASSERT_GE(b.size(), at + 16);
   std::memcpy(b.data() + at, &value, 8);  // checkpoints are little-endian, as is every supported host
+  const std::uint64_t sum = fnv1a64(std::string_view(b).substr(0, b.size() - 8));
+  std::memcpy(b.data() + b.size() - 8, &sum, 8);
   spit(f, b);
 }
 
@@ -66,7 +88,7 @@ void expect_corrupt(const fs::path& f) {
     ADD_FAILURE() << "a corrupt count was read";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("corrupt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a sound checkpoint"), std::string::npos) << e.what();
   }
 }
 
@@ -82,22 +104,22 @@ TEST(FlowCheckpointCounts, TheUnpatchedFileReads) {
 // 2^36 - 1 doubles (512 GiB): below the old fixed limit of 2^36, so it was allocated.
 TEST(FlowCheckpointCounts, AHugeLevelSizeIsRefusedNotAllocated) {
   const fs::path f = small_checkpoint("huge_level.checkpoint");
-  patch_count(f, first_level_count_at, (std::uint64_t(1) << 36) - 1);
+  patch_count(f, Count::first_level, (std::uint64_t(1) << 36) - 1);
   expect_corrupt(f);
 }
 
 TEST(FlowCheckpointCounts, AHugeLevelSizeOfASkippedBlockIsRefused) {
   const fs::path f = small_checkpoint("huge_skipped.checkpoint");
-  patch_count(f, first_level_count_at, ~std::uint64_t(0));
+  patch_count(f, Count::first_level, ~std::uint64_t(0));
   EXPECT_THROW((void)read_flow_checkpoint(f, [](std::size_t) { return false; }), InputError);
 }
 
 TEST(FlowCheckpointCounts, MoreBlocksOrHistoryRowsThanTheFileHoldsAreRefused) {
   const fs::path blocks = small_checkpoint("many_blocks.checkpoint");
-  patch_count(blocks, block_count_at, 99999);
+  patch_count(blocks, Count::blocks, 99999);
   expect_corrupt(blocks);
   const fs::path rows = small_checkpoint("many_rows.checkpoint");
-  patch_count(rows, history_count_at, std::uint64_t(1) << 31);
+  patch_count(rows, Count::history, std::uint64_t(1) << 31);
   expect_corrupt(rows);
 }
 
