@@ -359,6 +359,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       coupling::ProbeConfig pc;
       pc.name = p.file_name_part_or("name", fmt::format("probe{}", ++pn));
       p.expect(probe_names.insert(pc.name).second, "name", "a name no other probe has (it names its files)");
+      // <name>_<step>.csv must not be the wall table's file (coupling/flow_output.hpp).
+      p.expect(pc.name != "wall_surface", "name", "a name other than wall_surface (the wall table's files)");
       pc.start = p.vec3("start", Dimension::none);
       pc.end = p.vec3("end", Dimension::none);
       pc.count = int(p.integer_in_or("count", 1, 1000000, 101, "1 to 1000000 sample points"));
