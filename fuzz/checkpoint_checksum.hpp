@@ -22,4 +22,12 @@ inline std::string with_valid_checksum(std::span<const std::uint8_t> data) {
   return bytes;
 }
 
+// Calls read(bytes) with the input as it is, then with its checksum made valid.
+template <class Read>
+void as_is_and_with_valid_checksum(std::span<const std::uint8_t> data, Read&& read) {
+  read(data);
+  const std::string fixed = with_valid_checksum(data);
+  read(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(fixed.data()), fixed.size()));
+}
+
 }  // namespace freeflight::fuzz

@@ -56,27 +56,8 @@ bool has_unlisted_marker(const fs::path& dir) {
 }
 
 MarkerWriter::MarkerWriter(const fs::path& file, bool append)
-    : m_file(std::fopen(file.c_str(), append ? "a" : "w")), m_path(file) {
-  if (!m_file)
-    throw RunError(
-        fmt::format("{}: cannot write the results marker: {}", file.string(), std::strerror(errno)));
+    : m_file(file, append ? OpenMode::append : OpenMode::truncate) {
   if (!append) line(marker_signature, "");
-}
-
-MarkerWriter::~MarkerWriter() {
-  if (m_file) std::fclose(m_file);
-}
-
-MarkerWriter::MarkerWriter(MarkerWriter&& o) noexcept
-    : m_file(std::exchange(o.m_file, nullptr)), m_path(std::move(o.m_path)) {}
-
-MarkerWriter& MarkerWriter::operator=(MarkerWriter&& o) noexcept {
-  if (this != &o) {
-    if (m_file) std::fclose(m_file);
-    m_file = std::exchange(o.m_file, nullptr);
-    m_path = std::move(o.m_path);
-  }
-  return *this;
 }
 
 void MarkerWriter::comment(std::string_view text) { line("#", text); }
@@ -84,11 +65,9 @@ void MarkerWriter::file(const fs::path& relative) { line("file", relative.generi
 void MarkerWriter::folder(const fs::path& relative) { line("folder", relative.generic_string()); }
 
 void MarkerWriter::line(std::string_view kind, std::string_view text) {
-  const std::string l = text.empty() ? fmt::format("{}\n", kind) : fmt::format("{} {}\n", kind, text);
   // Flushed line by line: a run killed after this line still lists the file it was about to write.
-  if (std::fwrite(l.data(), 1, l.size(), m_file) != l.size() || std::fflush(m_file) != 0)
-    throw RunError(
-        fmt::format("{}: cannot write the results marker: {}", m_path.string(), std::strerror(errno)));
+  m_file.write(text.empty() ? fmt::format("{}\n", kind) : fmt::format("{} {}\n", kind, text));
+  m_file.flush();
 }
 
 }  // namespace freeflight::app

@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/output_file.hpp"
+
 namespace freeflight::app {
 
 inline constexpr const char* results_marker = "freeflight-run.txt";
@@ -46,13 +48,9 @@ bool stays_inside(const std::filesystem::path& relative);
 class MarkerWriter {
  public:
   MarkerWriter() = default;
-  // A fresh marker (signature first) or, with `append`, the end of an existing one.
+  // A fresh marker (signature first) or, with `append`, the end of an existing one. Every write is
+  // checked (core/output_file.hpp): a full disk stops the run before the file it would have listed.
   MarkerWriter(const std::filesystem::path& file, bool append);
-  ~MarkerWriter();
-  MarkerWriter(MarkerWriter&& o) noexcept;
-  MarkerWriter& operator=(MarkerWriter&& o) noexcept;
-  MarkerWriter(const MarkerWriter&) = delete;
-  MarkerWriter& operator=(const MarkerWriter&) = delete;
 
   void comment(std::string_view text);
   void file(const std::filesystem::path& relative);
@@ -60,8 +58,7 @@ class MarkerWriter {
 
  private:
   void line(std::string_view kind, std::string_view text);
-  std::FILE* m_file = nullptr;
-  std::filesystem::path m_path;
+  OutputFile m_file;
 };
 
 }  // namespace freeflight::app

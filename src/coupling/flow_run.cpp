@@ -499,7 +499,8 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       pi.time = st.time;
       pi.residual = drop;
       if (cfg.time.residual_orders > 0.0) pi.residual_target = std::pow(10.0, -cfg.time.residual_orders);
-      pi.note = fmt::format("L2 {:.3e}", total(g.l2)) + (auto_cfl ? fmt::format(", CFL {:.3g}", ctl.cfl) : "");
+      pi.note =
+          fmt::format("L2 {:.3e}", total(g.l2)) + (auto_cfl ? fmt::format(", CFL {:.3g}", ctl.cfl) : "");
       if (root) ctx.progress(pi);
 
       // Every rank holds the same norms, so every rank takes the same decision.

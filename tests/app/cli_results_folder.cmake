@@ -241,7 +241,7 @@ execute_process(COMMAND chattr +i ${WORK}/read-only RESULT_VARIABLE chattr_rc OU
 if(chattr_rc EQUAL 0)
   # An empty folder that takes no file.
   expect_run(3 ${FREEFLIGHT} run flow.toml --output read-only)
-  expect_contains("${last_err}" "read-only/freeflight-run.txt: cannot write the results marker: Operation not permitted")
+  expect_contains("${last_err}" "read-only/freeflight-run.txt: cannot open it for writing: Operation not permitted")
   execute_process(COMMAND chattr -i ${WORK}/read-only)
   # Results that --force may not remove: the folder, then one file.
   execute_process(COMMAND chattr +i ${WORK}/fly-results)
