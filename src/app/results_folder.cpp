@@ -162,7 +162,7 @@ void ResultsFolder::open() {
   if (ec)
     throw InputError(fmt::format("{}: cannot make the results folder: {}", m_dir.string(), ec.message()));
   const bool continued = m_use == FolderUse::restart && !m_earlier.files.empty();
-  if (m_use == FolderUse::replace) clear_earlier_run();
+  if (m_use == FolderUse::replace && !m_earlier.files.empty()) clear_earlier_run();  // else nothing to clear
   m_marker = MarkerWriter(m_dir / results_marker, continued);
   m_marker.comment(
       fmt::format("{} of {} at {}", continued ? "restart" : "run", resolved(m_deck).string(), utc_now()));
