@@ -576,6 +576,15 @@ std::string summarize(const FlowConfig& cfg) {
   s += fmt::format("numerics: {} flux, {} reconstruction, {}", name_of(cfg.numerics.scheme),
                    name_of(cfg.numerics.limiter), name_of(cfg.time.integrator));
   s += steady ? fmt::format(" (local time steps), CFL {}", c.cfl) : fmt::format(", dt {}", c.dt);
+  if (steady && cfg.time.cfl_control.enabled) {
+    const flow::CflSettings& a = cfg.time.cfl_control;
+    const bool scheduled = std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),
+                                       [](const flow::ScheduleEntry& e) { return bool(e.cfl); });
+    s += fmt::format(
+        " with automatic control (x{} while the residual falls, up to {}; x{} and the step "
+        "redone after a non-physical update; floor {})",
+        a.growth, scheduled ? std::string("the schedule's CFL") : fmt::format("{}", a.max), a.cut, a.min);
+  }
   s += fmt::format("; {} Newton x {} sweeps; {} steps", c.newton, c.inner, cfg.time.steps);
   if (cfg.time.residual_orders > 0.0)
     s += fmt::format(" or {} orders of residual drop", cfg.time.residual_orders);
