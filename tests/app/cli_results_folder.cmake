@@ -2,37 +2,8 @@
 # freeflight wrote, bad input writes nothing, file system errors get a plain message. Called by CTest with
 # FREEFLIGHT (the program), SOURCE (source tree), WORK (a scratch folder).
 
-function(expect_run expected_rc)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                  ERROR_VARIABLE err)
-  if(NOT rc EQUAL expected_rc)
-    message(FATAL_ERROR "`${ARGN}` exited ${rc}, expected ${expected_rc}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  if("${err}" MATCHES "internal error")
-    message(FATAL_ERROR "`${ARGN}` reported an internal error:\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-  set(last_err "${err}" PARENT_SCOPE)
-endfunction()
-
-function(expect_contains text pattern)
-  string(FIND "${text}" "${pattern}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "expected to find \"${pattern}\" in:\n${text}")
-  endif()
-endfunction()
-
-function(expect_exists path)
-  if(NOT EXISTS ${WORK}/${path})
-    message(FATAL_ERROR "${path} is gone: ${ARGN}")
-  endif()
-endfunction()
-
-function(expect_missing path)
-  if(EXISTS ${WORK}/${path})
-    message(FATAL_ERROR "${path} was written: ${ARGN}")
-  endif()
-endfunction()
+set(FAIL_ON_INTERNAL_ERROR ON)  # every failure here must get a plain message
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 
 # Every file in results folder `dir` must be listed in its marker (a writer that does not record its
 # files would leave them behind on --force, or delete them when freeflight did not write them).
