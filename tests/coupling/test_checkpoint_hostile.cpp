@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "coupling/flow_checkpoint.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
+#include "test_files.hpp"
 
 using namespace freeflight;
 using namespace freeflight::coupling;
@@ -24,15 +25,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using test::slurp;
+
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / "ff_test_checkpoint_counts";
   fs::create_directories(d);
   return d / name;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void spit(const fs::path& f, const std::string& bytes) {

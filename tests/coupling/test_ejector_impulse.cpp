@@ -12,6 +12,7 @@
 #include "coupling/trajectory_checkpoint.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "io/csv_table.hpp"
+#include "test_files.hpp"
 
 using namespace freeflight;
 using namespace freeflight::coupling;
@@ -19,12 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ff_test_ejector_impulse_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return test::scratch_dir("ff_test_ejector_impulse_", name); }
 
 constexpr double mass = 900.0;
 

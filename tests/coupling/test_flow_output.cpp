@@ -22,25 +22,18 @@
 #include "grid/metrics.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
+#include "test_files.hpp"
 
 namespace freeflight::coupling {
 namespace {
+
+using test::slurp;
 
 namespace fs = std::filesystem;
 
 constexpr double pi = 3.14159265358979323846;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ff_test_flow_output_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
+fs::path fresh_dir(const std::string& name) { return test::scratch_dir("ff_test_flow_output_", name); }
 
 // The Mach 2 ramp of examples/ramp (15 deg, supersonic inflow, wall below, extrapolation above and
 // behind), coarse, with the stream given by `mach` and the grid speed `grid_velocity`.

@@ -14,6 +14,7 @@
 #include "coupling/trajectory_run.hpp"
 #include "flow/gas.hpp"
 #include "flow/thread_count.hpp"
+#include "test_files.hpp"
 
 namespace freeflight::coupling {
 namespace {
@@ -34,12 +35,7 @@ class OneThread {
   int m_saved;
 };
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ff_test_flow_physics_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return test::scratch_dir("ff_test_flow_physics_", name); }
 
 // docs/case-reference.md, both pages: "beta: the stream turns towards +z".
 TEST(Sideslip, FlowAndTrajectoryTurnTheStreamTowardsPlusZ) {

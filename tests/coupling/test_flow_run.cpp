@@ -9,25 +9,16 @@
 #include "coupling/flow_output.hpp"
 #include "coupling/flow_run.hpp"
 #include "io/csv_table.hpp"
+#include "test_files.hpp"
 
 namespace freeflight::coupling {
 namespace {
 
+using test::slurp;
+
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ff_test_flow_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+fs::path fresh_dir(const std::string& name) { return test::scratch_dir("ff_test_flow_", name); }
 
 FlowConfig small_ramp(flow::Integrator integ, bool rotate) {
   FlowConfig cfg;

@@ -14,28 +14,17 @@
 #include "coupling/trajectory_checkpoint.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "io/csv_table.hpp"
+#include "test_files.hpp"
 
 namespace freeflight::coupling {
 namespace {
 
+using test::count_lines;
+using test::slurp;
+
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ff_test_safety_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-long count_lines(const fs::path& f) {
-  const std::string s = slurp(f);
-  return static_cast<long>(std::count(s.begin(), s.end(), '\n'));
-}
+fs::path fresh_dir(const std::string& name) { return test::scratch_dir("ff_test_safety_", name); }
 
 std::string message_of(const std::function<void()>& f) {
   try {

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "coupling/telemetry_writer.hpp"
 #include "io/csv_table.hpp"
+#include "test_files.hpp"
 
 using namespace freeflight;
 using namespace freeflight::coupling;
@@ -20,18 +21,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using test::slurp;
+
 fs::path scratch_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("ff_test_telemetry_writer_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 motion::TelemetrySample sample_at(double t) {

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
 #include "coupling/trajectory_run.hpp"
+#include "test_files.hpp"
 
 using namespace freeflight;
 using namespace freeflight::coupling;
@@ -16,22 +17,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ff_test_trajectory_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::count_lines;
+using test::slurp;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-long count_lines(const fs::path& f) {
-  const std::string s = slurp(f);
-  return static_cast<long>(std::count(s.begin(), s.end(), '\n'));
-}
+fs::path fresh_dir(const std::string& name) { return test::scratch_dir("ff_test_trajectory_", name); }
 
 TrajectoryBody plain_body() {
   TrajectoryBody b;
