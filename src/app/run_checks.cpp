@@ -3,9 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "coupling/flow_checkpoint.hpp"
 #include "coupling/flow_run.hpp"
-#include "coupling/trajectory_checkpoint.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "grid/metrics.hpp"
 
@@ -27,7 +25,7 @@ void check_grids(const deck::Case& c) {
   }
 }
 
-void check_restart_checkpoint(const deck::Case& c, const fs::path& file) {
+coupling::RestartCheck check_restart_checkpoint(const deck::Case& c, const fs::path& file) {
   const bool flow = c.type == deck::CaseType::flow;
   const std::string expected = flow ? fmt::format("the {}.checkpoint of a flow run", c.flow->output.stem)
                                     : "the checkpoint.bin of a trajectory run";
@@ -38,19 +36,8 @@ void check_restart_checkpoint(const deck::Case& c, const fs::path& file) {
     throw InputError(fmt::format("{}: is {}, expected a checkpoint file ({})", file.string(),
                                  fs::is_directory(st) ? "a folder" : "not a plain file", expected));
   try {
-    if (flow) {
-      // The header and the block count; each block's data is read (and its size checked) by the run.
-      const coupling::FlowCheckpoint cp =
-          coupling::read_flow_checkpoint(file, [](std::size_t) { return false; });
-      if (cp.q.size() != c.flow->blocks.size())
-        throw InputError(fmt::format("{}: holds {} block(s), the case has {}", file.string(), cp.q.size(),
-                                     c.flow->blocks.size()));
-    } else {
-      const coupling::TrajectoryCheckpoint cp = coupling::read_trajectory_checkpoint(file);
-      if (cp.bodies.size() != c.trajectory->bodies.size())
-        throw InputError(fmt::format("{}: holds {} body(ies), the case has {}", file.string(),
-                                     cp.bodies.size(), c.trajectory->bodies.size()));
-    }
+    return flow ? coupling::check_flow_restart(*c.flow, file)
+                : coupling::check_trajectory_restart(*c.trajectory, file);
   } catch (const InputError& e) {
     throw InputError(
         fmt::format("{} (this {} case continues from {})", e.what(), flow ? "flow" : "trajectory", expected));

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "case/case.hpp"
+#include "coupling/deck_fingerprint.hpp"
 
 namespace freeflight::app {
 
@@ -13,8 +14,9 @@ namespace freeflight::app {
 // case (it has no grid).
 void check_grids(const deck::Case& c);
 
-// The checkpoint `file` exists, is a file, is readable and is a checkpoint of this kind of case (flow or
-// trajectory), with as many blocks or bodies as the case.
-void check_restart_checkpoint(const deck::Case& c, const std::filesystem::path& file);
+// The checkpoint `file` exists and is a plain file; then the run's own check of it (coupling's
+// check_flow_restart / check_trajectory_restart: kind, checksum, counters, blocks or bodies, the deck it
+// came from), whose refusal also says what this case continues from. Collective.
+coupling::RestartCheck check_restart_checkpoint(const deck::Case& c, const std::filesystem::path& file);
 
 }  // namespace freeflight::app

@@ -56,16 +56,11 @@ int run_command(const RunOptions& o) {
   const fs::path out = o.output.empty() ? default_output_dir(o.deck) : o.output;
   const bool restart = !o.restart.empty();
   parallel::collectively([&] {
-    if (!parallel::is_root()) return;
-    check_grids(c);
-    if (restart) check_restart_checkpoint(c, o.restart);
+    if (parallel::is_root()) check_grids(c);
   });
   if (restart) {
     coupling::RestartCheck rc;
-    parallel::collectively([&] {
-      rc = c.type == deck::CaseType::flow ? coupling::check_flow_restart(*c.flow, o.restart)
-                                          : coupling::check_trajectory_restart(*c.trajectory, o.restart);
-    });
+    parallel::collectively([&] { rc = check_restart_checkpoint(c, o.restart); });
     if (rc.finished) {
       log::info("{}: the run is already finished: {}; nothing to do", o.restart.string(), rc.finished_note);
       return static_cast<int>(ExitCode::success);
