@@ -5,11 +5,13 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/constants.hpp"
 #include "core/enum_names.hpp"
+#include "core/index_box.hpp"
 #include "core/vec3.hpp"
 #include "coupling/deck_fingerprint.hpp"
 #include "coupling/run_context.hpp"
@@ -31,11 +33,12 @@ struct FlowFreestream {
   double gamma = constants::gamma_air;  // the run's one gamma: fluxes, conditions, Jacobians, output
 };
 
-enum class BlockSource { box, ramp, wavy_box, plot3d };
-inline constexpr EnumName<BlockSource> block_source_names[] = {{BlockSource::ramp, "ramp"},
-                                                               {BlockSource::box, "box"},
-                                                               {BlockSource::wavy_box, "wavy_box"},
-                                                               {BlockSource::plot3d, "plot3d"}};
+enum class BlockSource { box, ramp, wavy_box, plot3d, cgns, cylinder_ogrid, sphere };
+inline constexpr EnumName<BlockSource> block_source_names[] = {
+    {BlockSource::ramp, "ramp"},         {BlockSource::box, "box"},
+    {BlockSource::wavy_box, "wavy_box"}, {BlockSource::plot3d, "plot3d"},
+    {BlockSource::cgns, "cgns"},         {BlockSource::cylinder_ogrid, "cylinder_ogrid"},
+    {BlockSource::sphere, "sphere"}};
 constexpr std::span<const EnumName<BlockSource>> enum_names(BlockSource) { return block_source_names; }
 
 struct FlowBlockConfig {
@@ -45,6 +48,10 @@ struct FlowBlockConfig {
   grid::WavyBoxParams wavy;
   std::filesystem::path plot3d_file;
   int plot3d_block = 1;  // 1-based block of the file
+  std::filesystem::path cgns_file;
+  int cgns_zone = 1;                   // 1-based structured zone of the file's first base
+  grid::CylinderOGridParams cylinder;  // one block of the O-grid: cylinder.block (0-based) of cylinder.blocks
+  grid::SphereParams sphere;
   std::vector<flow::BoundaryRegion> boundaries;
   flow::GridMotion motion;
 };
@@ -76,11 +83,41 @@ struct FlowOutputConfig {
   std::vector<ProbeConfig> probes;
 };
 
+// A block-to-block interface given in the deck (DESIGN.md "The time step in phases"): a patch of one
+// block's face joined to a patch of another's (or the same block's). The relative index orientation comes
+// from the coincident vertices unless `transform` (CGNS-style, e.g. [-2, 1, 3]) is given, in which case the
+// vertices must match under it.
+struct InterfaceConfig {
+  int block_a = 0;  // 0-based blocks of the deck
+  flow::Side side_a = flow::Side::imin;
+  IndexBox cells_a;  // as flow::BoundaryRegion::cells
+  int block_b = 0;
+  flow::Side side_b = flow::Side::imin;
+  IndexBox cells_b;
+  std::optional<std::array<int, 3>> transform;  // CGNS "Transform" of a's indices to b's
+  std::string origin;                           // "deck.toml:42" for messages
+};
+
+// How the blocks talk to each other and are shared out.
+struct FlowConnectivityConfig {
+  std::vector<InterfaceConfig> interfaces;
+  // Faces (or parts) that no boundary condition or deck interface covers are joined wherever their
+  // vertices coincide with another block face's (grid/interface_detection.hpp).
+  bool automatic = true;
+  double tolerance = 1e-6;  // coincidence, relative to the smallest edge at the vertex
+  // Blocks with more cells are split along index planes into pieces of at most this many cells when the
+  // case is loaded (grid/block_split.hpp); 0: never. The pieces depend on the grid and this number only,
+  // never on the rank count, so any rank count runs the same pieces and agrees bit for bit.
+  std::int64_t max_piece_cells = 0;
+};
+
 struct FlowConfig {
   std::string title;
   FlowFreestream freestream;
   std::vector<FlowBlockConfig> blocks;
-  flow::Numerics numerics;  // numerics.flux.gamma is not read: run_flow takes freestream.gamma
+  FlowConnectivityConfig connectivity;
+  flow::Numerics numerics;  // numerics.smoother: the Gauss-Seidel ordering (flow/smoother.hpp)  //
+                            // numerics.flux.gamma is not read: run_flow takes freestream.gamma
   FlowTimeConfig time;
   FlowOutputConfig output;
 };

@@ -67,6 +67,7 @@ bool ghost_jacobian(BcKind kind, const OutwardFace& face, Block5& dqg_dqi) {
     case BcKind::farfield:
     case BcKind::supersonic_inflow:
     case BcKind::periodic:
+    case BcKind::polar_axis:  // the collapsed face has no area: its Jacobians vanish
       return false;
   }
   return false;
@@ -125,6 +126,11 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
           break;
         case BcKind::extrapolation:
           v = get5(w, c[0], c[1], c[2]);
+          break;
+        case BcKind::polar_axis:
+          // No flux crosses a face of zero area; the ghosts only feed the reconstruction of the next
+          // face, and the mirror image makes it first order there (zero slope in the axis cell).
+          v = get5(w, src[0], src[1], src[2]);
           break;
         case BcKind::periodic: {
           std::array<int, 3> p = gh;

@@ -13,6 +13,7 @@
 #include "core/ghosted_array.hpp"
 #include "core/index_box.hpp"
 #include "core/vec3.hpp"
+#include "grid/block_face.hpp"
 
 namespace freeflight::flow {
 
@@ -23,6 +24,7 @@ enum class BcKind {
   extrapolation,      // zeroth-order extrapolation of the boundary cell (supersonic outflow)
   symmetry,           // mirror plane (for the Euler equations the same ghost states as a tangent wall)
   periodic,           // ghost layers copied from the opposite face of the same block
+  polar_axis,         // a face collapsed to a line (the axis of a body of revolution, a sphere's pole)
 };
 std::string_view to_string(BcKind k);
 inline constexpr EnumName<BcKind> bc_kind_names[] = {{BcKind::tangent_wall, "tangent_wall"},
@@ -30,18 +32,15 @@ inline constexpr EnumName<BcKind> bc_kind_names[] = {{BcKind::tangent_wall, "tan
                                                      {BcKind::supersonic_inflow, "supersonic_inflow"},
                                                      {BcKind::extrapolation, "extrapolation"},
                                                      {BcKind::symmetry, "symmetry"},
-                                                     {BcKind::periodic, "periodic"}};
+                                                     {BcKind::periodic, "periodic"},
+                                                     {BcKind::polar_axis, "polar_axis"}};
 constexpr std::span<const EnumName<BcKind>> enum_names(BcKind) { return bc_kind_names; }
 
-// A block face: direction d = 0, 1, 2 (i, j, k), low (index 0) or high (index n_d) side.
-enum class Side { imin, imax, jmin, jmax, kmin, kmax };
-constexpr int side_dir(Side s) { return static_cast<int>(s) / 2; }
-constexpr bool side_is_high(Side s) { return static_cast<int>(s) % 2 == 1; }
+// Faces are named by grid::Side (grid/block_face.hpp), shared with block-to-block interfaces.
+using grid::Side;
+using grid::side_dir;
+using grid::side_is_high;
 std::string_view to_string(Side s);
-inline constexpr EnumName<Side> side_names[] = {{Side::imin, "imin"}, {Side::imax, "imax"},
-                                                {Side::jmin, "jmin"}, {Side::jmax, "jmax"},
-                                                {Side::kmin, "kmin"}, {Side::kmax, "kmax"}};
-constexpr std::span<const EnumName<Side>> enum_names(Side) { return side_names; }
 
 struct BoundaryRegion {
   BcKind kind = BcKind::farfield;

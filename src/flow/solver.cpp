@@ -249,57 +249,6 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
       }
 }
 
-namespace {
-
-// One Gauss-Seidel update of cell (i, j, k) from the latest neighbour values; returns |change|^2.
-inline double relax_cell(FlowBlock& fb, int i, int j, int k) {
-  Vec5 r = get5(fb.rhs, i, j, k);
-  for (int d = 0; d < 3; ++d) {
-    const auto e = unit(d);
-    const ArrayLayout& fl = fb.face_flux[d].layout();
-    // Ghost dQ are zero: boundary neighbours drop out without a branch (their dependence on this cell
-    // is on the diagonal, ghost_diagonal_terms).
-    r = r + mul(fb.jac_plus[d][fl.offset(i, j, k)], get5(fb.dq, i - e[0], j - e[1], k - e[2]));
-    r = r - mul(fb.jac_minus[d][fl.offset(i + e[0], j + e[1], k + e[2])],
-                get5(fb.dq, i + e[0], j + e[1], k + e[2]));
-  }
-  const Vec5 x = mul(fb.diag[fb.q.layout().offset(i, j, k)], r);
-  double ch = 0.0;
-  for (int c = 0; c < 5; ++c) {
-    const double dlt = x[c] - fb.dq(i, j, k, c);
-    ch += dlt * dlt;
-    fb.dq(i, j, k, c) = x[c];
-  }
-  return ch;
-}
-
-}  // namespace
-
-SweepResult sgs_solve(FlowBlock& fb, int max_sweeps, double tolerance) {
-  const auto n = fb.cells();
-  for (int c = 0; c < 5; ++c) {
-    double* p = fb.dq.view().component(c);
-    for (std::int64_t m = 0; m < fb.dq.layout().stride_comp(); ++m) p[m] = 0.0;
-  }
-  SweepResult out;
-  for (int s = 0; s < max_sweeps; ++s) {
-    double change = 0.0;
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i)
-          if (active(fb, i, j, k)) change += relax_cell(fb, i, j, k);
-    for (int k = n[2] - 1; k >= 0; --k)
-      for (int j = n[1] - 1; j >= 0; --j)
-        for (int i = n[0] - 1; i >= 0; --i)
-          if (active(fb, i, j, k)) change += relax_cell(fb, i, j, k);
-    out.sweeps = s + 1;
-    out.last_change = std::sqrt(change);
-    if (s == 0) out.first_change = out.last_change;
-    if (tolerance > 0.0 && s > 0 && out.last_change <= tolerance * out.first_change) break;
-  }
-  return out;
-}
-
 BadCell apply_update(FlowBlock& fb, double gamma) {
   const auto n = fb.cells();
   BadCell bad;

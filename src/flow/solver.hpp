@@ -19,6 +19,7 @@
 #include "core/enum_names.hpp"
 #include "flow/flow_block.hpp"
 #include "flow/schemes.hpp"
+#include "flow/smoother.hpp"
 
 namespace freeflight::flow {
 
@@ -26,6 +27,7 @@ struct Numerics {
   Scheme scheme = Scheme::roe;
   Limiter limiter = Limiter::van_albada;
   FluxParams flux;  // gamma, entropy fix
+  Smoother smoother = Smoother::lexicographic;
 };
 
 enum class Integrator { steady, backward_euler, bdf2 };
@@ -56,15 +58,6 @@ void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady);
 // linearised dependence of symmetry and extrapolation ghosts on their interior cell (boundary.hpp
 // ghost_jacobian) folded in.
 void assemble_implicit(FlowBlock& fb, double gamma, double c0);
-
-struct SweepResult {
-  int sweeps = 0;
-  double first_change = 0.0;  // L2 of dQ after the first symmetric sweep
-  double last_change = 0.0;   // L2 of the change made by the last sweep
-};
-// Symmetric Gauss-Seidel: up to `max_sweeps` forward + backward sweeps from dQ = 0, stopping when a sweep
-// changes dQ by less than `tolerance` times the first sweep's dQ (tolerance <= 0: always max_sweeps).
-SweepResult sgs_solve(FlowBlock& fb, int max_sweeps, double tolerance);
 
 // Q += dQ on interior active cells. Returns the first bad cell (non-finite, rho <= 0 or p <= 0) in
 // lexicographic order, or found = false.

@@ -76,4 +76,37 @@ struct WavyBoxParams {
 };
 StructuredBlock make_wavy_box(const WavyBoxParams& params);
 
+// An O-grid around a circular cylinder of axis z (DESIGN.md "Files users touch"), cut into `blocks` equal
+// blocks around (1: one block whose imin and imax faces meet at a seam). Block b covers the angles
+// theta from -2 pi b / blocks down to -2 pi (b + 1) / blocks (i runs clockwise seen from +z, so that
+// i x j = +z), j runs radially out from the wall (jmin, r = radius) to the far field (jmax,
+// r = outer_radius) with a geometric stretching from `wall_spacing` (fraction of the radial extent;
+// 0: uniform), k across the span 0 <= z <= span. Block b's imax face meets block b+1's imin face
+// (the last block's meets the first's).
+struct CylinderOGridParams {
+  double radius = 0.5;
+  double outer_radius = 10.0;
+  double span = 0.1;
+  std::array<int, 3> cells{64, 32, 1};  // of the whole O-grid: around, radial, span
+  int blocks = 4;                       // blocks around; cells[0] must be a multiple
+  int block = 0;                        // which block make_cylinder_block builds (0-based)
+  double wall_spacing = 0.0;
+  std::string name = "cylinder";
+  int index = 0;
+};
+StructuredBlock make_cylinder_block(const CylinderOGridParams& params);
+
+// One block around a sphere of radius `radius` at the origin out to `outer_radius`: i radially out (imin
+// the wall, imax the far field), j the polar angle from 0 at jmin to pi at jmax (both faces collapse to
+// the z axis: polar axes), k the azimuth from 0 at kmin to 2 pi at kmax (a seam). Right-handed.
+struct SphereParams {
+  double radius = 0.5;
+  double outer_radius = 5.0;
+  std::array<int, 3> cells{8, 16, 32};  // radial, polar, azimuthal
+  double wall_spacing = 0.0;            // as in CylinderOGridParams
+  std::string name = "sphere";
+  int index = 0;
+};
+StructuredBlock make_sphere(const SphereParams& params);
+
 }  // namespace freeflight::grid
