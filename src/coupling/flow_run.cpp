@@ -14,6 +14,8 @@
 #include "core/stop_request.hpp"
 #include "coupling/flow_block_set.hpp"
 #include "coupling/flow_checkpoint.hpp"
+#include "coupling/flow_connectivity.hpp"
+#include "coupling/flow_grids.hpp"
 #include "coupling/flow_output.hpp"
 #include "coupling/restart_deck.hpp"
 #include "flow/gas.hpp"
@@ -78,69 +80,87 @@ void write_checkpoint(const std::filesystem::path& file, const FlowBlockSet& set
 }  // namespace
 
 grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b) {
-  grid::StructuredBlock g;
-  switch (bc.source) {
-    case BlockSource::box:
-      g = grid::make_box(bc.box);
-      break;
-    case BlockSource::ramp:
-      g = grid::make_ramp(bc.ramp);
-      break;
-    case BlockSource::wavy_box:
-      g = grid::make_wavy_box(bc.wavy);
-      break;
-    case BlockSource::plot3d: {
-      std::vector<grid::StructuredBlock> all = grid::read_plot3d_grid(bc.plot3d_file, int(b));
-      if (bc.plot3d_block < 1 || bc.plot3d_block > int(all.size()))
-        throw InputError(fmt::format("{}: has {} block(s), block {} was asked for", bc.plot3d_file.string(),
-                                     all.size(), bc.plot3d_block));
-      g = std::move(all[std::size_t(bc.plot3d_block - 1)]);
-      break;
-    }
-  }
+  FlowConfig one;
+  one.blocks = {bc};
+  grid::StructuredBlock g = std::move(make_grids(one)[0]);
   g.set_index(int(b));
   return g;
 }
 
 namespace {
 
-// Everything of a block but its grid: geometry checked, boundaries, motion, uniform free stream.
-void set_up_block(flow::FlowBlock& fb, const FlowBlockConfig& bc, const Vec5& w_inf, double gamma) {
-  grid::validate_geometry(fb.grid, grid::compute_metrics(fb.grid));
-  fb.boundaries = bc.boundaries;
-  fb.motion = bc.motion;
-  flow::initialise_block(fb, w_inf, gamma);
+// The deck's boundary regions of block `bc` that fall on piece p, in the piece's indices; periodic
+// regions are interfaces by now (flow_connectivity.cpp).
+std::vector<flow::BoundaryRegion> piece_boundaries(const FlowBlockConfig& bc, const grid::BlockPiece& p,
+                                                   const std::array<int, 3>& parent_cells) {
+  std::vector<flow::BoundaryRegion> out;
+  for (const flow::BoundaryRegion& r : bc.boundaries) {
+    if (r.kind == flow::BcKind::periodic) continue;
+    if (const std::optional<IndexBox> c = grid::clip_to_piece(r.side, r.cells, p, parent_cells))
+      out.push_back({r.kind, r.side, *c});
+  }
+  return out;
 }
 
-// Every rank makes every grid (cheap next to a block's flow arrays) to learn the sizes and names, takes
-// its share (parallel/block_distribution.hpp) and sets up only those blocks.
-// `hashes` gets every grid's hash (coupling/restart_deck.hpp).
+// Every rank makes every grid (cheap next to a block's flow arrays) to learn the sizes and names and to
+// join the blocks; the pieces depend on the grids and max_piece_cells only. A rank sets up only the
+// pieces it owns (parallel/block_distribution.hpp), then fills their ghost vertices from their neighbours
+// so that ghost cells have their true geometry. `hashes` gets every deck block's grid hash
+// (coupling/restart_deck.hpp).
 FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint64_t>& hashes) {
   FlowBlockSet set;
   std::vector<grid::StructuredBlock> grids;
+  std::vector<grid::BlockInterface> joins;
   parallel::collectively([&] {
-    for (std::size_t b = 0; b < cfg.blocks.size(); ++b) grids.push_back(make_grid(cfg.blocks[b], b));
+    grids = make_grids(cfg);
+    for (const grid::StructuredBlock& g : grids) grid::validate_geometry(g, grid::compute_metrics(g));
+    joins = connect_blocks(cfg, grids, file_interfaces(cfg));
   });
   for (const grid::StructuredBlock& g : grids) hashes.push_back(grid_hash(g));
+  std::vector<std::array<int, 3>> parent_cells;
+  for (const grid::StructuredBlock& g : grids) parent_cells.push_back(g.cells());
+  set.pieces = grid::split_blocks(parent_cells, cfg.connectivity.max_piece_cells);
+  set.interfaces = grid::piece_interfaces(set.pieces, parent_cells, joins);
+  std::vector<int> pieces_of(grids.size(), 0), number(set.pieces.size(), 0);
+  for (std::size_t p = 0; p < set.pieces.size(); ++p) number[p] = ++pieces_of[std::size_t(set.pieces[p].parent)];
   std::vector<std::int64_t> counts;
-  for (const grid::StructuredBlock& g : grids) {
-    counts.push_back(g.cell_count());
-    set.names.push_back(g.name());
+  for (std::size_t p = 0; p < set.pieces.size(); ++p) {
+    const grid::BlockPiece& pc = set.pieces[p];
+    const grid::StructuredBlock& g = grids[std::size_t(pc.parent)];
+    counts.push_back(pc.cells.count());
+    set.names.push_back(pieces_of[std::size_t(pc.parent)] == 1 ? g.name()
+                                                               : fmt::format("{}/{}", g.name(), number[p]));
     set.labels.push_back(grid::describe(g));
-    set.cells.push_back(g.cells());
+    set.cells.push_back({pc.cells.size(0), pc.cells.size(1), pc.cells.size(2)});
   }
   set.distribution = parallel::distribute_blocks(counts, parallel::size(), parallel::rank());
   const Vec5 w_inf = freestream_state(cfg.freestream);
+  flow::BlockHalos vertex_halos;
   parallel::collectively([&] {
-    for (std::size_t b : set.distribution.local) {
+    set.halos = flow::BlockHalos(
+        flow::build_halo_plan(flow::HaloKind::cells, set.cells, set.interfaces, set.distribution));
+    vertex_halos = flow::BlockHalos(
+        flow::build_halo_plan(flow::HaloKind::vertices, set.cells, set.interfaces, set.distribution));
+    for (std::size_t p : set.distribution.local) {
+      const grid::BlockPiece& pc = set.pieces[p];
+      const std::size_t b = std::size_t(pc.parent);
       flow::FlowBlock fb;
-      fb.grid = std::move(grids[b]);
-      set_up_block(fb, cfg.blocks[b], w_inf, cfg.freestream.gamma);
+      fb.grid = grid::extract_cells(grids[b], pc.cells, set.names[p], int(p));
+      fb.grid.set_source(grids[b].source());
+      fb.boundaries = piece_boundaries(cfg.blocks[b], pc, parent_cells[b]);
+      fb.motion = cfg.blocks[b].motion;
       set.local.push_back(std::move(fb));
     }
   });
+  grids.clear();
+  parallel::collectively([&] {
+    for (flow::FlowBlock& fb : set.local) flow::initialise_block(fb, w_inf, cfg.freestream.gamma);
+  });
+  flow::connect_ghost_vertices(set.local, vertex_halos);  // collective: ghost vertices cross ranks
   return set;
 }
+
+}  // namespace
 
 // What every rank learns after a step: the global L2 norms and the first failure, if any.
 struct GlobalStep {
@@ -216,14 +236,9 @@ Vec5 freestream_state(const FlowFreestream& fs) {
   return flow::freestream_primitive(fs.mach, fs.alpha, fs.beta, fs.gamma);
 }
 
-std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg) {
-  std::vector<flow::FlowBlock> blocks(cfg.blocks.size());
-  const Vec5 w_inf = freestream_state(cfg.freestream);
-  for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
-    blocks[b].grid = make_grid(cfg.blocks[b], b);
-    set_up_block(blocks[b], cfg.blocks[b], w_inf, cfg.freestream.gamma);
-  }
-  return blocks;
+FlowBlockSet build_flow_blocks(const FlowConfig& cfg) {
+  std::vector<std::uint64_t> hashes;
+  return distribute_flow_blocks(cfg, hashes);
 }
 
 namespace {
@@ -240,13 +255,6 @@ std::string finished_reason(const FlowConfig& cfg, const FlowRunState& run) {
                          run.state.steps_done);
   }
   return {};
-}
-
-// Builds every grid (as every rank does) to learn their hashes for the deck entries.
-std::vector<std::uint64_t> grid_hashes(const FlowConfig& cfg) {
-  std::vector<std::uint64_t> h;
-  for (std::size_t b = 0; b < cfg.blocks.size(); ++b) h.push_back(grid_hash(make_grid(cfg.blocks[b], b)));
-  return h;
 }
 
 // The last sound checkpoint, named when a later write fails (a bad write never replaces it).
@@ -267,11 +275,20 @@ RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::pa
   RestartCheck rc;
   parallel::collectively([&] {
     const FlowCheckpoint cp = read_flow_checkpoint(checkpoint, [](std::size_t) { return false; });
-    if (cp.q.size() != cfg.blocks.size())
-      throw InputError(fmt::format("{}: holds {} block(s), the case has {}", checkpoint.string(), cp.q.size(),
-                                   cfg.blocks.size()));
-    rc.allowed_changes = check_restart_deck(checkpoint.string(), cp.meta.deck,
-                                            flow_deck_entries(cfg, grid_hashes(cfg)), cp.meta.step);
+    const std::vector<grid::StructuredBlock> grids = make_grids(cfg);
+    std::vector<std::uint64_t> hashes;
+    std::vector<std::array<int, 3>> cells;
+    for (const grid::StructuredBlock& g : grids) {
+      hashes.push_back(grid_hash(g));
+      cells.push_back(g.cells());
+    }
+    // The deck entries first: a changed max_piece_cells is named as such, not as a count of pieces.
+    rc.allowed_changes =
+        check_restart_deck(checkpoint.string(), cp.meta.deck, flow_deck_entries(cfg, hashes), cp.meta.step);
+    const std::size_t pieces = grid::split_blocks(cells, cfg.connectivity.max_piece_cells).size();
+    if (cp.q.size() != pieces)
+      throw InputError(fmt::format("{}: holds {} block piece(s), the case has {}", checkpoint.string(),
+                                   cp.q.size(), pieces));
     rc.step = cp.meta.step;
     rc.finished_note = finished_reason(cfg, cp.run);
     rc.finished = !rc.finished_note.empty();
@@ -293,15 +310,27 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   FlowBlockSet set = distribute_flow_blocks(cfg, hashes);
   const parallel::BlockDistribution& dist = set.distribution;
   std::vector<flow::FlowBlock>& blocks = set.local;  // this rank's
-  if (dist.ranks > 1) {
-    const std::vector<std::int64_t> load = parallel::cells_per_rank(dist, [&] {
-      std::vector<std::int64_t> c;
-      for (const std::array<int, 3>& n : set.cells) c.push_back(std::int64_t(n[0]) * n[1] * n[2]);
-      return c;
-    }());
+  {
+    // The balance of cells over the ranks (the slowest rank sets the pace): the imbalance is the largest
+    // rank's cells over the mean.
+    std::vector<std::int64_t> counts;
+    for (const std::array<int, 3>& n : set.cells) counts.push_back(std::int64_t(n[0]) * n[1] * n[2]);
+    const std::vector<std::int64_t> load = parallel::cells_per_rank(dist, counts);
+    std::int64_t total = 0, largest = 0;
+    for (const std::int64_t c : load) {
+      total += c;
+      largest = std::max(largest, c);
+    }
     std::string s;
     for (std::size_t r = 0; r < load.size(); ++r) s += fmt::format("{}{}", r ? ", " : "", load[r]);
-    log::info("{} block(s) on {} ranks, cells per rank: {}", dist.blocks(), dist.ranks, s);
+    res.imbalance = total > 0 ? double(largest) * double(dist.ranks) / double(total) : 1.0;
+    if (dist.ranks > 1 || set.pieces.size() > cfg.blocks.size())
+      log::info("{} block(s) in {} piece(s), {} interface patch(es), on {} rank(s); cells per rank: {} "
+                "(imbalance {:.3f}: the largest over the mean)",
+                cfg.blocks.size(), dist.blocks(), set.interfaces.size(), dist.ranks, s, res.imbalance);
+    if (dist.ranks > int(dist.blocks()))
+      log::info("{} of the {} ranks own no piece: set [partition] max_piece_cells to split the blocks",
+                dist.ranks - int(dist.blocks()), dist.ranks);
   }
   FlowRunState run;
   flow::StepState& st = run.state;
@@ -321,10 +350,10 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     parallel::collectively([&] {
       cp = read_flow_checkpoint(ctx.restart_from,
                                 [&](std::size_t b) { return b < dist.blocks() && dist.owns(b); });
-      if (cp.q.size() != dist.blocks())
-        throw InputError(fmt::format("{}: holds {} block(s), the case has {}", ctx.restart_from.string(),
-                                     cp.q.size(), dist.blocks()));
       allowed = check_restart_deck(ctx.restart_from.string(), cp.meta.deck, meta.deck, cp.meta.step);
+      if (cp.q.size() != dist.blocks())
+        throw InputError(fmt::format("{}: holds {} block piece(s), the case has {}", ctx.restart_from.string(),
+                                     cp.q.size(), dist.blocks()));
       for (std::size_t i = 0; i < blocks.size(); ++i) {
         const std::size_t b = dist.local[i];
         if (cp.q[b].size() != blocks[i].q.storage().size() ||
@@ -374,7 +403,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
 
   auto write_fields = [&](long step) {
     const auto t0 = clock::now();
-    flow::evaluate_residual(blocks, num, w_inf);  // ghost primitives for output and probes
+    flow::evaluate_residual(blocks, set.halos, num, w_inf);  // ghost primitives for output and probes
     if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time, ctx.record_output);
     if (cfg.output.plot3d)
       write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, flow::velocity_of(w_inf), st.time,
@@ -429,7 +458,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       flow::StepOutcome o;
       std::exception_ptr step_error;
       try {
-        o = flow::advance_step(blocks, num, cfg.time.integrator, ctl, w_inf, st, res.times);
+        o = flow::advance_step(blocks, set.halos, num, cfg.time.integrator, ctl, w_inf, st, res.times);
       } catch (...) {
         step_error = std::current_exception();
       }
@@ -458,10 +487,10 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
         const std::size_t bad_block = std::size_t(g.failure % long(dist.blocks()));
         parallel::collectively([&] {
           if (!o.failed || dist.local[std::size_t(o.block)] != bad_block) return;
-          const auto& c = o.bad.cell;
+          const std::array<int, 3> c = set.block_cell(bad_block, o.bad.cell);
           throw RunError(fmt::format(
               "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}{}",
-              set.labels[bad_block], c[0] + 1, c[1] + 1, c[2] + 1, step, equation_name(o.bad.equation),
+              set.labels[bad_block], c[0], c[1], c[2], step, equation_name(o.bad.equation),
               o.bad.value,
               o.bad.equation == 5 ? "negative pressure"
                                   : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),

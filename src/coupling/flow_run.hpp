@@ -14,6 +14,7 @@
 #include "core/index_box.hpp"
 #include "core/vec3.hpp"
 #include "coupling/deck_fingerprint.hpp"
+#include "coupling/flow_block_set.hpp"
 #include "coupling/run_context.hpp"
 #include "flow/boundary.hpp"
 #include "flow/cfl_controller.hpp"
@@ -132,6 +133,7 @@ struct FlowResult {
   flow::PhaseTimes times;  // summed over the ranks
   double output_seconds = 0.0;
   double us_per_cell_iteration = 0.0;
+  double imbalance = 1.0;  // the largest rank's cells over the mean over the ranks
   // The final solution: one entry per block; a block another rank owns is left empty (default).
   std::vector<flow::FlowBlock> blocks;
   parallel::BlockDistribution distribution;  // which rank owned which block
@@ -150,8 +152,9 @@ Vec5 freestream_state(const FlowFreestream& fs);
 // The grid of block `b` (0-based) of the case: generated, or read from its Plot3D file. Throws InputError.
 grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b);
 
-// Builds the blocks of `cfg` (grids generated or read, metrics, BCs, motion, uniform free stream).
-std::vector<flow::FlowBlock> build_flow_blocks(const FlowConfig& cfg);
+// Builds this rank's pieces of `cfg` (grids generated or read, joined, split, metrics, BCs, motion, uniform
+// free stream) and the halo plan between them. Collective.
+FlowBlockSet build_flow_blocks(const FlowConfig& cfg);
 
 // Runs the case; collective: every rank calls it, and the blocks are shared out over the ranks
 // (parallel/block_distribution.hpp). Throws RunError on a non-physical state (after writing the last good

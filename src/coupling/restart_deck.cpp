@@ -60,6 +60,23 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
   e.add("numerics.scheme", std::to_string(int(cfg.numerics.scheme)));
   e.add("numerics.limiter", std::to_string(int(cfg.numerics.limiter)));
   e.add("numerics.entropy_fix", cfg.numerics.flux.entropy_fix);
+  e.add("numerics.smoother", std::string(name_of(cfg.numerics.smoother)));
+  // The pieces are what a checkpoint holds, block by block.
+  e.add("partition.max_piece_cells", double(cfg.connectivity.max_piece_cells));
+  e.add("connectivity.automatic", cfg.connectivity.automatic ? "true" : "false");
+  e.add("connectivity.tolerance", cfg.connectivity.tolerance);
+  for (std::size_t n = 0; n < cfg.connectivity.interfaces.size(); ++n) {
+    const InterfaceConfig& f = cfg.connectivity.interfaces[n];
+    e.add(fmt::format("interface {}", n + 1),
+          fmt::format("block {} {} [{},{},{}]-[{},{},{}] to block {} {} [{},{},{}]-[{},{},{}]{}",
+                      f.block_a + 1, flow::to_string(f.side_a), f.cells_a.lo[0], f.cells_a.lo[1],
+                      f.cells_a.lo[2], f.cells_a.hi[0], f.cells_a.hi[1], f.cells_a.hi[2], f.block_b + 1,
+                      flow::to_string(f.side_b), f.cells_b.lo[0], f.cells_b.lo[1], f.cells_b.lo[2],
+                      f.cells_b.hi[0], f.cells_b.hi[1], f.cells_b.hi[2],
+                      f.transform ? fmt::format(" transform [{}, {}, {}]", (*f.transform)[0],
+                                                (*f.transform)[1], (*f.transform)[2])
+                                  : std::string()));
+  }
   e.add("time.integrator", std::to_string(int(cfg.time.integrator)));
   // The base controls act from step 1 on; a schedule entry from its step on.
   const flow::StepControls& c = cfg.time.controls;

@@ -11,5 +11,5 @@ add_test(NAME verification.mpi.one_and_two_ranks
                  -DNP_FLAG=${MPIEXEC_NUMPROC_FLAG} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/runs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_comparison.cmake)
 set_tests_properties(verification.mpi.one_and_two_ranks PROPERTIES
-                     LABELS "mpi;verification" TIMEOUT 120
+                     LABELS "mpi;verification" TIMEOUT 400
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")

@@ -116,9 +116,12 @@ TEST(MpiFlow, FirstHalfForARestart) {
   EXPECT_EQ(run_flow(cfg, ctx).steps, 5);
 }
 
+// The rank count whose checkpoints this one continues: 1 -> 2, 2 -> 1, 3 -> 2.
+int other_rank_count() { return parallel::size() == 2 ? 1 : 2; }
+
 // Continues the other rank count's 5-step checkpoint to step 12: the result must be the straight run's.
 TEST(MpiFlowRestart, ContinuesTheOtherRankCountsCheckpoint) {
-  const int other = parallel::size() == 1 ? 2 : 1;
+  const int other = other_rank_count();
   const fs::path from = out_root() / ("half_" + tag(other)) / "flow.checkpoint";
   ASSERT_TRUE(fs::exists(from)) << from << ": run the other rank count first";
   RunContext ctx;
@@ -189,6 +192,87 @@ TEST(MpiFlow, AFileOnlyRankZeroWritesFailsOnEveryRank) {
   RunContext ctx;
   ctx.output_dir = out_root() / "no_such_folder";  // residuals.csv cannot be made
   EXPECT_THROW(run_flow(three_blocks(), ctx), RunError);
+}
+
+// Many pieces that talk to each other (issue 13): a 40 x 16 x 2 ramp split into 8 pieces by
+// max_piece_cells (the pieces depend on the grid and that number only, so every rank count runs the same
+// pieces), steady; and the cylinder's four-block O-grid, BDF2. Halos cross ranks on 2 and 3 ranks.
+FlowConfig split_ramp() {
+  FlowConfig cfg;
+  cfg.freestream.mach = 2.0;
+  FlowBlockConfig ramp;
+  ramp.source = BlockSource::ramp;
+  ramp.ramp.cells = {40, 16, 2};
+  const IndexBox all{{0, 0, 0}, ramp.ramp.cells};
+  ramp.boundaries = {{BcKind::supersonic_inflow, Side::imin, all}, {BcKind::extrapolation, Side::imax, all},
+                     {BcKind::tangent_wall, Side::jmin, all},      {BcKind::extrapolation, Side::jmax, all},
+                     {BcKind::symmetry, Side::kmin, all},          {BcKind::symmetry, Side::kmax, all}};
+  cfg.blocks = {ramp};
+  cfg.connectivity.max_piece_cells = 160;
+  cfg.time.controls.cfl = 20.0;
+  cfg.time.controls.inner = 3;
+  cfg.time.steps = 30;
+  cfg.output.checkpoint_every = 15;
+  cfg.output.probes.push_back({"line", {0.6, 0.1, 0.05}, {0.6, 0.99, 0.05}, 21});
+  return cfg;
+}
+
+FlowConfig cylinder_bdf2() {
+  FlowConfig cfg;
+  cfg.freestream.mach = 0.3;
+  cfg.freestream.alpha = 0.1;
+  for (int b = 0; b < 4; ++b) {
+    FlowBlockConfig bc;
+    bc.source = BlockSource::cylinder_ogrid;
+    bc.cylinder.cells = {32, 12, 1};
+    bc.cylinder.blocks = 4;
+    bc.cylinder.block = b;
+    bc.cylinder.name = "cylinder" + std::to_string(b + 1);
+    bc.cylinder.index = b;
+    const IndexBox all{{0, 0, 0}, {8, 12, 1}};
+    bc.boundaries = {{BcKind::tangent_wall, Side::jmin, all},
+                     {BcKind::farfield, Side::jmax, all},
+                     {BcKind::symmetry, Side::kmin, all},
+                     {BcKind::symmetry, Side::kmax, all}};
+    cfg.blocks.push_back(bc);
+  }
+  cfg.time.integrator = flow::Integrator::bdf2;
+  cfg.time.controls.dt = 0.2;
+  cfg.time.controls.newton = 2;
+  cfg.time.controls.inner = 3;
+  cfg.time.steps = 10;
+  return cfg;
+}
+
+TEST(MpiFlow, SplitRampRunsToTheEnd) {
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("split");
+  const FlowResult r = run_flow(split_ramp(), ctx);
+  EXPECT_EQ(r.steps, 30);
+  EXPECT_EQ(r.distribution.blocks(), 8u);
+}
+
+TEST(MpiFlow, SplitRampFirstHalfForARestart) {
+  FlowConfig cfg = split_ramp();
+  cfg.time.steps = 15;
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("split_half");
+  EXPECT_EQ(run_flow(cfg, ctx).steps, 15);
+}
+
+TEST(MpiFlow, CylinderOGridRunsToTheEnd) {
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("cylinder");
+  EXPECT_EQ(run_flow(cylinder_bdf2(), ctx).steps, 10);
+}
+
+TEST(MpiFlowRestart, SplitRampContinuesTheOtherRankCountsCheckpoint) {
+  const fs::path from = out_root() / ("split_half_" + tag(other_rank_count())) / "flow.checkpoint";
+  ASSERT_TRUE(fs::exists(from)) << from << ": run the other rank count first";
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("split_restart");
+  ctx.restart_from = from;
+  EXPECT_EQ(run_flow(split_ramp(), ctx).steps, 30);
 }
 
 // A store on aerodynamic tables, released with an ejector: every rank integrates it, rank 0 writes.

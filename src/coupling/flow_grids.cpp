@@ -1,0 +1,99 @@
+#include "coupling/flow_grids.hpp"
+
+#include <fmt/core.h>
+
+#include <map>
+
+#include "core/error.hpp"
+#include "grid/cgns_grid.hpp"
+#include "grid/generators.hpp"
+#include "grid/plot3d.hpp"
+
+namespace freeflight::coupling {
+
+namespace {
+
+using FileBlocks = std::map<std::filesystem::path, std::vector<grid::StructuredBlock>>;
+
+const grid::CgnsGrid& cgns_of(std::map<std::filesystem::path, grid::CgnsGrid>& cache,
+                              const std::filesystem::path& file) {
+  auto it = cache.find(file);
+  if (it == cache.end()) it = cache.emplace(file, grid::read_cgns_grid(file)).first;
+  return it->second;
+}
+
+grid::StructuredBlock pick(const std::vector<grid::StructuredBlock>& all, int n,
+                           const std::filesystem::path& file, const char* what) {
+  if (n < 1 || n > int(all.size()))
+    throw InputError(
+        fmt::format("{}: has {} {}(s), {} {} was asked for", file.string(), all.size(), what, what, n));
+  return all[std::size_t(n - 1)];
+}
+
+}  // namespace
+
+std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg) {
+  FileBlocks plot3d;
+  std::map<std::filesystem::path, grid::CgnsGrid> cgns;
+  std::vector<grid::StructuredBlock> out;
+  for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
+    const FlowBlockConfig& bc = cfg.blocks[b];
+    grid::StructuredBlock g;
+    switch (bc.source) {
+      case BlockSource::box:
+        g = grid::make_box(bc.box);
+        break;
+      case BlockSource::ramp:
+        g = grid::make_ramp(bc.ramp);
+        break;
+      case BlockSource::wavy_box:
+        g = grid::make_wavy_box(bc.wavy);
+        break;
+      case BlockSource::cylinder_ogrid:
+        g = grid::make_cylinder_block(bc.cylinder);
+        break;
+      case BlockSource::sphere:
+        g = grid::make_sphere(bc.sphere);
+        break;
+      case BlockSource::plot3d: {
+        auto it = plot3d.find(bc.plot3d_file);
+        if (it == plot3d.end())
+          it = plot3d.emplace(bc.plot3d_file, grid::read_plot3d_grid(bc.plot3d_file)).first;
+        g = pick(it->second, bc.plot3d_block, bc.plot3d_file, "block");
+        break;
+      }
+      case BlockSource::cgns:
+        g = pick(cgns_of(cgns, bc.cgns_file).blocks, bc.cgns_zone, bc.cgns_file, "zone");
+        break;
+    }
+    g.set_index(int(b));
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<grid::BlockInterface> file_interfaces(const FlowConfig& cfg) {
+  // (file, zone) -> the deck's block.
+  std::map<std::pair<std::filesystem::path, int>, int> block_of;
+  for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
+    if (cfg.blocks[b].source == BlockSource::cgns)
+      block_of[{cfg.blocks[b].cgns_file, cfg.blocks[b].cgns_zone - 1}] = int(b);
+  std::map<std::filesystem::path, grid::CgnsGrid> cgns;
+  std::vector<grid::BlockInterface> out;
+  std::map<std::filesystem::path, bool> done;
+  for (const FlowBlockConfig& bc : cfg.blocks) {
+    if (bc.source != BlockSource::cgns || done[bc.cgns_file]) continue;
+    done[bc.cgns_file] = true;
+    for (grid::BlockInterface f : cgns_of(cgns, bc.cgns_file).interfaces) {
+      const auto a = block_of.find({bc.cgns_file, f.block});
+      const auto d = block_of.find({bc.cgns_file, f.donor});
+      if (a == block_of.end() || d == block_of.end()) continue;
+      f.block = a->second;
+      f.donor = d->second;
+      out.push_back(f);
+    }
+  }
+  return out;
+}
+
+}  // namespace freeflight::coupling

@@ -1,0 +1,218 @@
+// Curved multi-block grids (issue 13, verification):
+//  - a free stream stays uniform to 1e-12 on the cylinder's four-block O-grid and on its one-block O-grid
+//    with a seam (far field inside and out, so the uniform stream is the exact solution), and on a sphere's
+//    grid with two polar axes and an azimuthal seam;
+//  - Mach 0.3 past the cylinder (inviscid): the surface pressure is symmetric top-bottom to the
+//    convergence level (the grid and the flow are symmetric about y = 0) and fore-aft to discretisation
+//    error (the exact flow is; the scheme's dissipation is not), and on three grids the entropy error falls
+//    at an observed order >= 1.8 (slow: make verify).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <tuple>
+
+#include "coupling/flow_run.hpp"
+#include "flow/gas.hpp"
+
+namespace freeflight {
+namespace {
+
+namespace fs = std::filesystem;
+using coupling::BlockSource;
+using coupling::FlowBlockConfig;
+using coupling::FlowConfig;
+using flow::BcKind;
+using grid::Side;
+
+coupling::FlowResult run(const FlowConfig& cfg, const std::string& name) {
+  coupling::RunContext ctx;
+  ctx.output_dir = fs::temp_directory_path() / ("ff_verify_curved_" + name);
+  fs::remove_all(ctx.output_dir);
+  fs::create_directories(ctx.output_dir);
+  ctx.quiet = true;
+  return coupling::run_flow(cfg, ctx);
+}
+
+FlowConfig quiet_case(double mach) {
+  FlowConfig cfg;
+  cfg.freestream.mach = mach;
+  cfg.output.vtk = false;
+  cfg.output.plot3d = false;
+  cfg.output.checkpoint_minutes = 0.0;
+  return cfg;
+}
+
+// The cylinder O-grid as `blocks` blocks around; jmin is the wall (or a far field), jmax the far field.
+FlowConfig cylinder(int blocks, std::array<int, 3> cells, BcKind inner, double mach) {
+  FlowConfig cfg = quiet_case(mach);
+  for (int b = 0; b < blocks; ++b) {
+    FlowBlockConfig bc;
+    bc.source = BlockSource::cylinder_ogrid;
+    bc.cylinder.cells = cells;
+    bc.cylinder.blocks = blocks;
+    bc.cylinder.block = b;
+    bc.cylinder.radius = 0.5;
+    bc.cylinder.outer_radius = 10.0;
+    bc.cylinder.span = 0.1;
+    bc.cylinder.name = "cylinder" + std::to_string(b + 1);
+    bc.cylinder.index = b;
+    const IndexBox all{{0, 0, 0}, {cells[0] / blocks, cells[1], cells[2]}};
+    bc.boundaries = {{inner, Side::jmin, all},
+                     {BcKind::farfield, Side::jmax, all},
+                     {BcKind::symmetry, Side::kmin, all},
+                     {BcKind::symmetry, Side::kmax, all}};
+    cfg.blocks.push_back(bc);
+  }
+  return cfg;
+}
+
+// Largest deviation of any conserved variable from the free stream, relative to its scale.
+double deviation(const coupling::FlowResult& r, const FlowConfig& cfg) {
+  const double gamma = cfg.freestream.gamma;
+  const Vec5 q_inf = flow::to_conserved(coupling::freestream_state(cfg.freestream), gamma);
+  const double scale[5] = {1.0, 1.0, 1.0, 1.0, q_inf[4]};
+  double worst = 0.0;
+  for (const flow::FlowBlock& fb : r.blocks) {
+    const auto n = fb.cells();
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+          for (int c = 0; c < 5; ++c) worst = std::max(worst, std::abs(fb.q(i, j, k, c) - q_inf[c]) / scale[c]);
+  }
+  return worst;
+}
+
+void unsteady(FlowConfig& cfg, int steps) {
+  cfg.time.integrator = flow::Integrator::bdf2;
+  cfg.time.controls.dt = 0.5;
+  cfg.time.controls.newton = 2;
+  cfg.time.controls.inner = 4;
+  cfg.time.steps = steps;
+}
+
+TEST(CurvedFreeStream, CylinderFourBlocks) {
+  FlowConfig cfg = cylinder(4, {48, 16, 1}, BcKind::farfield, 0.3);
+  cfg.freestream.alpha = 0.35;
+  unsteady(cfg, 10);
+  EXPECT_LE(deviation(run(cfg, "cyl4"), cfg), 1e-12);
+}
+
+TEST(CurvedFreeStream, CylinderOneBlockWithASeam) {
+  FlowConfig cfg = cylinder(1, {48, 16, 1}, BcKind::farfield, 0.3);
+  cfg.freestream.alpha = 0.35;
+  unsteady(cfg, 10);
+  EXPECT_LE(deviation(run(cfg, "cyl1"), cfg), 1e-12);
+}
+
+TEST(CurvedFreeStream, SphereWithTwoPolarAxes) {
+  FlowConfig cfg = quiet_case(0.5);
+  cfg.freestream.alpha = 0.2;
+  cfg.freestream.beta = 0.1;
+  FlowBlockConfig bc;
+  bc.source = BlockSource::sphere;
+  bc.sphere.cells = {6, 12, 16};
+  const IndexBox all{{0, 0, 0}, bc.sphere.cells};
+  bc.boundaries = {{BcKind::farfield, Side::imin, all},
+                   {BcKind::farfield, Side::imax, all},
+                   {BcKind::polar_axis, Side::jmin, all},
+                   {BcKind::polar_axis, Side::jmax, all}};
+  cfg.blocks = {bc};
+  unsteady(cfg, 10);
+  EXPECT_LE(deviation(run(cfg, "sphere"), cfg), 1e-12);
+}
+
+struct WallPressure {
+  std::map<long, double> cp;  // by the wall cell's angle in 1e-9 rad, -pi < theta <= pi
+};
+
+// Steady Mach 0.3 past the cylinder; the wall cells' pressure coefficients by angle, and the entropy error
+// (p / rho^gamma against the free stream's, minus 1) in the volume-weighted L2 norm over every cell.
+struct CylinderFlow {
+  WallPressure wall;
+  double entropy_l2 = 0.0;
+  long steps = 0;
+  double drop = 1.0;
+};
+
+CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name) {
+  FlowConfig cfg = cylinder(4, cells, BcKind::tangent_wall, 0.3);
+  cfg.time.integrator = flow::Integrator::steady;
+  cfg.time.controls.cfl = 5.0;
+  cfg.time.controls.inner = 6;
+  cfg.time.steps = 3000;
+  cfg.time.residual_orders = 10.0;
+  const coupling::FlowResult r = run(cfg, name);
+  const double gamma = cfg.freestream.gamma, m = cfg.freestream.mach;
+  const Vec5 w_inf = coupling::freestream_state(cfg.freestream);
+  const double s_inf = w_inf[4] / std::pow(w_inf[0], gamma);
+  CylinderFlow out;
+  out.steps = r.steps;
+  out.drop = r.residual_drop;
+  double sum = 0.0, vol = 0.0;
+  for (const flow::FlowBlock& fb : r.blocks) {
+    const auto n = fb.cells();
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const Vec5 w = flow::to_primitive(get5(fb.q, i, j, k), gamma);
+          const double e = w[4] / std::pow(w[0], gamma) / s_inf - 1.0;
+          const double v = fb.metrics.volume(i, j, k);
+          sum += e * e * v;
+          vol += v;
+          if (j == 0 && k == 0) {
+            const Vec3 c = fb.metrics.centroid(i, j, k);
+            const double cp = (w[4] - w_inf[4]) / (0.5 * w_inf[0] * m * m);
+            out.wall.cp[std::lround(std::atan2(c.y, c.x) * 1e9)] = cp;
+          }
+        }
+  }
+  out.entropy_l2 = std::sqrt(sum / vol);
+  return out;
+}
+
+// The largest difference of cp between mirror angles: theta <-> -theta (top-bottom) or pi - theta
+// (fore-aft).
+double asymmetry(const WallPressure& w, bool fore_aft) {
+  double worst = 0.0;
+  for (const auto& [key, cp] : w.cp) {
+    const double t = double(key) * 1e-9;
+    double m = fore_aft ? M_PI - t : -t;
+    if (m > M_PI) m -= 2.0 * M_PI;
+    const auto it = w.cp.find(std::lround(m * 1e9));
+    if (it == w.cp.end()) {
+      ADD_FAILURE() << "no wall cell at the mirror angle of " << t;
+      return INFINITY;
+    }
+    worst = std::max(worst, std::abs(cp - it->second));
+  }
+  return worst;
+}
+
+TEST(CylinderFlow, SurfacePressureSymmetric) {
+  const CylinderFlow f = cylinder_flow({48, 16, 1}, "cyl_flow");
+  ASSERT_LE(f.drop, 1e-10) << f.steps << " steps";
+  EXPECT_LE(asymmetry(f.wall, false), 1e-7);
+  const double fa = asymmetry(f.wall, true);
+  std::printf("cylinder 48 x 16: %ld steps, fore-aft asymmetry of cp %.3e, entropy error %.3e\n", f.steps, fa,
+              f.entropy_l2);
+  EXPECT_LE(fa, 0.25);  // the coarse grid's discretisation error (the stagnation cp is 1.02)
+}
+
+TEST(CylinderFlow, EntropyErrorConvergesAtSecondOrder) {
+  const CylinderFlow a = cylinder_flow({32, 16, 1}, "cyl_a");
+  const CylinderFlow b = cylinder_flow({64, 32, 1}, "cyl_b");
+  const CylinderFlow c = cylinder_flow({128, 64, 1}, "cyl_c");
+  const double p1 = std::log2(a.entropy_l2 / b.entropy_l2), p2 = std::log2(b.entropy_l2 / c.entropy_l2);
+  std::printf("entropy error %.3e %.3e %.3e: observed orders %.2f %.2f; fore-aft cp asymmetry %.3e %.3e %.3e\n",
+              a.entropy_l2, b.entropy_l2, c.entropy_l2, p1, p2, asymmetry(a.wall, true), asymmetry(b.wall, true),
+              asymmetry(c.wall, true));
+  EXPECT_GE(p2, 1.8);
+  EXPECT_LT(asymmetry(c.wall, true), asymmetry(a.wall, true));
+}
+
+}  // namespace
+}  // namespace freeflight
