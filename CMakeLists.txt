@@ -17,6 +17,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
+# CGNS grids in, CGNS solutions out (cmake/FindCGNS.cmake).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(CGNS REQUIRED)
 
 include(cmake/freeflight_targets.cmake)
 

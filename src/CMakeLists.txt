@@ -1,8 +1,8 @@
 # Layers, lowest first; dependencies point downward only (DESIGN.md "Layers").
 freeflight_layer(core DEPS fmt::fmt)
 freeflight_layer(parallel DEPS freeflight::core MPI::MPI_CXX)
-freeflight_layer(io DEPS freeflight::core)
-freeflight_layer(grid DEPS freeflight::core)
+freeflight_layer(io DEPS freeflight::core CGNS::CGNS)
+freeflight_layer(grid DEPS freeflight::core CGNS::CGNS)
 freeflight_layer(motion DEPS freeflight::core)
 freeflight_layer(flow DEPS freeflight::grid OpenMP::OpenMP_CXX)
 freeflight_layer(overset DEPS freeflight::grid freeflight::parallel)
