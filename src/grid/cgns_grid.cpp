@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
+#include <string_view>
 #include <system_error>
 
 #include "core/error.hpp"
@@ -227,8 +229,73 @@ class Reader {
       int transform[3] = {};
       if (cg_1to1_read(m_fn, m_base, z, c, cname, dname, range, drange, transform) != CG_OK)
         fail_zone(z, fmt::format("GridConnectivity1to1 {}", c), fmt::format("cannot be read: {}", reason()));
-      m_grid.interfaces.push_back(interface_of(z, cname, dname, range, drange, transform));
+      BlockInterface f = interface_of(z, cname, dname, range, drange, transform);
+      read_periodic(z, c, cname, f);
+      check_coincident(z, cname, f);
+      m_grid.interfaces.push_back(std::move(f));
     }
+  }
+
+  // A translational periodic pair (GridConnectivityProperty/Periodic): SIDS's Translation carries this
+  // zone's face onto the donor's, so the receiver is the donor minus it. The library stores it in single
+  // precision; check_coincident puts the vertices' own double-precision offset in its place.
+  void read_periodic(int z, int c, const std::string& cname, BlockInterface& f) const {
+    float center[3] = {}, angle[3] = {}, translation[3] = {};
+    if (cg_1to1_periodic_read(m_fn, m_base, z, c, center, angle, translation) != CG_OK)
+      return;  // not periodic
+    if (angle[0] != 0.0f || angle[1] != 0.0f || angle[2] != 0.0f)
+      fail_zone(z, fmt::format("ZoneGridConnectivity/{}/GridConnectivityProperty/Periodic", cname),
+                fmt::format("RotationAngle ({}, {}, {}): freeflight joins translated periodic faces only",
+                            angle[0], angle[1], angle[2]));
+    f.translation = Vec3{-double(translation[0]), -double(translation[1]), -double(translation[2])};
+  }
+
+  // Every vertex of the receiver's face lies on its donor vertex (plus the periodic translation), to 1e-6 of
+  // the patch's smallest edge: the tolerance of automatic interface detection (FlowConnectivityConfig).
+  void check_coincident(int z, const std::string& cname, BlockInterface& f) const {
+    const StructuredBlock& r = m_grid.blocks[std::size_t(f.block)];
+    const StructuredBlock& o = m_grid.blocks[std::size_t(f.donor)];
+    const int d = side_dir(f.side);
+    IndexBox face{f.cells.lo, {f.cells.hi[0] + 1, f.cells.hi[1] + 1, f.cells.hi[2] + 1}};
+    face.lo[d] = side_is_high(f.side) ? f.cells.hi[d] : 0;
+    face.hi[d] = face.lo[d] + 1;
+    double h = std::numeric_limits<double>::infinity();
+    for_each_index(face, [&](int i, int j, int k) {
+      for (int e = 0; e < 3; ++e) {
+        std::array<int, 3> n{i, j, k};
+        if (e == d || ++n[e] >= face.hi[e]) continue;
+        h = std::min(h, norm(r.vertex(n[0], n[1], n[2]) - r.vertex(i, j, k)));
+      }
+    });
+    const double tol = 1e-6 * h;
+    auto donor_of = [&](int i, int j, int k) {
+      const auto b = f.to_donor.vertex({i, j, k});
+      return o.vertex(b[0], b[1], b[2]);
+    };
+    const std::string node = fmt::format("ZoneGridConnectivity/{}", cname);
+    if (norm(f.translation) > 0.0) {
+      const Vec3 exact =
+          r.vertex(face.lo[0], face.lo[1], face.lo[2]) - donor_of(face.lo[0], face.lo[1], face.lo[2]);
+      // Single precision: 2^-24 relative per component; 1e-6 of the length leaves room for three.
+      if (norm(exact - f.translation) > 1e-6 * norm(f.translation) + tol)
+        fail_zone(z, node,
+                  fmt::format(
+                      "the periodic Translation ({}, {}, {}) does not carry this face onto the donor's: the "
+                      "vertices are ({}, {}, {}) apart",
+                      -f.translation.x, -f.translation.y, -f.translation.z, -exact.x, -exact.y, -exact.z));
+      f.translation = exact;
+    }
+    for_each_index(face, [&](int i, int j, int k) {
+      const double gap = norm(r.vertex(i, j, k) - (donor_of(i, j, k) + f.translation));
+      if (gap > tol)
+        fail_zone(
+            z, node,
+            fmt::format(
+                "vertex ({}, {}, {}) lies {:.3g} from its donor vertex under Transform ({}, {}, {}), over "
+                "1e-6 of the patch's smallest edge ({:.3g}): the faces are not point-matched",
+                i + 1, j + 1, k + 1, gap, f.to_donor.cgns_code(0), f.to_donor.cgns_code(1),
+                f.to_donor.cgns_code(2), h));
+    });
   }
 
   BlockInterface interface_of(int z, const std::string& cname, const std::string& dname,
@@ -464,6 +531,22 @@ void write_grid(int fn, const std::filesystem::path& tmp, std::span<const Struct
     check_write(cg_1to1_write(fn, base, f.block + 1, name.c_str(), d.name().c_str(), range, drange, transform,
                               &index),
                 tmp, fmt::format("write {} of zone {}", name, r.name()));
+    if (norm(f.translation) > 0.0) {  // SIDS's Translation carries this face onto the donor's
+      const float center[3] = {0, 0, 0}, angle[3] = {0, 0, 0};
+      const float shift[3] = {-float(f.translation.x), -float(f.translation.y), -float(f.translation.z)};
+      check_write(cg_1to1_periodic_write(fn, base, f.block + 1, index, center, angle, shift), tmp,
+                  fmt::format("write the periodic translation of {} of zone {}", name, r.name()));
+      const double length[5] = {0, 1, 0, 0, 0}, radians[5] = {0, 0, 0, 0, 1};
+      for (const char* array : {"RotationCenter", "RotationAngle", "Translation"}) {
+        check_write(
+            cg_goto(fn, base, "Zone_t", f.block + 1, "ZoneGridConnectivity_t", 1, "GridConnectivity1to1_t",
+                    index, "GridConnectivityProperty_t", 1, "Periodic_t", 1, array, 0, "end"),
+            tmp, fmt::format("go to {} of {}", array, name));
+        const bool angular = std::string_view(array) == "RotationAngle";
+        check_write(cg_exponents_write(CGNS_ENUMV(RealDouble), angular ? radians : length), tmp,
+                    fmt::format("write the DimensionalExponents of {} of {}", array, name));
+      }
+    }
   }
   std::map<std::string, CGNS_ENUMT(BCType_t)> families;
   count = 0;

@@ -236,11 +236,11 @@ std::string read_error(const fs::path& file) {
 
 // Two 3 x 3 x 3-vertex zones side by side along x: L's imax face is R's imin face.
 fs::path two_zone_file(const fs::path& dir, std::array<int, 3> transform, std::array<cgsize_t, 6> drange,
-                       bool both_sides = true) {
+                       bool both_sides = true, double r_x0 = 2.0) {
   const fs::path file = dir / "two.cgns";
   RawFile f(file);
   const int l = f.zone("L", {3, 3, 3});
-  const int r = f.zone("R", {3, 3, 3}, 2.0);
+  const int r = f.zone("R", {3, 3, 3}, r_x0);
   f.one_to_one(l, "LR", "R", {3, 1, 1, 3, 3, 3}, drange, transform);
   if (both_sides) f.one_to_one(r, "RL", "L", {1, 1, 1, 1, 3, 3}, {3, 1, 1, 3, 3, 3}, {1, 2, 3});
   return file;
@@ -258,6 +258,42 @@ TEST(CgnsGrid, OneSidedInterfaceGetsItsOtherSide) {
   EXPECT_EQ(g.interfaces[1].side, Side::imin);
   EXPECT_EQ(g.interfaces[1].cells, (IndexBox{{0, 0, 0}, {1, 2, 2}}));
   for (const BlockInterface& f : g.interfaces) expect_coincident(g, f);
+}
+
+// A periodic pair of a block with itself (imin joined to imax, 0.3 apart in x): SIDS's Translation carries
+// the receiving face onto the donor's, freeflight's translation is the receiver minus the donor, and it
+// comes back in double precision though the library stores it in single (0.3f is not 0.3).
+TEST(CgnsGrid, PeriodicPairKeepsItsTranslation) {
+  StructuredBlock b = make_block("P", 0, {2, 3, 2}, [](int i, int j, int k) { return std::array{i, j, k}; });
+  for_each_index(b.vertex_box(), [&](int i, int j, int k) {  // straight in x, so the faces are translates
+    b.set_vertex(i, j, k, Vec3{0.15 * i, j + 0.1 * k, 0.5 * k});
+  });
+  BlockInterface low;  // imin receives from imax: receiver vertex (0, j, k) is donor vertex (2, j, k)
+  low.block = low.donor = 0;
+  low.side = Side::imin;
+  low.cells = {{0, 0, 0}, {1, 3, 2}};
+  low.to_donor.offset = {2, 0, 0};
+  low.translation = {-0.3, 0.0, 0.0};
+  const std::vector<BlockInterface> written = {low, reversed(low)};
+  const fs::path file = scratch("periodic") / "periodic.cgns";
+  write_cgns_grid(file, std::span(&b, 1), written, {});
+  const CgnsGrid g = read_cgns_grid(file);
+  ASSERT_EQ(g.interfaces.size(), 2u);
+  for (std::size_t n = 0; n < 2; ++n) {
+    EXPECT_TRUE(same_interface(g.interfaces[n], written[n]));
+    EXPECT_EQ(g.interfaces[n].translation, written[n].translation);
+  }
+  int fn = 0;
+  ASSERT_EQ(cg_open(file.c_str(), CG_MODE_READ, &fn), CG_OK);
+  float center[3], angle[3], translation[3];
+  ASSERT_EQ(cg_1to1_periodic_read(fn, 1, 1, 1, center, angle, translation), CG_OK) << cg_get_error();
+  EXPECT_EQ(translation[0], 0.3f);  // from the imin face (x = 0) onto the imax face (x = 0.3)
+  cg_close(fn);
+  if (test::have_cgnscheck()) {
+    const auto report = test::cgnscheck_report(file);
+    ASSERT_TRUE(report);
+    EXPECT_EQ(test::cgnscheck_findings(*report), std::vector<std::string>{}) << *report;
+  }
 }
 
 TEST(CgnsGrid, SinglePrecisionCoordinatesAreRead) {
@@ -396,6 +432,17 @@ TEST(CgnsGridHostile, RangesThatAreNoFaceAndUnknownDonorsAreRefused) {
   e = read_error(dir / "donor.cgns");
   EXPECT_NE(e.find("zone 1 'L', ZoneGridConnectivity/LX: names donor zone 'X', which base 1 lacks"),
             std::string::npos)
+      << e;
+}
+
+TEST(CgnsGridHostile, FacesThatDoNotMeetAreRefused) {
+  // R starts at x = 2.5: a well-formed interface whose vertices lie half a cell apart.
+  const fs::path file = two_zone_file(scratch("apart"), {1, 2, 3}, {1, 1, 1, 1, 3, 3}, true, 2.5);
+  const std::string e = read_error(file);
+  EXPECT_NE(
+      e.find("two.cgns: zone 1 'L', ZoneGridConnectivity/LR: vertex (3, 1, 1) lies 0.5 from its donor vertex "
+             "under Transform (1, 2, 3), over 1e-6 of the patch's smallest edge (1)"),
+      std::string::npos)
       << e;
 }
 
