@@ -446,6 +446,57 @@ TEST(CgnsGridHostile, FacesThatDoNotMeetAreRefused) {
       << e;
 }
 
+TEST(CgnsGridHostile, GeneralConnectivityAndMissingCoordinatesAreRefused) {
+  const fs::path dir = scratch("general");
+  {
+    RawFile f(dir / "abutting.cgns");
+    const int l = f.zone("L", {3, 3, 3});
+    f.zone("R", {3, 3, 3}, 2.0);
+    // One vertex of L abutting one of R, by point lists (the form Zone1to1 replaces).
+    const cgsize_t pts[3] = {3, 1, 1}, donor[3] = {1, 1, 1};
+    int index = 0;
+    EXPECT_EQ(cg_conn_write(f.fn, f.base, l, "LR", CGNS_ENUMV(Vertex), CGNS_ENUMV(Abutting),
+                            CGNS_ENUMV(PointList), 1, pts, "R", CGNS_ENUMV(Structured),
+                            CGNS_ENUMV(PointListDonor), CGNS_ENUMV(Integer), 1, donor, &index),
+              CG_OK)
+        << cg_get_error();
+  }
+  std::string e = read_error(dir / "abutting.cgns");
+  EXPECT_NE(
+      e.find("abutting.cgns: zone 1 'L', ZoneGridConnectivity: holds a general GridConnectivity_t node"),
+      std::string::npos)
+      << e;
+  {
+    RawFile f(dir / "polar.cgns");
+    cgsize_t size[9] = {3, 3, 3, 2, 2, 2, 0, 0, 0};
+    int z = 0, c = 0;
+    EXPECT_EQ(cg_zone_write(f.fn, f.base, "Q", size, CGNS_ENUMV(Structured), &z), CG_OK);
+    std::vector<double> v(27, 1.0);
+    EXPECT_EQ(cg_coord_write(f.fn, f.base, z, CGNS_ENUMV(RealDouble), "CoordinateR", v.data(), &c), CG_OK);
+  }
+  e = read_error(dir / "polar.cgns");
+  EXPECT_NE(e.find("polar.cgns: zone 1 'Q', GridCoordinates/CoordinateX: cannot be read"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("freeflight needs Cartesian CoordinateX, CoordinateY, CoordinateZ"), std::string::npos)
+      << e;
+}
+
+TEST(CgnsGrid, AdfFilesAreReadToo) {
+  const fs::path file = scratch("adf") / "old.cgns";
+  ASSERT_EQ(cg_set_file_type(CG_FILE_ADF), CG_OK);
+  {
+    RawFile f(file);
+    f.zone("A", {3, 2, 2});
+  }
+  cg_set_file_type(CG_FILE_NONE);  // back to the library's default (HDF5)
+  int type = 0;
+  ASSERT_EQ(cg_is_cgns(file.c_str(), &type), CG_OK);
+  EXPECT_EQ(type, CG_FILE_ADF);
+  const CgnsGrid g = read_cgns_grid(file);
+  ASSERT_EQ(g.blocks.size(), 1u);
+  EXPECT_EQ(g.blocks[0].vertex(2, 1, 1), (Vec3{2.1, 1.1, 1.1}));
+}
+
 TEST(CgnsGridHostile, PointListBoundaryIsRefused) {
   const fs::path file = scratch("point_list") / "pl.cgns";
   {
