@@ -582,6 +582,19 @@ void write_grid(int fn, const std::filesystem::path& tmp, std::span<const Struct
 
 CgnsGrid read_cgns_grid(const std::filesystem::path& file) { return Reader(file).read(); }
 
+std::vector<BlockInterface> interfaces_for_blocks(const CgnsGrid& grid, std::span<const int> block_of_zone) {
+  auto block_of = [&](int zone) {
+    return zone >= 0 && zone < int(block_of_zone.size()) ? block_of_zone[zone] : -1;
+  };
+  std::vector<BlockInterface> out;
+  for (BlockInterface f : grid.interfaces) {
+    f.block = block_of(f.block);
+    f.donor = block_of(f.donor);
+    if (f.block >= 0 && f.donor >= 0) out.push_back(std::move(f));
+  }
+  return out;
+}
+
 void write_cgns_grid(const std::filesystem::path& file, std::span<const StructuredBlock> blocks,
                      std::span<const BlockInterface> interfaces, std::span<const CgnsBoundaryPatch> patches) {
   const std::filesystem::path tmp = file.string() + ".tmp";

@@ -46,6 +46,12 @@ struct CgnsGrid {
 // validated (InputError on a bad cell, as read_plot3d_grid).
 CgnsGrid read_cgns_grid(const std::filesystem::path& file);
 
+// The interfaces among the zones a case uses, renumbered to the case's blocks: block_of_zone[z] is the
+// case's block index of zone z (0-based, as CgnsGrid::blocks), or -1 for a zone the case does not use.
+// An interface with either side in an unused zone is left out (its face is then uncovered unless the
+// deck covers it, which the coverage check reports).
+std::vector<BlockInterface> interfaces_for_blocks(const CgnsGrid& grid, std::span<const int> block_of_zone);
+
 // Writes `blocks` as the structured zones of one base (zone names = block names: unique, 1..32
 // characters), `interfaces` as Zone1to1 nodes of their receiving zone (pass both sides of each interface,
 // as a complete CGNS file has them) and `patches` as ZoneBC nodes with a vertex PointRange: bc_type must

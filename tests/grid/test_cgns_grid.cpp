@@ -260,6 +260,23 @@ TEST(CgnsGrid, OneSidedInterfaceGetsItsOtherSide) {
   for (const BlockInterface& f : g.interfaces) expect_coincident(g, f);
 }
 
+// A case that uses zones C and A (as its blocks 0 and 1) keeps only the A-C interface, renumbered.
+TEST(CgnsGrid, InterfacesForTheBlocksOfACase) {
+  const ThreeZones t = three_zones();
+  CgnsGrid g;
+  g.blocks = t.blocks;
+  g.interfaces = t.interfaces;
+  const std::vector<int> block_of_zone = {1, -1, 0};
+  const std::vector<BlockInterface> f = interfaces_for_blocks(g, block_of_zone);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].block, 1);  // A's jmax face
+  EXPECT_EQ(f[0].side, Side::jmax);
+  EXPECT_EQ(f[0].donor, 0);
+  EXPECT_EQ(f[0].to_donor, t.interfaces[2].to_donor);
+  EXPECT_EQ(f[1].block, 0);
+  EXPECT_EQ(f[1].donor, 1);
+}
+
 // A periodic pair of a block with itself (imin joined to imax, 0.3 apart in x): SIDS's Translation carries
 // the receiving face onto the donor's, freeflight's translation is the receiver minus the donor, and it
 // comes back in double precision though the library stores it in single (0.3f is not 0.3).
