@@ -394,10 +394,6 @@ class Reader {
       std::string why;
       const std::optional<Face> face = face_of(begin, end, m_vertices[std::size_t(z - 1)], why);
       if (!face) fail_zone(z, node, "PointRange " + why);
-      if (face_dir >= 0 && side_dir(face->side) != face_dir)
-        fail_zone(z, node,
-                  fmt::format("GridLocation {} with a PointRange on a {} face", cg_GridLocationName(location),
-                              name_of(face->side)));
       CgnsBoundaryPatch p;
       p.zone = z - 1;
       p.side = face->side;
