@@ -481,6 +481,56 @@ std::string Table::string_or(std::string_view key, std::string_view fallback) co
   return has(key) ? string(key) : std::string(fallback);
 }
 
+std::vector<std::string> Table::string_list(std::string_view key) const {
+  const toml::node& n = required(key);
+  const auto* arr = n.as_array();
+  if (!arr) fail(key, fmt::format("found {} ({}), expected an array of strings", raw(key), type_name(n)));
+  std::vector<std::string> v;
+  for (const toml::node& e : *arr) {
+    const auto* s = e.as_string();
+    if (!s)
+      throw InputError(fmt::format("{}: {}: found {} ({}), expected a string", m_deck->where(e), path(key),
+                                   as_written(e), type_name(e)));
+    v.push_back(s->get());
+  }
+  return v;
+}
+
+namespace {
+
+std::optional<Table::NameOrNumber> name_or_number_of(const toml::node& n) {
+  if (const auto* s = n.as_string()) return Table::NameOrNumber{s->get(), 0};
+  if (const auto* i = n.as_integer()) return Table::NameOrNumber{{}, i->get()};
+  return std::nullopt;
+}
+
+}  // namespace
+
+Table::NameOrNumber Table::name_or_number(std::string_view key, std::string_view what) const {
+  const toml::node& n = required(key);
+  if (const auto v = name_or_number_of(n)) return *v;
+  fail(key, fmt::format("found {} ({}), expected {} by name (a string) or 1-based number", raw(key),
+                        type_name(n), what));
+}
+
+std::vector<Table::NameOrNumber> Table::name_or_number_list(std::string_view key,
+                                                            std::string_view what) const {
+  const toml::node& n = required(key);
+  const auto* arr = n.as_array();
+  if (!arr)
+    fail(key, fmt::format("found {} ({}), expected an array of {} by name or 1-based number", raw(key),
+                          type_name(n), what));
+  std::vector<NameOrNumber> v;
+  for (const toml::node& e : *arr) {
+    const auto x = name_or_number_of(e);
+    if (!x)
+      throw InputError(fmt::format("{}: {}: found {} ({}), expected {} by name (a string) or 1-based number",
+                                   m_deck->where(e), path(key), as_written(e), type_name(e), what));
+    v.push_back(*x);
+  }
+  return v;
+}
+
 std::filesystem::path Table::file_path(std::string_view key) const {
   const std::string name = string(key);
   const toml::node* n = m_table->get(key);

@@ -63,6 +63,15 @@ class Table {
   std::int64_t integer(std::string_view key) const;
   std::int64_t integer_or(std::string_view key, std::int64_t fallback) const;
   std::vector<std::int64_t> integer_list(std::string_view key) const;
+  std::vector<std::string> string_list(std::string_view key) const;
+  // Something named either way: a string (a name) or an integer (a 1-based number), e.g. a block or a
+  // CGNS zone; `what` says what is named, for the message.
+  struct NameOrNumber {
+    std::string name;  // empty when given by number
+    std::int64_t number = 0;
+  };
+  NameOrNumber name_or_number(std::string_view key, std::string_view what) const;
+  std::vector<NameOrNumber> name_or_number_list(std::string_view key, std::string_view what) const;
   bool boolean(std::string_view key) const;
   bool boolean_or(std::string_view key, bool fallback) const;
   std::string string(std::string_view key) const;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "case/boundary_coverage.hpp"
 #include "case/memory_estimate.hpp"
@@ -41,8 +42,9 @@ void check_memory(const coupling::FlowConfig& cfg, const std::vector<BlockTables
                   total_cells, human_bytes(bytes), bytes / total_cells, human_bytes(*memory)));
 }
 
-// The grid of a generator block, its generator's complaints located at the deck.
-grid::StructuredBlock generate(const FlowBlockConfig& bc, const BlockTables& t) {
+// The grid of a generator block, its generator's complaints located at the deck; nothing where this
+// build cannot make it yet.
+std::optional<grid::StructuredBlock> generate(const FlowBlockConfig& bc, const BlockTables& t) {
   try {
     switch (bc.source) {
       case BlockSource::box:
@@ -52,38 +54,97 @@ grid::StructuredBlock generate(const FlowBlockConfig& bc, const BlockTables& t) 
       case BlockSource::wavy_box:
         return grid::make_wavy_box(bc.wavy);
       case BlockSource::plot3d:
-        break;
+      case BlockSource::cgns:
+        return t.grid;
+      case BlockSource::cylinder_ogrid:
+      case BlockSource::sphere:
+        // INTEGRATOR: return grid::make_cylinder_block(bc.cylinder) and grid::make_sphere(bc.sphere) once
+        // grid/generators.cpp has them; until then the checks that need these grids are skipped.
+        return std::nullopt;
     }
   } catch (const InputError& e) {
     t.block.fail("generator", e.what());
   }
-  return *t.grid;
+  return std::nullopt;
 }
 
-// "file:line" of a table (the column adds nothing when pointing at a table header).
-std::string file_line(const Table& t) {
-  std::string w = t.where();
-  const std::size_t colon = w.rfind(':');
-  return colon == std::string::npos ? w : w.substr(0, colon);
+// The interface patches each block receives on, with the [[interface]] each came from (npos: not from
+// the deck, e.g. automatic).
+struct Receivers {
+  std::vector<grid::BlockInterface> entries;
+  std::vector<std::size_t> deck_index;
+  void add(grid::BlockInterface f, std::size_t deck) {
+    entries.push_back(std::move(f));
+    deck_index.push_back(deck);
+  }
+};
+
+// Both receiving sides of each deck interface. The offset of the transform is not known without the
+// grids (nor needed to count coverage).
+std::vector<Receivers> deck_receivers(const coupling::FlowConfig& cfg) {
+  std::vector<Receivers> r(cfg.blocks.size());
+  for (std::size_t i = 0; i < cfg.connectivity.interfaces.size(); ++i) {
+    const coupling::InterfaceConfig& c = cfg.connectivity.interfaces[i];
+    grid::BlockInterface a;
+    a.block = c.block_a;
+    a.side = c.side_a;
+    a.cells = c.cells_a;
+    a.donor = c.block_b;
+    a.origin = c.origin;
+    if (c.transform)
+      for (int d = 0; d < 3; ++d) {
+        a.to_donor.axis[d] = std::abs((*c.transform)[d]) - 1;
+        a.to_donor.sign[d] = (*c.transform)[d] < 0 ? -1 : 1;
+      }
+    grid::BlockInterface b = a;
+    b.block = c.block_b;
+    b.side = c.side_b;
+    b.cells = c.cells_b;
+    b.donor = c.block_a;
+    b.to_donor = a.to_donor.inverse();
+    r[std::size_t(a.block)].add(a, i);
+    r[std::size_t(b.block)].add(b, i);
+  }
+  return r;
 }
 
-void check_coverage(std::size_t b, const FlowBlockConfig& bc, const BlockTables& t,
-                    const std::array<int, 3>& cells) {
-  const std::optional<CoverageProblem> p = find_coverage_problem(cells, bc.boundaries);
+// What an uncovered face cell means: an error (no automatic connection, or it found nothing there), or
+// not known yet (some grid cannot be made by this build, so automatic connection cannot be tried).
+enum class Uncovered { error_not_automatic, automatic_found_none, not_yet_known };
+
+// The key a coverage error about an item is located at: the region's range or face, the interface's.
+[[noreturn]] void fail_at(const Table& t, std::string_view message, std::string_view range_key,
+                          std::string_view face_key) {
+  t.fail(t.has(range_key) ? range_key : face_key, message);
+}
+
+void check_coverage(std::size_t b, const FlowBlockConfig& bc, const BlockTables& t, const Receivers& r,
+                    const std::vector<Table>& interface_tables, Uncovered uncovered) {
+  const std::optional<CoverageProblem> p = uncovered == Uncovered::not_yet_known
+                                               ? find_covered_twice(t.cells, bc.boundaries, r.entries)
+                                               : find_coverage_problem(t.cells, bc.boundaries, r.entries);
   if (!p) return;
   std::vector<std::string> where;
-  for (const Table& r : t.boundaries) where.push_back(file_line(r));
-  const std::string message = fmt::format("{} {}", label(b, t), describe(*p, cells, where));
-  if (p->kind == CoverageProblem::Kind::uncovered) t.block.fail("boundary", message);
-  const Table& second = t.boundaries[p->second];
-  second.fail(second.has("range") ? "range" : "face", message);
+  for (const Table& region : t.boundaries) where.push_back(file_line(region));
+  std::string message = fmt::format("{} {}", label(b, t), describe(*p, t.cells, where, r.entries));
+  if (p->kind == CoverageProblem::Kind::uncovered) {
+    message += uncovered == Uncovered::automatic_found_none
+                   ? ", and no other block face coincides with them for automatic connection"
+                   : " ([connectivity] automatic = false)";
+    t.block.fail("boundary", message);
+  }
+  if (p->second.source == CoverItem::Source::region)
+    fail_at(t.boundaries[p->second.index], message, "range", "face");
+  const std::size_t deck = r.deck_index[p->second.index];
+  if (deck < interface_tables.size()) fail_at(interface_tables[deck], message, "ranges", "faces");
+  t.block.fail("boundary", message);
 }
 
 // The face of cell (a, b) of a region's side: centre and unit normal, from its four vertices.
 struct FacePoint {
   Vec3 centre, normal;
 };
-FacePoint face_point(const grid::StructuredBlock& g, flow::Side side, std::array<int, 3> c) {
+std::array<Vec3, 4> face_vertices(const grid::StructuredBlock& g, flow::Side side, std::array<int, 3> c) {
   const int d = flow::side_dir(side);
   const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
   if (flow::side_is_high(side)) c[std::size_t(d)] += 1;  // the vertex plane on the high side
@@ -92,10 +153,135 @@ FacePoint face_point(const grid::StructuredBlock& g, flow::Side side, std::array
   c2[std::size_t(t1)] += 1;
   c2[std::size_t(t2)] += 1;
   c3[std::size_t(t2)] += 1;
-  const Vec3 v0 = g.vertex(c[0], c[1], c[2]), v1 = g.vertex(c1[0], c1[1], c1[2]),
-             v2 = g.vertex(c2[0], c2[1], c2[2]), v3 = g.vertex(c3[0], c3[1], c3[2]);
-  const Vec3 n = cross(v2 - v0, v3 - v1);
-  return {(v0 + v1 + v2 + v3) * 0.25, n / norm(n)};
+  return {g.vertex(c[0], c[1], c[2]), g.vertex(c1[0], c1[1], c1[2]), g.vertex(c2[0], c2[1], c2[2]),
+          g.vertex(c3[0], c3[1], c3[2])};
+}
+FacePoint face_point(const grid::StructuredBlock& g, flow::Side side, std::array<int, 3> c) {
+  const std::array<Vec3, 4> v = face_vertices(g, side, c);
+  const Vec3 n = cross(v[2] - v[0], v[3] - v[1]);
+  return {(v[0] + v[1] + v[2] + v[3]) * 0.25, n / norm(n)};
+}
+
+// Automatic connection, as far as the deck needs it: the open face cells (no condition, no deck
+// interface) whose face centre coincides with another open face cell's, within `tolerance` times the
+// smaller of their shortest edges, become one-cell "automatic" receiver entries. A point-matched
+// interface passes this test cell by cell; its orientation is found when the case is loaded.
+// INTEGRATOR: replace by the receiver entries of grid/interface_detection.hpp run on the same open faces
+// (open_faces(), the mask), so that `check` and the run count the same interfaces.
+void add_automatic(const std::vector<grid::StructuredBlock>& grids, const std::vector<BlockTables>& tables,
+                   const coupling::FlowConfig& cfg, std::vector<Receivers>& receivers) {
+  struct OpenCell {
+    Vec3 centre;
+    double edge = 0.0;
+    int block = 0, side = 0, a = 0, b = 0;
+  };
+  std::vector<OpenCell> cells;
+  std::vector<std::array<OpenFace, 6>> faces;
+  for (std::size_t blk = 0; blk < grids.size(); ++blk) {
+    faces.push_back(open_faces(tables[blk].cells, cfg.blocks[blk].boundaries, receivers[blk].entries));
+    for (const OpenFace& f : faces.back()) {
+      const int d = flow::side_dir(f.side);
+      for (int b = 0; b < f.nb; ++b)
+        for (int a = 0; a < f.na; ++a) {
+          if (!f.open[std::size_t(b * f.na + a)]) continue;
+          std::array<int, 3> c{};
+          c[std::size_t(d)] = flow::side_is_high(f.side) ? tables[blk].cells[std::size_t(d)] - 1 : 0;
+          c[std::size_t(f.dirs[0])] = a;
+          c[std::size_t(f.dirs[1])] = b;
+          const std::array<Vec3, 4> v = face_vertices(grids[blk], f.side, c);
+          double edge = norm(v[1] - v[0]);
+          for (int e = 1; e < 4; ++e)
+            edge = std::min(edge, norm(v[std::size_t((e + 1) % 4)] - v[std::size_t(e)]));
+          cells.push_back({(v[0] + v[1] + v[2] + v[3]) * 0.25, edge, int(blk), int(f.side), a, b});
+        }
+    }
+  }
+  std::sort(cells.begin(), cells.end(),
+            [](const OpenCell& p, const OpenCell& q) { return p.centre.x < q.centre.x; });
+  std::vector<char> joined(cells.size(), 0);
+  const double tol = cfg.connectivity.tolerance;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    for (std::size_t j = i + 1;
+         j < cells.size() && cells[j].centre.x - cells[i].centre.x <= tol * cells[i].edge; ++j)
+      if (norm(cells[j].centre - cells[i].centre) <= tol * std::min(cells[i].edge, cells[j].edge))
+        joined[i] = joined[j] = 1;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (!joined[i]) continue;
+    const OpenCell& c = cells[i];
+    const OpenFace& f = faces[std::size_t(c.block)][std::size_t(c.side)];
+    grid::BlockInterface e;
+    e.block = e.donor = c.block;
+    e.side = f.side;
+    e.cells = IndexBox{{0, 0, 0}, tables[std::size_t(c.block)].cells};
+    e.cells.lo[f.dirs[0]] = c.a;
+    e.cells.hi[f.dirs[0]] = c.a + 1;
+    e.cells.lo[f.dirs[1]] = c.b;
+    e.cells.hi[f.dirs[1]] = c.b + 1;
+    e.origin = "automatic";
+    receivers[std::size_t(c.block)].add(std::move(e), std::size_t(-1));
+  }
+}
+
+std::string cells_text(const flow::BoundaryRegion& r) {
+  const int d = flow::side_dir(r.side);
+  const int a = d == 0 ? 1 : 0, b = d == 2 ? 1 : 2;
+  return fmt::format("{} {}..{}, {} {}..{}", "ijk"[a], r.cells.lo[a] + 1, r.cells.hi[a], "ijk"[b],
+                     r.cells.lo[b] + 1, r.cells.hi[b]);
+}
+
+// A periodic region becomes an interface of the block with itself: it needs a partner of the same size on
+// the opposite face (imin with imax, ...), paired in deck order.
+void check_periodic_partners(std::size_t b, const FlowBlockConfig& bc, const BlockTables& t) {
+  const std::vector<flow::BoundaryRegion>& r = bc.boundaries;
+  std::vector<char> paired(r.size(), 0);
+  auto size = [](const flow::BoundaryRegion& x, int e) {
+    const int d = flow::side_dir(x.side);
+    const int dir = e == 0 ? (d == 0 ? 1 : 0) : (d == 2 ? 1 : 2);
+    return x.cells.hi[dir] - x.cells.lo[dir];
+  };
+  for (std::size_t p = 0; p < r.size(); ++p) {
+    if (r[p].kind != flow::BcKind::periodic || paired[p]) continue;
+    const auto opposite = static_cast<flow::Side>(int(r[p].side) ^ 1);
+    for (std::size_t q = p + 1; q < r.size() && !paired[p]; ++q)
+      if (r[q].kind == flow::BcKind::periodic && !paired[q] && r[q].side == opposite &&
+          size(r[q], 0) == size(r[p], 0) && size(r[q], 1) == size(r[p], 1))
+        paired[p] = paired[q] = 1;
+    if (!paired[p])
+      t.boundaries[p].fail(
+          "kind",
+          fmt::format("{}: periodic region {} (face {}, cells {}) has no partner: expected a periodic "
+                      "region of {} x {} cells on face {} of the same block",
+                      label(b, t), p + 1, flow::to_string(r[p].side), cells_text(r[p]), size(r[p], 0),
+                      size(r[p], 1), flow::to_string(opposite)));
+  }
+}
+
+// A polar axis is a face collapsed to a line: every face cell of the region has (next to) no area.
+void check_polar_axes(std::size_t b, const FlowBlockConfig& bc, const BlockTables& t,
+                      const grid::StructuredBlock& g) {
+  for (std::size_t r = 0; r < bc.boundaries.size(); ++r) {
+    const flow::BoundaryRegion& reg = bc.boundaries[r];
+    if (reg.kind != flow::BcKind::polar_axis) continue;
+    const int d = flow::side_dir(reg.side);
+    IndexBox box = reg.cells;
+    box.lo[d] = flow::side_is_high(reg.side) ? t.cells[std::size_t(d)] - 1 : 0;
+    box.hi[d] = box.lo[d] + 1;
+    for_each_index(box, [&](int i, int j, int k) {
+      const std::array<Vec3, 4> v = face_vertices(g, reg.side, {i, j, k});
+      double longest = 0.0;
+      for (int e = 0; e < 4; ++e)
+        longest = std::max(longest, norm(v[std::size_t((e + 1) % 4)] - v[std::size_t(e)]));
+      const double area = 0.5 * norm(cross(v[2] - v[0], v[3] - v[1]));
+      // Round-off of a generated axis is ~1e-16 of the edge squared.
+      if (area <= 1e-10 * longest * longest) return;
+      t.boundaries[r].fail(
+          "kind",
+          fmt::format("{}: boundary region {} (face {}) is a polar axis, but its face at cell ({}, "
+                      "{}, {}) has area {:.4g} (edges up to {:.4g}): a polar axis must be a face "
+                      "collapsed to a line",
+                      label(b, t), r + 1, flow::to_string(reg.side), i + 1, j + 1, k + 1, area, longest));
+    });
+  }
 }
 
 // A symmetry plane stands for the mirror half of the flow: it may slide and turn within itself, but a
@@ -153,40 +339,49 @@ void check_rotation_speed(std::size_t b, const FlowBlockConfig& bc, const BlockT
 
 }  // namespace
 
-void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>& tables) {
+void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>& tables,
+                       const std::vector<Table>& interfaces) {
   std::vector<std::array<int, 3>> cells;
-  for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
-    const FlowBlockConfig& bc = cfg.blocks[b];
-    switch (bc.source) {
-      case BlockSource::box:
-        cells.push_back(bc.box.cells);
-        break;
-      case BlockSource::ramp:
-        cells.push_back(bc.ramp.cells);
-        break;
-      case BlockSource::wavy_box:
-        cells.push_back(bc.wavy.cells);
-        break;
-      case BlockSource::plot3d:
-        cells.push_back(tables[b].grid->cells());
-        break;
-    }
-  }
+  for (const BlockTables& t : tables) cells.push_back(t.cells);
   check_memory(cfg, tables, cells);
+  std::vector<grid::StructuredBlock> grids;
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
     const FlowBlockConfig& bc = cfg.blocks[b];
     const BlockTables& t = tables[b];
-    const grid::StructuredBlock g = generate(bc, t);
+    const std::optional<grid::StructuredBlock> g = generate(bc, t);
     if (bc.motion.rotates() && cfg.time.integrator == flow::Integrator::steady)
       t.motion->fail("rate",
                      fmt::format("found {}, expected no rotation in a steady run (integrator = \"steady\" "
                                  "would freeze the grid): rotate with integrator = \"bdf2\" or "
                                  "\"backward_euler\"",
                                  t.motion->raw("rate")));
-    check_coverage(b, bc, t, cells[b]);
-    check_rotation_speed(b, bc, t, g);
-    check_symmetry_motion(b, bc, t, g);
+    check_periodic_partners(b, bc, t);
+    if (g) {
+      check_polar_axes(b, bc, t, *g);
+      check_rotation_speed(b, bc, t, *g);
+      check_symmetry_motion(b, bc, t, *g);
+      grids.push_back(std::move(*g));
+    }
   }
+
+  std::vector<Receivers> receivers = deck_receivers(cfg);
+  Uncovered uncovered = Uncovered::error_not_automatic;
+  if (cfg.connectivity.automatic) {
+    // Twice-covered faces first: they need no grid.
+    for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
+      check_coverage(b, cfg.blocks[b], tables[b], receivers[b], interfaces, Uncovered::not_yet_known);
+    if (grids.size() < cfg.blocks.size()) return;  // some grid cannot be made here: the run checks the rest
+    add_automatic(grids, tables, cfg, receivers);
+    uncovered = Uncovered::automatic_found_none;
+  }
+  for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
+    check_coverage(b, cfg.blocks[b], tables[b], receivers[b], interfaces, uncovered);
+}
+
+std::string file_line(const Table& t) {
+  std::string w = t.where();
+  const std::size_t colon = w.rfind(':');
+  return colon == std::string::npos ? w : w.substr(0, colon);
 }
 
 }  // namespace freeflight::deck

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <set>
 
 #include "case/flow_block_checks.hpp"
+#include "case/interface_deck.hpp"
 #include "core/constants.hpp"
 #include "grid/plot3d.hpp"
 
@@ -62,6 +64,63 @@ Vec3 unit_axis(const Table& t, std::string_view key) {
   const Vec3 a = t.vec3(key, Dimension::none);
   t.expect(norm(a) > 0.0, key, "a non-zero axis vector");
   return normalized(a);
+}
+
+// A wall spacing for a radial direction of `cells` cells: a fraction of the radial extent, 0 (uniform) or
+// below the uniform spacing 1 / cells (a geometric growth away from the wall).
+double wall_spacing_of(const Table& b, int cells) {
+  const double s = b.number_or("wall_spacing", 0.0);
+  b.expect(
+      s >= 0.0 && s * cells < 1.0, "wall_spacing",
+      fmt::format("a first-cell spacing fraction 0 <= s < 1 / {} (the radial cells; 0: uniform)", cells));
+  return s;
+}
+
+// The radii of a body-fitted generator: radius > 0, outer_radius > radius.
+void read_radii(const Table& b, double& radius, double& outer_radius) {
+  radius = b.number_or("radius", radius);
+  b.expect(radius > 0.0, "radius", "a positive radius of the body");
+  outer_radius = b.number_or("outer_radius", outer_radius);
+  b.expect(outer_radius > radius, "outer_radius",
+           fmt::format("a far-field radius above radius = {:.6g}", radius));
+}
+
+// One block of an O-grid around a cylinder: the cells of the whole O-grid, cut into `blocks` around.
+std::array<int, 3> read_cylinder(const Table& b, grid::CylinderOGridParams& p) {
+  read_radii(b, p.radius, p.outer_radius);
+  p.span = b.number_or("span", p.span);
+  b.expect(p.span > 0.0, "span", "a positive length");
+  p.cells = cells_of(b, "cells");
+  b.expect(p.cells[0] >= 3, "cells", "cells [around, radial, span] of the whole O-grid, at least 3 around");
+  p.blocks = int(b.integer_in_or("blocks", 1, p.cells[0], 1,
+                                 fmt::format("1 to {} blocks around (the cells around)", p.cells[0])));
+  b.expect(p.cells[0] % p.blocks == 0, "blocks",
+           fmt::format("a number of blocks that divides the {} cells around (cells[0])", p.cells[0]));
+  if (p.blocks > 1 && !b.has("block"))
+    b.fail("block",
+           fmt::format("an O-grid of {} blocks needs block = 1 to {}: which of them this [[block]] is",
+                       p.blocks, p.blocks));
+  p.block = int(b.integer_in_or("block", 1, p.blocks, 1,
+                                fmt::format("the 1-based block of the O-grid, 1 to {}", p.blocks))) -
+            1;
+  p.wall_spacing = wall_spacing_of(b, p.cells[1]);
+  return {p.cells[0] / p.blocks, p.cells[1], p.cells[2]};
+}
+
+std::array<int, 3> read_sphere(const Table& b, grid::SphereParams& p) {
+  read_radii(b, p.radius, p.outer_radius);
+  p.cells = cells_of(b, "cells");
+  // One polar cell would put all its vertices on the axis, two azimuthal cells all in one plane.
+  b.expect(p.cells[1] >= 2 && p.cells[2] >= 3, "cells",
+           "cells [radial, polar, azimuthal], at least 2 polar and 3 azimuthal");
+  p.wall_spacing = wall_spacing_of(b, p.cells[0]);
+  return p.cells;
+}
+
+// Two [[block]] entries of the same O-grid that build the same block would overlap.
+bool same_ogrid_block(const grid::CylinderOGridParams& a, const grid::CylinderOGridParams& b) {
+  return a.radius == b.radius && a.outer_radius == b.outer_radius && a.span == b.span && a.cells == b.cells &&
+         a.blocks == b.blocks && a.block == b.block && a.wall_spacing == b.wall_spacing;
 }
 
 }  // namespace
@@ -225,6 +284,47 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         p.shear = b.number_or("shear", p.shear);
         break;
       }
+      case BlockSource::cylinder_ogrid: {
+        bc.cylinder.name = name;
+        bc.cylinder.index = int(bi);
+        cells = read_cylinder(b, bc.cylinder);
+        for (std::size_t e = 0; e < bi; ++e)
+          if (cfg.blocks[e].source == BlockSource::cylinder_ogrid &&
+              same_ogrid_block(cfg.blocks[e].cylinder, bc.cylinder))
+            b.fail("block", fmt::format("found {}, which block {} '{}' already builds from the same O-grid",
+                                        bc.cylinder.block + 1, e + 1, block_tables[e].name));
+        break;
+      }
+      case BlockSource::sphere:
+        bc.sphere.name = name;
+        bc.sphere.index = int(bi);
+        cells = read_sphere(b, bc.sphere);
+        break;
+      case BlockSource::cgns: {
+        bc.cgns_file = b.file_path("file");
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(bc.cgns_file, ec))
+          b.fail("file",
+                 fmt::format("found {}, expected a CGNS file (relative to the deck): there is no file {}",
+                             b.raw("file"), bc.cgns_file.string()));
+        std::string zone_name;
+        if (b.has("zone")) {
+          const Table::NameOrNumber z = b.name_or_number("zone", "a zone");
+          if (z.name.empty()) {
+            b.expect(z.number >= 1 && z.number <= 1'000'000, "zone", "a 1-based zone number or a zone name");
+            bc.cgns_zone = int(z.number);
+          } else {
+            zone_name = z.name;
+          }
+        }
+        // INTEGRATOR: read the file once here (grid::read_cgns_grid, grid/cgns_grid.hpp), as for Plot3D
+        // below: resolve zone_name to its 1-based number (b.fail("zone", ...) naming the file's zones when
+        // none has it), refuse a zone number above the file's structured zone count (b.fail("zone",
+        // "found N, the file has M zone(s)")), then set `cells` and tables.grid from the zone. Until the
+        // reader is on this branch the block is refused after its keys are checked.
+        (void)zone_name;
+        b.fail("generator", "found \"cgns\": this build of freeflight cannot read CGNS grids yet");
+      }
       case BlockSource::plot3d: {
         bc.plot3d_file = b.file_path("file");
         bc.plot3d_block = int(b.integer_in_or("block_number", 1, 1'000'000, 1, "a 1-based block number"));
@@ -239,6 +339,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       }
     }
 
+    tables.cells = cells;
     for (const Table& bt : b.tables("boundary")) {
       const BcKind kind = bt.choice<BcKind>("kind");
       const std::string range = bt.string_or("range", "");
@@ -246,7 +347,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       bc.boundaries.push_back(parse_region(bt, "range", range, face, cells, kind));
       tables.boundaries.push_back(bt);
     }
-    if (bc.boundaries.empty()) b.fail("boundary", "a block needs its [[block.boundary]] conditions");
+    // A block may have no condition at all (every face joined to others): the coverage check decides.
 
     tables.motion = b.optional_table("motion");
     if (const auto& m = tables.motion) {
@@ -264,6 +365,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     block_tables.push_back(std::move(tables));
   }
 
+  const std::vector<Table> interface_tables = parse_connectivity(root, block_tables, cfg.connectivity);
+
   // Still air is a valid free stream only when some grid moves through it (the translating frame).
   const bool any_motion =
       std::any_of(cfg.blocks.begin(), cfg.blocks.end(), [](const coupling::FlowBlockConfig& b) {
@@ -275,6 +378,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   if (const auto n = root.optional_table("numerics")) {
     cfg.numerics.scheme = n->choice_or("scheme", flow::Scheme::roe);
     cfg.numerics.limiter = n->choice_or("limiter", flow::Limiter::van_albada);
+    cfg.numerics.smoother = n->choice_or("smoother", flow::Smoother::lexicographic);
     cfg.numerics.flux.entropy_fix = n->number_or("entropy_fix", 0.1);
     n->expect(cfg.numerics.flux.entropy_fix >= 0.0 && cfg.numerics.flux.entropy_fix < 1.0, "entropy_fix",
               "a fraction 0 <= fix < 1 of the sound speed");
@@ -369,7 +473,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
 
   // Unknown keys first (a misspelt key may be why a face has no condition), then the grid checks.
   root.deck().finish();
-  check_flow_blocks(cfg, block_tables);
+  check_flow_blocks(cfg, block_tables, interface_tables);
   return cfg;
 }
 
