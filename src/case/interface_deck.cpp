@@ -54,6 +54,7 @@ std::string size_text(const std::array<int, 3>& e, Side side) {
 }
 
 coupling::InterfaceConfig parse_interface(const Table& t, const std::vector<BlockTables>& blocks) {
+  auto label = [&](int b) { return fmt::format("block {} '{}'", b + 1, blocks[std::size_t(b)].name); };
   coupling::InterfaceConfig f;
   f.origin = file_line(t);
   const std::vector<Table::NameOrNumber> ids = t.name_or_number_list("blocks", "blocks");
@@ -99,28 +100,26 @@ coupling::InterfaceConfig parse_interface(const Table& t, const std::vector<Bloc
     const Side enters = grid::donor_side(probe);
     if (enters != f.side_b)
       t.fail("transform",
-             fmt::format("found {}, expected a transform under which leaving block {} through face {} enters "
-                         "block {} through face {} (this one enters through face {})",
-                         t.raw("transform"), f.block_a + 1, flow::to_string(f.side_a), f.block_b + 1,
+             fmt::format("found {}, expected a transform under which leaving {} through face {} enters "
+                         "{} through face {} (this one enters through face {})",
+                         t.raw("transform"), label(f.block_a), flow::to_string(f.side_a), label(f.block_b),
                          flow::to_string(f.side_b), flow::to_string(enters)));
     for (int d = 0; d < 3; ++d)
       if (ea[d] != eb[tr.axis[d]])
-        t.fail(size_key,
-               fmt::format("the patches differ in size under transform {}: block {} face {} has {}, block {} "
-                           "face {} has {} ({} of a runs along {} of b)",
-                           t.raw("transform"), f.block_a + 1, flow::to_string(f.side_a),
-                           size_text(ea, f.side_a), f.block_b + 1, flow::to_string(f.side_b),
-                           size_text(eb, f.side_b), index_name(d), index_name(tr.axis[d])));
+        t.fail(size_key, fmt::format("the patches differ in size under transform {}: {} face {} has {}, {} "
+                                     "face {} has {} (the first's {} runs along the second's {})",
+                                     t.raw("transform"), label(f.block_a), flow::to_string(f.side_a),
+                                     size_text(ea, f.side_a), label(f.block_b), flow::to_string(f.side_b),
+                                     size_text(eb, f.side_b), index_name(d), index_name(tr.axis[d])));
   } else {
     // The orientation comes from the vertices later; the two sizes must agree in some order.
     std::array<int, 3> sa = ea, sb = eb;
     std::sort(sa.begin(), sa.end());
     std::sort(sb.begin(), sb.end());
     if (sa != sb)
-      t.fail(size_key,
-             fmt::format("the patches differ in size: block {} face {} has {}, block {} face {} has {}",
-                         f.block_a + 1, flow::to_string(f.side_a), size_text(ea, f.side_a), f.block_b + 1,
-                         flow::to_string(f.side_b), size_text(eb, f.side_b)));
+      t.fail(size_key, fmt::format("the patches differ in size: {} face {} has {}, {} face {} has {}",
+                                   label(f.block_a), flow::to_string(f.side_a), size_text(ea, f.side_a),
+                                   label(f.block_b), flow::to_string(f.side_b), size_text(eb, f.side_b)));
   }
   if (f.block_a == f.block_b && f.side_a == f.side_b) {
     IndexBox common = f.cells_a;
@@ -131,10 +130,9 @@ coupling::InterfaceConfig parse_interface(const Table& t, const std::vector<Bloc
       overlap = overlap && common.lo[d] < common.hi[d];
     }
     if (overlap)
-      t.fail(size_key,
-             fmt::format("found two patches of block {} face {} that overlap: an interface joins two "
-                         "different pieces of face",
-                         f.block_a + 1, flow::to_string(f.side_a)));
+      t.fail(size_key, fmt::format("found two patches of {} face {} that overlap: an interface joins two "
+                                   "different pieces of face",
+                                   label(f.block_a), flow::to_string(f.side_a)));
   }
   return f;
 }
