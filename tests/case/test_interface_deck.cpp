@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "case/case.hpp"
 #include "case/deck_table.hpp"
 #include "case/flow_deck.hpp"
 #include "case/interface_deck.hpp"
@@ -283,4 +286,21 @@ steps = 2
   EXPECT_EQ(c.blocks[0].sphere.cells, (std::array<int, 3>{8, 12, 16}));
   EXPECT_EQ(c.blocks[0].sphere.outer_radius, 5.0);
   EXPECT_EQ(c.blocks[0].boundaries[2].kind, flow::BcKind::polar_axis);
+}
+
+TEST(InterfaceDeck, TheCylinderExampleIsAValidDeck) {
+  // examples/cylinder: the deck side of `freeflight check` (its grids need the cylinder generator).
+  const Case k =
+      load_case(std::filesystem::path(FREEFLIGHT_SOURCE_DIR) / "examples" / "cylinder" / "cylinder.toml");
+  ASSERT_TRUE(k.flow);
+  const coupling::FlowConfig& c = *k.flow;
+  ASSERT_EQ(c.blocks.size(), 4u);
+  int cells = 0;
+  for (std::size_t b = 0; b < 4; ++b) {
+    EXPECT_EQ(c.blocks[b].cylinder.block, int(b));
+    cells += c.blocks[b].cylinder.cells[0] / c.blocks[b].cylinder.blocks * c.blocks[b].cylinder.cells[1];
+  }
+  EXPECT_EQ(cells, 64 * 32);
+  EXPECT_TRUE(c.connectivity.automatic);
+  EXPECT_EQ(c.freestream.mach, 0.3);
 }
