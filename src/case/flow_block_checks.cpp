@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "case/boundary_coverage.hpp"
+#include "case/face_coincidence.hpp"
 #include "case/memory_estimate.hpp"
 #include "grid/generators.hpp"
 
@@ -144,82 +145,25 @@ void check_coverage(std::size_t b, const FlowBlockConfig& bc, const BlockTables&
 struct FacePoint {
   Vec3 centre, normal;
 };
-std::array<Vec3, 4> face_vertices(const grid::StructuredBlock& g, flow::Side side, std::array<int, 3> c) {
-  const int d = flow::side_dir(side);
-  const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
-  if (flow::side_is_high(side)) c[std::size_t(d)] += 1;  // the vertex plane on the high side
-  std::array<int, 3> c1 = c, c2 = c, c3 = c;
-  c1[std::size_t(t1)] += 1;
-  c2[std::size_t(t1)] += 1;
-  c2[std::size_t(t2)] += 1;
-  c3[std::size_t(t2)] += 1;
-  return {g.vertex(c[0], c[1], c[2]), g.vertex(c1[0], c1[1], c1[2]), g.vertex(c2[0], c2[1], c2[2]),
-          g.vertex(c3[0], c3[1], c3[2])};
-}
 FacePoint face_point(const grid::StructuredBlock& g, flow::Side side, std::array<int, 3> c) {
   const std::array<Vec3, 4> v = face_vertices(g, side, c);
   const Vec3 n = cross(v[2] - v[0], v[3] - v[1]);
   return {(v[0] + v[1] + v[2] + v[3]) * 0.25, n / norm(n)};
 }
 
-// Automatic connection, as far as the deck needs it: the open face cells (no condition, no deck
-// interface) whose face centre coincides with another open face cell's, within `tolerance` times the
-// smaller of their shortest edges, become one-cell "automatic" receiver entries. A point-matched
-// interface passes this test cell by cell; its orientation is found when the case is loaded.
-// INTEGRATOR: replace by the receiver entries of grid/interface_detection.hpp run on the same open faces
-// (open_faces(), the mask), so that `check` and the run count the same interfaces.
+// Automatic connection, as far as `check` needs it: the open face cells that coincide with another
+// open face cell count as covered ("automatic").
+// INTEGRATOR: replace coincident_open_cells by the receiver entries of grid/interface_detection.hpp run
+// on the same open faces (the mask), so that `check` and the run count the same interfaces.
 void add_automatic(const std::vector<grid::StructuredBlock>& grids, const std::vector<BlockTables>& tables,
                    const coupling::FlowConfig& cfg, std::vector<Receivers>& receivers) {
-  struct OpenCell {
-    Vec3 centre;
-    double edge = 0.0;
-    int block = 0, side = 0, a = 0, b = 0;
-  };
-  std::vector<OpenCell> cells;
-  std::vector<std::array<OpenFace, 6>> faces;
-  for (std::size_t blk = 0; blk < grids.size(); ++blk) {
-    faces.push_back(open_faces(tables[blk].cells, cfg.blocks[blk].boundaries, receivers[blk].entries));
-    for (const OpenFace& f : faces.back()) {
-      const int d = flow::side_dir(f.side);
-      for (int b = 0; b < f.nb; ++b)
-        for (int a = 0; a < f.na; ++a) {
-          if (!f.open[std::size_t(b * f.na + a)]) continue;
-          std::array<int, 3> c{};
-          c[std::size_t(d)] = flow::side_is_high(f.side) ? tables[blk].cells[std::size_t(d)] - 1 : 0;
-          c[std::size_t(f.dirs[0])] = a;
-          c[std::size_t(f.dirs[1])] = b;
-          const std::array<Vec3, 4> v = face_vertices(grids[blk], f.side, c);
-          double edge = norm(v[1] - v[0]);
-          for (int e = 1; e < 4; ++e)
-            edge = std::min(edge, norm(v[std::size_t((e + 1) % 4)] - v[std::size_t(e)]));
-          cells.push_back({(v[0] + v[1] + v[2] + v[3]) * 0.25, edge, int(blk), int(f.side), a, b});
-        }
-    }
-  }
-  std::sort(cells.begin(), cells.end(),
-            [](const OpenCell& p, const OpenCell& q) { return p.centre.x < q.centre.x; });
-  std::vector<char> joined(cells.size(), 0);
-  const double tol = cfg.connectivity.tolerance;
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    for (std::size_t j = i + 1;
-         j < cells.size() && cells[j].centre.x - cells[i].centre.x <= tol * cells[i].edge; ++j)
-      if (norm(cells[j].centre - cells[i].centre) <= tol * std::min(cells[i].edge, cells[j].edge))
-        joined[i] = joined[j] = 1;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (!joined[i]) continue;
-    const OpenCell& c = cells[i];
-    const OpenFace& f = faces[std::size_t(c.block)][std::size_t(c.side)];
-    grid::BlockInterface e;
-    e.block = e.donor = c.block;
-    e.side = f.side;
-    e.cells = IndexBox{{0, 0, 0}, tables[std::size_t(c.block)].cells};
-    e.cells.lo[f.dirs[0]] = c.a;
-    e.cells.hi[f.dirs[0]] = c.a + 1;
-    e.cells.lo[f.dirs[1]] = c.b;
-    e.cells.hi[f.dirs[1]] = c.b + 1;
-    e.origin = "automatic";
-    receivers[std::size_t(c.block)].add(std::move(e), std::size_t(-1));
-  }
+  std::vector<std::array<OpenFace, 6>> open;
+  for (std::size_t b = 0; b < grids.size(); ++b)
+    open.push_back(open_faces(tables[b].cells, cfg.blocks[b].boundaries, receivers[b].entries));
+  std::vector<std::vector<grid::BlockInterface>> joined =
+      coincident_open_cells(grids, open, cfg.connectivity.tolerance);
+  for (std::size_t b = 0; b < grids.size(); ++b)
+    for (grid::BlockInterface& e : joined[b]) receivers[b].add(std::move(e), std::size_t(-1));
 }
 
 std::string cells_text(const flow::BoundaryRegion& r) {
