@@ -518,7 +518,7 @@ std::vector<Table::NameOrNumber> Table::name_or_number_list(std::string_view key
   const toml::node& n = required(key);
   const auto* arr = n.as_array();
   if (!arr)
-    fail(key, fmt::format("found {} ({}), expected an array of {} by name or 1-based number", raw(key),
+    fail(key, fmt::format("found {} ({}), expected an array, each {} by name or 1-based number", raw(key),
                           type_name(n), what));
   std::vector<NameOrNumber> v;
   for (const toml::node& e : *arr) {

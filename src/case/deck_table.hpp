@@ -65,7 +65,7 @@ class Table {
   std::vector<std::int64_t> integer_list(std::string_view key) const;
   std::vector<std::string> string_list(std::string_view key) const;
   // Something named either way: a string (a name) or an integer (a 1-based number), e.g. a block or a
-  // CGNS zone; `what` says what is named, for the message.
+  // CGNS zone; `what` says what is named ("a block"), for the message.
   struct NameOrNumber {
     std::string name;  // empty when given by number
     std::int64_t number = 0;

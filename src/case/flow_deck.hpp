@@ -1,7 +1,8 @@
 #pragma once
 // The sections of a `[case] type = "flow"` deck (docs/case-reference.md, "Flow cases"): [freestream],
-// [[block]] with its generator parameters, [[block.boundary]] and [block.motion], [numerics], [time] with
-// [[time.schedule]], [output] with [[output.probe]]. The flow solver is non-dimensional (DESIGN.md
+// [[block]] with its generator parameters, [[block.boundary]] and [block.motion], [[interface]],
+// [connectivity] and [partition] (case/interface_deck.hpp), [numerics], [time] with [[time.schedule]],
+// [output] with [[output.probe]]. The flow solver is non-dimensional (DESIGN.md
 // "Units"): lengths are in grid units, speeds in free-stream speeds of sound, times in grid units per
 // speed of sound; angles need their unit ("15 deg", a bare number is refused). Errors name file:line:col and
 // the key.

@@ -57,7 +57,7 @@ coupling::InterfaceConfig parse_interface(const Table& t, const std::vector<Bloc
   auto label = [&](int b) { return fmt::format("block {} '{}'", b + 1, blocks[std::size_t(b)].name); };
   coupling::InterfaceConfig f;
   f.origin = file_line(t);
-  const std::vector<Table::NameOrNumber> ids = t.name_or_number_list("blocks", "blocks");
+  const std::vector<Table::NameOrNumber> ids = t.name_or_number_list("blocks", "a block");
   t.expect(ids.size() == 2, "blocks",
            "two blocks [\"a\", \"b\"], by name or 1-based number (the same twice for a seam)");
   f.block_a = block_of(t, ids[0], blocks);

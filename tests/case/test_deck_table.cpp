@@ -180,3 +180,25 @@ TEST(Deck, IncludesOfDirectoriesDevicesPipesAndHugeFilesAreInputErrors) {
             std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST(DeckTable, NamesOrNumbersAndStringLists) {
+  const auto d =
+      parse("blocks = [\"left\", 2]\nzone = \"wing\"\nn = 3\nbad = [\"a\", 2.5]\nfaces = [\"imin\", 1]\n");
+  const Table t = d->root();
+  const std::vector<Table::NameOrNumber> b = t.name_or_number_list("blocks", "a block");
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[0].name, "left");
+  EXPECT_EQ(b[1].name, "");
+  EXPECT_EQ(b[1].number, 2);
+  EXPECT_EQ(t.name_or_number("zone", "a zone").name, "wing");
+  EXPECT_EQ(t.name_or_number("n", "a zone").number, 3);
+  EXPECT_EQ(
+      error_of([&] { t.name_or_number_list("bad", "a block"); }),
+      "store.toml:4:13: bad: found 2.5 (a number), expected a block by name (a string) or 1-based number");
+  EXPECT_EQ(
+      error_of([&] { t.name_or_number_list("n", "a block"); }),
+      "store.toml:3:5: n: found 3 (an integer), expected an array, each a block by name or 1-based number");
+  EXPECT_EQ(error_of([&] { t.string_list("faces"); }),
+            "store.toml:5:18: faces: found 1 (an integer), expected a string");
+  EXPECT_EQ(error_of([&] { d->finish(); }), "");
+}
