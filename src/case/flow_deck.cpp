@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -231,6 +232,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   const std::vector<Table> blocks = root.tables("block");
   if (blocks.empty()) root.fail("block", "a flow case needs at least one [[block]]");
   std::vector<BlockTables> block_tables;  // for the checks that need the grids, after the whole deck
+  std::map<std::filesystem::path, std::vector<grid::StructuredBlock>> grid_files;  // read so far, by path
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const Table& b = blocks[bi];
     coupling::FlowBlockConfig bc;
@@ -321,7 +323,10 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         // below: resolve zone_name to its 1-based number (b.fail("zone", ...) naming the file's zones when
         // none has it), refuse a zone number above the file's structured zone count (b.fail("zone",
         // "found N, the file has M zone(s)")), then set `cells` and tables.grid from the zone. Until the
-        // reader is on this branch the block is refused after its keys are checked.
+        // reader is on this branch the block is refused after its keys are checked. After the deck's
+        // [[block.boundary]] loop below: the zone's patches go into bc.boundaries except on the faces the
+        // deck's regions name (a deck region on a face replaces the file's patches there), and its
+        // Zone1to1 entries into cfg.connectivity.interfaces, before check_flow_blocks counts them.
         (void)zone_name;
         b.fail("generator", "found \"cgns\": this build of freeflight cannot read CGNS grids yet");
       }
@@ -329,12 +334,16 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         bc.plot3d_file = b.file_path("file");
         bc.plot3d_block = int(b.integer_in_or("block_number", 1, 1'000'000, 1, "a 1-based block number"));
         // The grid size is needed for the boundary ranges: read it now (InputError names the file).
-        std::vector<grid::StructuredBlock> g = grid::read_plot3d_grid(bc.plot3d_file);
+        // A file that many blocks name is read once.
+        auto file = grid_files.find(bc.plot3d_file);
+        if (file == grid_files.end())
+          file = grid_files.emplace(bc.plot3d_file, grid::read_plot3d_grid(bc.plot3d_file)).first;
+        const std::vector<grid::StructuredBlock>& g = file->second;
         if (bc.plot3d_block > int(g.size()))
           b.fail("block_number",
                  fmt::format("found {}, the file has {} block(s)", bc.plot3d_block, g.size()));
         cells = g[std::size_t(bc.plot3d_block - 1)].cells();
-        tables.grid = std::move(g[std::size_t(bc.plot3d_block - 1)]);
+        tables.grid = g[std::size_t(bc.plot3d_block - 1)];
         break;
       }
     }

@@ -304,3 +304,28 @@ TEST(InterfaceDeck, TheCylinderExampleIsAValidDeck) {
   EXPECT_TRUE(c.connectivity.automatic);
   EXPECT_EQ(c.freestream.mach, 0.3);
 }
+
+TEST(InterfaceDeck, ASeamJoinsTwoFacesOfOneBlock) {
+  // One block whose imin and imax are joined to each other (an O-grid of one block, here on a box):
+  // covered for the deck, whatever the vertices say (the run checks them).
+  std::string deck = two_boxes(
+      "[connectivity]\nautomatic = false\n[[interface]]\nblocks = [\"left\", \"left\"]\n"
+      "faces = [\"imin\", \"imax\"]\n[[interface]]\nblocks = [2, 2]\nfaces = [\"imin\", "
+      "\"imax\"]\n");
+  // Free both boxes' far-field faces in i for the seams.
+  for (const std::string face : {"face = \"imin\"", "face = \"imax\""}) {
+    const std::size_t at = deck.find(face);
+    deck.replace(deck.rfind("kind = \"farfield\"", at), 17, "kind = \"symmetry\"");
+  }
+  EXPECT_NE(error_of(deck).find("are covered twice: by region 1"), std::string::npos) << error_of(deck);
+  // Without those conditions the seams alone cover imin and imax.
+  std::string seams = deck;
+  for (const std::string face : {"  [[block.boundary]]\n  kind = \"symmetry\"\n  face = \"imin\"\n",
+                                 "  [[block.boundary]]\n  kind = \"symmetry\"\n  face = \"imax\"\n"})
+    seams.erase(seams.find(face), face.size());
+  EXPECT_EQ(error_of(seams), "");
+  const coupling::FlowConfig c = parse(seams);
+  ASSERT_EQ(c.connectivity.interfaces.size(), 2u);
+  EXPECT_EQ(c.connectivity.interfaces[1].block_a, 1);
+  EXPECT_EQ(c.connectivity.interfaces[1].block_b, 1);
+}
