@@ -288,11 +288,13 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
   std::vector<std::array<int, 3>> cells;
   for (const BlockTables& t : tables) cells.push_back(t.cells);
   check_memory(cfg, tables, cells);
+  // Automatic connection needs every grid at once; without it one block's grid at a time is held.
   std::vector<grid::StructuredBlock> grids;
+  std::size_t made = 0;
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
     const FlowBlockConfig& bc = cfg.blocks[b];
     const BlockTables& t = tables[b];
-    const std::optional<grid::StructuredBlock> g = generate(bc, t);
+    std::optional<grid::StructuredBlock> g = generate(bc, t);
     if (bc.motion.rotates() && cfg.time.integrator == flow::Integrator::steady)
       t.motion->fail("rate",
                      fmt::format("found {}, expected no rotation in a steady run (integrator = \"steady\" "
@@ -304,7 +306,8 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
       check_polar_axes(b, bc, t, *g);
       check_rotation_speed(b, bc, t, *g);
       check_symmetry_motion(b, bc, t, *g);
-      grids.push_back(std::move(*g));
+      ++made;
+      if (cfg.connectivity.automatic) grids.push_back(std::move(*g));
     }
   }
 
@@ -314,7 +317,7 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
     // Twice-covered faces first: they need no grid.
     for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
       check_coverage(b, cfg.blocks[b], tables[b], receivers[b], interfaces, Uncovered::not_yet_known);
-    if (grids.size() < cfg.blocks.size()) return;  // some grid cannot be made here: the run checks the rest
+    if (made < cfg.blocks.size()) return;  // some grid cannot be made here: the run checks the rest
     add_automatic(grids, tables, cfg, receivers);
     uncovered = Uncovered::automatic_found_none;
   }
