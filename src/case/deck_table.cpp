@@ -263,6 +263,18 @@ std::string Table::path(std::string_view key) const {
 
 void Table::note_known(std::string_view key) const { m_deck->m_known[m_table].second.emplace(key); }
 
+std::vector<std::string> Table::keys() const {
+  std::vector<std::pair<std::string, std::size_t>> found;
+  for (const auto& [k, v] : *m_table) found.emplace_back(std::string(k.str()), v.source().begin.line);
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  std::vector<std::string> out;
+  for (const auto& f : found) {
+    note_known(f.first);
+    out.push_back(f.first);
+  }
+  return out;
+}
+
 void Table::fail(std::string_view key, std::string_view message) const {
   const toml::node* n = m_table->get(key);
   const std::string where = n ? m_deck->where(*n) : m_deck->where(*m_table);

@@ -118,6 +118,9 @@ class Table {
   void reject_unknown() const;
   // The value as written in the file, for messages.
   std::string raw(std::string_view key) const;
+  // Every key of this table, in the file's order (a table whose keys are the user's names, such as a
+  // map of CGNS families to kinds); each counts as known.
+  std::vector<std::string> keys() const;
   // Location "file:line:col" of this table, for messages that name several tables.
   std::string where() const;
 

@@ -13,6 +13,8 @@
 #include "case/flow_block_checks.hpp"
 #include "case/interface_deck.hpp"
 #include "core/constants.hpp"
+#include "coupling/cgns_boundary_kinds.hpp"
+#include "grid/cgns_grid.hpp"
 #include "grid/plot3d.hpp"
 
 namespace freeflight::deck {
@@ -233,6 +235,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   if (blocks.empty()) root.fail("block", "a flow case needs at least one [[block]]");
   std::vector<BlockTables> block_tables;  // for the checks that need the grids, after the whole deck
   std::map<std::filesystem::path, std::vector<grid::StructuredBlock>> grid_files;  // read so far, by path
+  std::map<std::filesystem::path, grid::CgnsGrid> cgns_files;                      // likewise
+  std::vector<flow::BoundaryRegion> cgns_regions;  // the current CGNS zone's patches
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const Table& b = blocks[bi];
     coupling::FlowBlockConfig bc;
@@ -319,16 +323,40 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
             zone_name = z.name;
           }
         }
-        // INTEGRATOR: read the file once here (grid::read_cgns_grid, grid/cgns_grid.hpp), as for Plot3D
-        // below: resolve zone_name to its 1-based number (b.fail("zone", ...) naming the file's zones when
-        // none has it), refuse a zone number above the file's structured zone count (b.fail("zone",
-        // "found N, the file has M zone(s)")), then set `cells` and tables.grid from the zone. Until the
-        // reader is on this branch the block is refused after its keys are checked. After the deck's
-        // [[block.boundary]] loop below: the zone's patches go into bc.boundaries except on the faces the
-        // deck's regions name (a deck region on a face replaces the file's patches there), and its
-        // Zone1to1 entries into cfg.connectivity.interfaces, before check_flow_blocks counts them.
-        (void)zone_name;
-        b.fail("generator", "found \"cgns\": this build of freeflight cannot read CGNS grids yet");
+        auto file = cgns_files.find(bc.cgns_file);
+        if (file == cgns_files.end())
+          file = cgns_files.emplace(bc.cgns_file, grid::read_cgns_grid(bc.cgns_file)).first;
+        const grid::CgnsGrid& g = file->second;
+        if (!zone_name.empty()) {
+          std::string names;
+          for (std::size_t z = 0; z < g.blocks.size(); ++z) {
+            if (g.blocks[z].name() == zone_name) bc.cgns_zone = int(z) + 1;
+            names += fmt::format("{}\"{}\"", z ? ", " : "", g.blocks[z].name());
+          }
+          if (bc.cgns_zone < 1 || g.blocks[std::size_t(bc.cgns_zone - 1)].name() != zone_name)
+            b.fail("zone", fmt::format("found \"{}\", expected one of the file's zones: {}", zone_name, names));
+        }
+        if (bc.cgns_zone > int(g.blocks.size()))
+          b.fail("zone", fmt::format("found {}, the file has {} structured zone(s)", bc.cgns_zone, g.blocks.size()));
+        cells = g.blocks[std::size_t(bc.cgns_zone - 1)].cells();
+        tables.grid = g.blocks[std::size_t(bc.cgns_zone - 1)];
+        // The file's patches, unless the deck gives regions of its own on a face (read below): the
+        // deck's [block.cgns_families] table maps a family or BC name to a kind.
+        std::map<std::string, BcKind> overrides;
+        if (const auto fam = b.optional_table("cgns_families"))
+          for (const std::string& key : fam->keys()) {
+            const std::optional<BcKind> k = value_named<BcKind>(fam->string(key));
+            if (!k) fam->fail(key, fmt::format("found \"{}\", expected a boundary kind (tangent_wall, farfield, "
+                                               "supersonic_inflow, extrapolation, symmetry, polar_axis)",
+                                               fam->string(key)));
+            overrides[key] = *k;
+          }
+        try {
+          cgns_regions = coupling::cgns_boundary_regions(g, bc.cgns_zone - 1, overrides, bc.cgns_file.string());
+        } catch (const InputError& e) {
+          b.fail("file", e.what());
+        }
+        break;
       }
       case BlockSource::plot3d: {
         bc.plot3d_file = b.file_path("file");
@@ -356,6 +384,15 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       bc.boundaries.push_back(parse_region(bt, "range", range, face, cells, kind));
       tables.boundaries.push_back(bt);
     }
+    // A CGNS zone's patches on the faces the deck leaves alone (a deck region on a face replaces them).
+    for (const flow::BoundaryRegion& r : cgns_regions) {
+      const bool replaced = std::any_of(bc.boundaries.begin(), bc.boundaries.end(),
+                                        [&](const flow::BoundaryRegion& d) { return d.side == r.side; });
+      if (replaced) continue;
+      bc.boundaries.push_back(r);
+      tables.boundaries.push_back(b);  // located at the [[block]] that named the file
+    }
+    cgns_regions.clear();
     // A block may have no condition at all (every face joined to others): the coverage check decides.
 
     tables.motion = b.optional_table("motion");
