@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "core/error.hpp"
 #include "grid/metrics.hpp"
@@ -23,6 +24,43 @@ void check_cells(const std::array<int, 3>& cells, const std::string& what) {
     if (cells[d] < 1)
       throw InputError(
           fmt::format("{}: {} cells in direction {} (need at least 1)", what, cells[d], "ijk"[d]));
+}
+
+// Points 0 = s_0 < ... < s_cells = 1 growing geometrically from a first interval `first` (a fraction of
+// the length; 0: uniform): first (q^m - 1) / (q - 1), q > 1 found by bisection.
+std::vector<double> geometric(int cells, double first, const std::string& what) {
+  std::vector<double> s(static_cast<std::size_t>(cells) + 1);
+  for (int m = 0; m <= cells; ++m) s[m] = double(m) / cells;
+  if (first == 0.0) return s;
+  if (!(first > 0.0 && first <= 1.0 / cells))
+    throw InputError(
+        fmt::format("{}: wall spacing {} must lie in (0, {:.6g}] (the uniform spacing of {} cells)", what,
+                    first, 1.0 / cells, cells));
+  auto length = [&](double q) { return first * (std::pow(q, cells) - 1.0) / (q - 1.0); };
+  double lo = 1.0, hi = 2.0;
+  if (first * cells < 1.0) {
+    while (length(hi) < 1.0) hi *= 2.0;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (length(mid) < 1.0 ? lo : hi) = mid;
+    }
+    const double q = 0.5 * (lo + hi);
+    for (int m = 1; m < cells; ++m) s[m] = first * (std::pow(q, m) - 1.0) / (q - 1.0);
+  }
+  return s;
+}
+
+// cos and sin of 2 pi m / n with the four quarter turns exact, so vertices meant to coincide (a seam, the
+// axis) do so bit for bit.
+std::pair<double, double> cos_sin_turn(int m, int n) {
+  m %= n;
+  if (m < 0) m += n;
+  if (4 * m == 0) return {1.0, 0.0};
+  if (4 * m == n) return {0.0, 1.0};
+  if (2 * m == n) return {-1.0, 0.0};
+  if (4 * m == 3 * n) return {0.0, -1.0};
+  const double a = 2.0 * std::numbers::pi * m / n;
+  return {std::cos(a), std::sin(a)};
 }
 
 StructuredBlock finish(StructuredBlock b) {
@@ -138,6 +176,55 @@ StructuredBlock make_wavy_box(const WavyBoxParams& p) {
              L[d] * (s[d] + p.shear * s1 + p.amplitude * std::sin(two_pi * s1) * std::sin(two_pi * s2));
     }
     b.set_vertex(i, j, k, v);
+  });
+  return finish(std::move(b));
+}
+
+StructuredBlock make_cylinder_block(const CylinderOGridParams& p) {
+  const std::string what = fmt::format("cylinder O-grid generator '{}'", p.name);
+  check_cells(p.cells, what);
+  if (!(p.radius > 0.0) || !(p.outer_radius > p.radius) || !(p.span > 0.0))
+    throw InputError(fmt::format("{}: need 0 < radius ({}) < outer_radius ({}) and span ({}) > 0", what,
+                                 p.radius, p.outer_radius, p.span));
+  if (p.cells[0] < 3)
+    throw InputError(fmt::format("{}: {} cells around (need at least 3)", what, p.cells[0]));
+  if (p.blocks < 1 || p.cells[0] % p.blocks != 0)
+    throw InputError(
+        fmt::format("{}: {} cells around cannot be cut into {} equal blocks", what, p.cells[0], p.blocks));
+  if (p.block < 0 || p.block >= p.blocks)
+    throw InputError(fmt::format("{}: block {} of {} (0-based)", what, p.block, p.blocks));
+  const int around = p.cells[0] / p.blocks;
+  const std::vector<double> s = geometric(p.cells[1], p.wall_spacing, what);
+  StructuredBlock b(
+      p.name, p.index, {around, p.cells[1], p.cells[2]},
+      fmt::format("generator cylinder O-grid '{}' block {} of {}", p.name, p.block + 1, p.blocks));
+  for_each_index(b.vertex_box(), [&](int i, int j, int k) {
+    // theta = -2 pi g / N: clockwise seen from +z, so that i x j = +z.
+    const auto [c, sn] = cos_sin_turn(-(p.block * around + i), p.cells[0]);
+    const double r = j == p.cells[1] ? p.outer_radius : p.radius + (p.outer_radius - p.radius) * s[j];
+    b.set_vertex(i, j, k, Vec3{r * c, r * sn, p.span * k / p.cells[2]});
+  });
+  return finish(std::move(b));
+}
+
+StructuredBlock make_sphere(const SphereParams& p) {
+  const std::string what = fmt::format("sphere generator '{}'", p.name);
+  check_cells(p.cells, what);
+  if (!(p.radius > 0.0) || !(p.outer_radius > p.radius))
+    throw InputError(
+        fmt::format("{}: need 0 < radius ({}) < outer_radius ({})", what, p.radius, p.outer_radius));
+  if (p.cells[1] < 2 || p.cells[2] < 3)
+    throw InputError(fmt::format("{}: {} polar and {} azimuthal cells (need at least 2 and 3)", what,
+                                 p.cells[1], p.cells[2]));
+  const std::vector<double> s = geometric(p.cells[0], p.wall_spacing, what);
+  StructuredBlock b(p.name, p.index, p.cells, fmt::format("generator sphere '{}'", p.name));
+  const int nj = p.cells[1];
+  for_each_index(b.vertex_box(), [&](int i, int j, int k) {
+    const double r = i == p.cells[0] ? p.outer_radius : p.radius + (p.outer_radius - p.radius) * s[i];
+    // Polar angle pi j / nj as half a turn of 2 nj: exact on the axis (sin = 0) and at the equator.
+    const auto [cp, sp] = cos_sin_turn(j, 2 * nj);
+    const auto [ca, sa] = cos_sin_turn(k, p.cells[2]);
+    b.set_vertex(i, j, k, Vec3{r * sp * ca, r * sp * sa, r * cp});
   });
   return finish(std::move(b));
 }

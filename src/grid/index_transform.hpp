@@ -59,7 +59,27 @@ struct IndexTransform {
   friend constexpr bool operator==(const IndexTransform&, const IndexTransform&) = default;
 };
 
+// The map that applies `first`, then `second`: compose(f, s).vertex(a) == s.vertex(f.vertex(a)) (and the
+// same for cells). Chains a piece's indices to its parent's and on to a neighbour's.
+constexpr IndexTransform compose(const IndexTransform& first, const IndexTransform& second) {
+  IndexTransform r;
+  for (int d = 0; d < 3; ++d) {
+    r.axis[d] = second.axis[first.axis[d]];
+    r.sign[d] = second.sign[first.axis[d]] * first.sign[d];
+  }
+  r.offset = second.vertex(first.vertex({0, 0, 0}));  // the image of the origin
+  return r;
+}
+
 // The 24 proper orientations with zero offset, in a fixed order (identity first).
 std::vector<IndexTransform> proper_orientations();
+
+// The transform of a CGNS 1-to-1 connection: `transform` is CGNS's Transform vector (entry d = +-(B's
+// direction + 1) that A's direction d runs along, the sign its sense) and begin_a, begin_b a matching pair
+// of vertices (e.g. the first points of PointRange and PointRangeDonor), 0-based. The result may be
+// improper (a left-handed zone); callers check proper(). Throws InputError when `transform` is not a
+// signed permutation of (1, 2, 3).
+IndexTransform from_cgns(std::array<int, 3> transform, std::array<int, 3> begin_a,
+                         std::array<int, 3> begin_b);
 
 }  // namespace freeflight::grid
