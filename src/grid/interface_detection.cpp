@@ -42,19 +42,24 @@ std::array<Index3, 4> face_corners(const Index3& n, Side s, Index3 c) {
   return {c, add(c, e0), add(add(c, e0), e1), add(c, e1)};
 }
 
-// relative_tolerance times the shortest nonzero interior edge at vertex v (0 if every edge is collapsed).
+// relative_tolerance times the shortest edge at vertex v that is not collapsed (0 if all are). An edge
+// shorter than 1e-10 of the longest one there is a collapsed edge (a polar axis whose points differ by
+// round-off), not a cell size: counting it would shrink the tolerance below that round-off.
 double vertex_tolerance(const StructuredBlock& b, const Index3& v, double relative_tolerance) {
   const Index3 n = b.vertex_counts();
   const Vec3 x = b.vertex(v[0], v[1], v[2]);
-  double h2 = 0.0;
+  std::array<double, 6> l2{};
+  int count = 0;
   for (int d = 0; d < 3; ++d)
     for (int step : {-1, 1}) {
       Index3 w = v;
       w[d] += step;
-      if (w[d] < 0 || w[d] >= n[d]) continue;
-      const double l2 = norm2(b.vertex(w[0], w[1], w[2]) - x);
-      if (l2 > 0.0 && (h2 == 0.0 || l2 < h2)) h2 = l2;
+      if (w[d] >= 0 && w[d] < n[d]) l2[std::size_t(count++)] = norm2(b.vertex(w[0], w[1], w[2]) - x);
     }
+  const double longest2 = *std::max_element(l2.begin(), l2.begin() + count);
+  double h2 = longest2;
+  for (int m = 0; m < count; ++m)
+    if (l2[std::size_t(m)] > 1e-20 * longest2) h2 = std::min(h2, l2[std::size_t(m)]);
   return relative_tolerance * std::sqrt(h2);
 }
 

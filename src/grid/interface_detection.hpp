@@ -45,9 +45,10 @@ class FaceMasks {
 // Every patch, as receiver entries for both sides (an interface between A and B gives an entry for A and
 // one for B, reversed() of each other; a seam of one block gives two entries of that block). Blocks are
 // named by their position in `blocks`; `available` (nullptr: every face cell) masks faces; origin is
-// "automatic", translation zero. Entries come sorted by (block, side, patch corner k, j, i). Where a face
-// cell could join more than one other (faces stacked three deep), the first in (block, side, cell) order
-// wins. Throws std::invalid_argument for a negative tolerance.
+// "automatic", translation zero (periodic pairs do not touch: they come from the deck). Entries come sorted
+// by (block, side, patch corner k, j, i). Where a face cell could join more than one other (faces stacked
+// three deep), the first in (block, side, cell) order wins. Throws std::invalid_argument for a negative
+// tolerance.
 std::vector<BlockInterface> find_interfaces(std::span<const StructuredBlock> blocks,
                                             const FaceMasks* available, double relative_tolerance);
 
