@@ -42,27 +42,6 @@ std::array<Index3, 4> face_corners(const Index3& n, Side s, Index3 c) {
   return {c, add(c, e0), add(add(c, e0), e1), add(c, e1)};
 }
 
-// relative_tolerance times the shortest edge at vertex v that is not collapsed (0 if all are). An edge
-// shorter than 1e-10 of the longest one there is a collapsed edge (a polar axis whose points differ by
-// round-off), not a cell size: counting it would shrink the tolerance below that round-off.
-double vertex_tolerance(const StructuredBlock& b, const Index3& v, double relative_tolerance) {
-  const Index3 n = b.vertex_counts();
-  const Vec3 x = b.vertex(v[0], v[1], v[2]);
-  std::array<double, 6> l2{};
-  int count = 0;
-  for (int d = 0; d < 3; ++d)
-    for (int step : {-1, 1}) {
-      Index3 w = v;
-      w[d] += step;
-      if (w[d] >= 0 && w[d] < n[d]) l2[std::size_t(count++)] = norm2(b.vertex(w[0], w[1], w[2]) - x);
-    }
-  const double longest2 = *std::max_element(l2.begin(), l2.begin() + count);
-  double h2 = longest2;
-  for (int m = 0; m < count; ++m)
-    if (l2[std::size_t(m)] > 1e-20 * longest2) h2 = std::min(h2, l2[std::size_t(m)]);
-  return relative_tolerance * std::sqrt(h2);
-}
-
 // A face cell of positive area (a face collapsed to a line or a point has none).
 bool has_area(const StructuredBlock& b, const std::array<Index3, 4>& v) {
   const auto x = [&](int m) { return b.vertex(v[m][0], v[m][1], v[m][2]); };
@@ -149,6 +128,26 @@ std::vector<IndexBox> rectangles(const Index3& n, Side side, const std::vector<I
 }
 
 }  // namespace
+
+// Edges shorter than 1e-10 of the longest at v are collapsed (1e-20 in squares).
+double coincidence_tolerance(const StructuredBlock& b, const std::array<int, 3>& v,
+                             double relative_tolerance) {
+  const std::array<int, 3> n = b.vertex_counts();
+  const Vec3 x = b.vertex(v[0], v[1], v[2]);
+  std::array<double, 6> l2{};
+  int count = 0;
+  for (int d = 0; d < 3; ++d)
+    for (int step : {-1, 1}) {
+      std::array<int, 3> w = v;
+      w[d] += step;
+      if (w[d] >= 0 && w[d] < n[d]) l2[std::size_t(count++)] = norm2(b.vertex(w[0], w[1], w[2]) - x);
+    }
+  const double longest2 = *std::max_element(l2.begin(), l2.begin() + count);
+  double h2 = longest2;
+  for (int m = 0; m < count; ++m)
+    if (l2[std::size_t(m)] > 1e-20 * longest2) h2 = std::min(h2, l2[std::size_t(m)]);
+  return relative_tolerance * std::sqrt(h2);
+}
 
 FaceMasks::FaceMasks(std::span<const std::array<int, 3>> block_cells)
     : m_cells(block_cells.begin(), block_cells.end()), m_excluded(block_cells.size()) {
@@ -241,7 +240,7 @@ std::vector<BlockInterface> find_interfaces(std::span<const StructuredBlock> blo
         std::array<double, 4> tr;
         for (int m = 0; m < 4; ++m) {
           xr[m] = rb.vertex(r[m][0], r[m][1], r[m][2]);
-          tr[m] = vertex_tolerance(rb, r[m], relative_tolerance);
+          tr[m] = coincidence_tolerance(rb, r[m], relative_tolerance);
         }
         hits.clear();
         index.within(xr[0], tr[0], hits);
@@ -265,7 +264,7 @@ std::vector<BlockInterface> find_interfaces(std::span<const StructuredBlock> blo
               }
               if (!match) break;
               const double dist = std::sqrt(norm2(db.vertex(g[0], g[1], g[2]) - xr[m]));
-              match = dist <= std::min(tr[m], vertex_tolerance(db, g, relative_tolerance));
+              match = dist <= std::min(tr[m], coincidence_tolerance(db, g, relative_tolerance));
             }
             if (!match) continue;
             lo[dg] = boundary_layer(db.cells(), w.side);

@@ -42,6 +42,11 @@ class FaceMasks {
   std::vector<std::array<std::vector<char>, 6>> m_excluded;  // per block and side, one flag per face cell
 };
 
+// The coincidence tolerance at vertex v of b: relative_tolerance times the shortest edge there that is not
+// collapsed (shorter than 1e-10 of the longest: a polar axis whose points differ by round-off).
+double coincidence_tolerance(const StructuredBlock& b, const std::array<int, 3>& v,
+                             double relative_tolerance);
+
 // Every patch, as receiver entries for both sides (an interface between A and B gives an entry for A and
 // one for B, reversed() of each other; a seam of one block gives two entries of that block). Blocks are
 // named by their position in `blocks`; `available` (nullptr: every face cell) masks faces; origin is
