@@ -81,8 +81,11 @@ StructuredBlock make_wavy_box(const WavyBoxParams& params);
 // theta from -2 pi b / blocks down to -2 pi (b + 1) / blocks (i runs clockwise seen from +z, so that
 // i x j = +z), j runs radially out from the wall (jmin, r = radius) to the far field (jmax,
 // r = outer_radius) with a geometric stretching from `wall_spacing` (fraction of the radial extent;
-// 0: uniform), k across the span 0 <= z <= span. Block b's imax face meets block b+1's imin face
-// (the last block's meets the first's).
+// 0: uniform; at most 1 / cells[1]), k across the span 0 <= z <= span. Block b's imax face meets block
+// b+1's imin face (the last block's meets the first's) with bit-identical vertices, so
+// find_interfaces joins them; the block has cells[0] / blocks cells around and is named `name` (callers
+// building several blocks give each its own name and index). Cells have planar faces: the grid is the
+// annulus between two inscribed polygons of cells[0] sides.
 struct CylinderOGridParams {
   double radius = 0.5;
   double outer_radius = 10.0;
@@ -98,7 +101,9 @@ StructuredBlock make_cylinder_block(const CylinderOGridParams& params);
 
 // One block around a sphere of radius `radius` at the origin out to `outer_radius`: i radially out (imin
 // the wall, imax the far field), j the polar angle from 0 at jmin to pi at jmax (both faces collapse to
-// the z axis: polar axes), k the azimuth from 0 at kmin to 2 pi at kmax (a seam). Right-handed.
+// the z axis: polar axes), k the azimuth from 0 at kmin to 2 pi at kmax (a seam). Right-handed. Axis and seam
+// vertices coincide bit for bit; the cells next to an axis are prisms (their k-edges on the axis have zero
+// length), which validate_geometry accepts. At least 2 polar and 3 azimuthal cells.
 struct SphereParams {
   double radius = 0.5;
   double outer_radius = 5.0;

@@ -293,3 +293,20 @@ TEST(InterfaceDetection, CGridWakeCutJoinsAFaceToItself) {
   EXPECT_EQ(found[1].donor, 0);
   expect_vertices_match(blocks, found, 1e-15);
 }
+
+TEST(InterfaceDetection, AMirroredNeighbourIsNotJoined) {
+  // B beyond A's imax face with its k direction reversed: left-handed, so the faces coincide only under an
+  // improper transform, which no two right-handed blocks can have.
+  std::vector<StructuredBlock> blocks{grid::testing::mapped_block({2, 2, 2},
+                                                                  [](int i, int j, int k) {
+                                                                    return Vec3{0.5 * i, 0.5 * j, 0.5 * k};
+                                                                  }),
+                                      grid::testing::mapped_block({2, 2, 2}, [](int i, int j, int k) {
+                                        return Vec3{1 + 0.5 * i, 0.5 * j, 1 - 0.5 * k};
+                                      })};
+  EXPECT_TRUE(find_interfaces(blocks, nullptr, 1e-6).empty());
+  for (int k = 0; k <= 2; ++k)  // the same B, right-handed again (i reversed too): joined
+    for (int j = 0; j <= 2; ++j)
+      for (int i = 0; i <= 2; ++i) blocks[1].set_vertex(i, j, k, Vec3{2 - 0.5 * i, 0.5 * j, 1 - 0.5 * k});
+  EXPECT_EQ(find_interfaces(blocks, nullptr, 1e-6).size(), 2u);
+}
