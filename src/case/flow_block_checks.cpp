@@ -7,7 +7,8 @@
 #include <cstdlib>
 
 #include "case/boundary_coverage.hpp"
-#include "case/face_coincidence.hpp"
+#include "coupling/flow_connectivity.hpp"
+#include "coupling/flow_grids.hpp"
 #include "case/memory_estimate.hpp"
 #include "grid/generators.hpp"
 
@@ -58,10 +59,9 @@ std::optional<grid::StructuredBlock> generate(const FlowBlockConfig& bc, const B
       case BlockSource::cgns:
         return t.grid;
       case BlockSource::cylinder_ogrid:
+        return grid::make_cylinder_block(bc.cylinder);
       case BlockSource::sphere:
-        // INTEGRATOR: return grid::make_cylinder_block(bc.cylinder) and grid::make_sphere(bc.sphere) once
-        // grid/generators.cpp has them; until then the checks that need these grids are skipped.
-        return std::nullopt;
+        return grid::make_sphere(bc.sphere);
     }
   } catch (const InputError& e) {
     t.block.fail("generator", e.what());
@@ -141,6 +141,20 @@ void check_coverage(std::size_t b, const FlowBlockConfig& bc, const BlockTables&
   t.block.fail("boundary", message);
 }
 
+// The four corners of the face on `side` of interior cell c, in cyclic order.
+std::array<Vec3, 4> face_vertices(const grid::StructuredBlock& g, flow::Side side, std::array<int, 3> c) {
+  const int d = flow::side_dir(side);
+  const int t1 = d == 0 ? 1 : 0, t2 = d == 2 ? 1 : 2;
+  if (flow::side_is_high(side)) c[std::size_t(d)] += 1;  // the vertex plane on the high side
+  std::array<int, 3> c1 = c, c2 = c, c3 = c;
+  c1[std::size_t(t1)] += 1;
+  c2[std::size_t(t1)] += 1;
+  c2[std::size_t(t2)] += 1;
+  c3[std::size_t(t2)] += 1;
+  return {g.vertex(c[0], c[1], c[2]), g.vertex(c1[0], c1[1], c1[2]), g.vertex(c2[0], c2[1], c2[2]),
+          g.vertex(c3[0], c3[1], c3[2])};
+}
+
 // The face of cell (a, b) of a region's side: centre and unit normal, from its four vertices.
 struct FacePoint {
   Vec3 centre, normal;
@@ -151,19 +165,15 @@ FacePoint face_point(const grid::StructuredBlock& g, flow::Side side, std::array
   return {(v[0] + v[1] + v[2] + v[3]) * 0.25, n / norm(n)};
 }
 
-// Automatic connection, as far as `check` needs it: the open face cells that coincide with another
-// open face cell count as covered ("automatic").
-// INTEGRATOR: replace coincident_open_cells by the receiver entries of grid/interface_detection.hpp run
-// on the same open faces (the mask), so that `check` and the run count the same interfaces.
-void add_automatic(const std::vector<grid::StructuredBlock>& grids, const std::vector<BlockTables>& tables,
-                   const coupling::FlowConfig& cfg, std::vector<Receivers>& receivers) {
-  std::vector<std::array<OpenFace, 6>> open;
-  for (std::size_t b = 0; b < grids.size(); ++b)
-    open.push_back(open_faces(tables[b].cells, cfg.blocks[b].boundaries, receivers[b].entries));
-  std::vector<std::vector<grid::BlockInterface>> joined =
-      coincident_open_cells(grids, open, cfg.connectivity.tolerance);
-  for (std::size_t b = 0; b < grids.size(); ++b)
-    for (grid::BlockInterface& e : joined[b]) receivers[b].add(std::move(e), std::size_t(-1));
+// The interfaces the run will have besides the deck's own: the grid files' (CGNS Zone1to1) and the
+// automatic ones, from the same functions the run calls (coupling/flow_connectivity.hpp), which also check
+// the vertices of every [[interface]] and periodic pair.
+void add_run_interfaces(const std::vector<grid::StructuredBlock>& grids, const coupling::FlowConfig& cfg,
+                        std::vector<Receivers>& receivers) {
+  const std::vector<grid::BlockInterface> files = coupling::file_interfaces(cfg);
+  for (const grid::BlockInterface& f : files) receivers[std::size_t(f.block)].add(f, std::size_t(-1));
+  for (grid::BlockInterface& f : coupling::connect_blocks(cfg, grids, files))
+    if (f.origin == "automatic") receivers[std::size_t(f.block)].add(std::move(f), std::size_t(-1));
 }
 
 std::string cells_text(const flow::BoundaryRegion& r) {
@@ -307,20 +317,18 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
       check_rotation_speed(b, bc, t, *g);
       check_symmetry_motion(b, bc, t, *g);
       ++made;
-      if (cfg.connectivity.automatic) grids.push_back(std::move(*g));
+      grids.push_back(std::move(*g));
     }
   }
 
   std::vector<Receivers> receivers = deck_receivers(cfg);
   Uncovered uncovered = Uncovered::error_not_automatic;
-  if (cfg.connectivity.automatic) {
-    // Twice-covered faces first: they need no grid.
-    for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
-      check_coverage(b, cfg.blocks[b], tables[b], receivers[b], interfaces, Uncovered::not_yet_known);
-    if (made < cfg.blocks.size()) return;  // some grid cannot be made here: the run checks the rest
-    add_automatic(grids, tables, cfg, receivers);
-    uncovered = Uncovered::automatic_found_none;
-  }
+  // Twice-covered faces first: they need no grid.
+  for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
+    check_coverage(b, cfg.blocks[b], tables[b], receivers[b], interfaces, Uncovered::not_yet_known);
+  if (made < cfg.blocks.size()) return;  // some grid cannot be made here: the run checks the rest
+  add_run_interfaces(grids, cfg, receivers);
+  if (cfg.connectivity.automatic) uncovered = Uncovered::automatic_found_none;
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
     check_coverage(b, cfg.blocks[b], tables[b], receivers[b], interfaces, uncovered);
 }

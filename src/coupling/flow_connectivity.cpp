@@ -8,13 +8,18 @@
 #include "core/error.hpp"
 #include "grid/interface_detection.hpp"
 #include "grid/patch_match.hpp"
+#include "grid/structured_block.hpp"
 
 namespace freeflight::coupling {
 
 namespace {
 
 using grid::BlockInterface;
-using grid::FacePatch;
+// A face patch as the deck names it: a side and the cells next to it (flow::BoundaryRegion convention).
+struct FacePatch {
+  grid::Side side = grid::Side::imin;
+  IndexBox cells;
+};
 
 std::string patch_text(const grid::StructuredBlock& g, const FacePatch& p) {
   return fmt::format("{} face {} cells ({},{},{})..({},{},{})", grid::describe(g), name_of(p.side),
@@ -27,101 +32,122 @@ void add_pair(std::vector<BlockInterface>& out, const BlockInterface& f) {
   out.push_back(grid::reversed(f));
 }
 
+// The transform of CGNS code `code` that carries patch a's face onto patch b's, moving out of a into b;
+// nullopt when the code cannot (a's face direction not onto b's, the senses wrong, or the sizes differ).
+std::optional<grid::IndexTransform> transform_onto(const FacePatch& a, const std::array<int, 3>& a_cells,
+                                                   const FacePatch& b, const std::array<int, 3>& b_cells,
+                                                   const std::array<int, 3>& code) {
+  grid::IndexTransform t;
+  for (int d = 0; d < 3; ++d) {
+    t.axis[d] = std::abs(code[d]) - 1;
+    t.sign[d] = code[d] < 0 ? -1 : 1;
+  }
+  if (!t.proper()) return std::nullopt;
+  const int da = grid::side_dir(a.side), db = grid::side_dir(b.side);
+  if (t.axis[da] != db) return std::nullopt;
+  const int out = grid::side_is_high(a.side) ? 1 : -1;
+  if ((out * t.sign[da] < 0) != grid::side_is_high(b.side)) return std::nullopt;
+  // Face vertex ranges, inclusive: tangential lo..hi, the face plane along the side's direction.
+  auto face = [](const FacePatch& p, const std::array<int, 3>& cells, std::array<int, 3>& lo,
+                 std::array<int, 3>& hi) {
+    const int d = grid::side_dir(p.side);
+    for (int e = 0; e < 3; ++e) {
+      lo[e] = p.cells.lo[e];
+      hi[e] = p.cells.hi[e];
+    }
+    lo[d] = hi[d] = grid::side_is_high(p.side) ? cells[d] : 0;
+  };
+  std::array<int, 3> alo{}, ahi{}, blo{}, bhi{};
+  face(a, a_cells, alo, ahi);
+  face(b, b_cells, blo, bhi);
+  for (int d = 0; d < 3; ++d) {
+    const int e = t.axis[d];
+    if (ahi[d] - alo[d] != bhi[e] - blo[e]) return std::nullopt;
+    t.offset[e] = (t.sign[d] > 0 ? blo[e] : bhi[e]) - t.sign[d] * alo[d];
+  }
+  return t;
+}
+
 // A deck [[interface]]: its orientation checked, or found, from the vertices.
 BlockInterface explicit_interface(const InterfaceConfig& ic, std::span<const grid::StructuredBlock> grids,
                                   double tolerance) {
   const grid::StructuredBlock& a = grids[std::size_t(ic.block_a)];
   const grid::StructuredBlock& b = grids[std::size_t(ic.block_b)];
   const FacePatch pa{ic.side_a, ic.cells_a}, pb{ic.side_b, ic.cells_b};
-  BlockInterface f;
-  f.block = ic.block_a;
-  f.side = ic.side_a;
-  f.cells = ic.cells_a;
-  f.donor = ic.block_b;
-  f.origin = ic.origin;
   if (ic.transform) {
-    std::array<int, 3> axis{}, sign{};
-    for (int d = 0; d < 3; ++d) {
-      axis[d] = std::abs((*ic.transform)[d]) - 1;
-      sign[d] = (*ic.transform)[d] < 0 ? -1 : 1;
-    }
-    const std::optional<grid::IndexTransform> t =
-        grid::patch_transform(pa, a.cells(), pb, b.cells(), axis, sign);
+    const std::array<int, 3>& code = *ic.transform;
+    const std::optional<grid::IndexTransform> t = transform_onto(pa, a.cells(), pb, b.cells(), code);
     if (!t)
       throw InputError(fmt::format(
           "{}: interface: transform [{}, {}, {}] does not take {} onto {} (the face directions, their senses "
           "or the patch sizes do not fit)",
-          ic.origin, (*ic.transform)[0], (*ic.transform)[1], (*ic.transform)[2], patch_text(a, pa),
-          patch_text(b, pb)));
-    const double m = grid::patch_mismatch(a, pa, b, *t, {});
-    if (!(m <= tolerance))
-      throw InputError(fmt::format(
-          "{}: interface: under transform [{}, {}, {}] the vertices of {} are up to {:.3g} cell edges from "
-          "those of {} (tolerance {:.3g}): the faces are not point-matched",
-          ic.origin, (*ic.transform)[0], (*ic.transform)[1], (*ic.transform)[2], patch_text(a, pa), m,
-          patch_text(b, pb), tolerance));
+          ic.origin, code[0], code[1], code[2], patch_text(a, pa), patch_text(b, pb)));
+    BlockInterface f;
+    f.block = ic.block_a;
+    f.side = ic.side_a;
+    f.cells = ic.cells_a;
+    f.donor = ic.block_b;
     f.to_donor = *t;
+    f.origin = ic.origin;
+    if (!grid::patch_vertices_match(grids, f, tolerance))
+      throw InputError(fmt::format(
+          "{}: interface: under transform [{}, {}, {}] the vertices of {} do not coincide with those of {} "
+          "(tolerance {:.3g} of the local cell edge): the faces are not point-matched",
+          ic.origin, code[0], code[1], code[2], patch_text(a, pa), patch_text(b, pb), tolerance));
     return f;
   }
-  const std::vector<grid::IndexTransform> ts = grid::matching_transforms(a, pa, b, pb, {}, tolerance);
-  if (ts.empty())
+  std::optional<BlockInterface> f = grid::match_patches(grids, ic.block_a, ic.side_a, ic.cells_a, ic.block_b,
+                                                        ic.side_b, ic.cells_b, {}, tolerance);
+  if (!f)
     throw InputError(fmt::format(
         "{}: interface: the vertices of {} do not coincide with those of {} in any of the 24 index "
         "orientations (tolerance {:.3g} of the local cell edge); check the blocks, faces and ranges",
         ic.origin, patch_text(a, pa), patch_text(b, pb), tolerance));
-  if (ts.size() > 1)
-    throw InputError(fmt::format(
-        "{}: interface: the vertices of {} match those of {} in {} orientations (a degenerate face); give "
-        "`transform`",
-        ic.origin, patch_text(a, pa), patch_text(b, pb), ts.size()));
-  f.to_donor = ts[0];
-  return f;
+  f->origin = ic.origin;
+  return *f;
 }
 
 // Periodic pairs of one block: each low-side region with the region of the same cells on the opposite
-// side, joined with the period as translation.
-void periodic_interfaces(const FlowBlockConfig& bc, const grid::StructuredBlock& g, int block,
+// side, joined with the period as translation (paired in deck order, as the deck's check pairs them).
+void periodic_interfaces(const FlowBlockConfig& bc, std::span<const grid::StructuredBlock> grids, int block,
                          double tolerance, std::vector<BlockInterface>& out) {
-  for (const flow::BoundaryRegion& lo : bc.boundaries) {
-    if (lo.kind != flow::BcKind::periodic || flow::side_is_high(lo.side)) continue;
+  const grid::StructuredBlock& g = grids[std::size_t(block)];
+  std::vector<char> paired(bc.boundaries.size(), 0);
+  for (std::size_t p = 0; p < bc.boundaries.size(); ++p) {
+    const flow::BoundaryRegion& lo = bc.boundaries[p];
+    if (lo.kind != flow::BcKind::periodic || paired[p]) continue;
     const int d = flow::side_dir(lo.side);
-    const flow::BoundaryRegion* hi = nullptr;
-    for (const flow::BoundaryRegion& r : bc.boundaries) {
-      if (r.kind != flow::BcKind::periodic || r.side != grid::side_of(d, true)) continue;
+    const auto opposite = static_cast<grid::Side>(int(lo.side) ^ 1);
+    std::size_t q = p + 1;
+    for (; q < bc.boundaries.size(); ++q) {
+      const flow::BoundaryRegion& r = bc.boundaries[q];
+      if (r.kind != flow::BcKind::periodic || paired[q] || r.side != opposite) continue;
       bool same = true;
       for (int e = 0; e < 3; ++e)
         if (e != d && (r.cells.lo[e] != lo.cells.lo[e] || r.cells.hi[e] != lo.cells.hi[e])) same = false;
-      if (same) hi = &r;
+      if (same) break;
     }
     const FacePatch pa{lo.side, lo.cells};
-    if (hi == nullptr)
-      throw InputError(
-          fmt::format("{}: the periodic region on {} has no periodic partner of the same cells on "
-                      "the opposite face",
-                      grid::describe(g), patch_text(g, pa)));
-    const FacePatch pb{hi->side, hi->cells};
-    const std::optional<grid::IndexTransform> t =
-        grid::patch_transform(pa, g.cells(), pb, g.cells(), {0, 1, 2}, {1, 1, 1});
-    if (!t) throw InputError(fmt::format("{}: periodic regions of different sizes", grid::describe(g)));
-    std::array<int, 3> va = lo.cells.lo;
-    va[d] = 0;
-    const std::array<int, 3> vb = t->vertex(va);
+    if (q == bc.boundaries.size())
+      throw InputError(fmt::format("{}: the periodic region on {} has no periodic partner of the same cells on "
+                                   "the opposite face",
+                                   grid::describe(g), patch_text(g, pa)));
+    paired[p] = paired[q] = 1;
+    const flow::BoundaryRegion& hi = bc.boundaries[q];
+    // The period: a corner of the patch on its face minus the same corner on the opposite face.
+    std::array<int, 3> va = lo.cells.lo, vb = lo.cells.lo;
+    va[d] = flow::side_is_high(lo.side) ? g.cells()[std::size_t(d)] : 0;
+    vb[d] = flow::side_is_high(hi.side) ? g.cells()[std::size_t(d)] : 0;
     const Vec3 shift = g.vertex(va[0], va[1], va[2]) - g.vertex(vb[0], vb[1], vb[2]);
-    const double m = grid::patch_mismatch(g, pa, g, *t, shift);
-    if (!(m <= tolerance))
-      throw InputError(
-          fmt::format("{}: the periodic faces {} and {} are not a translation of each other (up to {:.3g} "
-                      "cell edges off; "
-                      "freeflight's periodic condition is translational)",
-                      grid::describe(g), name_of(lo.side), name_of(hi->side), m));
-    BlockInterface f;
-    f.block = f.donor = block;
-    f.side = lo.side;
-    f.cells = lo.cells;
-    f.to_donor = *t;
-    f.translation = shift;
-    f.origin = fmt::format("periodic {}/{}", name_of(lo.side), name_of(hi->side));
-    add_pair(out, f);
+    std::optional<BlockInterface> f =
+        grid::match_patches(grids, block, lo.side, lo.cells, block, hi.side, hi.cells, shift, tolerance);
+    if (!f)
+      throw InputError(fmt::format(
+          "{}: the periodic faces {} and {} are not a translation of each other (freeflight's periodic "
+          "condition is translational; tolerance {:.3g} of the local cell edge)",
+          grid::describe(g), name_of(lo.side), name_of(hi.side), tolerance));
+    f->origin = fmt::format("periodic {}/{}", name_of(lo.side), name_of(hi.side));
+    add_pair(out, *f);
   }
 }
 
@@ -145,7 +171,7 @@ std::vector<BlockInterface> connect_blocks(const FlowConfig& cfg,
   for (const InterfaceConfig& ic : cfg.connectivity.interfaces)
     add_pair(out, explicit_interface(ic, grids, tol));
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
-    periodic_interfaces(cfg.blocks[b], grids[b], int(b), tol, out);
+    periodic_interfaces(cfg.blocks[b], grids, int(b), tol, out);
   for (const BlockInterface& f : from_files) out.push_back(f);
   if (cfg.connectivity.automatic) {
     std::vector<std::array<int, 3>> cells;

@@ -73,25 +73,18 @@ std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg) {
 }
 
 std::vector<grid::BlockInterface> file_interfaces(const FlowConfig& cfg) {
-  // (file, zone) -> the deck's block.
-  std::map<std::pair<std::filesystem::path, int>, int> block_of;
-  for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
-    if (cfg.blocks[b].source == BlockSource::cgns)
-      block_of[{cfg.blocks[b].cgns_file, cfg.blocks[b].cgns_zone - 1}] = int(b);
   std::map<std::filesystem::path, grid::CgnsGrid> cgns;
-  std::vector<grid::BlockInterface> out;
   std::map<std::filesystem::path, bool> done;
+  std::vector<grid::BlockInterface> out;
   for (const FlowBlockConfig& bc : cfg.blocks) {
     if (bc.source != BlockSource::cgns || done[bc.cgns_file]) continue;
     done[bc.cgns_file] = true;
-    for (grid::BlockInterface f : cgns_of(cgns, bc.cgns_file).interfaces) {
-      const auto a = block_of.find({bc.cgns_file, f.block});
-      const auto d = block_of.find({bc.cgns_file, f.donor});
-      if (a == block_of.end() || d == block_of.end()) continue;
-      f.block = a->second;
-      f.donor = d->second;
-      out.push_back(f);
-    }
+    const grid::CgnsGrid& g = cgns_of(cgns, bc.cgns_file);
+    std::vector<int> block_of_zone(g.blocks.size(), -1);  // zone -> the deck's block
+    for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
+      if (cfg.blocks[b].source == BlockSource::cgns && cfg.blocks[b].cgns_file == bc.cgns_file)
+        block_of_zone[std::size_t(cfg.blocks[b].cgns_zone - 1)] = int(b);
+    for (grid::BlockInterface& f : grid::interfaces_for_blocks(g, block_of_zone)) out.push_back(std::move(f));
   }
   return out;
 }
