@@ -4,7 +4,7 @@ freeflight_layer(parallel DEPS freeflight::core MPI::MPI_CXX)
 freeflight_layer(io DEPS freeflight::core)
 freeflight_layer(grid DEPS freeflight::core)
 freeflight_layer(motion DEPS freeflight::core)
-freeflight_layer(flow DEPS freeflight::grid OpenMP::OpenMP_CXX)
+freeflight_layer(flow DEPS freeflight::grid freeflight::parallel OpenMP::OpenMP_CXX)
 freeflight_layer(overset DEPS freeflight::grid freeflight::parallel)
 # coupling will depend on overset once overset has code (an empty layer is not a dependency yet).
 freeflight_layer(coupling DEPS freeflight::flow freeflight::motion freeflight::io freeflight::parallel)

@@ -197,7 +197,7 @@ GlobalStep reduce_step(const FlowBlockSet& set, const flow::StepOutcome& o, int 
 // Phase times and cell counts summed over the ranks (CPU seconds, so us per cell compares with 1 rank).
 flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   std::vector<double> v = {
-      t.motion, t.bcs, t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations)};
+      t.motion, t.bcs, t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations), t.exchange};
   parallel::sum(v);
   flow::PhaseTimes s = t;
   s.motion = v[0];
@@ -207,6 +207,7 @@ flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   s.sweeps = v[4];
   s.update = v[5];
   s.cell_iterations = long(v[6]);
+  s.exchange = v[7];
   return s;
 }
 
@@ -293,6 +294,8 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   FlowBlockSet set = distribute_flow_blocks(cfg, hashes);
   const parallel::BlockDistribution& dist = set.distribution;
   std::vector<flow::FlowBlock>& blocks = set.local;  // this rank's
+  // The deck gives no block-to-block interfaces yet: a plan without any (issue 13 builds them).
+  flow::BlockHalos halos(flow::build_halo_plan(flow::HaloKind::cells, set.cells, {}, dist));
   if (dist.ranks > 1) {
     const std::vector<std::int64_t> load = parallel::cells_per_rank(dist, [&] {
       std::vector<std::int64_t> c;
@@ -374,7 +377,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
 
   auto write_fields = [&](long step) {
     const auto t0 = clock::now();
-    flow::evaluate_residual(blocks, num, w_inf);  // ghost primitives for output and probes
+    flow::evaluate_residual(blocks, halos, num, w_inf);  // ghost primitives for output and probes
     if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time, ctx.record_output);
     if (cfg.output.plot3d)
       write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, flow::velocity_of(w_inf), st.time,
@@ -429,7 +432,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       flow::StepOutcome o;
       std::exception_ptr step_error;
       try {
-        o = flow::advance_step(blocks, num, cfg.time.integrator, ctl, w_inf, st, res.times);
+        o = flow::advance_step(blocks, halos, num, cfg.time.integrator, ctl, w_inf, st, res.times);
       } catch (...) {
         step_error = std::current_exception();
       }

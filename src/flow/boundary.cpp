@@ -1,6 +1,7 @@
 #include "flow/boundary.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "flow/gas.hpp"
 
@@ -85,6 +86,10 @@ void put5(const ArrayView<double>& w, int i, int j, int k, const Vec5& v) {
 }  // namespace
 
 void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
+  if (region.kind == BcKind::periodic)
+    throw std::logic_error(
+        "apply_boundary: a periodic region reached the flow solver; periodic pairs are block-to-block "
+        "interfaces of a block with itself (grid::BlockInterface with a translation)");
   const int d = side_dir(region.side);
   const bool high = side_is_high(region.side);
   const int nd = ctx.n[d];
@@ -132,12 +137,8 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
           // face, and the mirror image makes it first order there (zero slope in the axis cell).
           v = get5(w, src[0], src[1], src[2]);
           break;
-        case BcKind::periodic: {
-          std::array<int, 3> p = gh;
-          p[d] = high ? gh[d] - nd : gh[d] + nd;  // the same cell one period away
-          v = get5(w, p[0], p[1], p[2]);
+        case BcKind::periodic:  // refused above
           break;
-        }
       }
       put5(w, gh[0], gh[1], gh[2], v);
     }

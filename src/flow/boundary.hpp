@@ -23,7 +23,8 @@ enum class BcKind {
   supersonic_inflow,  // free stream in both ghost layers
   extrapolation,      // zeroth-order extrapolation of the boundary cell (supersonic outflow)
   symmetry,           // mirror plane (for the Euler equations the same ghost states as a tangent wall)
-  periodic,           // ghost layers copied from the opposite face of the same block
+  periodic,           // the deck's name for a self-interface with a translation (grid::BlockInterface);
+                      // never a region of the flow solver: apply_boundary refuses it (std::logic_error)
   polar_axis,         // a face collapsed to a line (the axis of a body of revolution, a sphere's pole)
 };
 std::string_view to_string(BcKind k);
@@ -73,10 +74,12 @@ OutwardFace outward_face(const ArrayView<const double>& area, const ArrayView<co
 // interior cell's, for the conditions whose ghost is a function of that cell alone (wall and symmetry
 // reflection, extrapolation). Both rules are affine in Q, so the Jacobian is constant and exact. Returns
 // false for the others: far field (a nonlinear characteristic state, held fixed in the implicit operator),
-// supersonic inflow (constant ghost: zero Jacobian), periodic (the ghost belongs to another cell).
+// supersonic inflow (constant ghost: zero Jacobian), periodic (an interface: its ghosts belong to another
+// cell, whose dQ arrives by exchange).
 bool ghost_jacobian(BcKind kind, const OutwardFace& face, Block5& dqg_dqi);
 
-// Fills the ghost layers of one region.
+// Fills the ghost layers of one region. Throws std::logic_error for BcKind::periodic, which is an
+// interface (flow/halo_plan.hpp), not a condition.
 void apply_boundary(const BoundaryRegion& region, const BcContext& ctx);
 
 // The characteristic far-field state at a face of outward unit normal n and outward normal grid speed

@@ -2,6 +2,8 @@
 
 #include "flow/gas.hpp"
 
+#include <stdexcept>
+
 namespace freeflight::flow {
 
 void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
@@ -32,6 +34,19 @@ void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
   fb.dt = GhostedArray<double>(n, g, 1, 1.0);
   fb.diag.assign(static_cast<std::size_t>(fb.q.layout().stride_comp()), Block5f{});
   update_grid_motion(fb.motion, 0.0, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
+}
+
+void connect_ghost_vertices(std::vector<FlowBlock>& blocks, BlockHalos& vertex_halos) {
+  if (vertex_halos.plan().kind != HaloKind::vertices)
+    throw std::logic_error("connect_ghost_vertices: the plan is not a vertex plan");
+  std::vector<ArrayView<double>> views;
+  for (FlowBlock& fb : blocks) views.push_back(fb.grid.vertices().view());
+  vertex_halos.exchange(views, halo_tag_vertices);
+  for (FlowBlock& fb : blocks) {
+    fb.metrics = grid::compute_metrics(fb.grid);
+    fb.vertices0 = fb.grid.vertices();
+    update_grid_motion(fb.motion, 0.0, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
+  }
 }
 
 }  // namespace freeflight::flow

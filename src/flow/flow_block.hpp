@@ -11,6 +11,7 @@
 #include "flow/block5f.hpp"
 #include "flow/boundary.hpp"
 #include "flow/grid_motion.hpp"
+#include "flow/halo_plan.hpp"
 #include "grid/metrics.hpp"
 #include "grid/structured_block.hpp"
 
@@ -44,6 +45,13 @@ struct FlowBlock {
 
 // Sizes every array of `fb` for its grid (metrics computed, ghosts zero) and sets Q to `w_init` everywhere.
 void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma);
+
+// Collective when `vertex_halos` has peers. Every ghost vertex over a block-to-block interface (layers 1..2
+// outside the patch) becomes the neighbour's vertex plus the interface's translation, then the metrics,
+// vertices0 and grid fluxes are recomputed, so ghost cells have the neighbour's volumes and centroids.
+// Call once, after initialise_block and before any motion (the vertices must be those at t = 0).
+// `vertex_halos` is a HaloKind::vertices plan of these blocks.
+void connect_ghost_vertices(std::vector<FlowBlock>& blocks, BlockHalos& vertex_halos);
 
 inline Vec5 get5(const GhostedArray<double>& a, int i, int j, int k) {
   return {a(i, j, k, 0), a(i, j, k, 1), a(i, j, k, 2), a(i, j, k, 3), a(i, j, k, 4)};

@@ -63,11 +63,9 @@ void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma) {
   ctx.n = fb.cells();
   ctx.freestream = freestream;
   ctx.gamma = gamma;
-  // Periodic last, so that it copies interior values only (it reads no ghost of another condition).
-  for (const BoundaryRegion& r : fb.boundaries)
-    if (r.kind != BcKind::periodic) apply_boundary(r, ctx);
-  for (const BoundaryRegion& r : fb.boundaries)
-    if (r.kind == BcKind::periodic) apply_boundary(r, ctx);
+  // Block-to-block interfaces (periodic pairs among them) are not regions: their ghosts come from the
+  // halo exchange after every block's conditions (step_phases.cpp fill_ghosts).
+  for (const BoundaryRegion& r : fb.boundaries) apply_boundary(r, ctx);
 }
 
 void compute_residual(FlowBlock& fb, const Numerics& num) {
@@ -175,21 +173,16 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, int i, int j, int k) {
     const int d = side_dir(side);
     const bool high = side_is_high(side);
     if (c[d] != (high ? n[d] - 1 : 0)) continue;
-    // The condition that fills this face's ghosts: the last non-periodic region covering it, unless a
-    // periodic one does (apply_boundaries applies periodic last).
+    // The condition that fills this face's ghosts: the last region covering it. A face of a
+    // block-to-block interface has none: its ghost dQ is the neighbour's, exchanged between sweeps.
     const BoundaryRegion* bc = nullptr;
-    bool periodic = false;
     for (const BoundaryRegion& r : fb.boundaries) {
       if (r.side != side) continue;
       std::array<int, 3> p = c;
       p[d] = r.cells.lo[d];  // the range along the side's own direction is ignored
-      if (!r.cells.contains(p[0], p[1], p[2])) continue;
-      if (r.kind == BcKind::periodic)
-        periodic = true;
-      else
-        bc = &r;
+      if (r.cells.contains(p[0], p[1], p[2])) bc = &r;
     }
-    if (bc == nullptr || periodic) continue;
+    if (bc == nullptr) continue;
     // A tangent wall's reflected ghost is held fixed: made implicit, the wall face's operator becomes
     // A+(W) + R A-(W), which has no acoustic damping of the wall pressure (in 1-D acoustics it is
     // [[0, rho a^2], [0, a]] on (p, u_n)), while the fixed ghost keeps |A| there. Measured slower on the

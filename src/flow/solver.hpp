@@ -45,7 +45,8 @@ TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level, d
 
 // Primitive states of the interior cells from Q.
 void compute_primitives(FlowBlock& fb, double gamma);
-// Ghost layers from every boundary region of the block.
+// Ghost layers from every physical boundary region of the block; interface ghosts come from the halo
+// exchange (step_phases.hpp fill_ghosts).
 void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma);
 // res = sum of outgoing numerical fluxes per interior cell (MUSCL + Roe or Steger-Warming). Needs W with
 // ghosts. Cells that are not active (iblank) get zero.

@@ -2,27 +2,15 @@
 
 #include <fmt/core.h>
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "flow/gas.hpp"
+#include "flow/step_phases.hpp"
 
 namespace freeflight::flow {
 
 namespace {
-
-class Stopwatch {
- public:
-  explicit Stopwatch(double& acc) : m_acc(acc), m_t0(std::chrono::steady_clock::now()) {}
-  ~Stopwatch() { m_acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count(); }
-  Stopwatch(const Stopwatch&) = delete;
-  Stopwatch& operator=(const Stopwatch&) = delete;
-
- private:
-  double& m_acc;
-  std::chrono::steady_clock::time_point m_t0;
-};
 
 std::vector<ResidualSums> sums_of(const std::vector<FlowBlock>& blocks) {
   std::vector<ResidualSums> sums;
@@ -66,84 +54,25 @@ StepControls controls_at(const StepControls& base, const std::vector<ScheduleEnt
   return c;
 }
 
-std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, const Numerics& num,
-                                        const Vec5& freestream) {
+std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHalos& halos,
+                                        const Numerics& num, const Vec5& freestream) {
   check_one_gamma(num, freestream);
-  for (FlowBlock& fb : blocks) {
-    compute_primitives(fb, num.flux.gamma);
-    apply_boundaries(fb, freestream, num.flux.gamma);
-    compute_residual(fb, num);
-  }
+  PhaseTimes unused;
+  update_primitives(blocks, num.flux.gamma, unused);
+  fill_ghosts(blocks, halos, freestream, num.flux.gamma, unused);
+  compute_residuals(blocks, num, unused);
   return l2_of(sums_of(blocks));
 }
 
-StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, Integrator integ,
-                         const StepControls& ctl, const Vec5& freestream, StepState& state,
+StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
+                         Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
                          PhaseTimes& times) {
   check_one_gamma(num, freestream);
-  const double gamma = num.flux.gamma;
-  const bool unsteady = integ != Integrator::steady;
-  const TimeCoefficients tc =
-      time_coefficients(integ, state.have_previous, state.have_previous ? ctl.dt / state.dt_previous : 1.0);
-  const double t_new = unsteady ? state.time + ctl.dt : state.time;
+  const StepPlan step = begin_step(blocks, integ, ctl, state, times);
   StepOutcome out;
-
-  {
-    Stopwatch sw(times.motion);
-    for (FlowBlock& fb : blocks) {
-      if (integ == Integrator::bdf2) fb.q_nm1 = fb.q_n;
-      fb.q_n = fb.q;
-      if (unsteady && fb.motion.rotates())
-        update_grid_motion(fb.motion, t_new, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
-    }
-  }
-
-  for (int m = 0; m < ctl.newton; ++m) {
-    for (FlowBlock& fb : blocks) {
-      {
-        Stopwatch sw(times.bcs);
-        compute_primitives(fb, gamma);
-        apply_boundaries(fb, freestream, gamma);
-      }
-      {
-        Stopwatch sw(times.residual);
-        compute_residual(fb, num);
-        compute_time_steps(fb, gamma, unsteady ? 0.0 : ctl.cfl, ctl.dt);
-        compute_rhs(fb, tc, unsteady || m > 0);
-      }
-    }
-    if (m == 0) {
-      out.block_sums = sums_of(blocks);
-      out.l2 = l2_of(out.block_sums);
-    }
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      FlowBlock& fb = blocks[b];
-      {
-        Stopwatch sw(times.jacobians);
-        assemble_implicit(fb, gamma, unsteady ? tc.c0 : 1.0);
-      }
-      {
-        Stopwatch sw(times.sweeps);
-        out.sweeps_last = sgs_solve(fb, ctl.inner, ctl.inner_tolerance).sweeps;
-      }
-      {
-        Stopwatch sw(times.update);
-        const BadCell bad = apply_update(fb, gamma);
-        if (bad.found && !out.failed) {
-          out.failed = true;
-          out.block = int(b);
-          out.bad = bad;
-        }
-      }
-      times.cell_iterations += fb.grid.cell_count();
-    }
-    ++times.sub_iterations;
-    if (out.failed) return out;
-  }
-  state.time = t_new;
-  state.steps_done += 1;
-  if (integ == Integrator::bdf2) state.have_previous = true;
-  if (unsteady) state.dt_previous = ctl.dt;
+  for (int m = 0; m < ctl.newton; ++m)
+    if (!newton_sub_iteration(blocks, halos, num, step, freestream, m, out, times)) return out;
+  end_step(step, state);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // One implicit time step over all blocks of a case: grid motion to t^{n+1}, then Newton sub-iterations,
-// each a residual, an implicit operator and symmetric Gauss-Seidel sweeps (thesis eq. 18-23). The step
+// each a residual, an implicit operator and symmetric Gauss-Seidel sweeps (thesis eq. 18-23), in the
+// phases of step_phases.hpp. The step
 // controls change at given steps by a schedule (Beggar's apply_at_iter, thesis Appendix B.3).
 
 #include <array>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "flow/flow_block.hpp"
+#include "flow/halo_plan.hpp"
 #include "flow/solver.hpp"
 
 namespace freeflight::flow {
@@ -30,9 +32,10 @@ struct ScheduleEntry {
 // The controls in force at 1-based step `step`: `base` with every entry at_step <= step applied in order.
 StepControls controls_at(const StepControls& base, const std::vector<ScheduleEntry>& schedule, long step);
 
-// Wall time spent per phase, seconds.
+// Wall time spent per phase, seconds. `exchange` is the block-to-block halo share (W and dQ, local copies
+// and messages), `bcs` the physical conditions alone.
 struct PhaseTimes {
-  double motion = 0, bcs = 0, residual = 0, jacobians = 0, sweeps = 0, update = 0;
+  double motion = 0, bcs = 0, residual = 0, jacobians = 0, sweeps = 0, update = 0, exchange = 0;
   long sub_iterations = 0;   // Newton sub-iterations done (all steps)
   long cell_iterations = 0;  // cells x sub-iterations
 };
@@ -44,7 +47,7 @@ struct StepOutcome {
   bool failed = false;
   int block = 0;
   BadCell bad;
-  int sweeps_last = 0;
+  int sweeps_last = 0;  // symmetric sweeps of the last sub-iteration's solve
 };
 
 struct StepState {
@@ -55,17 +58,20 @@ struct StepState {
   double cfl = 0.0;            // the automatic CFL control's CFL for the next step (steady; 0: not started)
 };
 
-// Advances every block by one step with `ctl`; on success updates `state`. On failure the blocks hold the
-// failed update (the caller restores the last good checkpoint or stops).
-StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, Integrator integ,
-                         const StepControls& ctl, const Vec5& freestream, StepState& state,
+// Advances every block of this rank by one step with `ctl` (the phases of step_phases.hpp composed);
+// on success updates `state`. On failure the blocks hold the failed update (the caller restores the last
+// good checkpoint or stops). `halos` is the W / dQ plan of these blocks (HaloKind::cells); collective
+// when it has peers. block_sums, block and the first bad cell are per local block, in local order.
+StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
+                         Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
                          PhaseTimes& times);
 
 // The L2 norm per equation of R/V over all cells of these blocks' sums, added in the order given.
 std::array<double, 5> l2_of(const std::vector<ResidualSums>& sums);
 
-// Ghost-filled primitives and the residual of the current Q, with no update (output, first norms, tests).
-std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, const Numerics& num,
-                                        const Vec5& freestream);
+// Ghost-filled primitives and the residual of the current Q, with no update (output, first norms, tests):
+// the same phases as a step's first sub-iteration. The L2 is of these blocks only (a rank's share).
+std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHalos& halos,
+                                        const Numerics& num, const Vec5& freestream);
 
 }  // namespace freeflight::flow

@@ -105,13 +105,14 @@ TEST(OneGamma, TheStepperRefusesASecondGamma) {
   num.flux.gamma = 1.4;
   flow::StepState st;
   flow::PhaseTimes times;
+  flow::BlockHalos halos;  // one block, no interfaces
   const Vec5 w13 = freestream_state(far_field_box(1.3).freestream);
-  EXPECT_THROW(flow::advance_step(blocks, num, flow::Integrator::steady, {}, w13, st, times),
+  EXPECT_THROW(flow::advance_step(blocks, halos, num, flow::Integrator::steady, {}, w13, st, times),
                std::invalid_argument);
   flow::Numerics unset;  // gamma never set: NaN, refused too
-  EXPECT_THROW(flow::evaluate_residual(blocks, unset, w13), std::invalid_argument);
+  EXPECT_THROW(flow::evaluate_residual(blocks, halos, unset, w13), std::invalid_argument);
   num.flux.gamma = 1.3;
-  EXPECT_NO_THROW(flow::advance_step(blocks, num, flow::Integrator::steady, {}, w13, st, times));
+  EXPECT_NO_THROW(flow::advance_step(blocks, halos, num, flow::Integrator::steady, {}, w13, st, times));
 }
 
 // A BDF2 run whose schedule halves dt at step 4, stopped at step 5 and restarted: the previous step size

@@ -43,8 +43,6 @@ std::vector<FlowBlock> wave_row(int n) {
     for (int j = 0; j <= 1; ++j)
       for (int i = 0; i <= n; ++i) fb.grid.set_vertex(i, j, k, {double(i) / n, 0.1 * j, 0.1 * k});
   grid::extrapolate_ghost_vertices(fb.grid);
-  for (int s = 0; s < 6; ++s)
-    fb.boundaries.push_back({BcKind::periodic, static_cast<Side>(s), {{0, 0, 0}, {n, 1, 1}}});
   const Vec5 w_inf{1.0, 0.5, 0.0, 0.0, 1.0 / gam};
   initialise_block(fb, w_inf, gam);
   for (int i = 0; i < n; ++i) {
@@ -53,6 +51,18 @@ std::vector<FlowBlock> wave_row(int n) {
          to_conserved({1.0 + 0.2 * std::sin(2 * std::numbers::pi * x), 0.5, 0.0, 0.0, 1.0 / gam}, gam));
   }
   return blocks;
+}
+
+// Periodic in every direction: three self-interfaces (the row is one cell wide in j and k, so its second
+// ghost layer there resolves through the interface twice).
+BlockHalos row_halos(int n) {
+  const std::array<int, 3> cells[1] = {{n, 1, 1}};
+  std::vector<grid::BlockInterface> faces;
+  const Vec3 period[3] = {{1.0, 0.0, 0.0}, {0.0, 0.1, 0.0}, {0.0, 0.0, 0.1}};
+  for (int d = 0; d < 3; ++d)
+    for (const grid::BlockInterface& f : periodic_interfaces(0, cells[0], d, period[d])) faces.push_back(f);
+  return BlockHalos(build_halo_plan(HaloKind::cells, cells, faces,
+                                    parallel::distribute_blocks(std::vector<std::int64_t>{n}, 1, 0)));
 }
 
 // Runs to t_end = 0.5 with a schedule that halves and doubles the step: dt = h up to t = 0.125, h/2 up
@@ -70,6 +80,7 @@ std::vector<double> run_schedule(double h, bool change_steps) {
   ctl.inner = 10;
   StepState st;
   PhaseTimes times;
+  BlockHalos halos = row_halos(32);
   const auto steps_of = [&](double length, double dt) { return long(std::lround(length / dt)); };
   const std::vector<std::pair<long, double>> segments =
       change_steps ? std::vector<std::pair<long, double>>{{steps_of(0.125, h), h},
@@ -80,7 +91,7 @@ std::vector<double> run_schedule(double h, bool change_steps) {
   for (const auto& [count, dt] : segments)
     for (long s = 0; s < count; ++s) {
       ctl.dt = dt;
-      EXPECT_FALSE(advance_step(blocks, num, Integrator::bdf2, ctl, w_inf, st, times).failed);
+      EXPECT_FALSE(advance_step(blocks, halos, num, Integrator::bdf2, ctl, w_inf, st, times).failed);
     }
   EXPECT_NEAR(st.time, 0.5, 1e-12);
   std::vector<double> rho;

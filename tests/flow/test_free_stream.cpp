@@ -42,8 +42,9 @@ double run_free_stream(const Case& c, int steps, Scheme scheme, double dt = 0.2)
   ctl.inner = 4;
   StepState st;
   PhaseTimes times;
+  BlockHalos halos;  // one block, no interfaces
   for (int s = 0; s < steps; ++s) {
-    const StepOutcome o = advance_step(blocks, num, c.integ, ctl, w_inf, st, times);
+    const StepOutcome o = advance_step(blocks, halos, num, c.integ, ctl, w_inf, st, times);
     EXPECT_FALSE(o.failed);
   }
   return max_deviation(blocks[0], to_conserved(w_inf, gam));
@@ -115,7 +116,8 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitForBit) {
     ctl.inner = 3;
     StepState st;
     PhaseTimes times;
-    for (int s = 0; s < 4; ++s) advance_step(blocks, num, Integrator::steady, ctl, w_inf, st, times);
+    BlockHalos halos;  // one block, no interfaces
+    for (int s = 0; s < 4; ++s) advance_step(blocks, halos, num, Integrator::steady, ctl, w_inf, st, times);
     return blocks[0].q.storage();
   };
   const std::vector<double> a = run(1), b = run(2);

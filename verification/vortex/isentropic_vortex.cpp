@@ -37,11 +37,26 @@ VortexError run_vortex(const VortexRun& run, int n, int steps) {
   std::vector<flow::FlowBlock> blocks(1);
   flow::FlowBlock& fb = blocks[0];
   fb.grid = periodic_stretched_box(run, n);
-  for (int s = 0; s < 6; ++s)
-    fb.boundaries.push_back({flow::BcKind::periodic, static_cast<flow::Side>(s), fb.grid.cell_box()});
+  // Periodic on all six faces: each direction a self-interface shifted by the box's period.
+  std::vector<grid::BlockInterface> periodic;
+  const std::array<int, 3> cells = fb.grid.cells();
+  for (int d = 0; d < 3; ++d) {
+    std::array<int, 3> top{0, 0, 0};
+    top[d] = cells[d];
+    const Vec3 period = fb.grid.vertex(top[0], top[1], top[2]) - fb.grid.vertex(0, 0, 0);
+    for (const grid::BlockInterface& f : flow::periodic_interfaces(0, cells, d, period))
+      periodic.push_back(f);
+  }
   fb.motion = run.motion;
   const Vec5 w_inf{1.0, run.vortex.stream.x, run.vortex.stream.y, run.vortex.stream.z, 1.0 / gamma};
   flow::initialise_block(fb, w_inf, gamma);
+  const std::array<int, 3> all_cells[1] = {cells};
+  const parallel::BlockDistribution one_rank =
+      parallel::distribute_blocks(std::vector<std::int64_t>{1}, 1, 0);
+  flow::BlockHalos vertex_halos(
+      flow::build_halo_plan(flow::HaloKind::vertices, all_cells, periodic, one_rank));
+  flow::connect_ghost_vertices(blocks, vertex_halos);
+  flow::BlockHalos halos(flow::build_halo_plan(flow::HaloKind::cells, all_cells, periodic, one_rank));
   // The initial condition: the exact vortex at the cell centroids (t = 0: grid and inertial frames agree).
   for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
     flow::put5(fb.q, i, j, k,
@@ -65,7 +80,7 @@ VortexError run_vortex(const VortexRun& run, int n, int steps) {
   };
   for (int s = 0; s < steps; ++s) {
     const flow::StepOutcome o =
-        flow::advance_step(blocks, num, flow::Integrator::bdf2, ctl, w_inf, st, times);
+        flow::advance_step(blocks, halos, num, flow::Integrator::bdf2, ctl, w_inf, st, times);
     if (o.failed) {
       err.l2 = err.l1 = err.linf = std::numeric_limits<double>::infinity();
       return err;

@@ -1,0 +1,162 @@
+#include "flow/step_phases.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "parallel/mpi_env.hpp"
+
+namespace freeflight::flow {
+
+namespace {
+
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& acc) : m_acc(acc), m_t0(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { m_acc += std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+ private:
+  double& m_acc;
+  std::chrono::steady_clock::time_point m_t0;
+};
+
+template <class Member>
+std::vector<ArrayView<double>> views_of(std::vector<FlowBlock>& blocks, Member member) {
+  std::vector<ArrayView<double>> v;
+  v.reserve(blocks.size());
+  for (FlowBlock& fb : blocks) v.push_back((fb.*member).view());
+  return v;
+}
+
+}  // namespace
+
+StepPlan begin_step(std::vector<FlowBlock>& blocks, Integrator integ, const StepControls& ctl,
+                    const StepState& state, PhaseTimes& times) {
+  StepPlan p;
+  p.integ = integ;
+  p.ctl = ctl;
+  p.unsteady = integ != Integrator::steady;
+  p.tc =
+      time_coefficients(integ, state.have_previous, state.have_previous ? ctl.dt / state.dt_previous : 1.0);
+  p.t_new = p.unsteady ? state.time + ctl.dt : state.time;
+  Stopwatch sw(times.motion);
+  for (FlowBlock& fb : blocks) {
+    if (integ == Integrator::bdf2) fb.q_nm1 = fb.q_n;
+    fb.q_n = fb.q;
+    if (p.unsteady && fb.motion.rotates())
+      update_grid_motion(fb.motion, p.t_new, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
+  }
+  return p;
+}
+
+void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes& times) {
+  Stopwatch sw(times.bcs);
+  for (FlowBlock& fb : blocks) compute_primitives(fb, gamma);
+}
+
+void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
+                 PhaseTimes& times) {
+  {
+    Stopwatch sw(times.bcs);
+    for (FlowBlock& fb : blocks) apply_boundaries(fb, freestream, gamma);
+  }
+  Stopwatch sw(times.exchange);
+  halos.exchange(views_of(blocks, &FlowBlock::w), halo_tag_w);
+}
+
+void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times) {
+  Stopwatch sw(times.residual);
+  for (FlowBlock& fb : blocks) compute_residual(fb, num);
+}
+
+void form_rhs(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m, PhaseTimes& times) {
+  Stopwatch sw(times.residual);
+  for (FlowBlock& fb : blocks) {
+    compute_time_steps(fb, gamma, step.unsteady ? 0.0 : step.ctl.cfl, step.ctl.dt);
+    compute_rhs(fb, step.tc, step.unsteady || m > 0);
+  }
+}
+
+void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma,
+                                 PhaseTimes& times) {
+  Stopwatch sw(times.jacobians);
+  for (FlowBlock& fb : blocks) assemble_implicit(fb, gamma, step.unsteady ? step.tc.c0 : 1.0);
+}
+
+int solve_newton(std::vector<FlowBlock>& blocks, BlockHalos& halos, Smoother smoother, int max_sweeps,
+                 double tolerance, PhaseTimes& times) {
+  const std::vector<ArrayView<double>> dq = views_of(blocks, &FlowBlock::dq);
+  std::vector<double> first(blocks.size(), 0.0);
+  std::vector<char> done(blocks.size(), 0);
+  {
+    Stopwatch sw(times.sweeps);
+    for (FlowBlock& fb : blocks) zero_dq(fb);
+  }
+  int sweeps = 0;
+  for (int s = 0; s < max_sweeps; ++s) {
+    if (s > 0) {  // the neighbours' dQ of the last sweep into the interface ghosts (zero before the first)
+      Stopwatch sw(times.exchange);
+      halos.exchange(dq, halo_tag_dq);
+    }
+    bool all_done = true;
+    {
+      Stopwatch sw(times.sweeps);
+      for (std::size_t b = 0; b < blocks.size(); ++b) {
+        if (done[b]) continue;
+        const double change = std::sqrt(symmetric_sweep(blocks[b], smoother));
+        if (s == 0) first[b] = change;
+        if (tolerance > 0.0 && s > 0 && change <= tolerance * first[b]) done[b] = 1;
+        all_done = all_done && done[b];
+      }
+    }
+    sweeps = s + 1;
+    // Every rank must run the same exchanges: the solve ends when the blocks of every rank are done.
+    if (halos.plan().ranks > 1) all_done = !parallel::any(!all_done);
+    if (all_done) break;
+  }
+  return sweeps;
+}
+
+void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& out, PhaseTimes& times) {
+  Stopwatch sw(times.update);
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const BadCell bad = apply_update(blocks[b], gamma);
+    if (bad.found && !out.failed) {
+      out.failed = true;
+      out.block = int(b);
+      out.bad = bad;
+    }
+    times.cell_iterations += blocks[b].grid.cell_count();
+  }
+}
+
+bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
+                          const StepPlan& step, const Vec5& freestream, int m, StepOutcome& out,
+                          PhaseTimes& times) {
+  const double gamma = num.flux.gamma;
+  update_primitives(blocks, gamma, times);
+  fill_ghosts(blocks, halos, freestream, gamma, times);
+  compute_residuals(blocks, num, times);
+  if (m == 0) {
+    out.block_sums.clear();
+    for (const FlowBlock& fb : blocks) out.block_sums.push_back(residual_sums(fb));
+    out.l2 = l2_of(out.block_sums);
+  }
+  form_rhs(blocks, step, gamma, m, times);
+  assemble_implicit_operators(blocks, step, gamma, times);
+  out.sweeps_last =
+      solve_newton(blocks, halos, num.smoother, step.ctl.inner, step.ctl.inner_tolerance, times);
+  apply_updates(blocks, gamma, out, times);
+  ++times.sub_iterations;
+  return !out.failed;
+}
+
+void end_step(const StepPlan& step, StepState& state) {
+  state.time = step.t_new;
+  state.steps_done += 1;
+  if (step.integ == Integrator::bdf2) state.have_previous = true;
+  if (step.unsteady) state.dt_previous = step.ctl.dt;
+}
+
+}  // namespace freeflight::flow

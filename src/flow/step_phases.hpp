@@ -1,0 +1,69 @@
+#pragma once
+// The phases of one implicit time step over this rank's blocks (DESIGN.md "The time step in phases"),
+// for a caller that acts between them (coupling moves grids, changes loads between Newton
+// sub-iterations). advance_step and evaluate_residual (time_stepper.hpp) are these phases composed:
+//
+//   begin_step                       time levels; grid motion to the step's time
+//   for each Newton sub-iteration m  (newton_sub_iteration does all of these)
+//     update_primitives              W of every block's interior from Q
+//     fill_ghosts                    physical conditions of every block, then block-to-block halos
+//                                    (next: overset fringes)
+//     compute_residuals              R of every block
+//     form_rhs                       local time steps and -G
+//     assemble_implicit_operators    face Jacobians and diagonal inverses
+//     solve_newton                   symmetric sweeps of every block, dQ exchanged between sweeps
+//     apply_updates                  Q += dQ, the first bad cell
+//   end_step                         the step's time and levels into StepState
+//
+// Every block sweeps with its neighbours' dQ of the last exchange (Jacobi across blocks, Gauss-Seidel
+// inside): the result depends neither on the block order nor on which rank owns which block.
+
+#include <vector>
+
+#include "flow/flow_block.hpp"
+#include "flow/halo_plan.hpp"
+#include "flow/solver.hpp"
+#include "flow/time_stepper.hpp"
+
+namespace freeflight::flow {
+
+// What begin_step fixes for the whole step.
+struct StepPlan {
+  Integrator integ = Integrator::steady;
+  StepControls ctl;
+  TimeCoefficients tc;
+  bool unsteady = false;
+  double t_new = 0.0;  // the time the step reaches
+};
+
+// Shifts the time levels (q_nm1 <- q_n for BDF2, q_n <- q) and moves rotating grids to t_new.
+StepPlan begin_step(std::vector<FlowBlock>& blocks, Integrator integ, const StepControls& ctl,
+                    const StepState& state, PhaseTimes& times);
+
+void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes& times);
+// Collective when `halos` has peers. Physical conditions of every block, then the halos of W.
+void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
+                 PhaseTimes& times);
+void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times);
+// Time steps and the right-hand side of Newton sub-iteration m (0-based).
+void form_rhs(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m, PhaseTimes& times);
+void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma,
+                                 PhaseTimes& times);
+// Collective when `halos` has peers. Up to `max_sweeps` symmetric sweeps from dQ = 0; a block stops
+// sweeping once a sweep changes its dQ by less than `tolerance` times its first sweep's (tolerance <= 0:
+// never), and the solve ends when every block (of every rank) has stopped. Returns the sweeps run.
+int solve_newton(std::vector<FlowBlock>& blocks, BlockHalos& halos, Smoother smoother, int max_sweeps,
+                 double tolerance, PhaseTimes& times);
+// Q += dQ in every block; the first bad cell in block order goes into `out` (if none is there yet).
+void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& out, PhaseTimes& times);
+
+// One Newton sub-iteration m of the step: primitives to update. At m == 0 the residual norms go into
+// `out`. Returns false when an update was bad (out.failed).
+bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
+                          const StepPlan& step, const Vec5& freestream, int m, StepOutcome& out,
+                          PhaseTimes& times);
+
+// The step is done: its time, count and levels into `state`.
+void end_step(const StepPlan& step, StepState& state);
+
+}  // namespace freeflight::flow
