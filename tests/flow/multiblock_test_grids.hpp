@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "flow/flow_block.hpp"
+#include "flow/halo_plan.hpp"
 #include "grid/block_interface.hpp"
 #include "grid/index_transform.hpp"
 #include "grid/structured_block.hpp"
+#include "parallel/block_distribution.hpp"
 
 namespace freeflight::flow::testing {
 
@@ -118,6 +120,38 @@ inline CutCase cut(const grid::StructuredBlock& g, const std::vector<Piece>& pie
     c.boundaries.push_back(bcs);
   }
   return c;
+}
+
+inline std::vector<std::int64_t> cell_counts(const CutCase& c) {
+  std::vector<std::int64_t> n;
+  for (const auto& m : c.cells) n.push_back(std::int64_t(m[0]) * m[1] * m[2]);
+  return n;
+}
+
+// The blocks of `d.local`, set up with `w_init`, ghost vertices connected, and the W / dQ halos.
+struct LocalRun {
+  std::vector<FlowBlock> blocks;
+  BlockHalos halos;
+};
+inline LocalRun set_up(const CutCase& c, const parallel::BlockDistribution& d, const Vec5& w_init,
+                       double gamma, const GridMotion& motion = {}) {
+  LocalRun r;
+  for (std::size_t b : d.local) {
+    FlowBlock fb;
+    fb.grid = c.grids[b];
+    fb.boundaries = c.boundaries[b];
+    fb.motion = motion;
+    initialise_block(fb, w_init, gamma);
+    r.blocks.push_back(std::move(fb));
+  }
+  BlockHalos vertices(build_halo_plan(HaloKind::vertices, c.cells, c.interfaces, d));
+  connect_ghost_vertices(r.blocks, vertices);
+  r.halos = BlockHalos(build_halo_plan(HaloKind::cells, c.cells, c.interfaces, d));
+  return r;
+}
+
+inline parallel::BlockDistribution one_rank(const CutCase& c) {
+  return parallel::distribute_blocks(cell_counts(c), 1, 0);
 }
 
 }  // namespace freeflight::flow::testing
