@@ -6,6 +6,15 @@ add_test(NAME parallel.two_ranks COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe $
                                          $<TARGET_FILE:test_parallel>)
 set_tests_properties(parallel.two_ranks PROPERTIES LABELS "mpi"
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The multi-block flow step on 1, 2 and 3 ranks equals one rank stepping every block, bit for bit.
+add_executable(test_flow_ranks parallel/main.cpp parallel/ranks/test_flow_ranks.cpp)
+target_link_libraries(test_flow_ranks PRIVATE freeflight::flow freeflight::parallel GTest::gtest)
+foreach(np 1 2 3)
+  add_test(NAME parallel.flow_ranks_${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}
+                                                  $<TARGET_FILE:test_flow_ranks>)
+  set_tests_properties(parallel.flow_ranks_${np} PROPERTIES LABELS "mpi" ENVIRONMENT
+                       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endforeach()
 freeflight_tests(io)
 freeflight_tests(grid)
 freeflight_tests(motion)
