@@ -1,5 +1,6 @@
 #include "flow/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "flow/gas.hpp"
@@ -68,32 +69,67 @@ void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma) {
   for (const BoundaryRegion& r : fb.boundaries) apply_boundary(r, ctx);
 }
 
-void compute_residual(FlowBlock& fb, const Numerics& num) {
+namespace {
+
+// The numerical fluxes of direction d's faces whose index along d lies in [lo, hi) (all of them across).
+void face_fluxes(FlowBlock& fb, const Numerics& num, int d, int lo, int hi) {
+  const auto n = fb.cells();
+  const auto e = unit(d);
+  GhostedArray<double>& ff = fb.face_flux[d];
+  const auto& s = fb.metrics.face_area[d];
+  const auto& g = fb.gflux[d];
+  std::array<int, 3> from{0, 0, 0}, to{n[0] + e[0], n[1] + e[1], n[2] + e[2]};
+  from[d] = lo;
+  to[d] = hi;
+#pragma omp parallel for schedule(static)
+  for (int k = from[2]; k < to[2]; ++k)
+    for (int j = from[1]; j < to[1]; ++j)
+      for (int i = from[0]; i < to[0]; ++i) {
+        const Vec5 wll = get5(fb.w, i - 2 * e[0], j - 2 * e[1], k - 2 * e[2]);
+        const Vec5 wl = get5(fb.w, i - e[0], j - e[1], k - e[2]);
+        const Vec5 wr = get5(fb.w, i, j, k);
+        const Vec5 wrr = get5(fb.w, i + e[0], j + e[1], k + e[2]);
+        Vec5 left = reconstruct(wll, wl, wr, num.limiter);
+        Vec5 right = reconstruct(wrr, wr, wl, num.limiter);
+        if (!physical(left) || !physical(right)) {  // first order where MUSCL would leave physics
+          left = wl;
+          right = wr;
+        }
+        const Face f{get3(s, i, j, k), g(i, j, k)};
+        put5(ff, i, j, k, numerical_flux(left, right, f, num));
+      }
+}
+
+}  // namespace
+
+void compute_face_fluxes(FlowBlock& fb, const Numerics& num, FaceBand band) {
   const auto n = fb.cells();
   for (int d = 0; d < 3; ++d) {
-    const auto e = unit(d);
-    GhostedArray<double>& ff = fb.face_flux[d];
-    const auto& s = fb.metrics.face_area[d];
-    const auto& g = fb.gflux[d];
-    const int nk = n[2] + e[2], nj = n[1] + e[1], ni = n[0] + e[0];
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          const Vec5 wll = get5(fb.w, i - 2 * e[0], j - 2 * e[1], k - 2 * e[2]);
-          const Vec5 wl = get5(fb.w, i - e[0], j - e[1], k - e[2]);
-          const Vec5 wr = get5(fb.w, i, j, k);
-          const Vec5 wrr = get5(fb.w, i + e[0], j + e[1], k + e[2]);
-          Vec5 left = reconstruct(wll, wl, wr, num.limiter);
-          Vec5 right = reconstruct(wrr, wr, wl, num.limiter);
-          if (!physical(left) || !physical(right)) {  // first order where MUSCL would leave physics
-            left = wl;
-            right = wr;
-          }
-          const Face f{get3(s, i, j, k), g(i, j, k)};
-          put5(ff, i, j, k, numerical_flux(left, right, f, num));
-        }
+    // Faces 2 .. n_d - 2 read cells 0 .. n_d - 1 only; the others reach into a ghost layer.
+    const int lo_end = std::min(2, n[d] + 1);
+    const int hi_start = std::max(lo_end, n[d] - 1);
+    switch (band) {
+      case FaceBand::all:
+        face_fluxes(fb, num, d, 0, n[d] + 1);
+        break;
+      case FaceBand::interior:
+        if (hi_start > lo_end) face_fluxes(fb, num, d, lo_end, hi_start);
+        break;
+      case FaceBand::near_ghosts:
+        face_fluxes(fb, num, d, 0, lo_end);
+        face_fluxes(fb, num, d, hi_start, n[d] + 1);
+        break;
+    }
   }
+}
+
+void compute_residual(FlowBlock& fb, const Numerics& num) {
+  compute_face_fluxes(fb, num, FaceBand::all);
+  sum_face_fluxes(fb);
+}
+
+void sum_face_fluxes(FlowBlock& fb) {
+  const auto n = fb.cells();
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)

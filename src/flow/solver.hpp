@@ -51,6 +51,13 @@ void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma);
 // res = sum of outgoing numerical fluxes per interior cell (MUSCL + Roe or Steger-Warming). Needs W with
 // ghosts. Cells that are not active (iblank) get zero.
 void compute_residual(FlowBlock& fb, const Numerics& num);
+// compute_residual in parts, so that the halo messages travel while the inner faces are computed: the
+// numerical fluxes of a band of faces (interior: per direction d the faces 2 .. n_d - 2 along d, whose
+// stencil reads interior cells only; near_ghosts: the others), then the sum into res. Every face is
+// computed by the same operations in any band: the parts give compute_residual's result bit for bit.
+enum class FaceBand { all, interior, near_ghosts };
+void compute_face_fluxes(FlowBlock& fb, const Numerics& num, FaceBand band);
+void sum_face_fluxes(FlowBlock& fb);
 // dt per cell: cfl * V / sum_d (|U| + a) |S|_d (steady), or the global dt everywhere (cfl <= 0).
 void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global);
 // rhs = -G for the current coefficients; returns nothing. Needs res and dt.

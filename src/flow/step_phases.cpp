@@ -70,6 +70,33 @@ void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, Phas
   for (FlowBlock& fb : blocks) compute_residual(fb, num);
 }
 
+void fill_ghosts_and_residuals(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream,
+                               const Numerics& num, PhaseTimes& times) {
+  const double gamma = num.flux.gamma;
+  {
+    Stopwatch sw(times.bcs);
+    for (FlowBlock& fb : blocks) apply_boundaries(fb, freestream, gamma);
+  }
+  const std::vector<ArrayView<double>> w = views_of(blocks, &FlowBlock::w);
+  {
+    Stopwatch sw(times.exchange);
+    halos.start(w, halo_tag_w);
+  }
+  {
+    Stopwatch sw(times.residual);
+    for (FlowBlock& fb : blocks) compute_face_fluxes(fb, num, FaceBand::interior);
+  }
+  {
+    Stopwatch sw(times.exchange);
+    halos.finish(w);
+  }
+  Stopwatch sw(times.residual);
+  for (FlowBlock& fb : blocks) {
+    compute_face_fluxes(fb, num, FaceBand::near_ghosts);
+    sum_face_fluxes(fb);
+  }
+}
+
 void form_rhs(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m, PhaseTimes& times) {
   Stopwatch sw(times.residual);
   for (FlowBlock& fb : blocks) {
@@ -136,8 +163,7 @@ bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, con
                           PhaseTimes& times) {
   const double gamma = num.flux.gamma;
   update_primitives(blocks, gamma, times);
-  fill_ghosts(blocks, halos, freestream, gamma, times);
-  compute_residuals(blocks, num, times);
+  fill_ghosts_and_residuals(blocks, halos, freestream, num, times);
   if (m == 0) {
     out.block_sums.clear();
     for (const FlowBlock& fb : blocks) out.block_sums.push_back(residual_sums(fb));

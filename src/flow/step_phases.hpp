@@ -8,7 +8,7 @@
 //     update_primitives              W of every block's interior from Q
 //     fill_ghosts                    physical conditions of every block, then block-to-block halos
 //                                    (next: overset fringes)
-//     compute_residuals              R of every block
+//     compute_residuals              R of every block (these two overlapped: fill_ghosts_and_residuals)
 //     form_rhs                       local time steps and -G
 //     assemble_implicit_operators    face Jacobians and diagonal inverses
 //     solve_newton                   symmetric sweeps of every block, dQ exchanged between sweeps
@@ -45,6 +45,10 @@ void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes&
 void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
                  PhaseTimes& times);
 void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times);
+// fill_ghosts then compute_residuals, bit for bit, with the halo messages in flight while the faces
+// that read no ghost are computed (post, compute the interior, finish, then the faces near the ghosts).
+void fill_ghosts_and_residuals(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream,
+                               const Numerics& num, PhaseTimes& times);
 // Time steps and the right-hand side of Newton sub-iteration m (0-based).
 void form_rhs(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m, PhaseTimes& times);
 void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma,

@@ -59,8 +59,7 @@ std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHal
   check_one_gamma(num, freestream);
   PhaseTimes unused;
   update_primitives(blocks, num.flux.gamma, unused);
-  fill_ghosts(blocks, halos, freestream, num.flux.gamma, unused);
-  compute_residuals(blocks, num, unused);
+  fill_ghosts_and_residuals(blocks, halos, freestream, num, unused);
   return l2_of(sums_of(blocks));
 }
 

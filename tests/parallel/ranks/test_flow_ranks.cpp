@@ -32,8 +32,9 @@ testing::CutCase six_block_ramp() {
 }
 
 struct Result {
-  std::vector<std::vector<double>> q;  // per local block
-  std::array<double, 5> l2{};          // of the last step, over every block of every rank
+  std::vector<std::vector<double>> q;       // per local block
+  std::vector<std::vector<double>> volume;  // ghost cells' from the connected ghost vertices
+  std::array<double, 5> l2{};               // of the last step, over every block of every rank
 };
 
 // Every block's residual sums merged over the ranks and added in block order (as coupling reduces them).
@@ -75,7 +76,10 @@ Result run(const testing::CutCase& c, const parallel::BlockDistribution& d, Inte
     EXPECT_FALSE(o.failed);
     out.l2 = global_l2(d, o);
   }
-  for (const FlowBlock& fb : r.blocks) out.q.push_back(fb.q.storage());
+  for (const FlowBlock& fb : r.blocks) {
+    out.q.push_back(fb.q.storage());
+    out.volume.push_back(fb.metrics.volume.storage());
+  }
   return out;
 }
 
@@ -89,7 +93,7 @@ void expect_ranks_agree_with_one(Integrator integ, int steps) {
   const Result got = run(c, mine, integ, steps);
   double mismatches = 0.0;
   for (std::size_t i = 0; i < mine.local.size(); ++i)
-    if (got.q[i] != ref.q[mine.local[i]]) mismatches += 1.0;
+    if (got.q[i] != ref.q[mine.local[i]] || got.volume[i] != ref.volume[mine.local[i]]) mismatches += 1.0;
   for (int e = 0; e < 5; ++e)
     if (got.l2[std::size_t(e)] != ref.l2[std::size_t(e)]) mismatches += 1.0;
   EXPECT_EQ(parallel::sum(mismatches), 0.0) << "on " << parallel::size() << " ranks";
