@@ -217,7 +217,7 @@ GlobalStep reduce_step(const FlowBlockSet& set, const flow::StepOutcome& o, int 
 // Phase times and cell counts summed over the ranks (CPU seconds, so us per cell compares with 1 rank).
 flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   std::vector<double> v = {
-      t.motion, t.bcs, t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations)};
+      t.motion, t.bcs, t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations), t.exchange};
   parallel::sum(v);
   flow::PhaseTimes s = t;
   s.motion = v[0];
@@ -227,6 +227,7 @@ flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   s.sweeps = v[4];
   s.update = v[5];
   s.cell_iterations = long(v[6]);
+  s.exchange = v[7];
   return s;
 }
 

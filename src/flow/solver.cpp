@@ -1,5 +1,6 @@
 #include "flow/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "flow/gas.hpp"
@@ -63,39 +64,72 @@ void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma) {
   ctx.n = fb.cells();
   ctx.freestream = freestream;
   ctx.gamma = gamma;
-  // Periodic last, so that it copies interior values only (it reads no ghost of another condition).
-  for (const BoundaryRegion& r : fb.boundaries)
-    if (r.kind != BcKind::periodic) apply_boundary(r, ctx);
-  for (const BoundaryRegion& r : fb.boundaries)
-    if (r.kind == BcKind::periodic) apply_boundary(r, ctx);
+  // Block-to-block interfaces (periodic pairs among them) are not regions: their ghosts come from the
+  // halo exchange after every block's conditions (step_phases.cpp fill_ghosts).
+  for (const BoundaryRegion& r : fb.boundaries) apply_boundary(r, ctx);
+}
+
+namespace {
+
+// The numerical fluxes of direction d's faces whose index along d lies in [lo, hi) (all of them across).
+void face_fluxes(FlowBlock& fb, const Numerics& num, int d, int lo, int hi) {
+  const auto n = fb.cells();
+  const auto e = unit(d);
+  GhostedArray<double>& ff = fb.face_flux[d];
+  const auto& s = fb.metrics.face_area[d];
+  const auto& g = fb.gflux[d];
+  std::array<int, 3> from{0, 0, 0}, to{n[0] + e[0], n[1] + e[1], n[2] + e[2]};
+  from[d] = lo;
+  to[d] = hi;
+#pragma omp parallel for schedule(static)
+  for (int k = from[2]; k < to[2]; ++k)
+    for (int j = from[1]; j < to[1]; ++j)
+      for (int i = from[0]; i < to[0]; ++i) {
+        const Vec5 wll = get5(fb.w, i - 2 * e[0], j - 2 * e[1], k - 2 * e[2]);
+        const Vec5 wl = get5(fb.w, i - e[0], j - e[1], k - e[2]);
+        const Vec5 wr = get5(fb.w, i, j, k);
+        const Vec5 wrr = get5(fb.w, i + e[0], j + e[1], k + e[2]);
+        Vec5 left = reconstruct(wll, wl, wr, num.limiter);
+        Vec5 right = reconstruct(wrr, wr, wl, num.limiter);
+        if (!physical(left) || !physical(right)) {  // first order where MUSCL would leave physics
+          left = wl;
+          right = wr;
+        }
+        const Face f{get3(s, i, j, k), g(i, j, k)};
+        put5(ff, i, j, k, numerical_flux(left, right, f, num));
+      }
+}
+
+}  // namespace
+
+void compute_face_fluxes(FlowBlock& fb, const Numerics& num, FaceBand band) {
+  const auto n = fb.cells();
+  for (int d = 0; d < 3; ++d) {
+    // Faces 2 .. n_d - 2 read cells 0 .. n_d - 1 only; the others reach into a ghost layer.
+    const int lo_end = std::min(2, n[d] + 1);
+    const int hi_start = std::max(lo_end, n[d] - 1);
+    switch (band) {
+      case FaceBand::all:
+        face_fluxes(fb, num, d, 0, n[d] + 1);
+        break;
+      case FaceBand::interior:
+        if (hi_start > lo_end) face_fluxes(fb, num, d, lo_end, hi_start);
+        break;
+      case FaceBand::near_ghosts:
+        face_fluxes(fb, num, d, 0, lo_end);
+        face_fluxes(fb, num, d, hi_start, n[d] + 1);
+        break;
+    }
+  }
 }
 
 void compute_residual(FlowBlock& fb, const Numerics& num) {
+  compute_face_fluxes(fb, num, FaceBand::all);
+  sum_face_fluxes(fb);
+}
+
+void sum_face_fluxes(FlowBlock& fb) {
   const auto n = fb.cells();
-  for (int d = 0; d < 3; ++d) {
-    const auto e = unit(d);
-    GhostedArray<double>& ff = fb.face_flux[d];
-    const auto& s = fb.metrics.face_area[d];
-    const auto& g = fb.gflux[d];
-    const int nk = n[2] + e[2], nj = n[1] + e[1], ni = n[0] + e[0];
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          const Vec5 wll = get5(fb.w, i - 2 * e[0], j - 2 * e[1], k - 2 * e[2]);
-          const Vec5 wl = get5(fb.w, i - e[0], j - e[1], k - e[2]);
-          const Vec5 wr = get5(fb.w, i, j, k);
-          const Vec5 wrr = get5(fb.w, i + e[0], j + e[1], k + e[2]);
-          Vec5 left = reconstruct(wll, wl, wr, num.limiter);
-          Vec5 right = reconstruct(wrr, wr, wl, num.limiter);
-          if (!physical(left) || !physical(right)) {  // first order where MUSCL would leave physics
-            left = wl;
-            right = wr;
-          }
-          const Face f{get3(s, i, j, k), g(i, j, k)};
-          put5(ff, i, j, k, numerical_flux(left, right, f, num));
-        }
-  }
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
@@ -175,21 +209,16 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, int i, int j, int k) {
     const int d = side_dir(side);
     const bool high = side_is_high(side);
     if (c[d] != (high ? n[d] - 1 : 0)) continue;
-    // The condition that fills this face's ghosts: the last non-periodic region covering it, unless a
-    // periodic one does (apply_boundaries applies periodic last).
+    // The condition that fills this face's ghosts: the last region covering it. A face of a
+    // block-to-block interface has none: its ghost dQ is the neighbour's, exchanged between sweeps.
     const BoundaryRegion* bc = nullptr;
-    bool periodic = false;
     for (const BoundaryRegion& r : fb.boundaries) {
       if (r.side != side) continue;
       std::array<int, 3> p = c;
       p[d] = r.cells.lo[d];  // the range along the side's own direction is ignored
-      if (!r.cells.contains(p[0], p[1], p[2])) continue;
-      if (r.kind == BcKind::periodic)
-        periodic = true;
-      else
-        bc = &r;
+      if (r.cells.contains(p[0], p[1], p[2])) bc = &r;
     }
-    if (bc == nullptr || periodic) continue;
+    if (bc == nullptr) continue;
     // A tangent wall's reflected ghost is held fixed: made implicit, the wall face's operator becomes
     // A+(W) + R A-(W), which has no acoustic damping of the wall pressure (in 1-D acoustics it is
     // [[0, rho a^2], [0, a]] on (p, u_n)), while the fixed ghost keeps |A| there. Measured slower on the
