@@ -16,6 +16,7 @@
 #include "coupling/flow_checkpoint.hpp"
 #include "coupling/flow_connectivity.hpp"
 #include "coupling/flow_grids.hpp"
+#include "grid/derived_block.hpp"
 #include "coupling/flow_output.hpp"
 #include "coupling/restart_deck.hpp"
 #include "flow/gas.hpp"
@@ -160,7 +161,6 @@ FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint
   return set;
 }
 
-}  // namespace
 
 // What every rank learns after a step: the global L2 norms and the first failure, if any.
 struct GlobalStep {
@@ -584,13 +584,14 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
   res.times = sum_over_ranks(res.times);
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t_start).count();
   const flow::PhaseTimes& t = res.times;
-  const double solve = t.bcs + t.residual + t.jacobians + t.sweeps + t.update + t.motion;
+  const double solve = t.bcs + t.residual + t.jacobians + t.sweeps + t.update + t.motion + t.exchange;
   res.us_per_cell_iteration = t.cell_iterations > 0 ? 1e6 * solve / double(t.cell_iterations) : 0.0;
   log::info(
       "phases ({} s{}): residual {:.3f}  jacobians {:.3f}  sweeps {:.3f}  boundary conditions {:.3f}  "
-      "update {:.3f}  motion {:.3f}  output {:.3f}",
+      "exchange {:.3f} ({:.1f} % halo share)  update {:.3f}  motion {:.3f}  output {:.3f}",
       dist.ranks > 1 ? "rank" : "wall", dist.ranks > 1 ? ", summed over ranks; output: rank 0" : "",
-      t.residual, t.jacobians, t.sweeps, t.bcs, t.update, t.motion, res.output_seconds);
+      t.residual, t.jacobians, t.sweeps, t.bcs, t.exchange, solve > 0.0 ? 100.0 * t.exchange / solve : 0.0,
+      t.update, t.motion, res.output_seconds);
   log::info("{} steps, {} Newton sub-iterations, {:.3f} us per cell per sub-iteration, residual drop {:.3e}",
             res.steps, t.sub_iterations, res.us_per_cell_iteration, res.residual_drop);
   return res;
@@ -622,28 +623,19 @@ std::string summarize(const FlowConfig& cfg) {
   s += "\n";
   const Vec5 w = freestream_state(fs);
   const Vec3 air{w[1], w[2], w[3]};  // in free-stream sound speeds: its length is the Mach number
+  // The deck has checked every grid; only their sizes and names are wanted here.
+  std::vector<grid::StructuredBlock> grids;
+  try {
+    grids = make_grids(cfg);
+  } catch (const std::exception&) {
+  }
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
     const FlowBlockConfig& bc = cfg.blocks[b];
     std::optional<std::array<int, 3>> n;
     std::string name;
-    switch (bc.source) {
-      case BlockSource::box:
-        n = bc.box.cells, name = bc.box.name;
-        break;
-      case BlockSource::ramp:
-        n = bc.ramp.cells, name = bc.ramp.name;
-        break;
-      case BlockSource::wavy_box:
-        n = bc.wavy.cells, name = bc.wavy.name;
-        break;
-      case BlockSource::plot3d:
-        try {  // the deck has checked the file; only its sizes are wanted here
-          const std::vector<grid::StructuredBlock> g = grid::read_plot3d_grid(bc.plot3d_file);
-          if (bc.plot3d_block >= 1 && bc.plot3d_block <= int(g.size()))
-            n = g[std::size_t(bc.plot3d_block - 1)].cells();
-        } catch (const std::exception&) {
-        }
-        break;
+    if (b < grids.size()) {
+      n = grids[b].cells();
+      name = grids[b].name();
     }
     s += fmt::format("block {}: {}", b + 1, name_of(bc.source));
     if (!name.empty()) s += fmt::format(" '{}'", name);
@@ -661,6 +653,23 @@ std::string summarize(const FlowConfig& cfg) {
       s += fmt::format(", Mach {:.4g} relative to the grid{}", norm(air - bc.motion.velocity),
                        bc.motion.rotates() ? " at its axis" : "");
     s += "\n";
+  }
+  {
+    const FlowConnectivityConfig& conn = cfg.connectivity;
+    s += fmt::format("connectivity: {} deck interface(s), automatic {}", conn.interfaces.size(),
+                     conn.automatic ? fmt::format("(tolerance {:.3g})", conn.tolerance) : std::string("off"));
+    if (grids.size() == cfg.blocks.size()) {
+      try {
+        s += fmt::format(", {} interface patch(es) in all", connect_blocks(cfg, grids, file_interfaces(cfg)).size() / 2);
+      } catch (const std::exception&) {
+      }
+      std::vector<std::array<int, 3>> cells;
+      for (const grid::StructuredBlock& g : grids) cells.push_back(g.cells());
+      if (conn.max_piece_cells > 0)
+        s += fmt::format("; blocks split into {} piece(s) of at most {} cells",
+                         grid::split_blocks(cells, conn.max_piece_cells).size(), conn.max_piece_cells);
+    }
+    s += fmt::format("; {} Gauss-Seidel sweeps\n", name_of(cfg.numerics.smoother));
   }
   s += fmt::format("output: {}{}{} probes, to '{}_*'\n", cfg.output.vtk ? "VTK, " : "",
                    cfg.output.plot3d ? "Plot3D q, " : "", cfg.output.probes.size(), cfg.output.stem);

@@ -18,8 +18,10 @@ inline double harten_abs(double lambda, double delta) {
 inline Vec5 roe_flux(const Vec5& wl, const Vec5& wr, const Face& f, const FluxParams& prm) {
   const double gamma = prm.gamma;
   const double area = norm(f.S);
-  const Vec3 n = f.S / area;
-  const double at = f.g / area;
+  // A face collapsed to a line (a polar axis) has no area and passes no flux: no 0 / 0.
+  const double inv_area = area > 0.0 ? 1.0 / area : 0.0;
+  const Vec3 n = f.S * inv_area;
+  const double at = f.g * inv_area;
   const Vec5 fl = ale_flux(wl, f, gamma);
   const Vec5 fr = ale_flux(wr, f, gamma);
 

@@ -19,10 +19,11 @@ struct SplitEigen {
 
 inline SplitEigen split_eigen(const Vec5& w, const Face& f, double gamma) {
   const double area = norm(f.S);
-  const Vec3 n = f.S / area;
+  const double inv_area = area > 0.0 ? 1.0 / area : 0.0;  // a collapsed face (polar axis): all zero
+  const Vec3 n = f.S * inv_area;
   const double a = sound_speed(w, gamma);
   Eigen e(velocity_of(w), total_enthalpy(w, gamma), a, n, gamma);
-  const double u = e.un - f.g / area;
+  const double u = e.un - f.g * inv_area;
   return {e, area, u};
 }
 
@@ -53,6 +54,7 @@ inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) 
 // Spectral radius (|U| + a) A of the face, for local time steps.
 inline double spectral_radius(const Vec5& w, const Face& f, double gamma) {
   const double area = norm(f.S);
+  if (!(area > 0.0)) return 0.0;  // a collapsed face (polar axis)
   const double u = (w[p_u] * f.S.x + w[p_v] * f.S.y + w[p_w] * f.S.z - f.g) / area;
   return (std::abs(u) + sound_speed(w, gamma)) * area;
 }

@@ -306,8 +306,7 @@ TEST(InterfaceDeck, TheCylinderExampleIsAValidDeck) {
 }
 
 TEST(InterfaceDeck, ASeamJoinsTwoFacesOfOneBlock) {
-  // One block whose imin and imax are joined to each other (an O-grid of one block, here on a box):
-  // covered for the deck, whatever the vertices say (the run checks them).
+  // One block whose imin and imax are joined to each other (an O-grid of one block, here on a box).
   std::string deck = two_boxes(
       "[connectivity]\nautomatic = false\n[[interface]]\nblocks = [\"left\", \"left\"]\n"
       "faces = [\"imin\", \"imax\"]\n[[interface]]\nblocks = [2, 2]\nfaces = [\"imin\", "
@@ -323,9 +322,9 @@ TEST(InterfaceDeck, ASeamJoinsTwoFacesOfOneBlock) {
   for (const std::string face : {"  [[block.boundary]]\n  kind = \"symmetry\"\n  face = \"imin\"\n",
                                  "  [[block.boundary]]\n  kind = \"symmetry\"\n  face = \"imax\"\n"})
     seams.erase(seams.find(face), face.size());
-  EXPECT_EQ(error_of(seams), "");
-  const coupling::FlowConfig c = parse(seams);
-  ASSERT_EQ(c.connectivity.interfaces.size(), 2u);
-  EXPECT_EQ(c.connectivity.interfaces[1].block_a, 1);
-  EXPECT_EQ(c.connectivity.interfaces[1].block_b, 1);
+  // They cover the faces, but a box's imin and imax do not meet: the check compares the vertices (as
+  // the run would) and refuses the first seam, naming its line.
+  const std::string e = error_of(seams);
+  EXPECT_NE(e.find("f.toml:44: interface: the vertices of"), std::string::npos) << e;
+  EXPECT_NE(e.find("do not coincide"), std::string::npos) << e;
 }

@@ -100,12 +100,13 @@ TEST(OneGamma, AGammaOtherThan14IsOneGammaThroughTheRunAndItsOutput) {
 
 // The stepper refuses numerics whose gamma is not the free stream's, rather than mixing two gases.
 TEST(OneGamma, TheStepperRefusesASecondGamma) {
-  std::vector<flow::FlowBlock> blocks = build_flow_blocks(far_field_box(1.3));
+  FlowBlockSet set = build_flow_blocks(far_field_box(1.3));
+  std::vector<flow::FlowBlock>& blocks = set.local;
+  flow::BlockHalos& halos = set.halos;
   flow::Numerics num;
   num.flux.gamma = 1.4;
   flow::StepState st;
   flow::PhaseTimes times;
-  flow::BlockHalos halos;  // one block, no interfaces
   const Vec5 w13 = freestream_state(far_field_box(1.3).freestream);
   EXPECT_THROW(flow::advance_step(blocks, halos, num, flow::Integrator::steady, {}, w13, st, times),
                std::invalid_argument);

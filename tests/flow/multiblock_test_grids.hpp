@@ -22,7 +22,7 @@ struct Piece {
 };
 
 // b = second(first(a)).
-inline grid::IndexTransform compose(const grid::IndexTransform& first, const grid::IndexTransform& second) {
+inline grid::IndexTransform then(const grid::IndexTransform& first, const grid::IndexTransform& second) {
   grid::IndexTransform c;
   for (int d = 0; d < 3; ++d) {
     c.axis[d] = second.axis[first.axis[d]];
@@ -113,7 +113,7 @@ inline CutCase cut(const grid::StructuredBlock& g, const std::vector<Piece>& pie
       f.donor = int(q);
       f.side = side;
       f.cells = all;
-      f.to_donor = compose(c.to_orig[p], c.to_orig[q].inverse());
+      f.to_donor = then(c.to_orig[p], c.to_orig[q].inverse());
       f.origin = "test cut";
       c.interfaces.push_back(f);
     }

@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // a -> outer(inner(a)).
-IndexTransform compose(const IndexTransform& outer, const IndexTransform& inner) {
+IndexTransform then_apply(const IndexTransform& outer, const IndexTransform& inner) {
   IndexTransform t;
   for (int d = 0; d < 3; ++d) {
     t.axis[d] = outer.axis[inner.axis[d]];
@@ -124,7 +124,7 @@ SixZones six_zone_ramp() {
           f.side = side;
           f.cells = boundary_layer(a.block, side);
           f.donor = int(q);
-          f.to_donor = compose(b.to_global.inverse(), a.to_global);
+          f.to_donor = then_apply(b.to_global.inverse(), a.to_global);
           z.interfaces.push_back(f);
           joined = true;
           break;

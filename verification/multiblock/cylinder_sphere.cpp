@@ -158,7 +158,7 @@ CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name) {
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
-          const Vec5 w = flow::to_primitive(get5(fb.q, i, j, k), gamma);
+          const Vec5 w = flow::to_primitive(flow::get5(fb.q, i, j, k), gamma);
           const double e = w[4] / std::pow(w[0], gamma) / s_inf - 1.0;
           const double v = fb.metrics.volume(i, j, k);
           sum += e * e * v;

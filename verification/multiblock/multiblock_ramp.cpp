@@ -67,11 +67,11 @@ FlowConfig base_case() {
   cfg.time.integrator = flow::Integrator::steady;
   cfg.time.steps = 600;
   cfg.time.residual_orders = 12.0;
-  cfg.time.controls.cfl = 10.0;
-  cfg.time.controls.inner = 4;
+  // minmod: van Albada's smooth limiter chatters at the shock of so coarse a grid and stalls near 1e-2.
+  cfg.numerics.limiter = flow::Limiter::minmod;
+  cfg.time.controls.cfl = 20.0;
+  cfg.time.controls.inner = 6;
   cfg.time.cfl_control.enabled = false;
-  cfg.time.schedule = {{20, std::nullopt, 40.0, std::nullopt, std::nullopt, std::nullopt},
-                       {60, std::nullopt, 200.0, std::nullopt, std::nullopt, std::nullopt}};
   cfg.output.vtk = false;
   cfg.output.plot3d = false;
   cfg.output.checkpoint_minutes = 0.0;
@@ -162,7 +162,7 @@ Solution run(const FlowConfig& cfg, const std::string& name) {
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
           const Vec3 c = fb.metrics.centroid(i, j, k);
-          s.cells[{std::lround(c.x * 1e9), std::lround(c.y * 1e9), std::lround(c.z * 1e9)}] = get5(fb.q, i, j, k);
+          s.cells[{std::lround(c.x * 1e9), std::lround(c.y * 1e9), std::lround(c.z * 1e9)}] = flow::get5(fb.q, i, j, k);
         }
   }
   return s;
