@@ -92,6 +92,24 @@ double max_difference(const testing::CutCase& cut, const std::vector<FlowBlock>&
   return dev;
 }
 
+// Two blocks split along i downstream of the corner, the second turned a quarter about k.
+TEST(MultiBlockRamp, TwoBlocksConvergeToTheOneBlockField) {
+  omp_set_num_threads(1);
+  const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
+  std::vector<testing::Piece> p = {{{{0, 0, 0}, {23, 16, 2}}}, {{{23, 0, 0}, {40, 16, 2}}}};
+  p[1].axis = {1, 0, 2};
+  p[1].sign = {1, -1, 1};
+  const testing::CutCase c1 = one_block(), c2 = testing::cut(small_ramp(), p, ramp_bcs);
+  const Converged one = converge(testing::set_up(c1, testing::one_rank(c1), w_inf, gam), 12.0, 3000);
+  const Converged two = converge(testing::set_up(c2, testing::one_rank(c2), w_inf, gam), 12.0, 3000);
+  const double diff = max_difference(c2, two.blocks, one.blocks[0]);
+  std::printf("ramp 40x16x2 steps to 12 orders: 1 block %ld, 2 blocks %ld; fields differ by %.2e\n",
+              one.steps, two.steps, diff);
+  EXPECT_LE(double(two.steps), 1.1 * double(one.steps));
+  EXPECT_LT(diff, 1e-10);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
 TEST(MultiBlockRamp, SixBlocksWithTurnedPiecesConvergeToTheOneBlockFieldInAsManySteps) {
   omp_set_num_threads(1);
   const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
