@@ -78,6 +78,8 @@ std::vector<grid::BlockInterface> periodic_interfaces(int block, const std::arra
 
 // A plan with its message buffers, carried out on one array per local block (views in local order, all
 // of the plan's kind: 5 comps for W and dQ, 3 for vertices).
+// A default BlockHalos has no interfaces (fits any blocks: single blocks, tests). A throw on one rank
+// between start and finish leaves its peers waiting: the callers agree on failures after the step.
 class BlockHalos {
  public:
   BlockHalos() = default;

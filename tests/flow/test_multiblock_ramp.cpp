@@ -128,6 +128,27 @@ TEST(MultiBlockRamp, SixBlocksWithTurnedPiecesConvergeToTheOneBlockFieldInAsMany
   omp_set_num_threads(omp_get_num_procs());
 }
 
+// Jacobi across blocks: the same pieces in the reverse order give the same fields bit for bit.
+TEST(MultiBlockRamp, TheBlockOrderDoesNotChangeTheResult) {
+  omp_set_num_threads(1);
+  const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
+  using testing::Piece;
+  std::vector<Piece> p;
+  const int ic[4] = {0, 14, 27, 40}, jc[3] = {0, 7, 16};
+  for (int b = 0; b < 2; ++b)
+    for (int a = 0; a < 3; ++a) p.push_back({{{ic[a], jc[b], 0}, {ic[a + 1], jc[b + 1], 2}}});
+  p[1].axis = {1, 0, 2};
+  p[1].sign = {1, -1, 1};
+  const std::vector<Piece> reversed(p.rbegin(), p.rend());
+  const testing::CutCase a = testing::cut(small_ramp(), p, ramp_bcs),
+                         b = testing::cut(small_ramp(), reversed, ramp_bcs);
+  const Converged ra = converge(testing::set_up(a, testing::one_rank(a), w_inf, gam), 30.0, 25);
+  const Converged rb = converge(testing::set_up(b, testing::one_rank(b), w_inf, gam), 30.0, 25);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    EXPECT_EQ(ra.blocks[i].q.storage(), rb.blocks[p.size() - 1 - i].q.storage()) << "piece " << i;
+  omp_set_num_threads(omp_get_num_procs());
+}
+
 // The overlapped fill-and-residual (inner faces while the halos travel) is fill_ghosts then the residual,
 // bit for bit, on blocks 2 cells thick in k (no inner faces there) and thicker ones.
 TEST(MultiBlockRamp, OverlappedResidualEqualsFillThenResidual) {
