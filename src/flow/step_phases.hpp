@@ -47,6 +47,7 @@ void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& 
 void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times);
 // fill_ghosts then compute_residuals, bit for bit, with the halo messages in flight while the faces
 // that read no ghost are computed (post, compute the interior, finish, then the faces near the ghosts).
+// Without remote peers it is the two phases one after the other.
 void fill_ghosts_and_residuals(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream,
                                const Numerics& num, PhaseTimes& times);
 // Time steps and the right-hand side of Newton sub-iteration m (0-based).

@@ -149,31 +149,30 @@ TEST(MultiBlockRamp, TheBlockOrderDoesNotChangeTheResult) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
-// The overlapped fill-and-residual (inner faces while the halos travel) is fill_ghosts then the residual,
-// bit for bit, on blocks 2 cells thick in k (no inner faces there) and thicker ones.
-TEST(MultiBlockRamp, OverlappedResidualEqualsFillThenResidual) {
+// The residual in bands (the inner faces computed while the halos travel, then those near the ghosts) is
+// the residual in one pass, bit for bit, on blocks 2 cells thick in k (no inner faces there) and thicker.
+TEST(MultiBlockRamp, TheResidualInBandsEqualsTheResidualInOnePass) {
   omp_set_num_threads(1);
   const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
   const testing::CutCase c6 = six_blocks();
   Converged part = converge(testing::set_up(c6, testing::one_rank(c6), w_inf, gam), 30.0, 20);
-  testing::LocalRun r{
-      std::move(part.blocks),
-      BlockHalos(build_halo_plan(HaloKind::cells, c6.cells, c6.interfaces, testing::one_rank(c6)))};
+  BlockHalos halos(build_halo_plan(HaloKind::cells, c6.cells, c6.interfaces, testing::one_rank(c6)));
   Numerics num;
   num.flux.gamma = gam;
   num.limiter = Limiter::minmod;
   PhaseTimes t;
-  update_primitives(r.blocks, gam, t);
-  fill_ghosts_and_residuals(r.blocks, r.halos, w_inf, num, t);
-  std::vector<std::vector<double>> overlapped;
-  for (const FlowBlock& fb : r.blocks) overlapped.push_back(fb.res.storage());
-  for (FlowBlock& fb : r.blocks) std::fill(fb.res.storage().begin(), fb.res.storage().end(), 0.0);
-  fill_ghosts(r.blocks, r.halos, w_inf, gam, t);
-  compute_residuals(r.blocks, num, t);
+  update_primitives(part.blocks, gam, t);
+  fill_ghosts(part.blocks, halos, w_inf, gam, t);
   double norm = 0.0;
-  for (std::size_t b = 0; b < r.blocks.size(); ++b) {
-    EXPECT_EQ(overlapped[b], r.blocks[b].res.storage()) << "block " << b;
-    for (double v : overlapped[b]) norm += std::abs(v);
+  for (FlowBlock& fb : part.blocks) {
+    compute_face_fluxes(fb, num, FaceBand::interior);
+    compute_face_fluxes(fb, num, FaceBand::near_ghosts);
+    sum_face_fluxes(fb);
+    const std::vector<double> banded = fb.res.storage();
+    std::fill(fb.res.storage().begin(), fb.res.storage().end(), 0.0);
+    compute_residual(fb, num);
+    EXPECT_EQ(banded, fb.res.storage());
+    for (double v : banded) norm += std::abs(v);
   }
   EXPECT_GT(norm, 1e-3);  // a field that is not yet converged
   omp_set_num_threads(omp_get_num_procs());
