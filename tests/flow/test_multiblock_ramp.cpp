@@ -92,6 +92,24 @@ double max_difference(const testing::CutCase& cut, const std::vector<FlowBlock>&
   return dev;
 }
 
+// Two blocks split along i downstream of the corner, the second turned a quarter about k.
+TEST(MultiBlockRamp, TwoBlocksConvergeToTheOneBlockField) {
+  omp_set_num_threads(1);
+  const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
+  std::vector<testing::Piece> p = {{{{0, 0, 0}, {23, 16, 2}}}, {{{23, 0, 0}, {40, 16, 2}}}};
+  p[1].axis = {1, 0, 2};
+  p[1].sign = {1, -1, 1};
+  const testing::CutCase c1 = one_block(), c2 = testing::cut(small_ramp(), p, ramp_bcs);
+  const Converged one = converge(testing::set_up(c1, testing::one_rank(c1), w_inf, gam), 12.0, 3000);
+  const Converged two = converge(testing::set_up(c2, testing::one_rank(c2), w_inf, gam), 12.0, 3000);
+  const double diff = max_difference(c2, two.blocks, one.blocks[0]);
+  std::printf("ramp 40x16x2 steps to 12 orders: 1 block %ld, 2 blocks %ld; fields differ by %.2e\n",
+              one.steps, two.steps, diff);
+  EXPECT_LE(double(two.steps), 1.1 * double(one.steps));
+  EXPECT_LT(diff, 1e-10);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
 TEST(MultiBlockRamp, SixBlocksWithTurnedPiecesConvergeToTheOneBlockFieldInAsManySteps) {
   omp_set_num_threads(1);
   const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
@@ -110,31 +128,51 @@ TEST(MultiBlockRamp, SixBlocksWithTurnedPiecesConvergeToTheOneBlockFieldInAsMany
   omp_set_num_threads(omp_get_num_procs());
 }
 
-// The overlapped fill-and-residual (inner faces while the halos travel) is fill_ghosts then the residual,
-// bit for bit, on blocks 2 cells thick in k (no inner faces there) and thicker ones.
-TEST(MultiBlockRamp, OverlappedResidualEqualsFillThenResidual) {
+// Jacobi across blocks: the same pieces in the reverse order give the same fields bit for bit.
+TEST(MultiBlockRamp, TheBlockOrderDoesNotChangeTheResult) {
+  omp_set_num_threads(1);
+  const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
+  using testing::Piece;
+  std::vector<Piece> p;
+  const int ic[4] = {0, 14, 27, 40}, jc[3] = {0, 7, 16};
+  for (int b = 0; b < 2; ++b)
+    for (int a = 0; a < 3; ++a) p.push_back({{{ic[a], jc[b], 0}, {ic[a + 1], jc[b + 1], 2}}});
+  p[1].axis = {1, 0, 2};
+  p[1].sign = {1, -1, 1};
+  const std::vector<Piece> reversed(p.rbegin(), p.rend());
+  const testing::CutCase a = testing::cut(small_ramp(), p, ramp_bcs),
+                         b = testing::cut(small_ramp(), reversed, ramp_bcs);
+  const Converged ra = converge(testing::set_up(a, testing::one_rank(a), w_inf, gam), 30.0, 25);
+  const Converged rb = converge(testing::set_up(b, testing::one_rank(b), w_inf, gam), 30.0, 25);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    EXPECT_EQ(ra.blocks[i].q.storage(), rb.blocks[p.size() - 1 - i].q.storage()) << "piece " << i;
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+// The residual in bands (the inner faces computed while the halos travel, then those near the ghosts) is
+// the residual in one pass, bit for bit, on blocks 2 cells thick in k (no inner faces there) and thicker.
+TEST(MultiBlockRamp, TheResidualInBandsEqualsTheResidualInOnePass) {
   omp_set_num_threads(1);
   const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
   const testing::CutCase c6 = six_blocks();
   Converged part = converge(testing::set_up(c6, testing::one_rank(c6), w_inf, gam), 30.0, 20);
-  testing::LocalRun r{
-      std::move(part.blocks),
-      BlockHalos(build_halo_plan(HaloKind::cells, c6.cells, c6.interfaces, testing::one_rank(c6)))};
+  BlockHalos halos(build_halo_plan(HaloKind::cells, c6.cells, c6.interfaces, testing::one_rank(c6)));
   Numerics num;
   num.flux.gamma = gam;
   num.limiter = Limiter::minmod;
   PhaseTimes t;
-  update_primitives(r.blocks, gam, t);
-  fill_ghosts_and_residuals(r.blocks, r.halos, w_inf, num, t);
-  std::vector<std::vector<double>> overlapped;
-  for (const FlowBlock& fb : r.blocks) overlapped.push_back(fb.res.storage());
-  for (FlowBlock& fb : r.blocks) std::fill(fb.res.storage().begin(), fb.res.storage().end(), 0.0);
-  fill_ghosts(r.blocks, r.halos, w_inf, gam, t);
-  compute_residuals(r.blocks, num, t);
+  update_primitives(part.blocks, gam, t);
+  fill_ghosts(part.blocks, halos, w_inf, gam, t);
   double norm = 0.0;
-  for (std::size_t b = 0; b < r.blocks.size(); ++b) {
-    EXPECT_EQ(overlapped[b], r.blocks[b].res.storage()) << "block " << b;
-    for (double v : overlapped[b]) norm += std::abs(v);
+  for (FlowBlock& fb : part.blocks) {
+    compute_face_fluxes(fb, num, FaceBand::interior);
+    compute_face_fluxes(fb, num, FaceBand::near_ghosts);
+    sum_face_fluxes(fb);
+    const std::vector<double> banded = fb.res.storage();
+    std::fill(fb.res.storage().begin(), fb.res.storage().end(), 0.0);
+    compute_residual(fb, num);
+    EXPECT_EQ(banded, fb.res.storage());
+    for (double v : banded) norm += std::abs(v);
   }
   EXPECT_GT(norm, 1e-3);  // a field that is not yet converged
   omp_set_num_threads(omp_get_num_procs());
