@@ -124,7 +124,7 @@ StepOutcome advance_step(std::vector<FlowBlock>& blocks, const Numerics& num, In
       }
       {
         Stopwatch sw(times.sweeps);
-        out.sweeps_last = sgs_solve(fb, ctl.inner, ctl.inner_tolerance).sweeps;
+        out.sweeps_last = sgs_solve(fb, ctl.inner, ctl.inner_tolerance, num.smoother).sweeps;
       }
       {
         Stopwatch sw(times.update);
