@@ -3,8 +3,10 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "grid/structured_block.hpp"
@@ -68,7 +70,7 @@ double lexicographic_sweep(FlowBlock& fb) {
 // Partial sums of one sweep, kept between calls so that a sweep allocates only when a block is larger
 // than any this thread swept before. Sweeps are called from outside parallel regions.
 struct SweepScratch {
-  std::vector<double> forward, backward;  // per i-line, or per cell (wavefront_cells)
+  std::vector<double> forward, backward;  // per i-line, or per cell (wavefront along j or k)
 };
 SweepScratch& scratch(std::size_t size) {
   thread_local SweepScratch s;
@@ -90,79 +92,103 @@ double sum_lines_in_lexicographic_order(const SweepScratch& s, int nj, int nk) {
   return change;
 }
 
-// On diagonal d = a + b of an na x nb plane of lines, b runs from first_b(d, na) to last_b(d, nb).
-inline int first_b(int d, int na) { return std::max(0, d - (na - 1)); }
-inline int last_b(int d, int nb) { return std::min(d, nb - 1); }
+// The wavefront as a pipeline: the lines (along plan.line) form a plane of rows (plan.row) by slabs
+// (plan.slab); thread p owns slab range [b0_p, b1_p) and relaxes it row by row. Forward, thread p starts
+// row r once thread p - 1 has finished its row r: then every line sees its lower neighbours new and its
+// upper neighbours old, as in the lexicographic sweep, while at any moment the threads work on a
+// diagonal of (row, thread). A thread waits only for its predecessor (never for a barrier of all), and
+// sleeps while it waits, so a thread that the machine's load holds back delays only its successors.
+// Backward is the mirror image (rows and slabs descending, p waits for p + 1). Progress per thread is a
+// row count, one cache line each.
+struct alignas(64) RowProgress {
+  std::atomic<int> rows{0};
+};
 
-// Wavefront of i-lines over the diagonals j + k = d. Lines of one diagonal are not neighbours in the
-// 7-point stencil, so they run in parallel; diagonal d forward needs d - 1 done and d + 1 untouched,
-// which is what the loop's barriers give.
-double wavefront_i_lines(FlowBlock& fb) {
-  const auto n = fb.cells();
-  const int ni = n[0], nj = n[1], nk = n[2];
-  SweepScratch& s = scratch(std::size_t(nj) * std::size_t(nk));
-  double* fwd = s.forward.data();
-  double* bwd = s.backward.data();
-  const int diagonals = nj + nk - 1;
-#pragma omp parallel
-  {
-    for (int d = 0; d < diagonals; ++d) {
-#pragma omp for schedule(static)
-      for (int k = first_b(d, nj); k <= last_b(d, nk); ++k)
-        fwd[(d - k) + nj * k] = relax_line_forward(fb, ni, d - k, k);
-    }
-    for (int d = diagonals - 1; d >= 0; --d) {
-#pragma omp for schedule(static)
-      for (int k = first_b(d, nj); k <= last_b(d, nk); ++k)
-        bwd[(d - k) + nj * k] = relax_line_backward(fb, ni, d - k, k);
-    }
+struct Pipeline {
+  std::unique_ptr<RowProgress[]> forward, backward;
+  int size = 0;
+};
+Pipeline& pipeline(int threads) {
+  thread_local Pipeline p;
+  if (p.size < threads) {
+    p.forward = std::make_unique<RowProgress[]>(std::size_t(threads));
+    p.backward = std::make_unique<RowProgress[]>(std::size_t(threads));
+    p.size = threads;
   }
-  return sum_lines_in_lexicographic_order(s, nj, nk);
+  for (int t = 0; t < threads; ++t) {
+    p.forward[t].rows.store(0, std::memory_order_relaxed);
+    p.backward[t].rows.store(0, std::memory_order_relaxed);
+  }
+  return p;
 }
 
-// Wavefront of lines along axis `line` (any; used for j or k) over the diagonals of the other two axes, for
-// grids too thin in j or k for i-lines. Cells of one i-line are then relaxed by different threads, so
-// each cell's change is kept and summed per i-line afterwards, as the lexicographic sweep sums them.
-double wavefront_cells(FlowBlock& fb, int line) {
+inline void wait_for_rows(const RowProgress& other, int rows) {
+  int seen = other.rows.load(std::memory_order_acquire);
+  while (seen < rows) {
+    other.rows.wait(seen, std::memory_order_acquire);
+    seen = other.rows.load(std::memory_order_acquire);
+  }
+}
+inline void finish_row(RowProgress& mine, int rows) {
+  mine.rows.store(rows, std::memory_order_release);
+  mine.rows.notify_one();
+}
+
+// Lines along i keep their partial sums per line (the lexicographic grouping as it is); lines along j
+// or k split the i-lines among threads, so each cell's change is kept and summed per i-line after.
+double pipelined_wavefront(FlowBlock& fb, const WavefrontPlan& plan) {
   const auto n = fb.cells();
-  const int a = line == 0 ? 1 : 0;
-  const int b = line == 2 ? 1 : 2;
-  const int nl = n[line], na = n[a], nb = n[b];
+  const int nl = n[plan.line], nr = n[plan.row], ns = n[plan.slab];
+  const bool i_lines = plan.line == 0;
   const std::size_t cells = std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]);
-  SweepScratch& s = scratch(cells);
+  SweepScratch& s = scratch(i_lines ? std::size_t(n[1]) * std::size_t(n[2]) : cells);
   double* fwd = s.forward.data();
   double* bwd = s.backward.data();
-  const auto at = [&](int t, int pa, int pb) {
+  const int workers = std::min(omp_get_max_threads(), ns);
+  Pipeline& pipe = pipeline(workers);
+  const auto cell_at = [&](int t, int r, int b) {
     std::array<int, 3> c{};
-    c[line] = t;
-    c[a] = pa;
-    c[b] = pb;
+    c[plan.line] = t;
+    c[plan.row] = r;
+    c[plan.slab] = b;
     return c;
   };
   const auto flat = [&](const std::array<int, 3>& c) {
     return std::size_t(c[0]) +
            std::size_t(n[0]) * (std::size_t(c[1]) + std::size_t(n[1]) * std::size_t(c[2]));
   };
-  const int diagonals = na + nb - 1;
-#pragma omp parallel
-  {
-    for (int d = 0; d < diagonals; ++d) {
-#pragma omp for schedule(static)
-      for (int pb = first_b(d, na); pb <= last_b(d, nb); ++pb)
-        for (int t = 0; t < nl; ++t) {
-          const auto c = at(t, d - pb, pb);
-          fwd[flat(c)] = active(fb, c[0], c[1], c[2]) ? relax_cell(fb, c[0], c[1], c[2]) : 0.0;
-        }
+  const auto relax_line = [&](int r, int b, bool forward, double* part) {
+    if (i_lines) {
+      const auto c = cell_at(0, r, b);
+      part[c[1] + n[1] * c[2]] =
+          forward ? relax_line_forward(fb, nl, c[1], c[2]) : relax_line_backward(fb, nl, c[1], c[2]);
+      return;
     }
-    for (int d = diagonals - 1; d >= 0; --d) {
-#pragma omp for schedule(static)
-      for (int pb = first_b(d, na); pb <= last_b(d, nb); ++pb)
-        for (int t = nl - 1; t >= 0; --t) {
-          const auto c = at(t, d - pb, pb);
-          bwd[flat(c)] = active(fb, c[0], c[1], c[2]) ? relax_cell(fb, c[0], c[1], c[2]) : 0.0;
-        }
+    for (int u = 0; u < nl; ++u) {
+      const auto c = cell_at(forward ? u : nl - 1 - u, r, b);
+      part[flat(c)] = active(fb, c[0], c[1], c[2]) ? relax_cell(fb, c[0], c[1], c[2]) : 0.0;
+    }
+  };
+#pragma omp parallel num_threads(workers)
+  {
+    const int p = omp_get_thread_num();
+    const int team = omp_get_num_threads();  // workers, or fewer if OpenMP gives fewer
+    const int b0 = int(std::int64_t(ns) * p / team);
+    const int b1 = int(std::int64_t(ns) * (p + 1) / team);
+    for (int r = 0; r < nr; ++r) {
+      if (p > 0) wait_for_rows(pipe.forward[p - 1], r + 1);
+      for (int b = b0; b < b1; ++b) relax_line(r, b, true, fwd);
+      finish_row(pipe.forward[p], r + 1);
+    }
+#pragma omp barrier
+    for (int done = 0; done < nr; ++done) {
+      const int r = nr - 1 - done;
+      if (p < team - 1) wait_for_rows(pipe.backward[p + 1], done + 1);
+      for (int b = b1 - 1; b >= b0; --b) relax_line(r, b, false, bwd);
+      finish_row(pipe.backward[p], done + 1);
     }
   }
+  if (i_lines) return sum_lines_in_lexicographic_order(s, n[1], n[2]);
   // Per i-line sums in the order relax_line_forward / _backward add them (an inactive cell adds 0).
   double change = 0.0;
   for (int k = 0; k < n[2]; ++k)
@@ -180,22 +206,17 @@ double wavefront_cells(FlowBlock& fb, int line) {
   return change;
 }
 
-// Cost of a wavefront with lines along `line` on `threads` threads, in units of one cell's relaxation:
-// the slowest thread's share of every diagonal plus a barrier per diagonal, strided lines (j, k) dearer.
-// The barrier's cost is of the order measured on the development machine (bench_flow's sweep).
-constexpr double barrier_cost_cells = 30.0;
+// Cost of a pipelined wavefront on `threads` threads, in units of one cell's relaxation: the last
+// thread starts threads - 1 rows late, then relaxes its slabs row by row; a wait per row; strided lines
+// (j, k) dearer than i-lines.
+constexpr double row_wait_cost_cells = 10.0;
 constexpr double strided_line_factor = 1.25;
-double wavefront_cost(const std::array<int, 3>& n, int line, int threads) {
-  const int a = line == 0 ? 1 : 0;
-  const int b = line == 2 ? 1 : 2;
-  const int diagonals = n[a] + n[b] - 1;
-  double slowest = 0.0;
-  for (int d = 0; d < diagonals; ++d) {
-    const int lines = last_b(d, n[b]) - first_b(d, n[a]) + 1;
-    slowest += double((lines + threads - 1) / threads);
-  }
-  const double per_line = double(n[line]) * (line == 0 ? 1.0 : strided_line_factor);
-  return 2.0 * (slowest * per_line + double(diagonals) * barrier_cost_cells);
+double wavefront_cost(const std::array<int, 3>& n, const WavefrontPlan& plan, int threads) {
+  const int workers = std::min(threads, n[plan.slab]);
+  const double slabs_per_thread = double((n[plan.slab] + workers - 1) / workers);
+  const double per_line = double(n[plan.line]) * (plan.line == 0 ? 1.0 : strided_line_factor);
+  const double rows = double(n[plan.row] + workers - 1);
+  return 2.0 * rows * (slabs_per_thread * per_line + row_wait_cost_cells);
 }
 
 // Red-black: one colour's cells over all i-lines in parallel, each line's change in `part`.
@@ -236,24 +257,25 @@ double red_black_sweep(FlowBlock& fb) {
 
 }  // namespace
 
-int wavefront_line_axis(std::array<int, 3> cells, int threads) {
-  if (threads <= 1) return -1;
-  const double lexicographic = 2.0 * double(cells[0]) * double(cells[1]) * double(cells[2]);
-  int best = -1;
-  double best_cost = lexicographic;
-  for (int line = 0; line < 3; ++line) {
-    const double c = wavefront_cost(cells, line, threads);
+WavefrontPlan wavefront_plan(std::array<int, 3> cells, int threads) {
+  WavefrontPlan best;  // lexicographic
+  if (threads <= 1) return best;
+  double best_cost = 2.0 * double(cells[0]) * double(cells[1]) * double(cells[2]);
+  for (const WavefrontPlan& plan : {WavefrontPlan{0, 1, 2}, WavefrontPlan{0, 2, 1}, WavefrontPlan{1, 0, 2},
+                                    WavefrontPlan{1, 2, 0}, WavefrontPlan{2, 0, 1}, WavefrontPlan{2, 1, 0}}) {
+    if (cells[plan.slab] < 2) continue;  // one slab: no second thread
+    const double c = wavefront_cost(cells, plan, threads);
     if (c < best_cost) {
-      best = line;
+      best = plan;
       best_cost = c;
     }
   }
   return best;
 }
 
-double wavefront_sweep(FlowBlock& fb, int line_axis) {
-  if (line_axis < 0) return lexicographic_sweep(fb);
-  return line_axis == 0 ? wavefront_i_lines(fb) : wavefront_cells(fb, line_axis);
+double wavefront_sweep(FlowBlock& fb, const WavefrontPlan& plan) {
+  if (plan.line < 0) return lexicographic_sweep(fb);
+  return pipelined_wavefront(fb, plan);
 }
 
 void zero_dq(FlowBlock& fb) {
@@ -266,7 +288,7 @@ double symmetric_sweep(FlowBlock& fb, Smoother smoother) {
     case Smoother::lexicographic:
       return lexicographic_sweep(fb);
     case Smoother::wavefront:
-      return wavefront_sweep(fb, wavefront_line_axis(fb.cells(), omp_get_max_threads()));
+      return wavefront_sweep(fb, wavefront_plan(fb.cells(), omp_get_max_threads()));
     case Smoother::red_black:
       return red_black_sweep(fb);
   }

@@ -7,14 +7,14 @@
 //
 // The orderings (chosen in the deck, [numerics] smoother):
 //  - lexicographic: one thread, i fastest, then back: the reference;
-//  - wavefront (hyperplane): whole lines relaxed in parallel, diagonal by diagonal (forward: diagonals
-//    ascending, cells along a line ascending; backward: all reversed). Every cell sees exactly the
-//    neighbour values it sees in the lexicographic sweep, so dQ and the returned change are bit for bit
-//    those of lexicographic whatever the thread count. Lines run along i, diagonals j + k = const; on a
-//    grid too thin in j or k for that to give every thread work (e.g. one cell across in k), the lines
-//    run along the direction that a cost model of work and barriers picks (e.g. single cells on
-//    i + j diagonals). On one thread, or where no choice gives two lines to any diagonal, it is the
-//    lexicographic sweep;
+//  - wavefront (hyperplane): whole i-lines relaxed in parallel along the diagonals of the (j, k) plane of
+//    lines, pipelined: each thread owns a range of k and walks j, starting row j once its predecessor
+//    has finished row j (smoother.cpp), so a thread waits only for its neighbour, never at a barrier of
+//    all. Every cell sees exactly the neighbour values it sees in the lexicographic sweep, so dQ and
+//    the returned change are bit for bit those of lexicographic whatever the thread count. On a grid
+//    thin in k (one cell: the ramp in 2-D), a cost model picks other axes (e.g. single cells as lines,
+//    rows along i, slabs along j); on one thread, or where nothing beats it, it is the lexicographic
+//    sweep;
 //  - red_black (multicolour): cells coloured by the parity of i + j + k; forward red then black,
 //    backward black then red, each colour in parallel over i-lines. Independent of the thread count,
 //    but its own iteration: it converges like lexicographic to the same solution of the linear system,
@@ -46,15 +46,21 @@ void zero_dq(FlowBlock& fb);
 // squared changes of dQ it made.
 double symmetric_sweep(FlowBlock& fb, Smoother smoother);
 
-// The direction (0 i, 1 j, 2 k) along which symmetric_sweep's wavefront runs its lines for a block of
-// `cells` on `threads` threads: the cheapest by a cost model (each diagonal's slowest thread, a barrier
-// per diagonal), or -1 for the lexicographic sweep where none beats it (one thread; grids too small or
-// thin for the barriers to pay).
-int wavefront_line_axis(std::array<int, 3> cells, int threads);
+// How a wavefront sweep runs: lines along `line`, grouped in rows along `row` and slabs along `slab`
+// (three different axes, 0 i, 1 j, 2 k); each thread owns a range of slabs (smoother.cpp). line < 0:
+// the lexicographic sweep.
+struct WavefrontPlan {
+  int line = -1, row = -1, slab = -1;
+};
 
-// The wavefront sweep with lines along `line_axis` (0, 1, 2; -1: lexicographic) whatever it costs: for
-// tests and the benchmark. Returns what symmetric_sweep returns.
-double wavefront_sweep(FlowBlock& fb, int line_axis);
+// The plan symmetric_sweep's wavefront uses for a block of `cells` on `threads` threads: the cheapest by
+// a cost model (the last thread's work and start delay, a wait per row), lexicographic where none beats
+// it (one thread; grids too small for the waits to pay).
+WavefrontPlan wavefront_plan(std::array<int, 3> cells, int threads);
+
+// The wavefront sweep with the given plan whatever it costs (for tests and the benchmark), on the
+// threads of OpenMP's later loops. Returns what symmetric_sweep returns.
+double wavefront_sweep(FlowBlock& fb, const WavefrontPlan& plan);
 
 struct SweepResult {
   int sweeps = 0;

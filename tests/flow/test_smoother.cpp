@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "flow/gas.hpp"
 #include "flow/smoother.hpp"
@@ -96,29 +97,36 @@ double max_abs(const GhostedArray<double>& a) {
 }
 
 // Three sweeps from the ghost values of set_ghost_dq; the changes they returned.
-std::array<double, 3> three_sweeps(FlowBlock& fb, int line_axis) {
+std::array<double, 3> three_sweeps(FlowBlock& fb, const WavefrontPlan& plan) {
   set_ghost_dq(fb);
   std::array<double, 3> ch{};
-  for (double& c : ch) c = wavefront_sweep(fb, line_axis);
+  for (double& c : ch) c = wavefront_sweep(fb, plan);
   return ch;
+}
+
+std::string name(const WavefrontPlan& p) {
+  return "lines " + std::to_string(p.line) + " rows " + std::to_string(p.row) + " slabs " +
+         std::to_string(p.slab);
 }
 
 class WavefrontOnShape : public ::testing::TestWithParam<std::array<int, 3>> {};
 
-TEST_P(WavefrontOnShape, EqualsLexicographicBitForBitOnAnyThreadCountAndLineDirection) {
+TEST_P(WavefrontOnShape, EqualsLexicographicBitForBitOnAnyThreadCountAndPlan) {
   const ScopedThreads restore;
   FlowBlock reference = assembled_block(GetParam());
   use_threads(1);
-  const std::array<double, 3> ref_change = three_sweeps(reference, -1);
+  const std::array<double, 3> ref_change = three_sweeps(reference, WavefrontPlan{});
   ASSERT_GT(max_abs(reference.dq), 0.0);
   for (int threads : {1, 2, 3}) {
     use_threads(threads);
-    for (int axis : {0, 1, 2}) {
+    for (const WavefrontPlan& plan :
+         {WavefrontPlan{0, 1, 2}, WavefrontPlan{0, 2, 1}, WavefrontPlan{1, 0, 2}, WavefrontPlan{1, 2, 0},
+          WavefrontPlan{2, 0, 1}, WavefrontPlan{2, 1, 0}}) {
       FlowBlock fb = assembled_block(GetParam());
-      const std::array<double, 3> change = three_sweeps(fb, axis);
-      EXPECT_TRUE(bitwise_equal(fb.dq, reference.dq)) << threads << " threads, lines along " << axis;
+      const std::array<double, 3> change = three_sweeps(fb, plan);
+      EXPECT_TRUE(bitwise_equal(fb.dq, reference.dq)) << threads << " threads, " << name(plan);
       for (int s = 0; s < 3; ++s)
-        EXPECT_TRUE(bitwise_equal(change[s], ref_change[s])) << threads << " threads, axis " << axis;
+        EXPECT_TRUE(bitwise_equal(change[s], ref_change[s])) << threads << " threads, " << name(plan);
     }
     // And as symmetric_sweep picks it, through sgs_solve (which starts from dQ = 0).
     FlowBlock fb = assembled_block(GetParam());
@@ -134,12 +142,18 @@ INSTANTIATE_TEST_SUITE_P(Shapes, WavefrontOnShape,
                          ::testing::Values(std::array<int, 3>{13, 11, 9}, std::array<int, 3>{17, 9, 1},
                                            std::array<int, 3>{5, 12, 2}, std::array<int, 3>{1, 7, 6}));
 
-TEST(WavefrontLineAxis, ILinesOnACubeOneThreadIsLexicographicThinGridsUseCells) {
-  EXPECT_EQ(wavefront_line_axis({64, 64, 64}, 1), -1);
-  EXPECT_EQ(wavefront_line_axis({64, 64, 64}, 2), 0);
-  EXPECT_EQ(wavefront_line_axis({199, 50, 2}, 2), 0);   // two i-lines to nearly every diagonal
-  EXPECT_EQ(wavefront_line_axis({400, 300, 1}, 2), 2);  // single cells on i + j diagonals
-  EXPECT_EQ(wavefront_line_axis({20, 10, 1}, 2), -1);   // too small for barriers to pay
+bool same(const WavefrontPlan& a, const WavefrontPlan& b) {
+  return a.line == b.line && a.row == b.row && a.slab == b.slab;
+}
+
+TEST(WavefrontPlan, ILinesOnACubeOneThreadIsLexicographicThinGridsUseOtherAxes) {
+  EXPECT_TRUE(same(wavefront_plan({64, 64, 64}, 1), WavefrontPlan{}));
+  EXPECT_EQ(wavefront_plan({64, 64, 64}, 2).line, 0);
+  EXPECT_EQ(wavefront_plan({199, 50, 2}, 2).line, 0);  // slabs along k, one plane per thread
+  const WavefrontPlan thin = wavefront_plan({100, 25, 1}, 2);
+  EXPECT_GE(thin.line, 0);
+  EXPECT_NE(thin.slab, 2);                                           // one cell across in k: no slabs there
+  EXPECT_TRUE(same(wavefront_plan({2, 2, 1}, 2), WavefrontPlan{}));  // too small for the waits to pay
 }
 
 TEST(RedBlack, IndependentOfTheThreadCount) {
