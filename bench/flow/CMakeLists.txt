@@ -3,3 +3,6 @@
 add_executable(bench_flow bench_flow.cpp)
 target_link_libraries(bench_flow PRIVATE freeflight::flow freeflight::grid benchmark::benchmark
                                          OpenMP::OpenMP_CXX)
+# Steps to converge the steady ramp with each Gauss-Seidel ordering (a counter, not a Google Benchmark).
+add_executable(ramp_steps ramp_steps.cpp)
+target_link_libraries(ramp_steps PRIVATE freeflight::flow freeflight::grid OpenMP::OpenMP_CXX)

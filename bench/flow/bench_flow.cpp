@@ -3,9 +3,12 @@
 // right-hand side of BDF2, the Steger-Warming Jacobians and inverted diagonal blocks, one symmetric
 // Gauss-Seidel sweep and the update - the phases advance_step (src/flow/time_stepper.cpp) runs per
 // sub-iteration. Reported as "us_per_cell": microseconds per cell per sub-iteration (wall clock), at 1
-// and 2 OpenMP threads; the sweep is sequential by design (solver.hpp), so it does not speed up. The
-// "phase" benchmarks time the parts alone on one thread. Repetitions (--benchmark_repetitions=N) add a
-// "min" row, the figure least disturbed by other work on a shared machine.
+// and 2 OpenMP threads, with each Gauss-Seidel ordering (flow/smoother.hpp): lexicographic runs on one
+// thread whatever the count, wavefront and red_black use the threads. The "phase" benchmarks time the
+// parts alone on one thread, "sweep" the symmetric sweep alone per ordering and thread count.
+// Repetitions (--benchmark_repetitions=N, best with --benchmark_enable_random_interleaving=true on a
+// shared machine) add "min" and "max" rows to the median; the machine's load average (/proc/loadavg)
+// is printed with the context before the run and on stderr after it.
 //
 // The grid is the wavy box (non-orthogonal, non-planar faces: general metrics) with far field all
 // round, and the state a smooth, O(10 %) perturbation of a Mach 0.8 stream, so the limiter, both flux
@@ -19,6 +22,10 @@
 #include <ctime>
 #include <vector>
 
+#include <fstream>
+#include <iostream>
+#include <string>
+
 #include "flow/flow_block.hpp"
 #include "flow/gas.hpp"
 #include "flow/solver.hpp"
@@ -31,6 +38,16 @@ constexpr int cells_per_side = 64;
 constexpr double gam = 1.4;
 
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string line;
+  std::getline(in, line);
+  return line.empty() ? "unknown" : line;
+}
+
+constexpr flow::Smoother smoother_of(std::int64_t arg) { return static_cast<flow::Smoother>(arg); }
 
 double process_cpu_seconds() {
   timespec t{};
@@ -85,6 +102,7 @@ flow::FlowBlock make_block(const Vec5& w_inf, int n = cells_per_side) {
 void newton_sub_iteration(benchmark::State& state) {
   const flow::Scheme scheme = state.range(0) == 0 ? flow::Scheme::roe : flow::Scheme::steger_warming;
   const int threads = int(state.range(1));
+  const flow::Smoother smoother = smoother_of(state.range(2));
   const int saved_threads = omp_get_max_threads();
   omp_set_num_threads(threads);
 
@@ -104,12 +122,13 @@ void newton_sub_iteration(benchmark::State& state) {
     flow::compute_time_steps(fb, gam, 0.0, dt);
     flow::compute_rhs(fb, tc, true);
     flow::assemble_implicit(fb, gam, tc.c0);
-    benchmark::DoNotOptimize(flow::sgs_solve(fb, 1, 0.0));
+    benchmark::DoNotOptimize(flow::sgs_solve(fb, 1, 0.0, smoother));
     benchmark::DoNotOptimize(flow::apply_update(fb, gam));
     benchmark::ClobberMemory();
   }
   timer.report(state, double(fb.grid.cell_count()));
-  state.SetLabel(scheme == flow::Scheme::roe ? "roe" : "steger_warming");
+  state.SetLabel(std::string(scheme == flow::Scheme::roe ? "roe " : "steger_warming ") +
+                 std::string(name_of(smoother)));
   omp_set_num_threads(saved_threads);
 }
 
@@ -174,18 +193,75 @@ BENCHMARK(phase)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The symmetric sweep alone (one sgs_solve sweep from dQ = 0) per ordering and thread count.
+void symmetric_sweep_alone(benchmark::State& state) {
+  const flow::Smoother smoother = smoother_of(state.range(0));
+  const int threads = int(state.range(1));
+  const int saved_threads = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  const Vec5 w_inf = flow::freestream_primitive(0.8, 0.05, 0.03, gam);
+  flow::FlowBlock fb = make_block(w_inf, int(state.range(2)));
+  flow::Numerics num;
+  num.flux.gamma = gam;
+  const flow::TimeCoefficients tc = flow::time_coefficients(flow::Integrator::bdf2, true, 1.0);
+  flow::compute_primitives(fb, gam);
+  flow::apply_boundaries(fb, w_inf, gam);
+  flow::compute_residual(fb, num);
+  flow::compute_time_steps(fb, gam, 0.0, 0.02);
+  flow::compute_rhs(fb, tc, true);
+  flow::assemble_implicit(fb, gam, tc.c0);
+  const PerCellTimer timer;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(flow::sgs_solve(fb, 1, 0.0, smoother));
+    benchmark::ClobberMemory();
+  }
+  timer.report(state, double(fb.grid.cell_count()));
+  state.SetLabel(std::string(name_of(smoother)));
+  omp_set_num_threads(saved_threads);
+}
+
+constexpr std::int64_t lex = std::int64_t(flow::Smoother::lexicographic);
+constexpr std::int64_t wave = std::int64_t(flow::Smoother::wavefront);
+constexpr std::int64_t rb = std::int64_t(flow::Smoother::red_black);
+
+BENCHMARK(symmetric_sweep_alone)
+    ->ArgNames({"smoother", "threads", "n"})
+    ->Args({lex, 1, 64})
+    ->Args({wave, 1, 64})
+    ->Args({wave, 2, 64})
+    ->Args({rb, 1, 64})
+    ->Args({rb, 2, 64})
+    ->ComputeStatistics("min", min_of)
+    ->ComputeStatistics("max", max_of)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 BENCHMARK(newton_sub_iteration)
-    ->ArgNames({"scheme", "threads"})
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 1})
-    ->Args({1, 2})
+    ->ArgNames({"scheme", "threads", "smoother"})
+    ->Args({0, 1, lex})
+    ->Args({0, 2, lex})
+    ->Args({0, 1, wave})
+    ->Args({0, 2, wave})
+    ->Args({0, 1, rb})
+    ->Args({0, 2, rb})
+    ->Args({1, 1, lex})
+    ->Args({1, 2, lex})
+    ->Args({1, 2, wave})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0)
-    ->ComputeStatistics("min", min_of);
+    ->ComputeStatistics("min", min_of)
+    ->ComputeStatistics("max", max_of);
 
 }  // namespace
 }  // namespace freeflight
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("loadavg_before", freeflight::load_average());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::cerr << "loadavg after: " << freeflight::load_average() << "\n";
+  return 0;
+}

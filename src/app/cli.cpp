@@ -128,6 +128,7 @@ int run_reporting_failures(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flow::restart_with_passive_waiting(argv);  // before MPI and the threads start (thread_count.hpp)
   parallel::MpiSession mpi(argc, argv);
   const int code = run_reporting_failures(argc, argv);
   // The run log (when a run opened one) ends with how the program ended.

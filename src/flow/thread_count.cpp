@@ -1,11 +1,19 @@
 #include "flow/thread_count.hpp"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <string>
 
 namespace freeflight::flow {
+
+void restart_with_passive_waiting(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  unsetenv("OMP_WAIT_POLICY");  // exec failed: this process's libgomp still spins, say so truthfully
+}
 
 int default_thread_count() {
   const char* env = std::getenv("OMP_NUM_THREADS");
