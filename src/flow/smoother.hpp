@@ -12,8 +12,8 @@
 //    has finished row j (smoother.cpp), so a thread waits only for its neighbour, never at a barrier of
 //    all. Every cell sees exactly the neighbour values it sees in the lexicographic sweep, so dQ and
 //    the returned change are bit for bit those of lexicographic whatever the thread count. On a grid
-//    thin in k (one cell: the ramp in 2-D), a cost model picks other axes (e.g. single cells as lines,
-//    rows along i, slabs along j); on one thread, or where nothing beats it, it is the lexicographic
+//    thin in k (one cell across), a cost model picks other axes (e.g. single cells as lines, rows along
+//    j, slabs along i for 100 x 25 x 1); on one thread, or where nothing beats it, it is the lexicographic
 //    sweep;
 //  - red_black (multicolour): cells coloured by the parity of i + j + k; forward red then black,
 //    backward black then red, each colour in parallel over i-lines. Independent of the thread count,

@@ -150,9 +150,8 @@ TEST(WavefrontPlan, ILinesOnACubeOneThreadIsLexicographicThinGridsUseOtherAxes) 
   EXPECT_TRUE(same(wavefront_plan({64, 64, 64}, 1), WavefrontPlan{}));
   EXPECT_EQ(wavefront_plan({64, 64, 64}, 2).line, 0);
   EXPECT_EQ(wavefront_plan({199, 50, 2}, 2).line, 0);  // slabs along k, one plane per thread
-  const WavefrontPlan thin = wavefront_plan({100, 25, 1}, 2);
-  EXPECT_GE(thin.line, 0);
-  EXPECT_NE(thin.slab, 2);                                           // one cell across in k: no slabs there
+  // One cell across in k: single cells as lines, rows along j, slabs along i.
+  EXPECT_TRUE(same(wavefront_plan({100, 25, 1}, 2), WavefrontPlan{2, 1, 0}));
   EXPECT_TRUE(same(wavefront_plan({2, 2, 1}, 2), WavefrontPlan{}));  // too small for the waits to pay
 }
 
