@@ -11,8 +11,9 @@
 // block5f.hpp), boundary neighbours (ghosts) held fixed (explicit conditions).
 //
 // Threads: residual, Jacobians and diagonal assembly are OpenMP loops over k-planes in which every value
-// is computed by the same operations whatever the thread count; the sweeps run in one fixed lexicographic
-// order on one thread. Results on 1 and 2 threads agree bit for bit (a test).
+// is computed by the same operations whatever the thread count; the sweeps use the threads with the
+// wavefront and red_black orderings, whose results do not depend on the thread count either
+// (flow/smoother.hpp). Results on 1 and 2 threads agree bit for bit (a test).
 
 #include <array>
 

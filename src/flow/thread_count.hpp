@@ -1,8 +1,8 @@
 #pragma once
 // OpenMP threads per rank for a run. One unless the user asks (`freeflight run --threads N`, or
-// OMP_NUM_THREADS): the sweeps run on one thread, so a second thread gains little, and on a busy machine
-// threads that spin while they wait (OpenMP's default wait policy, read before main) made runs 2 times
-// slower than one thread; with OMP_WAIT_POLICY=passive two threads were 10-20 % faster than one.
+// OMP_NUM_THREADS): the default sweep (lexicographic) runs on one thread, and on the shared 2-core
+// development machine a second thread gains little even with the parallel orderings (flow/smoother.hpp,
+// README "Threads and ranks").
 
 namespace freeflight::flow {
 
