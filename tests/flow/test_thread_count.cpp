@@ -50,6 +50,22 @@ TEST(ThreadCount, AnythingButOneCountMeansOne) {
   }
 }
 
+// The user's wait policy stands: with OMP_WAIT_POLICY set the call returns (it does not execute the
+// program again) and leaves the variable as it was.
+TEST(ThreadCount, AWaitPolicyTheUserSetIsKept) {
+  const char* old = std::getenv("OMP_WAIT_POLICY");
+  const std::optional<std::string> saved = old ? std::optional<std::string>(old) : std::nullopt;
+  setenv("OMP_WAIT_POLICY", "active", 1);
+  char name[] = "test_flow";
+  char* argv[] = {name, nullptr};
+  restart_with_passive_waiting(argv);
+  EXPECT_STREQ(std::getenv("OMP_WAIT_POLICY"), "active");
+  if (saved)
+    setenv("OMP_WAIT_POLICY", saved->c_str(), 1);
+  else
+    unsetenv("OMP_WAIT_POLICY");
+}
+
 TEST(ThreadCount, UseThreadsSetsTheCount) {
   const int saved = thread_count();
   use_threads(1);
