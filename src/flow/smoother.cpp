@@ -1,7 +1,13 @@
 #include "flow/smoother.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "grid/structured_block.hpp"
 
@@ -35,21 +41,242 @@ inline double relax_cell(FlowBlock& fb, int i, int j, int k) {
   return ch;
 }
 
+// The i-line (j, k) relaxed with i ascending (forward) or descending (backward); the sum of its
+// changes in that order. Every ordering sums a sweep's change line by line through these, so the
+// totals agree bit for bit where the dQ do.
+inline double relax_line_forward(FlowBlock& fb, int ni, int j, int k) {
+  double s = 0.0;
+  for (int i = 0; i < ni; ++i)
+    if (active(fb, i, j, k)) s += relax_cell(fb, i, j, k);
+  return s;
+}
+inline double relax_line_backward(FlowBlock& fb, int ni, int j, int k) {
+  double s = 0.0;
+  for (int i = ni - 1; i >= 0; --i)
+    if (active(fb, i, j, k)) s += relax_cell(fb, i, j, k);
+  return s;
+}
+
 double lexicographic_sweep(FlowBlock& fb) {
   const auto n = fb.cells();
   double change = 0.0;
   for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i)
-        if (active(fb, i, j, k)) change += relax_cell(fb, i, j, k);
+    for (int j = 0; j < n[1]; ++j) change += relax_line_forward(fb, n[0], j, k);
   for (int k = n[2] - 1; k >= 0; --k)
-    for (int j = n[1] - 1; j >= 0; --j)
-      for (int i = n[0] - 1; i >= 0; --i)
-        if (active(fb, i, j, k)) change += relax_cell(fb, i, j, k);
+    for (int j = n[1] - 1; j >= 0; --j) change += relax_line_backward(fb, n[0], j, k);
+  return change;
+}
+
+// Partial sums of one sweep, kept between calls so that a sweep allocates only when a block is larger
+// than any this thread swept before. Sweeps are called from outside parallel regions.
+struct SweepScratch {
+  std::vector<double> forward, backward;  // per i-line, or per cell (wavefront along j or k)
+};
+SweepScratch& scratch(std::size_t size) {
+  thread_local SweepScratch s;
+  if (s.forward.size() < size) {
+    s.forward.resize(size);
+    s.backward.resize(size);
+  }
+  return s;
+}
+
+// The lines' partial sums added in the lexicographic sweep's order: forward lines with k then j
+// ascending, backward lines descending.
+double sum_lines_in_lexicographic_order(const SweepScratch& s, int nj, int nk) {
+  double change = 0.0;
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j) change += s.forward[std::size_t(j + nj * k)];
+  for (int k = nk - 1; k >= 0; --k)
+    for (int j = nj - 1; j >= 0; --j) change += s.backward[std::size_t(j + nj * k)];
+  return change;
+}
+
+// The wavefront as a pipeline: the lines (along plan.line) form a plane of rows (plan.row) by slabs
+// (plan.slab); thread p owns slab range [b0_p, b1_p) and relaxes it row by row. Forward, thread p starts
+// row r once thread p - 1 has finished its row r: then every line sees its lower neighbours new and its
+// upper neighbours old, as in the lexicographic sweep, while at any moment the threads work on a
+// diagonal of (row, thread). A thread waits only for its predecessor (never for a barrier of all), and
+// sleeps while it waits, so a thread that the machine's load holds back delays only its successors.
+// Backward is the mirror image (rows and slabs descending, p waits for p + 1). Progress per thread is a
+// row count, one cache line each.
+struct alignas(64) RowProgress {
+  std::atomic<int> rows{0};
+};
+
+struct Pipeline {
+  std::unique_ptr<RowProgress[]> forward, backward;
+  int size = 0;
+};
+Pipeline& pipeline(int threads) {
+  thread_local Pipeline p;
+  if (p.size < threads) {
+    p.forward = std::make_unique<RowProgress[]>(std::size_t(threads));
+    p.backward = std::make_unique<RowProgress[]>(std::size_t(threads));
+    p.size = threads;
+  }
+  for (int t = 0; t < threads; ++t) {
+    p.forward[t].rows.store(0, std::memory_order_relaxed);
+    p.backward[t].rows.store(0, std::memory_order_relaxed);
+  }
+  return p;
+}
+
+inline void wait_for_rows(const RowProgress& other, int rows) {
+  int seen = other.rows.load(std::memory_order_acquire);
+  while (seen < rows) {
+    other.rows.wait(seen, std::memory_order_acquire);
+    seen = other.rows.load(std::memory_order_acquire);
+  }
+}
+inline void finish_row(RowProgress& mine, int rows) {
+  mine.rows.store(rows, std::memory_order_release);
+  mine.rows.notify_one();
+}
+
+// Lines along i keep their partial sums per line (the lexicographic grouping as it is); lines along j
+// or k split the i-lines among threads, so each cell's change is kept and summed per i-line after.
+double pipelined_wavefront(FlowBlock& fb, const WavefrontPlan& plan) {
+  const auto n = fb.cells();
+  const int nl = n[plan.line], nr = n[plan.row], ns = n[plan.slab];
+  const bool i_lines = plan.line == 0;
+  const std::size_t cells = std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]);
+  SweepScratch& s = scratch(i_lines ? std::size_t(n[1]) * std::size_t(n[2]) : cells);
+  double* fwd = s.forward.data();
+  double* bwd = s.backward.data();
+  const int workers = std::min(omp_get_max_threads(), ns);
+  Pipeline& pipe = pipeline(workers);
+  const auto cell_at = [&](int t, int r, int b) {
+    std::array<int, 3> c{};
+    c[plan.line] = t;
+    c[plan.row] = r;
+    c[plan.slab] = b;
+    return c;
+  };
+  const auto flat = [&](const std::array<int, 3>& c) {
+    return std::size_t(c[0]) +
+           std::size_t(n[0]) * (std::size_t(c[1]) + std::size_t(n[1]) * std::size_t(c[2]));
+  };
+  const auto relax_line = [&](int r, int b, bool forward, double* part) {
+    if (i_lines) {
+      const auto c = cell_at(0, r, b);
+      part[c[1] + n[1] * c[2]] =
+          forward ? relax_line_forward(fb, nl, c[1], c[2]) : relax_line_backward(fb, nl, c[1], c[2]);
+      return;
+    }
+    for (int u = 0; u < nl; ++u) {
+      const auto c = cell_at(forward ? u : nl - 1 - u, r, b);
+      part[flat(c)] = active(fb, c[0], c[1], c[2]) ? relax_cell(fb, c[0], c[1], c[2]) : 0.0;
+    }
+  };
+#pragma omp parallel num_threads(workers)
+  {
+    const int p = omp_get_thread_num();
+    const int team = omp_get_num_threads();  // workers, or fewer if OpenMP gives fewer
+    const int b0 = int(std::int64_t(ns) * p / team);
+    const int b1 = int(std::int64_t(ns) * (p + 1) / team);
+    for (int r = 0; r < nr; ++r) {
+      if (p > 0) wait_for_rows(pipe.forward[p - 1], r + 1);
+      for (int b = b0; b < b1; ++b) relax_line(r, b, true, fwd);
+      finish_row(pipe.forward[p], r + 1);
+    }
+#pragma omp barrier
+    for (int done = 0; done < nr; ++done) {
+      const int r = nr - 1 - done;
+      if (p < team - 1) wait_for_rows(pipe.backward[p + 1], done + 1);
+      for (int b = b1 - 1; b >= b0; --b) relax_line(r, b, false, bwd);
+      finish_row(pipe.backward[p], done + 1);
+    }
+  }
+  if (i_lines) return sum_lines_in_lexicographic_order(s, n[1], n[2]);
+  // Per i-line sums in the order relax_line_forward / _backward add them (an inactive cell adds 0).
+  double change = 0.0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j) {
+      double line_sum = 0.0;
+      for (int i = 0; i < n[0]; ++i) line_sum += fwd[flat({i, j, k})];
+      change += line_sum;
+    }
+  for (int k = n[2] - 1; k >= 0; --k)
+    for (int j = n[1] - 1; j >= 0; --j) {
+      double line_sum = 0.0;
+      for (int i = n[0] - 1; i >= 0; --i) line_sum += bwd[flat({i, j, k})];
+      change += line_sum;
+    }
+  return change;
+}
+
+// Cost of a pipelined wavefront on `threads` threads, in units of one cell's relaxation: the last
+// thread starts threads - 1 rows late, then relaxes its slabs row by row; a wait per row; strided lines
+// (j, k) dearer than i-lines.
+constexpr double row_wait_cost_cells = 10.0;
+constexpr double strided_line_factor = 1.25;
+double wavefront_cost(const std::array<int, 3>& n, const WavefrontPlan& plan, int threads) {
+  const int workers = std::min(threads, n[plan.slab]);
+  const double slabs_per_thread = double((n[plan.slab] + workers - 1) / workers);
+  const double per_line = double(n[plan.line]) * (plan.line == 0 ? 1.0 : strided_line_factor);
+  const double rows = double(n[plan.row] + workers - 1);
+  return 2.0 * rows * (slabs_per_thread * per_line + row_wait_cost_cells);
+}
+
+// Red-black: one colour's cells over all i-lines in parallel, each line's change in `part`.
+void relax_colour(FlowBlock& fb, int colour, double* part) {
+  const auto n = fb.cells();
+  const int lines = n[1] * n[2];
+#pragma omp for schedule(static)
+  for (int line = 0; line < lines; ++line) {
+    const int j = line % n[1];
+    const int k = line / n[1];
+    double s = 0.0;
+    for (int i = (colour + j + k) & 1; i < n[0]; i += 2)
+      if (active(fb, i, j, k)) s += relax_cell(fb, i, j, k);
+    part[line] = s;
+  }
+}
+
+double red_black_sweep(FlowBlock& fb) {
+  const auto n = fb.cells();
+  const std::size_t lines = std::size_t(n[1]) * std::size_t(n[2]);
+  SweepScratch& s = scratch(2 * lines);
+  double* red_forward = s.forward.data();
+  double* black = s.forward.data() + lines;
+  double* red_backward = s.backward.data();
+  // Forward red, black; backward black, red. A colour's cells read only the other colour, so the
+  // backward black pass would recompute the forward one from the same values: it is left out.
+#pragma omp parallel
+  {
+    relax_colour(fb, 0, red_forward);
+    relax_colour(fb, 1, black);
+    relax_colour(fb, 0, red_backward);
+  }
+  double change = 0.0;
+  for (double* part : {red_forward, black, red_backward})
+    for (std::size_t l = 0; l < lines; ++l) change += part[l];
   return change;
 }
 
 }  // namespace
+
+WavefrontPlan wavefront_plan(std::array<int, 3> cells, int threads) {
+  WavefrontPlan best;  // lexicographic
+  if (threads <= 1) return best;
+  double best_cost = 2.0 * double(cells[0]) * double(cells[1]) * double(cells[2]);
+  for (const WavefrontPlan& plan : {WavefrontPlan{0, 1, 2}, WavefrontPlan{0, 2, 1}, WavefrontPlan{1, 0, 2},
+                                    WavefrontPlan{1, 2, 0}, WavefrontPlan{2, 0, 1}, WavefrontPlan{2, 1, 0}}) {
+    if (cells[plan.slab] < 2) continue;  // one slab: no second thread
+    const double c = wavefront_cost(cells, plan, threads);
+    if (c < best_cost) {
+      best = plan;
+      best_cost = c;
+    }
+  }
+  return best;
+}
+
+double wavefront_sweep(FlowBlock& fb, const WavefrontPlan& plan) {
+  if (plan.line < 0) return lexicographic_sweep(fb);
+  return pipelined_wavefront(fb, plan);
+}
 
 void zero_dq(FlowBlock& fb) {
   std::vector<double>& v = fb.dq.storage();
@@ -60,6 +287,10 @@ double symmetric_sweep(FlowBlock& fb, Smoother smoother) {
   switch (smoother) {
     case Smoother::lexicographic:
       return lexicographic_sweep(fb);
+    case Smoother::wavefront:
+      return wavefront_sweep(fb, wavefront_plan(fb.cells(), omp_get_max_threads()));
+    case Smoother::red_black:
+      return red_black_sweep(fb);
   }
   return 0.0;
 }
