@@ -55,12 +55,13 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother) {
   const std::vector<flow::ScheduleEntry> schedule = {{20, {}, 40.0, {}, {}, {}}, {60, {}, 200.0, {}, {}, {}}};
   flow::StepState state;
   flow::PhaseTimes times;
+  flow::BlockHalos halos;  // one block, no interfaces
   const auto t0 = std::chrono::steady_clock::now();
   double first = 0.0;
   Outcome out;
   for (long step = 1; step <= 5000; ++step) {
     const flow::StepOutcome o = flow::advance_step(
-        blocks, num, flow::Integrator::steady, flow::controls_at(base, schedule, step), w_inf, state, times);
+        blocks, halos, num, flow::Integrator::steady, flow::controls_at(base, schedule, step), w_inf, state, times);
     if (o.failed) {
       std::printf("  %s failed at step %ld\n", std::string(name_of(smoother)).c_str(), step);
       break;

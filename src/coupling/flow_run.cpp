@@ -635,12 +635,14 @@ std::string summarize(const FlowConfig& cfg) {
     std::string name;
     if (b < grids.size()) {
       n = grids[b].cells();
-      name = grids[b].name();
+      // A file's blocks are named by the file (below); a generator's by the deck.
+      if (bc.source != BlockSource::plot3d && bc.source != BlockSource::cgns) name = grids[b].name();
     }
     s += fmt::format("block {}: {}", b + 1, name_of(bc.source));
     if (!name.empty()) s += fmt::format(" '{}'", name);
     if (bc.source == BlockSource::plot3d)
       s += fmt::format(" {} block {}", bc.plot3d_file.string(), bc.plot3d_block);
+    if (bc.source == BlockSource::cgns) s += fmt::format(" {} zone {}", bc.cgns_file.string(), bc.cgns_zone);
     if (n) s += fmt::format(" {} x {} x {} cells", (*n)[0], (*n)[1], (*n)[2]);
     s += fmt::format(", {} boundary regions", bc.boundaries.size());
     const bool moves = norm(bc.motion.velocity) > 0 || bc.motion.rotates();

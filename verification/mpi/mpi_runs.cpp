@@ -254,10 +254,10 @@ TEST(MpiFlow, SplitRampRunsToTheEnd) {
 
 TEST(MpiFlow, SplitRampFirstHalfForARestart) {
   FlowConfig cfg = split_ramp();
-  cfg.time.steps = 15;
+  cfg.time.steps = 10;  // the restart then writes the checkpoints of steps 15 and 30, as the straight run
   RunContext ctx;
   ctx.output_dir = fresh_dir("split_half");
-  EXPECT_EQ(run_flow(cfg, ctx).steps, 15);
+  EXPECT_EQ(run_flow(cfg, ctx).steps, 10);
 }
 
 TEST(MpiFlow, CylinderOGridRunsToTheEnd) {

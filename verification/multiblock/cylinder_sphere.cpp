@@ -141,7 +141,11 @@ struct CylinderFlow {
 CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name) {
   FlowConfig cfg = cylinder(4, cells, BcKind::tangent_wall, 0.3);
   cfg.time.integrator = flow::Integrator::steady;
-  cfg.time.controls.cfl = 5.0;
+  // minmod at a fixed CFL 10: van Albada's residual stalls near 4e-2 here, and the automatic CFL growth
+  // to 1000 makes the low-Mach start overshoot (measured on the 64 x 32 example).
+  cfg.numerics.limiter = flow::Limiter::minmod;
+  cfg.time.controls.cfl = 10.0;
+  cfg.time.cfl_control.enabled = false;
   cfg.time.controls.inner = 6;
   cfg.time.steps = 3000;
   cfg.time.residual_orders = 10.0;
