@@ -60,8 +60,9 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother) {
   double first = 0.0;
   Outcome out;
   for (long step = 1; step <= 5000; ++step) {
-    const flow::StepOutcome o = flow::advance_step(
-        blocks, halos, num, flow::Integrator::steady, flow::controls_at(base, schedule, step), w_inf, state, times);
+    const flow::StepOutcome o =
+        flow::advance_step(blocks, halos, num, flow::Integrator::steady,
+                           flow::controls_at(base, schedule, step), w_inf, state, times);
     if (o.failed) {
       std::printf("  %s failed at step %ld\n", std::string(name_of(smoother)).c_str(), step);
       break;

@@ -266,7 +266,8 @@ void Table::note_known(std::string_view key) const { m_deck->m_known[m_table].se
 std::vector<std::string> Table::keys() const {
   std::vector<std::pair<std::string, std::size_t>> found;
   for (const auto& [k, v] : *m_table) found.emplace_back(std::string(k.str()), v.source().begin.line);
-  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& a, const auto& b) { return a.second < b.second; });
   std::vector<std::string> out;
   for (const auto& f : found) {
     note_known(f.first);

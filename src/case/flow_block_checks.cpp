@@ -7,9 +7,9 @@
 #include <cstdlib>
 
 #include "case/boundary_coverage.hpp"
+#include "case/memory_estimate.hpp"
 #include "coupling/flow_connectivity.hpp"
 #include "coupling/flow_grids.hpp"
-#include "case/memory_estimate.hpp"
 #include "grid/generators.hpp"
 
 namespace freeflight::deck {

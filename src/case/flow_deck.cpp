@@ -334,10 +334,12 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
             names += fmt::format("{}\"{}\"", z ? ", " : "", g.blocks[z].name());
           }
           if (bc.cgns_zone < 1 || g.blocks[std::size_t(bc.cgns_zone - 1)].name() != zone_name)
-            b.fail("zone", fmt::format("found \"{}\", expected one of the file's zones: {}", zone_name, names));
+            b.fail("zone",
+                   fmt::format("found \"{}\", expected one of the file's zones: {}", zone_name, names));
         }
         if (bc.cgns_zone > int(g.blocks.size()))
-          b.fail("zone", fmt::format("found {}, the file has {} structured zone(s)", bc.cgns_zone, g.blocks.size()));
+          b.fail("zone",
+                 fmt::format("found {}, the file has {} structured zone(s)", bc.cgns_zone, g.blocks.size()));
         cells = g.blocks[std::size_t(bc.cgns_zone - 1)].cells();
         tables.grid = g.blocks[std::size_t(bc.cgns_zone - 1)];
         // The file's patches, unless the deck gives regions of its own on a face (read below): the
@@ -346,13 +348,15 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
         if (const auto fam = b.optional_table("cgns_families"))
           for (const std::string& key : fam->keys()) {
             const std::optional<BcKind> k = value_named<BcKind>(fam->string(key));
-            if (!k) fam->fail(key, fmt::format("found \"{}\", expected a boundary kind (tangent_wall, farfield, "
-                                               "supersonic_inflow, extrapolation, symmetry, polar_axis)",
-                                               fam->string(key)));
+            if (!k)
+              fam->fail(key, fmt::format("found \"{}\", expected a boundary kind (tangent_wall, farfield, "
+                                         "supersonic_inflow, extrapolation, symmetry, polar_axis)",
+                                         fam->string(key)));
             overrides[key] = *k;
           }
         try {
-          cgns_regions = coupling::cgns_boundary_regions(g, bc.cgns_zone - 1, overrides, bc.cgns_file.string());
+          cgns_regions =
+              coupling::cgns_boundary_regions(g, bc.cgns_zone - 1, overrides, bc.cgns_file.string());
         } catch (const InputError& e) {
           b.fail("file", e.what());
         }
@@ -497,6 +501,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     cfg.output.every = o->integer_in_or("every", 0, max_steps, 0, "0 (never) or a positive step interval");
     cfg.output.vtk = o->boolean_or("vtk", true);
     cfg.output.plot3d = o->boolean_or("plot3d", true);
+    cfg.output.cgns = o->boolean_or("cgns", false);
     cfg.output.checkpoint_every =
         o->integer_in_or("checkpoint_every", 0, max_steps, 0, "0 (at the end only) or a positive interval");
     cfg.output.checkpoint_minutes = o->number_or("checkpoint_minutes", 10.0);

@@ -24,12 +24,13 @@ struct FlowBlockSet {
   std::vector<std::string> labels;        // every piece's block's grid::describe, for messages
   std::vector<std::array<int, 3>> cells;  // every piece's cells
   std::vector<grid::BlockInterface> interfaces;  // between the pieces, receiver entries
-  flow::BlockHalos halos;                 // this rank's cell ghost exchanges (flow/halo_plan.hpp)
-  std::vector<flow::FlowBlock> local;     // the owned pieces: local[i] is piece distribution.local[i]
+  flow::BlockHalos halos;                        // this rank's cell ghost exchanges (flow/halo_plan.hpp)
+  std::vector<flow::FlowBlock> local;            // the owned pieces: local[i] is piece distribution.local[i]
 
   // A cell of piece p in its deck block's 1-based numbering, for messages.
   std::array<int, 3> block_cell(std::size_t p, const std::array<int, 3>& c) const {
-    return {pieces[p].cells.lo[0] + c[0] + 1, pieces[p].cells.lo[1] + c[1] + 1, pieces[p].cells.lo[2] + c[2] + 1};
+    return {pieces[p].cells.lo[0] + c[0] + 1, pieces[p].cells.lo[1] + c[1] + 1,
+            pieces[p].cells.lo[2] + c[2] + 1};
   }
 };
 

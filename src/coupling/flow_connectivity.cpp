@@ -129,9 +129,10 @@ void periodic_interfaces(const FlowBlockConfig& bc, std::span<const grid::Struct
     }
     const FacePatch pa{lo.side, lo.cells};
     if (q == bc.boundaries.size())
-      throw InputError(fmt::format("{}: the periodic region on {} has no periodic partner of the same cells on "
-                                   "the opposite face",
-                                   grid::describe(g), patch_text(g, pa)));
+      throw InputError(
+          fmt::format("{}: the periodic region on {} has no periodic partner of the same cells on "
+                      "the opposite face",
+                      grid::describe(g), patch_text(g, pa)));
     paired[p] = paired[q] = 1;
     const flow::BoundaryRegion& hi = bc.boundaries[q];
     // The period: a corner of the patch on its face minus the same corner on the opposite face.

@@ -13,13 +13,14 @@
 #include "core/log.hpp"
 #include "core/stop_request.hpp"
 #include "coupling/flow_block_set.hpp"
+#include "coupling/flow_cgns_output.hpp"
 #include "coupling/flow_checkpoint.hpp"
 #include "coupling/flow_connectivity.hpp"
 #include "coupling/flow_grids.hpp"
-#include "grid/derived_block.hpp"
 #include "coupling/flow_output.hpp"
 #include "coupling/restart_deck.hpp"
 #include "flow/gas.hpp"
+#include "grid/derived_block.hpp"
 #include "grid/metrics.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
@@ -123,7 +124,8 @@ FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint
   set.pieces = grid::split_blocks(parent_cells, cfg.connectivity.max_piece_cells);
   set.interfaces = grid::piece_interfaces(set.pieces, parent_cells, joins);
   std::vector<int> pieces_of(grids.size(), 0), number(set.pieces.size(), 0);
-  for (std::size_t p = 0; p < set.pieces.size(); ++p) number[p] = ++pieces_of[std::size_t(set.pieces[p].parent)];
+  for (std::size_t p = 0; p < set.pieces.size(); ++p)
+    number[p] = ++pieces_of[std::size_t(set.pieces[p].parent)];
   std::vector<std::int64_t> counts;
   for (std::size_t p = 0; p < set.pieces.size(); ++p) {
     const grid::BlockPiece& pc = set.pieces[p];
@@ -160,7 +162,6 @@ FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint
   flow::connect_ghost_vertices(set.local, vertex_halos);  // collective: ghost vertices cross ranks
   return set;
 }
-
 
 // What every rank learns after a step: the global L2 norms and the first failure, if any.
 struct GlobalStep {
@@ -326,9 +327,10 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     for (std::size_t r = 0; r < load.size(); ++r) s += fmt::format("{}{}", r ? ", " : "", load[r]);
     res.imbalance = total > 0 ? double(largest) * double(dist.ranks) / double(total) : 1.0;
     if (dist.ranks > 1 || set.pieces.size() > cfg.blocks.size())
-      log::info("{} block(s) in {} piece(s), {} interface patch(es), on {} rank(s); cells per rank: {} "
-                "(imbalance {:.3f}: the largest over the mean)",
-                cfg.blocks.size(), dist.blocks(), set.interfaces.size(), dist.ranks, s, res.imbalance);
+      log::info(
+          "{} block(s) in {} piece(s), {} interface patch(es), on {} rank(s); cells per rank: {} "
+          "(imbalance {:.3f}: the largest over the mean)",
+          cfg.blocks.size(), dist.blocks(), set.interfaces.size(), dist.ranks, s, res.imbalance);
     if (dist.ranks > int(dist.blocks()))
       log::info("{} of the {} ranks own no piece: set [partition] max_piece_cells to split the blocks",
                 dist.ranks - int(dist.blocks()), dist.ranks);
@@ -353,8 +355,8 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
                                 [&](std::size_t b) { return b < dist.blocks() && dist.owns(b); });
       allowed = check_restart_deck(ctx.restart_from.string(), cp.meta.deck, meta.deck, cp.meta.step);
       if (cp.q.size() != dist.blocks())
-        throw InputError(fmt::format("{}: holds {} block piece(s), the case has {}", ctx.restart_from.string(),
-                                     cp.q.size(), dist.blocks()));
+        throw InputError(fmt::format("{}: holds {} block piece(s), the case has {}",
+                                     ctx.restart_from.string(), cp.q.size(), dist.blocks()));
       for (std::size_t i = 0; i < blocks.size(); ++i) {
         const std::size_t b = dist.local[i];
         if (cp.q[b].size() != blocks[i].q.storage().size() ||
@@ -406,6 +408,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
     const auto t0 = clock::now();
     flow::evaluate_residual(blocks, set.halos, num, w_inf);  // ghost primitives for output and probes
     if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time, ctx.record_output);
+    if (cfg.output.cgns) write_flow_cgns(dir, cfg.output.stem, step, set, gamma, st.time, ctx.record_output);
     if (cfg.output.plot3d)
       write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, flow::velocity_of(w_inf), st.time,
                         ctx.record_output);
@@ -491,8 +494,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
           const std::array<int, 3> c = set.block_cell(bad_block, o.bad.cell);
           throw RunError(fmt::format(
               "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}{}",
-              set.labels[bad_block], c[0], c[1], c[2], step, equation_name(o.bad.equation),
-              o.bad.value,
+              set.labels[bad_block], c[0], c[1], c[2], step, equation_name(o.bad.equation), o.bad.value,
               o.bad.equation == 5 ? "negative pressure"
                                   : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
               st.steps_done, ckpt.string(),
@@ -662,7 +664,8 @@ std::string summarize(const FlowConfig& cfg) {
                      conn.automatic ? fmt::format("(tolerance {:.3g})", conn.tolerance) : std::string("off"));
     if (grids.size() == cfg.blocks.size()) {
       try {
-        s += fmt::format(", {} interface patch(es) in all", connect_blocks(cfg, grids, file_interfaces(cfg)).size() / 2);
+        s += fmt::format(", {} interface patch(es) in all",
+                         connect_blocks(cfg, grids, file_interfaces(cfg)).size() / 2);
       } catch (const std::exception&) {
       }
       std::vector<std::array<int, 3>> cells;
@@ -673,8 +676,9 @@ std::string summarize(const FlowConfig& cfg) {
     }
     s += fmt::format("; {} Gauss-Seidel sweeps\n", name_of(cfg.numerics.smoother));
   }
-  s += fmt::format("output: {}{}{} probes, to '{}_*'\n", cfg.output.vtk ? "VTK, " : "",
-                   cfg.output.plot3d ? "Plot3D q, " : "", cfg.output.probes.size(), cfg.output.stem);
+  s += fmt::format("output: {}{}{}{} probes, to '{}_*'\n", cfg.output.vtk ? "VTK, " : "",
+                   cfg.output.cgns ? "CGNS, " : "", cfg.output.plot3d ? "Plot3D q, " : "",
+                   cfg.output.probes.size(), cfg.output.stem);
   return s;
 }
 

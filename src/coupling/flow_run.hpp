@@ -78,6 +78,7 @@ struct FlowOutputConfig {
   long every = 0;              // and every so many steps (0: never)
   bool vtk = true;
   bool plot3d = true;
+  bool cgns = false;          // a CGNS solution file per output step (coupling/flow_cgns_output.hpp)
   long checkpoint_every = 0;  // checkpoint every so many steps (0: only at the end)
   double checkpoint_minutes =
       10.0;  // and after a step that ends this much wall time after the last one (0: never)

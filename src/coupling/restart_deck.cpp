@@ -118,6 +118,7 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
   e.add("output.every", double(o.every), R::output);
   e.add("output.vtk", o.vtk ? "true" : "false", R::output);
   e.add("output.plot3d", o.plot3d ? "true" : "false", R::output);
+  e.add("output.cgns", o.cgns ? "true" : "false", R::output);
   e.add("output.checkpoint_every", double(o.checkpoint_every), R::output);
   e.add("output.checkpoint_minutes", o.checkpoint_minutes, R::output);
   e.add("output.probes", double(o.probes.size()), R::output);

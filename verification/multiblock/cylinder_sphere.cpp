@@ -47,7 +47,8 @@ FlowConfig quiet_case(double mach) {
 }
 
 // The cylinder O-grid as `blocks` blocks around; jmin is the wall (or a far field), jmax the far field.
-FlowConfig cylinder(int blocks, std::array<int, 3> cells, BcKind inner, double mach) {
+FlowConfig cylinder(int blocks, std::array<int, 3> cells, BcKind inner, double mach,
+                    double outer_radius = 10.0, double wall_spacing = 0.0) {
   FlowConfig cfg = quiet_case(mach);
   for (int b = 0; b < blocks; ++b) {
     FlowBlockConfig bc;
@@ -56,7 +57,8 @@ FlowConfig cylinder(int blocks, std::array<int, 3> cells, BcKind inner, double m
     bc.cylinder.blocks = blocks;
     bc.cylinder.block = b;
     bc.cylinder.radius = 0.5;
-    bc.cylinder.outer_radius = 10.0;
+    bc.cylinder.outer_radius = outer_radius;
+    bc.cylinder.wall_spacing = wall_spacing;
     bc.cylinder.span = 0.1;
     bc.cylinder.name = "cylinder" + std::to_string(b + 1);
     bc.cylinder.index = b;
@@ -81,7 +83,8 @@ double deviation(const coupling::FlowResult& r, const FlowConfig& cfg) {
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i)
-          for (int c = 0; c < 5; ++c) worst = std::max(worst, std::abs(fb.q(i, j, k, c) - q_inf[c]) / scale[c]);
+          for (int c = 0; c < 5; ++c)
+            worst = std::max(worst, std::abs(fb.q(i, j, k, c) - q_inf[c]) / scale[c]);
   }
   return worst;
 }
@@ -139,7 +142,9 @@ struct CylinderFlow {
 };
 
 CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name) {
-  FlowConfig cfg = cylinder(4, cells, BcKind::tangent_wall, 0.3);
+  // Out to 20 radii, the first radial cell about square at the wall (as examples/cylinder): a spacing
+  // that scales with the circumferential cells keeps the three grids of the order test alike.
+  FlowConfig cfg = cylinder(4, cells, BcKind::tangent_wall, 0.3, 20.0, 0.16 / double(cells[0]));
   cfg.time.integrator = flow::Integrator::steady;
   // minmod at a fixed CFL 10: van Albada's residual stalls near 4e-2 here, and the automatic CFL growth
   // to 1000 makes the low-Mach start overshoot (measured on the 64 x 32 example).
@@ -186,8 +191,9 @@ double asymmetry(const WallPressure& w, bool fore_aft) {
     const double t = double(key) * 1e-9;
     double m = fore_aft ? M_PI - t : -t;
     if (m > M_PI) m -= 2.0 * M_PI;
-    const auto it = w.cp.find(std::lround(m * 1e9));
-    if (it == w.cp.end()) {
+    // The mirror cell's angle, to 1e-6 rad (atan2 of the mirrored centroid rounds on its own).
+    const auto it = w.cp.lower_bound(std::lround(m * 1e9) - 1000);
+    if (it == w.cp.end() || it->first > std::lround(m * 1e9) + 1000) {
       ADD_FAILURE() << "no wall cell at the mirror angle of " << t;
       return INFINITY;
     }
@@ -197,13 +203,25 @@ double asymmetry(const WallPressure& w, bool fore_aft) {
 }
 
 TEST(CylinderFlow, SurfacePressureSymmetric) {
-  const CylinderFlow f = cylinder_flow({48, 16, 1}, "cyl_flow");
+  const CylinderFlow f = cylinder_flow({64, 32, 1}, "cyl_flow");
   ASSERT_LE(f.drop, 1e-10) << f.steps << " steps";
   EXPECT_LE(asymmetry(f.wall, false), 1e-7);
   const double fa = asymmetry(f.wall, true);
-  std::printf("cylinder 48 x 16: %ld steps, fore-aft asymmetry of cp %.3e, entropy error %.3e\n", f.steps, fa,
+  std::printf("cylinder 64 x 32: %ld steps, fore-aft asymmetry of cp %.3e, entropy error %.3e\n", f.steps, fa,
               f.entropy_l2);
-  EXPECT_LE(fa, 0.25);  // the coarse grid's discretisation error (the stagnation cp is 1.02)
+  // Fore-aft the numerical dissipation lowers the rear stagnation pressure (cp 0.36 at the rear against
+  // 1.0 at the front on this grid, measured): a discretisation error, which the order test below shows
+  // falling with refinement. The bound catches what a broken wall or interface does to it.
+  EXPECT_LE(fa, 0.8);
+  // The front stagnation point (theta = pi): the isentropic cp = ((1 + M^2/5)^3.5 - 1) / (0.7 M^2) = 1.0227;
+  // the wall cell's centroid lies half a cell off the stagnation line (measured 0.995).
+  const auto front = f.wall.cp.lower_bound(std::lround((M_PI - 0.1) * 1e9));
+  double best = -1e9;
+  for (auto it = front; it != f.wall.cp.end(); ++it) best = std::max(best, it->second);
+  auto back = f.wall.cp.begin();
+  for (; back != f.wall.cp.end() && back->first < std::lround((-M_PI + 0.1) * 1e9); ++back)
+    best = std::max(best, back->second);
+  EXPECT_NEAR(best, 1.0227, 0.05);
 }
 
 TEST(CylinderFlow, EntropyErrorConvergesAtSecondOrder) {
@@ -211,9 +229,10 @@ TEST(CylinderFlow, EntropyErrorConvergesAtSecondOrder) {
   const CylinderFlow b = cylinder_flow({64, 32, 1}, "cyl_b");
   const CylinderFlow c = cylinder_flow({128, 64, 1}, "cyl_c");
   const double p1 = std::log2(a.entropy_l2 / b.entropy_l2), p2 = std::log2(b.entropy_l2 / c.entropy_l2);
-  std::printf("entropy error %.3e %.3e %.3e: observed orders %.2f %.2f; fore-aft cp asymmetry %.3e %.3e %.3e\n",
-              a.entropy_l2, b.entropy_l2, c.entropy_l2, p1, p2, asymmetry(a.wall, true), asymmetry(b.wall, true),
-              asymmetry(c.wall, true));
+  std::printf(
+      "entropy error %.3e %.3e %.3e: observed orders %.2f %.2f; fore-aft cp asymmetry %.3e %.3e %.3e\n",
+      a.entropy_l2, b.entropy_l2, c.entropy_l2, p1, p2, asymmetry(a.wall, true), asymmetry(b.wall, true),
+      asymmetry(c.wall, true));
   EXPECT_GE(p2, 1.8);
   EXPECT_LT(asymmetry(c.wall, true), asymmetry(a.wall, true));
 }

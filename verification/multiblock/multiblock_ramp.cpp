@@ -1,7 +1,8 @@
 // The ramp as one block and as six (issue 13, verification): the same Mach 2 flow over a 15 degree ramp on
 // one 48 x 16 x 2 block, on six blocks cut from it in i and in j (one with a rotated, one with a flipped
 // index orientation, joined by the automatic interface search), and on the one block split into pieces by
-// [partition] max_piece_cells. Converged, all three hold the same field to 1e-10, and the cut grids
+// [partition] max_piece_cells; the six blocks also as a CGNS file with its Zone1to1 interfaces and BC
+// patches. Converged, all four hold the same field to 1e-10, and the cut grids
 // need at most 10 % more steps to the same residual drop (the implicit update exchanges dQ at the
 // interfaces between sweeps).
 //
@@ -17,9 +18,12 @@
 #include <map>
 #include <tuple>
 
+#include "coupling/cgns_boundary_kinds.hpp"
 #include "coupling/flow_run.hpp"
+#include "grid/cgns_grid.hpp"
 #include "grid/derived_block.hpp"
 #include "grid/generators.hpp"
+#include "grid/interface_detection.hpp"
 #include "grid/metrics.hpp"
 #include "grid/plot3d.hpp"
 
@@ -92,7 +96,21 @@ FlowConfig one_block() {
 // Six blocks cut at i = 16, 32 and j = 8, block 2 rotated a quarter turn about k, block 4 turned half a
 // turn (i and j both reversed), written to one Plot3D file; each face on the ramp's boundary keeps the
 // ramp's condition (renamed to the face it became), the cut faces are left to the automatic search.
-FlowConfig six_blocks(const fs::path& dir) {
+// The SIDS BCType of the ramp's conditions.
+std::string cgns_type(BcKind k) {
+  switch (k) {
+    case BcKind::supersonic_inflow:
+      return "BCInflowSupersonic";
+    case BcKind::extrapolation:
+      return "BCExtrapolate";
+    case BcKind::tangent_wall:
+      return "BCWallInviscid";
+    default:
+      return "BCSymmetryPlane";
+  }
+}
+
+FlowConfig six_blocks(const fs::path& dir, bool as_cgns) {
   const grid::StructuredBlock ramp = grid::make_ramp(ramp_params());
   const int ic[4] = {0, 16, 32, 48}, jc[3] = {0, 8, 16};
   std::vector<grid::StructuredBlock> blocks;
@@ -125,9 +143,41 @@ FlowConfig six_blocks(const fs::path& dir) {
       blocks.push_back(std::move(b));
       bcs.push_back(std::move(r));
     }
+  FlowConfig cfg = base_case();
+  if (as_cgns) {
+    // The same six blocks as a CGNS file with their Zone1to1 interfaces and BC patches; the case then
+    // joins the blocks by the file alone (no automatic search).
+    const std::vector<grid::BlockInterface> joins = grid::find_interfaces(blocks, nullptr, 1e-6);
+    std::vector<grid::CgnsBoundaryPatch> patches;
+    for (std::size_t n = 0; n < blocks.size(); ++n)
+      for (const flow::BoundaryRegion& r : bcs[n]) {
+        grid::CgnsBoundaryPatch p;
+        p.zone = int(n);
+        p.side = r.side;
+        p.cells = r.cells;
+        const int d = grid::side_dir(r.side);
+        p.cells.lo[d] = grid::side_is_high(r.side) ? r.cells.hi[d] - 1 : 0;
+        p.cells.hi[d] = p.cells.lo[d] + 1;
+        p.name = std::string(name_of(r.kind)) + "_" + std::string(name_of(r.side));
+        p.bc_type = cgns_type(r.kind);
+        patches.push_back(p);
+      }
+    const fs::path file = dir / "six.cgns";
+    grid::write_cgns_grid(file, blocks, joins, patches);
+    const grid::CgnsGrid g = grid::read_cgns_grid(file);
+    for (std::size_t n = 0; n < blocks.size(); ++n) {
+      FlowBlockConfig b;
+      b.source = BlockSource::cgns;
+      b.cgns_file = file;
+      b.cgns_zone = int(n) + 1;
+      b.boundaries = coupling::cgns_boundary_regions(g, int(n), {}, file.string());
+      cfg.blocks.push_back(b);
+    }
+    cfg.connectivity.automatic = false;
+    return cfg;
+  }
   const fs::path file = dir / "six.x";
   grid::write_plot3d_grid(file, blocks, grid::Plot3dFormat{});
-  FlowConfig cfg = base_case();
   for (std::size_t n = 0; n < blocks.size(); ++n) {
     FlowBlockConfig b;
     b.source = BlockSource::plot3d;
@@ -162,7 +212,8 @@ Solution run(const FlowConfig& cfg, const std::string& name) {
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
           const Vec3 c = fb.metrics.centroid(i, j, k);
-          s.cells[{std::lround(c.x * 1e9), std::lround(c.y * 1e9), std::lround(c.z * 1e9)}] = flow::get5(fb.q, i, j, k);
+          s.cells[{std::lround(c.x * 1e9), std::lround(c.y * 1e9), std::lround(c.z * 1e9)}] =
+              flow::get5(fb.q, i, j, k);
         }
   }
   return s;
@@ -188,17 +239,23 @@ TEST(MultiblockRamp, SixBlocksAndPiecesEqualOneBlock) {
   fs::create_directories(dir);
   const Solution one = run(one_block(), "one");
   ASSERT_LE(one.drop, 1e-12) << "the one-block ramp did not converge in " << one.steps << " steps";
-  const Solution six = run(six_blocks(dir), "six");
+  const Solution six = run(six_blocks(dir, false), "six");
+  const Solution six_cgns = run(six_blocks(dir, true), "six_cgns");
   FlowConfig split = one_block();
   split.connectivity.max_piece_cells = 300;  // 1536 cells: 8 pieces
   const Solution pieces = run(split, "pieces");
-  EXPECT_LE(largest_difference(one, six), 1e-10);
-  EXPECT_LE(largest_difference(one, pieces), 1e-10);
+  const double d_six = largest_difference(one, six), d_cgns = largest_difference(one, six_cgns),
+               d_pieces = largest_difference(one, pieces);
+  std::printf("largest difference from one block: six blocks %.3e, six CGNS zones %.3e, eight pieces %.3e\n",
+              d_six, d_cgns, d_pieces);
+  EXPECT_LE(d_six, 1e-10);
+  EXPECT_LE(d_cgns, 1e-10);
+  EXPECT_LE(d_pieces, 1e-10);
   RecordProperty("steps_one", int(one.steps));
   RecordProperty("steps_six", int(six.steps));
   RecordProperty("steps_pieces", int(pieces.steps));
-  std::printf("steps to 12 orders: one block %ld, six blocks %ld, eight pieces %ld\n", one.steps, six.steps,
-              pieces.steps);
+  std::printf("steps to 12 orders: one block %ld, six blocks %ld, six CGNS zones %ld, eight pieces %ld\n",
+              one.steps, six.steps, six_cgns.steps, pieces.steps);
   EXPECT_LE(double(six.steps), 1.10 * double(one.steps));
   EXPECT_LE(double(pieces.steps), 1.10 * double(one.steps));
 }
