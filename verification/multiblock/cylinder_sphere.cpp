@@ -146,13 +146,14 @@ CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name) {
   // that scales with the circumferential cells keeps the three grids of the order test alike.
   FlowConfig cfg = cylinder(4, cells, BcKind::tangent_wall, 0.3, 20.0, 0.16 / double(cells[0]));
   cfg.time.integrator = flow::Integrator::steady;
-  // minmod at a fixed CFL 10: van Albada's residual stalls near 4e-2 here, and the automatic CFL growth
-  // to 1000 makes the low-Mach start overshoot (measured on the 64 x 32 example).
-  cfg.numerics.limiter = flow::Limiter::minmod;
-  cfg.time.controls.cfl = 10.0;
+  // van Albada (smooth: minmod clips the smooth extrema and gave observed orders 1.24 and 1.47 here) at a
+  // fixed CFL 5: at CFL 10 its residual stalls near 4e-2, and the automatic CFL growth to 1000 makes the
+  // low-Mach start overshoot (measured on the 64 x 32 grid).
+  cfg.numerics.limiter = flow::Limiter::van_albada;
+  cfg.time.controls.cfl = 5.0;
   cfg.time.cfl_control.enabled = false;
   cfg.time.controls.inner = 6;
-  cfg.time.steps = 3000;
+  cfg.time.steps = 2500;
   cfg.time.residual_orders = 10.0;
   const coupling::FlowResult r = run(cfg, name);
   const double gamma = cfg.freestream.gamma, m = cfg.freestream.mach;
@@ -209,9 +210,10 @@ TEST(CylinderFlow, SurfacePressureSymmetric) {
   const double fa = asymmetry(f.wall, true);
   std::printf("cylinder 64 x 32: %ld steps, fore-aft asymmetry of cp %.3e, entropy error %.3e\n", f.steps, fa,
               f.entropy_l2);
-  // Fore-aft the numerical dissipation lowers the rear stagnation pressure (cp 0.36 at the rear against
-  // 1.0 at the front on this grid, measured): a discretisation error, which the order test below shows
-  // falling with refinement. The bound catches what a broken wall or interface does to it.
+  // Fore-aft the numerical dissipation lowers the rear stagnation pressure (0.53 of cp below the front's
+  // on this grid, measured): a discretisation error, which the order test below shows falling with
+  // refinement (0.80, 0.53, 0.29 on 32 x 16, 64 x 32, 128 x 64). The bound catches what a broken wall or
+  // interface does to it.
   EXPECT_LE(fa, 0.8);
   // The front stagnation point (theta = pi): the isentropic cp = ((1 + M^2/5)^3.5 - 1) / (0.7 M^2) = 1.0227;
   // the wall cell's centroid lies half a cell off the stagnation line (measured 0.995).
