@@ -15,6 +15,11 @@
 #include "grid/cgns_grid.hpp"
 #include "test_cgns_check.hpp"
 
+// The CGNS library (Debian's 3.4) leaks its own small allocations (cgi_malloc) when cg_open refuses a
+// file, here the files with a bad Transform that the library itself rejects: not ours to free, so the
+// leak checker of the sanitizer build is told to ignore allocations made inside libcgns.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libcgns.so\n"; }
+
 namespace freeflight::grid {
 namespace {
 
