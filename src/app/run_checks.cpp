@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "coupling/flow_grids.hpp"
 #include "coupling/flow_run.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "grid/metrics.hpp"
@@ -14,11 +15,16 @@ namespace fs = std::filesystem;
 void check_grids(const deck::Case& c) {
   if (c.type != deck::CaseType::flow) return;
   const coupling::FlowConfig& cfg = *c.flow;
-  for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
+  // Every grid at once (vertices only), each grid file read once; then one block's metrics at a time.
+  std::vector<grid::StructuredBlock> grids;
+  try {
+    grids = coupling::make_grids(cfg);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", c.deck_file.string(), e.what()));
+  }
+  for (std::size_t b = 0; b < grids.size(); ++b) {
     try {
-      // One block at a time: only the largest block's grid and metrics are held at once.
-      const grid::StructuredBlock g = coupling::make_grid(cfg.blocks[b], b);
-      grid::validate_geometry(g, grid::compute_metrics(g));
+      grid::validate_geometry(grids[b], grid::compute_metrics(grids[b]));
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: [[block]] {}: {}", c.deck_file.string(), b + 1, e.what()));
     }

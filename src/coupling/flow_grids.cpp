@@ -14,9 +14,9 @@ namespace freeflight::coupling {
 namespace {
 
 using FileBlocks = std::map<std::filesystem::path, std::vector<grid::StructuredBlock>>;
+using CgnsFiles = std::map<std::filesystem::path, grid::CgnsGrid>;
 
-const grid::CgnsGrid& cgns_of(std::map<std::filesystem::path, grid::CgnsGrid>& cache,
-                              const std::filesystem::path& file) {
+const grid::CgnsGrid& cgns_of(CgnsFiles& cache, const std::filesystem::path& file) {
   auto it = cache.find(file);
   if (it == cache.end()) it = cache.emplace(file, grid::read_cgns_grid(file)).first;
   return it->second;
@@ -30,11 +30,29 @@ grid::StructuredBlock pick(const std::vector<grid::StructuredBlock>& all, int n,
   return all[std::size_t(n - 1)];
 }
 
+// The Zone1to1 interfaces of every CGNS file the deck names, renumbered to the deck's blocks.
+std::vector<grid::BlockInterface> file_interfaces_of(const FlowConfig& cfg, CgnsFiles& cgns) {
+  std::map<std::filesystem::path, bool> done;
+  std::vector<grid::BlockInterface> out;
+  for (const FlowBlockConfig& bc : cfg.blocks) {
+    if (bc.source != BlockSource::cgns || done[bc.cgns_file]) continue;
+    done[bc.cgns_file] = true;
+    const grid::CgnsGrid& g = cgns_of(cgns, bc.cgns_file);
+    std::vector<int> block_of_zone(g.blocks.size(), -1);  // zone -> the deck's block
+    for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
+      if (cfg.blocks[b].source == BlockSource::cgns && cfg.blocks[b].cgns_file == bc.cgns_file)
+        block_of_zone[std::size_t(cfg.blocks[b].cgns_zone - 1)] = int(b);
+    for (grid::BlockInterface& f : grid::interfaces_for_blocks(g, block_of_zone)) out.push_back(std::move(f));
+  }
+  return out;
+}
+
 }  // namespace
 
-std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg) {
+std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg,
+                                              std::vector<grid::BlockInterface>* from_files) {
   FileBlocks plot3d;
-  std::map<std::filesystem::path, grid::CgnsGrid> cgns;
+  CgnsFiles cgns;
   std::vector<grid::StructuredBlock> out;
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
     const FlowBlockConfig& bc = cfg.blocks[b];
@@ -69,24 +87,13 @@ std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg) {
     g.set_index(int(b));
     out.push_back(std::move(g));
   }
+  if (from_files) *from_files = file_interfaces_of(cfg, cgns);  // from the files already read
   return out;
 }
 
 std::vector<grid::BlockInterface> file_interfaces(const FlowConfig& cfg) {
-  std::map<std::filesystem::path, grid::CgnsGrid> cgns;
-  std::map<std::filesystem::path, bool> done;
-  std::vector<grid::BlockInterface> out;
-  for (const FlowBlockConfig& bc : cfg.blocks) {
-    if (bc.source != BlockSource::cgns || done[bc.cgns_file]) continue;
-    done[bc.cgns_file] = true;
-    const grid::CgnsGrid& g = cgns_of(cgns, bc.cgns_file);
-    std::vector<int> block_of_zone(g.blocks.size(), -1);  // zone -> the deck's block
-    for (std::size_t b = 0; b < cfg.blocks.size(); ++b)
-      if (cfg.blocks[b].source == BlockSource::cgns && cfg.blocks[b].cgns_file == bc.cgns_file)
-        block_of_zone[std::size_t(cfg.blocks[b].cgns_zone - 1)] = int(b);
-    for (grid::BlockInterface& f : grid::interfaces_for_blocks(g, block_of_zone)) out.push_back(std::move(f));
-  }
-  return out;
+  CgnsFiles cgns;
+  return file_interfaces_of(cfg, cgns);
 }
 
 }  // namespace freeflight::coupling

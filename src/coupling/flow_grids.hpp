@@ -10,8 +10,10 @@
 
 namespace freeflight::coupling {
 
-// Grid b is the deck's block b (index b). Throws InputError naming the file.
-std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg);
+// Grid b is the deck's block b (index b). With `from_files`, also the files' interfaces (file_interfaces
+// below) from the same reads. Throws InputError naming the file.
+std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg,
+                                              std::vector<grid::BlockInterface>* from_files = nullptr);
 
 // The interfaces a CGNS file defines (Zone1to1) between zones the deck uses, as receiver entries on the
 // deck's block numbers; an interface to a zone the deck leaves out is dropped (that face then needs a

@@ -81,14 +81,6 @@ void write_checkpoint(const std::filesystem::path& file, const FlowBlockSet& set
 
 }  // namespace
 
-grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b) {
-  FlowConfig one;
-  one.blocks = {bc};
-  grid::StructuredBlock g = std::move(make_grids(one)[0]);
-  g.set_index(int(b));
-  return g;
-}
-
 namespace {
 
 // The deck's boundary regions of block `bc` that fall on piece p, in the piece's indices; periodic
@@ -114,9 +106,9 @@ FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint
   std::vector<grid::StructuredBlock> grids;
   std::vector<grid::BlockInterface> joins;
   parallel::collectively([&] {
-    grids = make_grids(cfg);
-    for (const grid::StructuredBlock& g : grids) grid::validate_geometry(g, grid::compute_metrics(g));
-    joins = connect_blocks(cfg, grids, file_interfaces(cfg));
+    std::vector<grid::BlockInterface> from_files;
+    grids = make_grids(cfg, &from_files);
+    joins = connect_blocks(cfg, grids, from_files);
   });
   for (const grid::StructuredBlock& g : grids) hashes.push_back(grid_hash(g));
   std::vector<std::array<int, 3>> parent_cells;
@@ -144,9 +136,13 @@ FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint
         flow::build_halo_plan(flow::HaloKind::cells, set.cells, set.interfaces, set.distribution));
     vertex_halos = flow::BlockHalos(
         flow::build_halo_plan(flow::HaloKind::vertices, set.cells, set.interfaces, set.distribution));
+    // A rank checks the geometry of the deck blocks it holds pieces of (each once).
+    std::vector<char> checked(grids.size(), 0);
     for (std::size_t p : set.distribution.local) {
       const grid::BlockPiece& pc = set.pieces[p];
       const std::size_t b = std::size_t(pc.parent);
+      if (!checked[b]) grid::validate_geometry(grids[b], grid::compute_metrics(grids[b]));
+      checked[b] = 1;
       flow::FlowBlock fb;
       fb.grid = grid::extract_cells(grids[b], pc.cells, set.names[p], int(p));
       fb.grid.set_source(grids[b].source());
@@ -627,8 +623,9 @@ std::string summarize(const FlowConfig& cfg) {
   const Vec3 air{w[1], w[2], w[3]};  // in free-stream sound speeds: its length is the Mach number
   // The deck has checked every grid; only their sizes and names are wanted here.
   std::vector<grid::StructuredBlock> grids;
+  std::vector<grid::BlockInterface> from_files;
   try {
-    grids = make_grids(cfg);
+    grids = make_grids(cfg, &from_files);
   } catch (const std::exception&) {
   }
   for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
@@ -664,8 +661,8 @@ std::string summarize(const FlowConfig& cfg) {
                      conn.automatic ? fmt::format("(tolerance {:.3g})", conn.tolerance) : std::string("off"));
     if (grids.size() == cfg.blocks.size()) {
       try {
-        s += fmt::format(", {} interface patch(es) in all",
-                         connect_blocks(cfg, grids, file_interfaces(cfg)).size() / 2);
+        s +=
+            fmt::format(", {} interface patch(es) in all", connect_blocks(cfg, grids, from_files).size() / 2);
       } catch (const std::exception&) {
       }
       std::vector<std::array<int, 3>> cells;

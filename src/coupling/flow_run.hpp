@@ -150,9 +150,6 @@ struct FlowResult {
 // The free stream's primitive state (rho = 1, a = 1).
 Vec5 freestream_state(const FlowFreestream& fs);
 
-// The grid of block `b` (0-based) of the case: generated, or read from its Plot3D file. Throws InputError.
-grid::StructuredBlock make_grid(const FlowBlockConfig& bc, std::size_t b);
-
 // Builds this rank's pieces of `cfg` (grids generated or read, joined, split, metrics, BCs, motion, uniform
 // free stream) and the halo plan between them. Collective.
 FlowBlockSet build_flow_blocks(const FlowConfig& cfg);
