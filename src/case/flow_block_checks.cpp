@@ -183,31 +183,24 @@ std::string cells_text(const flow::BoundaryRegion& r) {
                      r.cells.lo[b] + 1, r.cells.hi[b]);
 }
 
-// A periodic region becomes an interface of the block with itself: it needs a partner of the same size on
-// the opposite face (imin with imax, ...), paired in deck order.
+// A periodic region becomes an interface of the block with itself: it needs a partner over the same cells
+// on the opposite face (imin with imax, ...), paired in deck order as the run pairs them
+// (coupling::pair_periodic_regions).
 void check_periodic_partners(std::size_t b, const FlowBlockConfig& bc, const BlockTables& t) {
-  const std::vector<flow::BoundaryRegion>& r = bc.boundaries;
-  std::vector<char> paired(r.size(), 0);
-  auto size = [](const flow::BoundaryRegion& x, int e) {
-    const int d = flow::side_dir(x.side);
+  const std::size_t p = coupling::pair_periodic_regions(bc.boundaries).unpaired;
+  if (p == coupling::PeriodicPairs::none) return;
+  const flow::BoundaryRegion& r = bc.boundaries[p];
+  auto size = [&](int e) {
+    const int d = flow::side_dir(r.side);
     const int dir = e == 0 ? (d == 0 ? 1 : 0) : (d == 2 ? 1 : 2);
-    return x.cells.hi[dir] - x.cells.lo[dir];
+    return r.cells.hi[dir] - r.cells.lo[dir];
   };
-  for (std::size_t p = 0; p < r.size(); ++p) {
-    if (r[p].kind != flow::BcKind::periodic || paired[p]) continue;
-    const auto opposite = static_cast<flow::Side>(int(r[p].side) ^ 1);
-    for (std::size_t q = p + 1; q < r.size() && !paired[p]; ++q)
-      if (r[q].kind == flow::BcKind::periodic && !paired[q] && r[q].side == opposite &&
-          size(r[q], 0) == size(r[p], 0) && size(r[q], 1) == size(r[p], 1))
-        paired[p] = paired[q] = 1;
-    if (!paired[p])
-      t.boundaries[p].fail(
-          "kind",
-          fmt::format("{}: periodic region {} (face {}, cells {}) has no partner: expected a periodic "
-                      "region of {} x {} cells on face {} of the same block",
-                      label(b, t), p + 1, flow::to_string(r[p].side), cells_text(r[p]), size(r[p], 0),
-                      size(r[p], 1), flow::to_string(opposite)));
-  }
+  const auto opposite = static_cast<flow::Side>(int(r.side) ^ 1);
+  t.boundaries[p].fail(
+      "kind", fmt::format("{}: periodic region {} (face {}, cells {}) has no partner: expected a "
+                          "periodic region of {} x {} cells on face {} of the same block",
+                          label(b, t), p + 1, flow::to_string(r.side), cells_text(r), size(0), size(1),
+                          flow::to_string(opposite)));
 }
 
 // A polar axis is a face collapsed to a line: every face cell of the region has (next to) no area.

@@ -32,42 +32,6 @@ void add_pair(std::vector<BlockInterface>& out, const BlockInterface& f) {
   out.push_back(grid::reversed(f));
 }
 
-// The transform of CGNS code `code` that carries patch a's face onto patch b's, moving out of a into b;
-// nullopt when the code cannot (a's face direction not onto b's, the senses wrong, or the sizes differ).
-std::optional<grid::IndexTransform> transform_onto(const FacePatch& a, const std::array<int, 3>& a_cells,
-                                                   const FacePatch& b, const std::array<int, 3>& b_cells,
-                                                   const std::array<int, 3>& code) {
-  grid::IndexTransform t;
-  for (int d = 0; d < 3; ++d) {
-    t.axis[d] = std::abs(code[d]) - 1;
-    t.sign[d] = code[d] < 0 ? -1 : 1;
-  }
-  if (!t.proper()) return std::nullopt;
-  const int da = grid::side_dir(a.side), db = grid::side_dir(b.side);
-  if (t.axis[da] != db) return std::nullopt;
-  const int out = grid::side_is_high(a.side) ? 1 : -1;
-  if ((out * t.sign[da] < 0) != grid::side_is_high(b.side)) return std::nullopt;
-  // Face vertex ranges, inclusive: tangential lo..hi, the face plane along the side's direction.
-  auto face = [](const FacePatch& p, const std::array<int, 3>& cells, std::array<int, 3>& lo,
-                 std::array<int, 3>& hi) {
-    const int d = grid::side_dir(p.side);
-    for (int e = 0; e < 3; ++e) {
-      lo[e] = p.cells.lo[e];
-      hi[e] = p.cells.hi[e];
-    }
-    lo[d] = hi[d] = grid::side_is_high(p.side) ? cells[d] : 0;
-  };
-  std::array<int, 3> alo{}, ahi{}, blo{}, bhi{};
-  face(a, a_cells, alo, ahi);
-  face(b, b_cells, blo, bhi);
-  for (int d = 0; d < 3; ++d) {
-    const int e = t.axis[d];
-    if (ahi[d] - alo[d] != bhi[e] - blo[e]) return std::nullopt;
-    t.offset[e] = (t.sign[d] > 0 ? blo[e] : bhi[e]) - t.sign[d] * alo[d];
-  }
-  return t;
-}
-
 // A deck [[interface]]: its orientation checked, or found, from the vertices.
 BlockInterface explicit_interface(const InterfaceConfig& ic, std::span<const grid::StructuredBlock> grids,
                                   double tolerance) {
@@ -76,18 +40,20 @@ BlockInterface explicit_interface(const InterfaceConfig& ic, std::span<const gri
   const FacePatch pa{ic.side_a, ic.cells_a}, pb{ic.side_b, ic.cells_b};
   if (ic.transform) {
     const std::array<int, 3>& code = *ic.transform;
-    const std::optional<grid::IndexTransform> t = transform_onto(pa, a.cells(), pb, b.cells(), code);
-    if (!t)
+    grid::IndexTransform orientation;
+    for (int d = 0; d < 3; ++d) {
+      orientation.axis[d] = std::abs(code[d]) - 1;
+      orientation.sign[d] = code[d] < 0 ? -1 : 1;
+    }
+    const std::optional<BlockInterface> oriented =
+        grid::oriented_patch(a.cells(), ic.side_a, ic.cells_a, ic.block_a, b.cells(), ic.side_b, ic.cells_b,
+                             ic.block_b, orientation);
+    if (!oriented)
       throw InputError(fmt::format(
           "{}: interface: transform [{}, {}, {}] does not take {} onto {} (the face directions, their senses "
           "or the patch sizes do not fit)",
           ic.origin, code[0], code[1], code[2], patch_text(a, pa), patch_text(b, pb)));
-    BlockInterface f;
-    f.block = ic.block_a;
-    f.side = ic.side_a;
-    f.cells = ic.cells_a;
-    f.donor = ic.block_b;
-    f.to_donor = *t;
+    BlockInterface f = *oriented;
     f.origin = ic.origin;
     if (!grid::patch_vertices_match(grids, f, tolerance))
       throw InputError(fmt::format(
@@ -112,28 +78,17 @@ BlockInterface explicit_interface(const InterfaceConfig& ic, std::span<const gri
 void periodic_interfaces(const FlowBlockConfig& bc, std::span<const grid::StructuredBlock> grids, int block,
                          double tolerance, std::vector<BlockInterface>& out) {
   const grid::StructuredBlock& g = grids[std::size_t(block)];
-  std::vector<char> paired(bc.boundaries.size(), 0);
-  for (std::size_t p = 0; p < bc.boundaries.size(); ++p) {
+  const PeriodicPairs pp = pair_periodic_regions(bc.boundaries);
+  if (pp.unpaired != PeriodicPairs::none) {
+    const flow::BoundaryRegion& r = bc.boundaries[pp.unpaired];
+    throw InputError(
+        fmt::format("{}: the periodic region on {} has no periodic partner of the same cells on "
+                    "the opposite face",
+                    grid::describe(g), patch_text(g, FacePatch{r.side, r.cells})));
+  }
+  for (const auto& [p, q] : pp.pairs) {
     const flow::BoundaryRegion& lo = bc.boundaries[p];
-    if (lo.kind != flow::BcKind::periodic || paired[p]) continue;
     const int d = flow::side_dir(lo.side);
-    const auto opposite = static_cast<grid::Side>(int(lo.side) ^ 1);
-    std::size_t q = p + 1;
-    for (; q < bc.boundaries.size(); ++q) {
-      const flow::BoundaryRegion& r = bc.boundaries[q];
-      if (r.kind != flow::BcKind::periodic || paired[q] || r.side != opposite) continue;
-      bool same = true;
-      for (int e = 0; e < 3; ++e)
-        if (e != d && (r.cells.lo[e] != lo.cells.lo[e] || r.cells.hi[e] != lo.cells.hi[e])) same = false;
-      if (same) break;
-    }
-    const FacePatch pa{lo.side, lo.cells};
-    if (q == bc.boundaries.size())
-      throw InputError(
-          fmt::format("{}: the periodic region on {} has no periodic partner of the same cells on "
-                      "the opposite face",
-                      grid::describe(g), patch_text(g, pa)));
-    paired[p] = paired[q] = 1;
     const flow::BoundaryRegion& hi = bc.boundaries[q];
     // The period: a corner of the patch on its face minus the same corner on the opposite face.
     std::array<int, 3> va = lo.cells.lo, vb = lo.cells.lo;
@@ -163,6 +118,32 @@ void mask_patch(grid::FaceMasks& masks, int block, grid::Side side, const IndexB
 }
 
 }  // namespace
+
+PeriodicPairs pair_periodic_regions(const std::vector<flow::BoundaryRegion>& regions) {
+  PeriodicPairs out;
+  std::vector<char> paired(regions.size(), 0);
+  for (std::size_t p = 0; p < regions.size(); ++p) {
+    const flow::BoundaryRegion& a = regions[p];
+    if (a.kind != flow::BcKind::periodic || paired[p]) continue;
+    const int d = flow::side_dir(a.side);
+    const auto opposite = static_cast<grid::Side>(int(a.side) ^ 1);
+    for (std::size_t q = p + 1; q < regions.size() && !paired[p]; ++q) {
+      const flow::BoundaryRegion& b = regions[q];
+      if (b.kind != flow::BcKind::periodic || paired[q] || b.side != opposite) continue;
+      bool same = true;
+      for (int e = 0; e < 3; ++e)
+        if (e != d && (b.cells.lo[e] != a.cells.lo[e] || b.cells.hi[e] != a.cells.hi[e])) same = false;
+      if (!same) continue;
+      paired[p] = paired[q] = 1;
+      out.pairs.emplace_back(p, q);
+    }
+    if (!paired[p]) {
+      out.unpaired = p;
+      return out;
+    }
+  }
+  return out;
+}
 
 std::vector<BlockInterface> connect_blocks(const FlowConfig& cfg,
                                            std::span<const grid::StructuredBlock> grids,

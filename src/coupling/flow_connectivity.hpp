@@ -10,7 +10,9 @@
 // Interfaces between blocks with different prescribed motion are refused: point-matched faces that move
 // apart cannot stay joined.
 
+#include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "coupling/flow_run.hpp"
@@ -18,6 +20,16 @@
 #include "grid/structured_block.hpp"
 
 namespace freeflight::coupling {
+
+// A block's periodic regions paired in deck order: each with the first unpaired periodic region on the
+// opposite face over the same cells (the pair becomes an interface of the block with itself). `unpaired`
+// is the first region left without a partner (the pairs before it are found), or `none`.
+struct PeriodicPairs {
+  static constexpr std::size_t none = std::size_t(-1);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  std::size_t unpaired = none;
+};
+PeriodicPairs pair_periodic_regions(const std::vector<flow::BoundaryRegion>& regions);
 
 // Throws InputError naming the interface's origin (file:line) and what does not match.
 std::vector<grid::BlockInterface> connect_blocks(const FlowConfig& cfg,

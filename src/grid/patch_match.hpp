@@ -20,6 +20,15 @@ namespace freeflight::grid {
 bool patch_vertices_match(std::span<const StructuredBlock> blocks, const BlockInterface& f,
                           double relative_tolerance);
 
+// The receiver entry of patch a (block_a's face side_a over cells_a, na cells) joined to patch b under the
+// orientation t (its offset ignored: the one that lays a's patch on b's), without looking at vertices;
+// nullopt when t cannot (not proper, a's face direction not onto b's, the senses not "out of a, into b",
+// or the patch sizes differ under it).
+std::optional<BlockInterface> oriented_patch(const std::array<int, 3>& na, Side side_a,
+                                             const IndexBox& cells_a, int block_a,
+                                             const std::array<int, 3>& nb, Side side_b,
+                                             const IndexBox& cells_b, int block_b, IndexTransform t);
+
 // The receiver entry of patch a (block_a's face side_a over cells_a, flow::BoundaryRegion convention)
 // joined to patch b, with the proper transform that maps a's patch onto b's and under which their vertices
 // match (patch_vertices_match); nullopt if there is none. Where several would (a patch with a symmetry
