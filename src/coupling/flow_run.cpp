@@ -91,7 +91,7 @@ std::vector<flow::BoundaryRegion> piece_boundaries(const FlowBlockConfig& bc, co
   for (const flow::BoundaryRegion& r : bc.boundaries) {
     if (r.kind == flow::BcKind::periodic) continue;
     if (const std::optional<IndexBox> c = grid::clip_to_piece(r.side, r.cells, p, parent_cells))
-      out.push_back({r.kind, r.side, *c});
+      out.push_back({r.kind, r.side, *c, r.body});
   }
   return out;
 }

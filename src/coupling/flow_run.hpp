@@ -12,9 +12,11 @@
 #include "core/constants.hpp"
 #include "core/enum_names.hpp"
 #include "core/index_box.hpp"
+#include "core/reference_scales.hpp"
 #include "core/vec3.hpp"
 #include "coupling/deck_fingerprint.hpp"
 #include "coupling/flow_block_set.hpp"
+#include "coupling/flow_bodies.hpp"
 #include "coupling/run_context.hpp"
 #include "flow/boundary.hpp"
 #include "flow/cfl_controller.hpp"
@@ -122,6 +124,12 @@ struct FlowConfig {
                             // numerics.flux.gamma is not read: run_flow takes freestream.gamma
   FlowTimeConfig time;
   FlowOutputConfig output;
+  // Frame C and the bodies (coupling/flow_bodies.hpp); none: every block keeps its [block.motion].
+  FrameConfig frame;
+  std::vector<FlowBodyConfig> bodies;
+  // 1 everywhere for a non-dimensional deck; SI scales for a dimensional one (core/reference_scales.hpp).
+  ReferenceScales scales;
+  LoadUnits load_units = LoadUnits::si;
 };
 
 struct FlowResult {

@@ -49,6 +49,9 @@ struct BoundaryRegion {
   // Interior cells (0-based, hi exclusive) whose face on `side` the condition covers; the range along the
   // side's own direction is ignored.
   IndexBox cells;
+  // The body whose loads this region's faces count in (coupling's body index, 0-based); -1: in none.
+  // Only wall regions carry loads (flow/surface_loads.hpp).
+  int body = -1;
 };
 
 // Everything the conditions need from the block, as plain views (no grid types in kernels).

@@ -14,6 +14,7 @@
 
 #include "core/ghosted_array.hpp"
 #include "core/mat3.hpp"
+#include "core/rigid_transform.hpp"
 #include "core/vec3.hpp"
 #include "grid/metrics.hpp"
 #include "grid/structured_block.hpp"
@@ -26,6 +27,19 @@ struct GridMotion {
   Vec3 point{};     // a point on the rotation axis (at t = 0; it translates with `velocity` only
                     // as a grid speed, the vertices stay in the computational frame)
   bool rotates() const { return omega.x != 0.0 || omega.y != 0.0 || omega.z != 0.0; }
+};
+
+// The pose of a block's grid in the computational frame C and its screw velocity, as coupling computes
+// it each step (DESIGN.md "The pinned mode, precisely"): the vertices are pose.apply(reference vertices);
+// the grid speed of the point at C position x is  x_t = velocity + omega x (x - pose.t), with `velocity`
+// the INERTIAL velocity of the grid's reference origin (it includes V_C: the velocity within C plus the
+// frame's own), omega the angular velocity. A background block fixed in C has pose = identity,
+// velocity = V_C, omega = 0.
+struct GridPose {
+  RigidTransform pose;
+  Vec3 velocity{};
+  Vec3 omega{};
+  Vec3 velocity_at(const Vec3& x) const { return velocity + cross(omega, x - pose.t); }
 };
 
 // Rotation by angle |omega| t about omega (Rodrigues).
