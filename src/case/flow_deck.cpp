@@ -10,7 +10,9 @@
 #include <optional>
 #include <set>
 
+#include "case/body_deck.hpp"
 #include "case/flow_block_checks.hpp"
+#include "case/flow_units.hpp"
 #include "case/interface_deck.hpp"
 #include "core/constants.hpp"
 #include "coupling/cgns_boundary_kinds.hpp"
@@ -417,14 +419,6 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
 
   const std::vector<Table> interface_tables = parse_connectivity(root, block_tables, cfg.connectivity);
 
-  // Still air is a valid free stream only when some grid moves through it (the translating frame).
-  const bool any_motion =
-      std::any_of(cfg.blocks.begin(), cfg.blocks.end(), [](const coupling::FlowBlockConfig& b) {
-        return norm(b.motion.velocity) > 0.0 || norm(b.motion.omega) > 0.0;
-      });
-  fs.expect(cfg.freestream.mach > 0.0 || any_motion, "mach",
-            "a Mach number 0 < M < 50 (M = 0 only with a moving grid)");
-
   if (const auto n = root.optional_table("numerics")) {
     cfg.numerics.scheme = n->choice_or("scheme", flow::Scheme::roe);
     cfg.numerics.limiter = n->choice_or("limiter", flow::Limiter::van_albada);
@@ -490,6 +484,23 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     }
     cfg.time.schedule.push_back(e);
   }
+
+  // Bodies and frame C: after the blocks (their regions get body tags) and [time] (a steady run refuses
+  // motion, a pose table must cover the run).
+  {
+    std::vector<std::string> block_names;
+    for (const BlockTables& bt : block_tables) block_names.push_back(bt.name);
+    parse_frame_and_bodies(root, parse_flow_units(root), block_names, cfg);
+  }
+
+  // Still air is a valid free stream only when some grid moves through it (the translating frame).
+  const bool any_motion =
+      bodies_move(cfg) ||
+      std::any_of(cfg.blocks.begin(), cfg.blocks.end(), [](const coupling::FlowBlockConfig& b) {
+        return norm(b.motion.velocity) > 0.0 || norm(b.motion.omega) > 0.0;
+      });
+  fs.expect(cfg.freestream.mach > 0.0 || any_motion, "mach",
+            "a Mach number 0 < M < 50 (M = 0 only with a moving grid)");
 
   if (const auto o = root.optional_table("output")) {
     cfg.output.stem = o->file_name_part_or("stem", "flow");

@@ -1,0 +1,336 @@
+#include "case/body_deck.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+#include "case/flow_block_checks.hpp"
+#include "case/pose_table_csv.hpp"
+#include "case/units.hpp"
+
+namespace freeflight::deck {
+
+namespace {
+
+using coupling::FlowBodyConfig;
+
+enum class PoseKind { fixed, constant, table, oscillation };
+inline constexpr EnumName<PoseKind> pose_kind_names[] = {{PoseKind::fixed, "fixed"},
+                                                         {PoseKind::constant, "constant"},
+                                                         {PoseKind::table, "table"},
+                                                         {PoseKind::oscillation, "oscillation"}};
+constexpr std::span<const EnumName<PoseKind>> enum_names(PoseKind) { return pose_kind_names; }
+
+// Grid speeds are Mach numbers: above the free stream's own limit is a unit slip (m/s written).
+constexpr double max_grid_speed = 50.0;
+
+Vec3 unit_axis(const Table& t, std::string_view key) {
+  const Vec3 a = t.vec3(key, Dimension::none);
+  t.expect(norm(a) > 0.0, key, "a non-zero axis vector");
+  return normalized(a);
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += fmt::format("{}\"{}\"", s.empty() ? "" : ", ", n);
+  return s;
+}
+
+// The 0-based block a [[body]] names (by deck name or 1-based number).
+int block_index(const Table& b, const Table::NameOrNumber& n, const std::vector<std::string>& block_names) {
+  if (n.name.empty()) {
+    if (n.number < 1 || n.number > std::int64_t(block_names.size()))
+      b.fail("blocks", fmt::format("found {}, expected a block number 1 to {} (the deck's [[block]] tables)",
+                                   n.number, block_names.size()));
+    return int(n.number - 1);
+  }
+  const auto it = std::find(block_names.begin(), block_names.end(), n.name);
+  if (it == block_names.end())
+    b.fail("blocks", fmt::format("found \"{}\", expected one of the deck's blocks: {}", n.name,
+                                 quoted_list(block_names)));
+  return int(it - block_names.begin());
+}
+
+int body_named(const Table& t, std::string_view key, const std::vector<FlowBodyConfig>& bodies) {
+  const std::string name = t.string(key);
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == name) return int(i);
+  std::vector<std::string> names;
+  for (const FlowBodyConfig& b : bodies) names.push_back(b.name);
+  t.fail(key, bodies.empty()
+                  ? fmt::format("found \"{}\", expected the name of a [[body]]: the deck has none", name)
+                  : fmt::format("found \"{}\", expected one of the bodies: {}", name, quoted_list(names)));
+}
+
+// A unit name (such as "s", "ft") of dimension d: the SI value of one of it.
+double unit_in_si(const Table& m, std::string_view key, Dimension d) {
+  const std::string u = m.string(key);
+  const std::optional<double> si = to_si(1.0, u, d);
+  if (!si || !(*si > 0.0))
+    m.fail(key, fmt::format("found \"{}\", expected a unit of {}: {}", u, dimension_name(d), unit_list(d)));
+  return *si;
+}
+
+// How a table's times read in messages: flow time units per file unit, and the unit's name.
+struct FileTime {
+  double scale = 1.0;
+  std::string unit = "(flow units)";
+};
+
+// A table's file, its attitude form and its units; the times a run must cover are checked later.
+motion::PoseTable read_table_motion(const Table& m, const FlowUnits& units, FileTime& file_time) {
+  PoseTableFormat f;
+  const std::filesystem::path file = m.file_path("file");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    m.fail("file",
+           fmt::format("found {}, expected a pose table CSV (relative to the deck): there is no file {}",
+                       m.raw("file"), file.string()));
+  f.attitude = m.choice<PoseAttitudeForm>("attitude");
+  if (f.attitude == PoseAttitudeForm::euler321) {
+    if (!m.has("angle_unit"))
+      m.fail("angle_unit",
+             "attitude = \"euler321\" needs angle_unit = \"deg\" or \"rad\" (the unit of the file's "
+             "yaw, pitch and roll)");
+    f.angle_scale = unit_in_si(m, "angle_unit", Dimension::angle);
+  } else if (m.has("angle_unit")) {
+    m.fail("angle_unit", fmt::format("found {}, expected no angle_unit with attitude = \"quaternion\" (a "
+                                     "quaternion has no unit)",
+                                     m.raw("angle_unit")));
+  }
+  if (units.scales.dimensional) {
+    if (!m.has("time_unit"))
+      m.fail("time_unit", "a dimensional deck needs the unit of the file's times, such as time_unit = \"s\"");
+    f.time_scale = units.time_from_si(unit_in_si(m, "time_unit", Dimension::time));
+    file_time = {f.time_scale, m.string("time_unit")};
+    // Positions without a unit are in grid units, as every coordinate of the deck.
+    f.length_scale = m.has("length_unit")
+                         ? units.length_from_si(unit_in_si(m, "length_unit", Dimension::length))
+                         : units.grid_scale();
+  } else {
+    for (const char* key : {"time_unit", "length_unit"})
+      if (m.has(key))
+        m.fail(key,
+               fmt::format("found {}, expected no {} in a non-dimensional deck (the file's numbers are in "
+                           "flow units, as the deck's)",
+                           m.raw(key), key));
+  }
+  return read_pose_table(file, f);
+}
+
+motion::OscillationMotion read_oscillation(const Table& m, const FlowUnits& units, const FlowBodyConfig& body,
+                                           double flight_speed) {
+  motion::OscillationMotion o;
+  o.point = units.point_or(m, "point", body.reference_point);
+  o.axis = unit_axis(m, "axis");
+  o.amplitude = m.quantity_or("amplitude", Dimension::angle, 0.0);
+  o.mean_angle = m.quantity_or("mean_angle", Dimension::angle, 0.0);
+  o.phase = m.quantity_or("phase", Dimension::angle, 0.0);
+  o.plunge_amplitude = units.length_or(m, "plunge_amplitude", 0.0);
+  o.plunge_phase = m.quantity_or("plunge_phase", Dimension::angle, 0.0);
+  if (m.has("plunge_direction")) o.plunge_direction = unit_axis(m, "plunge_direction");
+  if (o.amplitude == 0.0 && o.plunge_amplitude == 0.0)
+    m.fail("amplitude", "an oscillation needs a pitch amplitude (\"1 deg\") or a plunge_amplitude, or both");
+  if (m.has("frequency") == m.has("reduced_frequency"))
+    m.fail(m.has("frequency") ? "reduced_frequency" : "frequency",
+           "an oscillation needs one of frequency (\"2 Hz\", \"12 rad/s\") and reduced_frequency (k = omega "
+           "L_ref / (2 V)), not both");
+  if (m.has("frequency")) {
+    o.frequency = units.frequency(m, "frequency");
+    m.expect(o.frequency > 0.0, "frequency", "a positive frequency");
+  } else {
+    const double k = m.number("reduced_frequency");
+    m.expect(k > 0.0, "reduced_frequency", "a positive reduced frequency k = omega L_ref / (2 V)");
+    if (!(flight_speed > 0.0))
+      m.fail("reduced_frequency",
+             "a reduced frequency needs a free stream (mach > 0): give frequency instead");
+    o.frequency = 2.0 * k * flight_speed / body.reference_length;
+  }
+  return o;
+}
+
+motion::ConstantRateMotion read_constant(const Table& m, const FlowUnits& units, const FlowBodyConfig& body) {
+  motion::ConstantRateMotion c;
+  c.velocity = units.velocity_or(m, "velocity", Vec3{});
+  m.expect(norm(c.velocity) < max_grid_speed, "velocity",
+           "a speed below Mach 50 (speeds are in free-stream speeds of sound, or give a unit)");
+  const double rate = units.rate_or(m, "rate", 0.0);
+  if (rate != 0.0) {
+    c.omega = rate * unit_axis(m, "axis");
+    c.point = units.point_or(m, "point", body.reference_point);
+  }
+  return c;
+}
+
+[[noreturn]] void refuse_steady(const Table& t, std::string_view key, std::string_view found,
+                                std::string_view what) {
+  t.fail(key,
+         fmt::format("found {}, expected {} in a steady run (integrator = \"steady\" would freeze the grid): "
+                     "move with integrator = \"bdf2\" or \"backward_euler\"",
+                     found, what));
+}
+
+}  // namespace
+
+double run_end_time(const coupling::FlowTimeConfig& time) {
+  if (time.integrator == flow::Integrator::steady) return 0.0;
+  // Steps at one time step run between the schedule's dt changes: sum those spans.
+  std::vector<long> starts{1};
+  for (const flow::ScheduleEntry& e : time.schedule)
+    if (e.dt && e.at_step > 1 && e.at_step <= time.steps) starts.push_back(e.at_step);
+  starts.push_back(time.steps + 1);
+  double t = 0.0;
+  for (std::size_t i = 0; i + 1 < starts.size(); ++i)
+    t += double(starts[i + 1] - starts[i]) * flow::controls_at(time.controls, time.schedule, starts[i]).dt;
+  return t;
+}
+
+bool bodies_move(const coupling::FlowConfig& cfg) {
+  if (norm(cfg.frame.velocity) > 0.0) return true;
+  return std::any_of(cfg.bodies.begin(), cfg.bodies.end(), [](const FlowBodyConfig& b) {
+    return !std::holds_alternative<motion::FixedPose>(b.motion);
+  });
+}
+
+void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
+                            const std::vector<std::string>& block_names, coupling::FlowConfig& cfg) {
+  const bool steady = cfg.time.integrator == flow::Integrator::steady;
+  const std::vector<Table> block_tables = root.tables("block");
+  std::vector<int> body_of_block(cfg.blocks.size(), -1);
+  std::vector<Table> body_tables = root.tables("body");
+  std::vector<std::optional<Table>> motion_tables;
+  std::vector<FileTime> file_times;
+  for (const Table& b : body_tables) {
+    FlowBodyConfig body;
+    FileTime file_time;
+    body.origin = file_line(b);
+    body.name = b.file_name_part("name");
+    for (const FlowBodyConfig& other : cfg.bodies)
+      if (other.name == body.name)
+        b.fail("name", fmt::format("found \"{}\", expected a name no other body has (body '{}' at {})",
+                                   body.name, other.name, other.origin));
+    const int index = int(cfg.bodies.size());
+    const std::vector<Table::NameOrNumber> blocks = b.name_or_number_list("blocks", "a block");
+    if (blocks.empty())
+      b.fail("blocks", "found [], expected the blocks that move with the body (at least one)");
+    for (const Table::NameOrNumber& n : blocks) {
+      const int k = block_index(b, n, block_names);
+      if (const int other = body_of_block[std::size_t(k)]; other >= 0) {
+        const bool here = other == index;  // named twice in this list
+        b.fail("blocks",
+               fmt::format("block {} '{}' is already in body '{}' ({}), expected each block in one body "
+                           "at most",
+                           k + 1, block_names[std::size_t(k)],
+                           here ? body.name : cfg.bodies[std::size_t(other)].name,
+                           here ? body.origin : cfg.bodies[std::size_t(other)].origin));
+      }
+      body_of_block[std::size_t(k)] = index;
+      body.blocks.push_back(k);
+    }
+    body.reference_point = units.point_or(b, "reference_point", Vec3{});
+    body.reference_area = units.area_or(b, "reference_area", 1.0);
+    b.expect(body.reference_area > 0.0, "reference_area", "a positive reference area");
+    body.reference_length = units.length_or(b, "reference_length", 1.0);
+    b.expect(body.reference_length > 0.0, "reference_length", "a positive reference length");
+
+    const std::optional<Table> m = b.optional_table("motion");
+    if (m) {
+      switch (m->choice<PoseKind>("kind")) {
+        case PoseKind::fixed:
+          break;
+        case PoseKind::constant:
+          body.motion = read_constant(*m, units, body);
+          break;
+        case PoseKind::table:
+          body.motion = read_table_motion(*m, units, file_time);
+          break;
+        case PoseKind::oscillation:
+          body.motion = read_oscillation(*m, units, body, cfg.freestream.mach);
+          break;
+      }
+      if (steady && !std::holds_alternative<motion::FixedPose>(body.motion))
+        refuse_steady(*m, "kind", m->raw("kind"), "kind = \"fixed\"");
+    }
+    cfg.bodies.push_back(std::move(body));
+    motion_tables.push_back(m);
+    file_times.push_back(file_time);
+  }
+
+  // A block moves with its body or by its own [block.motion], never both.
+  for (std::size_t k = 0; k < cfg.blocks.size() && k < block_tables.size(); ++k) {
+    const int body = body_of_block[k];
+    if (body < 0) continue;
+    if (const std::optional<Table> bm = block_tables[k].optional_table("motion"))
+      throw InputError(
+          fmt::format("{}: block[{}].motion: block {} '{}' moves with body '{}' ({}): give the "
+                      "motion in [body.motion], not [block.motion]",
+                      bm->where(), k + 1, k + 1, block_names[k], cfg.bodies[std::size_t(body)].name,
+                      cfg.bodies[std::size_t(body)].origin));
+  }
+
+  // Which body each region's loads count in: its `body` key (walls only), else its block's body for walls.
+  for (std::size_t k = 0; k < cfg.blocks.size() && k < block_tables.size(); ++k) {
+    std::vector<flow::BoundaryRegion>& regions = cfg.blocks[k].boundaries;
+    const std::vector<Table> deck_regions = block_tables[k].tables("boundary");
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+      flow::BoundaryRegion& region = regions[r];
+      const bool wall = region.kind == flow::BcKind::tangent_wall;
+      region.body = wall ? body_of_block[k] : -1;
+      if (r >= deck_regions.size() || !deck_regions[r].has("body")) continue;
+      const Table& t = deck_regions[r];
+      if (!wall)
+        t.fail("body",
+               fmt::format("found {} on a {} region, expected a body only on tangent_wall regions (loads "
+                           "are integrated over walls)",
+                           t.raw("body"), name_of(region.kind)));
+      region.body = body_named(t, "body", cfg.bodies);
+    }
+  }
+
+  if (const std::optional<Table> f = root.optional_table("frame")) {
+    if (f->has("velocity") && f->has("follow"))
+      f->fail("follow",
+              fmt::format("found {} and a velocity, expected one of them: V_C is given (velocity) or "
+                          "follows a body (follow), not both",
+                          f->raw("follow")));
+    cfg.frame.velocity = units.velocity_or(*f, "velocity", Vec3{});
+    f->expect(norm(cfg.frame.velocity) < max_grid_speed, "velocity",
+              "a speed below Mach 50 (speeds are in free-stream speeds of sound, or give a unit)");
+    if (steady && norm(cfg.frame.velocity) > 0.0) {
+      const Vec3& v = cfg.frame.velocity;
+      refuse_steady(*f, "velocity", fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v.x, v.y, v.z),
+                    "no frame velocity");
+    }
+    if (f->has("follow")) cfg.frame.follow_body = body_named(*f, "follow", cfg.bodies);
+  }
+
+  // A table must hold every time the run will ask for: 0 to the last step's end.
+  const double t_end = run_end_time(cfg.time);
+  for (std::size_t i = 0; i < cfg.bodies.size(); ++i) {
+    const motion::PoseTable* table = std::get_if<motion::PoseTable>(&cfg.bodies[i].motion);
+    if (!table || steady) continue;
+    const motion::TimeRange range = motion::time_range(cfg.bodies[i].motion);
+    // The evaluator decides (it allows the round-off of a summed time).
+    for (const double t : {0.0, t_end}) {
+      try {
+        motion::evaluate(cfg.bodies[i].motion, t);
+      } catch (const std::domain_error&) {
+        const Table& m = *motion_tables[i];
+        const FileTime& u = file_times[i];
+        m.fail("file",
+               fmt::format("found {}: its times run from {:.6g} to {:.6g} {}, the run needs 0 to {:.6g} ({} "
+                           "steps of [time], schedule included): the table misses t = {:.6g}, expected a "
+                           "table that covers "
+                           "the whole run",
+                           m.raw("file"), range.first / u.scale, range.last / u.scale, u.unit,
+                           t_end / u.scale, cfg.time.steps, t / u.scale));
+      }
+    }
+  }
+}
+
+}  // namespace freeflight::deck
