@@ -78,7 +78,7 @@ double unit_in_si(const Table& m, std::string_view key, Dimension d) {
 // How a table's times read in messages: flow time units per file unit, and the unit's name.
 struct FileTime {
   double scale = 1.0;
-  std::string unit = "(flow units)";
+  std::string unit;  // " ms"; empty: the deck's own (non-dimensional) time
 };
 
 // A table's file, its attitude form and its units; the times a run must cover are checked later.
@@ -106,7 +106,7 @@ motion::PoseTable read_table_motion(const Table& m, const FlowUnits& units, File
     if (!m.has("time_unit"))
       m.fail("time_unit", "a dimensional deck needs the unit of the file's times, such as time_unit = \"s\"");
     f.time_scale = units.time_from_si(unit_in_si(m, "time_unit", Dimension::time));
-    file_time = {f.time_scale, m.string("time_unit")};
+    file_time = {f.time_scale, " " + m.string("time_unit")};
     // Positions without a unit are in grid units, as every coordinate of the deck.
     f.length_scale = m.has("length_unit")
                          ? units.length_from_si(unit_in_si(m, "length_unit", Dimension::length))
@@ -321,13 +321,13 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
       } catch (const std::domain_error&) {
         const Table& m = *motion_tables[i];
         const FileTime& u = file_times[i];
-        m.fail("file",
-               fmt::format("found {}: its times run from {:.6g} to {:.6g} {}, the run needs 0 to {:.6g} ({} "
-                           "steps of [time], schedule included): the table misses t = {:.6g}, expected a "
-                           "table that covers "
-                           "the whole run",
-                           m.raw("file"), range.first / u.scale, range.last / u.scale, u.unit,
-                           t_end / u.scale, cfg.time.steps, t / u.scale));
+        m.fail(
+            "file",
+            fmt::format("found {}: its times run from {:.6g}{} to {:.6g}{}, the run needs 0 to {:.6g}{} ({} "
+                        "steps of [time], schedule included): the table misses t = {:.6g}{}, expected a "
+                        "table that covers the whole run",
+                        m.raw("file"), range.first / u.scale, u.unit, range.last / u.scale, u.unit,
+                        t_end / u.scale, u.unit, cfg.time.steps, t / u.scale, u.unit));
       }
     }
   }

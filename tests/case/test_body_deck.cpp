@@ -251,3 +251,63 @@ TEST(PoseTableCsv, ErrorsNameFileLineAndColumn) {
             ": the file is empty, expected a header line: time, x, y, z, qw, qx, qy, qz (attitude = "
             "\"quaternion\")");
 }
+
+// A dimensional deck's table: times in the file's time_unit, positions in its length_unit (else grid
+// units), both made non-dimensional by the case's scales (t* = t a / L, x* = x / L). FlowUnits is given
+// by hand here: L_ref = 2 m, a = 340 m/s, grid in metres.
+TEST(BodyDeck, ADimensionalDecksTableIsConvertedByItsUnits) {
+  std::ofstream(test_dir() / "dimensional.csv")
+      << "time,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n20,1,2,0,1,0,0,0\n";
+  const auto deck = Deck::parse(R"([[body]]
+name = "store"
+blocks = [1]
+[body.motion]
+kind = "table"
+file = "dimensional.csv"
+attitude = "quaternion"
+time_unit = "ms"
+length_unit = "ft"
+
+[[body]]
+name = "grid_units"
+blocks = [2]
+[body.motion]
+kind = "table"
+file = "dimensional.csv"
+attitude = "quaternion"
+time_unit = "ms"
+)",
+                                test_dir() / "dimensional.toml");
+  FlowUnits units;
+  units.scales.dimensional = true;
+  units.scales.length = 2.0;
+  units.scales.speed_of_sound = 340.0;
+  coupling::FlowConfig cfg;
+  cfg.blocks.resize(2);
+  cfg.time.integrator = flow::Integrator::bdf2;
+  cfg.time.steps = 10;
+  cfg.time.controls.dt = 0.34;  // 3.4 = 20 ms in flow units: the table's end exactly
+  parse_frame_and_bodies(deck->root(), units, {"a", "b"}, cfg);
+  const auto& t = std::get<motion::PoseTable>(cfg.bodies[0].motion);
+  EXPECT_NEAR(t.time[1], 0.020 * 340.0 / 2.0, 1e-14);
+  EXPECT_NEAR(t.position[1].x, 0.3048 / 2.0, 1e-15);
+  EXPECT_NEAR(t.position[1].y, 2 * 0.3048 / 2.0, 1e-15);
+  const auto& g = std::get<motion::PoseTable>(cfg.bodies[1].motion);
+  EXPECT_NEAR(g.position[1].x, 1.0 / 2.0, 1e-15);  // grid units (metres here) / L_ref
+
+  // One step more and the table falls short, in the file's unit.
+  cfg = coupling::FlowConfig{};
+  cfg.blocks.resize(2);
+  cfg.time.integrator = flow::Integrator::bdf2;
+  cfg.time.steps = 11;
+  cfg.time.controls.dt = 0.34;
+  try {
+    parse_frame_and_bodies(deck->root(), units, {"a", "b"}, cfg);
+    ADD_FAILURE() << "a table shorter than the run was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("its times run from 0 ms to 20 ms, the run needs 0 to 22 ms (11 "
+                                         "steps of [time], schedule included): the table misses t = 22 ms"),
+              std::string::npos)
+        << e.what();
+  }
+}
