@@ -136,52 +136,32 @@ Mat3 left_jacobian(const Vec3& r) {
   return Mat3::identity() + c1 * k + c2 * (k * k);
 }
 
-// Shorter-arc copies of the rows (each on the same side as its predecessor) and the node angular
-// velocities (parent axes) from the neighbouring intervals' mean rates, weighted like the parabola's
-// slope through three rows (Catmull-Rom on uneven spacing); one-sided at the ends.
-struct AttitudeNodes {
-  std::vector<Quat> q;
-  std::vector<Vec3> step;   // rotation vector of interval i: q[i+1] = exp(step[i]) q[i]
-  std::vector<Vec3> omega;  // at each row
-};
+// The rotation of interval j, q[j+1] = exp(step) q[j] by the shorter arc (so a sign flip between rows
+// changes nothing), and its mean rate.
+Vec3 interval_step(const PoseTable& table, std::size_t j) {
+  return log_rotation(normalized(table.attitude[j + 1]) * conjugate(normalized(table.attitude[j])));
+}
+Vec3 interval_rate(const PoseTable& table, std::size_t j) {
+  return interval_step(table, j) / (table.time[j + 1] - table.time[j]);
+}
 
-AttitudeNodes attitude_nodes(const PoseTable& table) {
+// The angular velocity (parent axes) at row k: the neighbouring intervals' mean rates weighted like the
+// slope of the parabola through three rows (Catmull-Rom on uneven spacing), one-sided at the ends; the one
+// interval's rate for a two-row table. Local: a row's rate needs its neighbours only.
+Vec3 row_omega(const PoseTable& table, std::size_t k) {
   const std::vector<double>& t = table.time;
   const std::size_t n = t.size();
-  AttitudeNodes a;
-  a.q.resize(n);
-  a.q[0] = normalized(table.attitude[0]);
-  for (std::size_t i = 1; i < n; ++i) {
-    Quat qi = normalized(table.attitude[i]);
-    const Quat& p = a.q[i - 1];
-    if (p.w * qi.w + p.x * qi.x + p.y * qi.y + p.z * qi.z < 0.0) qi = qi * -1.0;
-    a.q[i] = qi;
-  }
-  a.step.resize(n - 1);
-  std::vector<Vec3> rate(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    a.step[i] = log_rotation(a.q[i + 1] * conjugate(a.q[i]));
-    rate[i] = a.step[i] / (t[i + 1] - t[i]);
-  }
-  a.omega.resize(n);
-  if (n == 2) {
-    a.omega[0] = a.omega[1] = rate[0];
-    return a;
-  }
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
-    a.omega[i] = (h1 * rate[i - 1] + h0 * rate[i]) / (h0 + h1);
-  }
-  {
+  if (n == 2) return interval_rate(table, 0);
+  if (k == 0) {
     const double h0 = t[1] - t[0], h1 = t[2] - t[1];
-    a.omega[0] = ((2.0 * h0 + h1) * rate[0] - h0 * rate[1]) / (h0 + h1);
+    return ((2.0 * h0 + h1) * interval_rate(table, 0) - h0 * interval_rate(table, 1)) / (h0 + h1);
   }
-  {
-    const std::size_t m = n - 1;
-    const double h0 = t[m - 1] - t[m - 2], h1 = t[m] - t[m - 1];
-    a.omega[m] = ((2.0 * h1 + h0) * rate[m - 1] - h1 * rate[m - 2]) / (h0 + h1);
+  if (k == n - 1) {
+    const double h0 = t[k - 1] - t[k - 2], h1 = t[k] - t[k - 1];
+    return ((2.0 * h1 + h0) * interval_rate(table, k - 1) - h1 * interval_rate(table, k - 2)) / (h0 + h1);
   }
-  return a;
+  const double h0 = t[k] - t[k - 1], h1 = t[k + 1] - t[k];
+  return (h1 * interval_rate(table, k - 1) + h0 * interval_rate(table, k)) / (h0 + h1);
 }
 
 BodyKinematics evaluate_table(const PoseTable& table, double t) {
@@ -206,19 +186,20 @@ BodyKinematics evaluate_table(const PoseTable& table, double t) {
   const std::vector<Vec3> slopes = spline_slopes(time, table.position);
   const HermiteValue p = hermite(table.position[i], table.position[i + 1], slopes[i], slopes[i + 1], h, u);
 
-  const AttitudeNodes a = attitude_nodes(table);
+  const Quat qi = normalized(table.attitude[i]);
+  const Vec3 omega_i = row_omega(table, i), omega_next = row_omega(table, i + 1);
   BodyKinematics k;
   if (t == time[i + 1]) {  // the last row, exactly as given
-    k.pose = RigidTransform::from(a.q[i + 1], table.position[i + 1]);
+    k.pose = RigidTransform::from(normalized(table.attitude[i + 1]), table.position[i + 1]);
     k.velocity = slopes[i + 1];
-    k.omega = a.omega[i + 1];
+    k.omega = omega_next;
     return k;
   }
   // r(0) = 0 with rate omega_i (J(0) = I); r(h) = step with rate J(step)^-1 omega_{i+1}.
-  const Vec3& step = a.step[i];
-  const Vec3 end_rate = inverse(left_jacobian(step)) * a.omega[i + 1];
-  const HermiteValue r = hermite(Vec3{}, step, a.omega[i], end_rate, h, u);
-  const Quat q = u == 0.0 ? a.q[i] : Quat::from_rotation_vector(r.value) * a.q[i];
+  const Vec3 step = interval_step(table, i);
+  const Vec3 end_rate = inverse(left_jacobian(step)) * omega_next;
+  const HermiteValue r = hermite(Vec3{}, step, omega_i, end_rate, h, u);
+  const Quat q = u == 0.0 ? qi : Quat::from_rotation_vector(r.value) * qi;
   k.pose = RigidTransform::from(q, p.value);
   k.velocity = p.rate;
   k.omega = left_jacobian(r.value) * r.rate;

@@ -254,3 +254,26 @@ TEST(PoseSource, CheckPoseTableNamesTheRow) {
   EXPECT_EQ(check_pose_table(t),
             "row 7: attitude quaternion of norm 1.001; expected a unit quaternion (norm 1 within 1e-6)");
 }
+
+// Rows far apart in attitude (1.3 to 1.9 rad between rows, about changing axes): the tangent-space
+// cubic and its Jacobians stay exact away from small angles.
+TEST(PoseSource, TableWithLargeTurnsBetweenRows) {
+  PoseTable p;
+  for (int r = 0; r < 6; ++r) {
+    const double t = 0.5 * r;
+    p.time.push_back(t);
+    p.position.push_back({t, 0, 0});
+    p.attitude.push_back(Quat::from_axis_angle({std::cos(t), std::sin(t), 0.5}, 2.5 * t + 0.3 * t * t));
+  }
+  for (std::size_t i = 0; i + 1 < p.time.size(); ++i) {
+    const double step =
+        norm(rotation_vector(to_matrix(p.attitude[i + 1]) * transpose(to_matrix(p.attitude[i]))));
+    EXPECT_GT(step, 1.0) << "row " << i + 1;
+    // O(h^2 x third derivatives of order 10): measured 1e-5 to 4e-5 at h = 2e-3.
+    expect_second_order(p, p.time[i] + 0.41 * 0.5, 2e-3, 1e-4);
+    if (i > 0) {
+      const BodyKinematics lo = evaluate(p, p.time[i] - 1e-9), hi = evaluate(p, p.time[i] + 1e-9);
+      EXPECT_LT(norm(lo.omega - hi.omega), 1e-6) << "row " << i + 1;  // measured 1e-8, |omega| ~ 3
+    }
+  }
+}
