@@ -19,6 +19,7 @@
 #include "coupling/flow_grids.hpp"
 #include "coupling/flow_output.hpp"
 #include "coupling/restart_deck.hpp"
+#include "flow/block_pose.hpp"
 #include "flow/gas.hpp"
 #include "grid/derived_block.hpp"
 #include "grid/metrics.hpp"
@@ -378,10 +379,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       return res;
     }
     good = {ctx.restart_from, st.steps_done};
-    for (flow::FlowBlock& fb : blocks)
-      if (fb.motion.rotates())
-        flow::update_grid_motion(fb.motion, st.time, fb.vertices0, fb.grid, fb.metrics, fb.gflux,
-                                 fb.grid_velocity);
+    for (flow::FlowBlock& fb : blocks) flow::set_grid_pose(fb, flow::pose_of(fb.motion, st.time));
     log::info("restarting from {} at step {} (t = {})", ctx.restart_from.string(), st.steps_done, st.time);
   }
 

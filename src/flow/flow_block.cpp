@@ -33,19 +33,23 @@ void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
   fb.dq = GhostedArray<double>(n, g, 5, 0.0);
   fb.dt = GhostedArray<double>(n, g, 1, 1.0);
   fb.diag.assign(static_cast<std::size_t>(fb.q.layout().stride_comp()), Block5f{});
-  update_grid_motion(fb.motion, 0.0, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
+  fb.pose = pose_of(fb.motion, 0.0);  // the identity pose: the vertices are the reference ones
+  compute_grid_speeds(fb.pose, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
 }
 
 void connect_ghost_vertices(std::vector<FlowBlock>& blocks, BlockHalos& vertex_halos) {
   if (vertex_halos.plan().kind != HaloKind::vertices)
     throw std::logic_error("connect_ghost_vertices: the plan is not a vertex plan");
+  for (const FlowBlock& fb : blocks)
+    if (!(fb.pose.pose.R == Mat3::identity() && fb.pose.pose.t == Vec3{}))
+      throw std::logic_error("connect_ghost_vertices: a block has moved from its reference vertices");
   std::vector<ArrayView<double>> views;
   for (FlowBlock& fb : blocks) views.push_back(fb.grid.vertices().view());
   vertex_halos.exchange(views, halo_tag_vertices);
   for (FlowBlock& fb : blocks) {
     fb.metrics = grid::compute_metrics(fb.grid);
     fb.vertices0 = fb.grid.vertices();
-    update_grid_motion(fb.motion, 0.0, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
+    compute_grid_speeds(fb.pose, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
   }
 }
 

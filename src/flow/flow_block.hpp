@@ -1,5 +1,5 @@
 #pragma once
-// One block of the flow solution: its grid (vertices, metrics), grid fluxes from the block's motion, the
+// One block of the flow solution: its grid (vertices, metrics), grid fluxes from the block's pose, the
 // conserved state with two ghost layers, and the work arrays of the residual and implicit operator.
 // Everything is sized once at set-up; a time step allocates nothing.
 
@@ -18,10 +18,11 @@
 namespace freeflight::flow {
 
 struct FlowBlock {
-  grid::StructuredBlock grid;      // current vertices (moved each step by a rotation)
+  grid::StructuredBlock grid;      // current vertices: pose.pose.apply(vertices0)
   grid::BlockMetrics metrics;      // of the current vertices
-  GhostedArray<double> vertices0;  // vertices at t = 0, for rigid rotation
-  GridMotion motion;
+  GhostedArray<double> vertices0;  // the reference vertices (identity pose), ghosts included
+  GridMotion motion;               // legacy recipe: begin_step without poses evaluates it (pose_of)
+  GridPose pose;                   // the pose and screw velocity the grid and gflux are at (block_pose.hpp)
   std::vector<BoundaryRegion> boundaries;
 
   std::array<GhostedArray<double>, 3> gflux;  // x_t . S per face, 1 comp (discrete GCL, grid_motion.hpp)
@@ -44,12 +45,15 @@ struct FlowBlock {
 };
 
 // Sizes every array of `fb` for its grid (metrics computed, ghosts zero) and sets Q to `w_init` everywhere.
+// The grid stays where it is (the reference vertices) and takes pose = pose_of(motion, 0): identity, with
+// the legacy motion's grid speeds.
 void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma);
 
 // Collective when `vertex_halos` has peers. Every ghost vertex over a block-to-block interface (layers 1..2
 // outside the patch) becomes the neighbour's vertex plus the interface's translation, then the metrics,
 // vertices0 and grid fluxes are recomputed, so ghost cells have the neighbour's volumes and centroids.
-// Call once, after initialise_block and before any motion (the vertices must be those at t = 0).
+// Call once, after initialise_block and before any motion (every block at the identity pose, else
+// std::logic_error); the grid speeds are recomputed for each block's current pose.
 // `vertex_halos` is a HaloKind::vertices plan of these blocks.
 void connect_ghost_vertices(std::vector<FlowBlock>& blocks, BlockHalos& vertex_halos);
 

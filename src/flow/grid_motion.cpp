@@ -35,27 +35,33 @@ Vec3 vtx(const GhostedArray<double>& x, int i, int j, int k) {
 }
 }  // namespace
 
-void update_grid_motion(const GridMotion& motion, double t, const GhostedArray<double>& vertices0,
-                        grid::StructuredBlock& block, grid::BlockMetrics& metrics,
-                        std::array<GhostedArray<double>, 3>& gflux, GhostedArray<double>& xt_cell) {
-  const bool rot = motion.rotates();
-  if (rot) {
-    const Mat3 r = rotation_matrix(motion.omega, t);
-    GhostedArray<double>& x = block.vertices();
-    const std::int64_t n = x.layout().stride_comp();
-    const double* x0 = vertices0.storage().data();
-    double* xv = x.storage().data();
-    const Vec3 p = motion.point;
-    for (std::int64_t m = 0; m < n; ++m) {
-      const Vec3 v = r * (Vec3{x0[m], x0[m + n], x0[m + 2 * n]} - p) + p;
-      xv[m] = v.x;
-      xv[m + n] = v.y;
-      xv[m + 2 * n] = v.z;
-    }
-    grid::update_metrics(block, metrics);
+GridPose pose_of(const GridMotion& motion, double t) {
+  GridPose p;
+  p.pose = RigidTransform::rotation_about(rotation_matrix(motion.omega, t), motion.point);
+  p.omega = motion.omega;
+  // velocity + omega x (x - pose.t) == motion.velocity + omega x (x - point) for every x.
+  p.velocity = motion.velocity + cross(motion.omega, p.pose.t - motion.point);
+  return p;
+}
+
+void place_vertices(const RigidTransform& pose, const GhostedArray<double>& vertices0,
+                    GhostedArray<double>& vertices) {
+  const std::int64_t n = vertices.layout().stride_comp();
+  const double* x0 = vertices0.storage().data();
+  double* xv = vertices.storage().data();
+  for (std::int64_t m = 0; m < n; ++m) {
+    const Vec3 v = pose.apply(Vec3{x0[m], x0[m + n], x0[m + 2 * n]});
+    xv[m] = v.x;
+    xv[m + n] = v.y;
+    xv[m + 2 * n] = v.z;
   }
-  const Vec3 wxp = cross(motion.omega, motion.point);
-  const GhostedArray<double>& xv = block.vertices();
+}
+
+void compute_grid_speeds(const GridPose& p, const GhostedArray<double>& xv, const grid::BlockMetrics& metrics,
+                         std::array<GhostedArray<double>, 3>& gflux, GhostedArray<double>& xt_cell) {
+  // A block that does not rotate has no moment term (and, like the legacy path, evaluates none).
+  const bool rot = p.omega.x != 0.0 || p.omega.y != 0.0 || p.omega.z != 0.0;
+  const Vec3 wxt = cross(p.omega, p.pose.t);
   for (int d = 0; d < 3; ++d) {
     const auto e1 = unit((d + 1) % 3);
     const auto e2 = unit((d + 2) % 3);
@@ -64,19 +70,18 @@ void update_grid_motion(const GridMotion& motion, double t, const GhostedArray<d
     // Every face of the layout, ghosts included, has its four vertices (the vertex array reaches n + 2).
     for_each_index(g.layout().with_ghosts(), [&](int i, int j, int k) {
       const Vec3 sv{s(i, j, k, 0), s(i, j, k, 1), s(i, j, k, 2)};
-      double flux = dot(motion.velocity, sv);
+      double flux = dot(p.velocity, sv);
       if (rot) {
         const Vec3 m = face_moment(vtx(xv, i, j, k), vtx(xv, i + e1[0], j + e1[1], k + e1[2]),
                                    vtx(xv, i + e1[0] + e2[0], j + e1[1] + e2[1], k + e1[2] + e2[2]),
                                    vtx(xv, i + e2[0], j + e2[1], k + e2[2]));
-        flux += dot(motion.omega, m) - dot(wxp, sv);
+        flux += dot(p.omega, m) - dot(wxt, sv);
       }
       g(i, j, k) = flux;
     });
   }
   for_each_index(xt_cell.layout().with_ghosts(), [&](int i, int j, int k) {
-    const Vec3 xc = metrics.centroid(i, j, k);
-    const Vec3 v = motion.velocity + cross(motion.omega, xc - motion.point);
+    const Vec3 v = p.velocity_at(metrics.centroid(i, j, k));
     xt_cell(i, j, k, 0) = v.x;
     xt_cell(i, j, k, 1) = v.y;
     xt_cell(i, j, k, 2) = v.z;

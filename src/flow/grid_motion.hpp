@@ -1,16 +1,16 @@
 #pragma once
-// Prescribed rigid motion of a block (DESIGN.md "The pinned mode, precisely"; thesis §3.1.1):
-//  - translation: a uniform grid speed V applied WITHOUT moving the vertices (the pinned-mode mechanism:
-//    Beggar's redesigned metrics routine that just accepts the store velocity as grid speed);
-//  - rotation: rate omega (a vector: rate times unit axis) about an axis through `point`, which moves the
-//    vertices and the metrics each step; it may be combined with the translation velocity.
+// Rigid motion of a block's grid, driven by a pose and a screw velocity (DESIGN.md "The pinned mode,
+// precisely"; thesis §3.1.1): the vertices are pose.apply(reference vertices) and the grid speed of the
+// point at C position x is  x_t = velocity + omega x (x - pose.t). A pure translation of the frame
+// (pinned mode) is a uniform grid speed with the vertices left where they are (identity pose).
 //
 // Discrete geometric conservation: the grid flux of a face is g = integral of x_t . n dA, evaluated
 // exactly for the bilinear face,
-//   g = V . S + omega . M - (omega x point) . S,   S = integral n dA,  M = integral x x n dA,
+//   g = velocity . S + omega . M - (omega x pose.t) . S,   S = integral n dA,  M = integral x x n dA,
 // with M integrated by 2x2 Gauss points (exact: the integrand is bi-quadratic in the face parameters).
 // Over the closed surface of a cell sum S = 0 and sum M = 0 identically, so the grid fluxes of a cell sum
-// to zero to round-off (its volume is constant) and a uniform stream stays uniform.
+// to zero to round-off for any pose, velocity and omega (its volume is constant) and a uniform stream
+// stays uniform.
 
 #include "core/ghosted_array.hpp"
 #include "core/mat3.hpp"
@@ -21,6 +21,8 @@
 
 namespace freeflight::flow {
 
+// The legacy closed-form recipe of a deck's [block.motion] (until the integrator replaces it by pose
+// sources): pose_of turns it into the GridPose of a time, and only GridPose moves grids.
 struct GridMotion {
   Vec3 velocity{};  // uniform translation velocity (grid speed), non-dimensional
   Vec3 omega{};     // rotation rate vector, radians per non-dimensional time
@@ -49,11 +51,21 @@ Mat3 rotation_matrix(const Vec3& omega, double t);
 // of x x n dA.
 Vec3 face_moment(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Vec3& v3);
 
-// Sets the vertices of `block` to the rotated `vertices0` at time t (ghosts too) when the motion rotates,
-// then recomputes `metrics`, the face grid fluxes `gflux` (1 comp per face layout) and the cell grid
-// velocities `xt_cell` (3 comps).
-void update_grid_motion(const GridMotion& motion, double t, const GhostedArray<double>& vertices0,
-                        grid::StructuredBlock& block, grid::BlockMetrics& metrics,
-                        std::array<GhostedArray<double>, 3>& gflux, GhostedArray<double>& xt_cell);
+// The legacy recipe at time t as a pose: rotation by |omega| t about the axis through motion.point
+// (the point stays put; the translation is a grid speed only, the vertices stay in C), with velocity
+// chosen so that velocity_at(x) = motion.velocity + omega x (x - motion.point) for every x. At t = 0 and
+// for a block that does not rotate the pose is the identity exactly.
+GridPose pose_of(const GridMotion& motion, double t);
+
+// vertices = pose.apply(vertices0) at every vertex, ghosts included (same layouts).
+void place_vertices(const RigidTransform& pose, const GhostedArray<double>& vertices0,
+                    GhostedArray<double>& vertices);
+
+// The face grid fluxes `gflux` (1 comp per face layout, ghost faces too) and the cell grid velocities
+// `xt_cell` (3 comps, at the centroids, ghosts too) of the screw velocity of `p` on the current
+// `vertices` and their `metrics` (p.pose is not applied here: the vertices must already be at it).
+void compute_grid_speeds(const GridPose& p, const GhostedArray<double>& vertices,
+                         const grid::BlockMetrics& metrics, std::array<GhostedArray<double>, 3>& gflux,
+                         GhostedArray<double>& xt_cell);
 
 }  // namespace freeflight::flow

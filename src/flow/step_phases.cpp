@@ -1,7 +1,12 @@
 #include "flow/step_phases.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+
+#include "flow/block_pose.hpp"
 
 #include "parallel/mpi_env.hpp"
 
@@ -29,10 +34,17 @@ std::vector<ArrayView<double>> views_of(std::vector<FlowBlock>& blocks, Member m
   return v;
 }
 
+void check_pose_count(const std::vector<FlowBlock>& blocks, std::span<const GridPose> poses) {
+  if (poses.size() != blocks.size())
+    throw std::invalid_argument(
+        fmt::format("{} grid poses for {} blocks: one pose per block", poses.size(), blocks.size()));
+}
+
 }  // namespace
 
-StepPlan begin_step(std::vector<FlowBlock>& blocks, Integrator integ, const StepControls& ctl,
-                    const StepState& state, PhaseTimes& times) {
+StepPlan begin_step(std::vector<FlowBlock>& blocks, std::span<const GridPose> poses, Integrator integ,
+                    const StepControls& ctl, const StepState& state, PhaseTimes& times) {
+  if (!poses.empty()) check_pose_count(blocks, poses);
   StepPlan p;
   p.integ = integ;
   p.ctl = ctl;
@@ -41,13 +53,22 @@ StepPlan begin_step(std::vector<FlowBlock>& blocks, Integrator integ, const Step
       time_coefficients(integ, state.have_previous, state.have_previous ? ctl.dt / state.dt_previous : 1.0);
   p.t_new = p.unsteady ? state.time + ctl.dt : state.time;
   Stopwatch sw(times.motion);
-  for (FlowBlock& fb : blocks) {
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    FlowBlock& fb = blocks[b];
     if (integ == Integrator::bdf2) fb.q_nm1 = fb.q_n;
     fb.q_n = fb.q;
-    if (p.unsteady && fb.motion.rotates())
-      update_grid_motion(fb.motion, p.t_new, fb.vertices0, fb.grid, fb.metrics, fb.gflux, fb.grid_velocity);
+    if (!poses.empty())
+      set_grid_pose(fb, poses[b]);
+    else if (p.unsteady)
+      set_grid_pose(fb, pose_of(fb.motion, p.t_new));
   }
   return p;
+}
+
+void set_grid_poses(std::vector<FlowBlock>& blocks, std::span<const GridPose> poses, PhaseTimes& times) {
+  check_pose_count(blocks, poses);
+  Stopwatch sw(times.motion);
+  for (std::size_t b = 0; b < blocks.size(); ++b) set_grid_pose(blocks[b], poses[b]);
 }
 
 void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes& times) {

@@ -3,7 +3,7 @@
 // for a caller that acts between them (coupling moves grids, changes loads between Newton
 // sub-iterations). advance_step and evaluate_residual (time_stepper.hpp) are these phases composed:
 //
-//   begin_step                       time levels; grid motion to the step's time
+//   begin_step                       time levels; every grid to its pose of the step's time
 //   for each Newton sub-iteration m  (newton_sub_iteration does all of these)
 //     update_primitives              W of every block's interior from Q
 //     fill_ghosts                    physical conditions of every block, then block-to-block halos
@@ -13,14 +13,17 @@
 //     assemble_implicit_operators    face Jacobians and diagonal inverses
 //     solve_newton                   symmetric sweeps of every block, dQ exchanged between sweeps
 //     apply_updates                  Q += dQ, the first bad cell
+//     [set_grid_poses]               the caller's new poses, when motion is sub-iterated
 //   end_step                         the step's time and levels into StepState
 //
 // Every block sweeps with its neighbours' dQ of the last exchange (Jacobi across blocks, Gauss-Seidel
 // inside): the result depends neither on the block order nor on which rank owns which block.
 
+#include <span>
 #include <vector>
 
 #include "flow/flow_block.hpp"
+#include "flow/grid_motion.hpp"
 #include "flow/halo_plan.hpp"
 #include "flow/solver.hpp"
 #include "flow/time_stepper.hpp"
@@ -36,9 +39,18 @@ struct StepPlan {
   double t_new = 0.0;  // the time the step reaches
 };
 
-// Shifts the time levels (q_nm1 <- q_n for BDF2, q_n <- q) and moves rotating grids to t_new.
-StepPlan begin_step(std::vector<FlowBlock>& blocks, Integrator integ, const StepControls& ctl,
-                    const StepState& state, PhaseTimes& times);
+// Shifts the time levels (q_nm1 <- q_n for BDF2, q_n <- q), then puts every block at its pose of t_new
+// (set_grid_pose, block_pose.hpp): poses[b] for blocks[b], or, when `poses` is empty and the step is
+// unsteady, each block's legacy motion at t_new (pose_of(fb.motion, t_new)). Throws std::invalid_argument
+// when `poses` is neither empty nor one per block.
+StepPlan begin_step(std::vector<FlowBlock>& blocks, std::span<const GridPose> poses, Integrator integ,
+                    const StepControls& ctl, const StepState& state, PhaseTimes& times);
+
+// poses[b] for blocks[b] (one per block, else std::invalid_argument): vertices, metrics and grid speeds.
+// May be called after any Newton sub-iteration (motion sub-iterated with the loads): only the geometry
+// and grid speeds change; Q and the time levels Q^n, Q^{n-1} stay as they are (rigid motion keeps every
+// cell volume), and the next sub-iteration's residual uses the new poses.
+void set_grid_poses(std::vector<FlowBlock>& blocks, std::span<const GridPose> poses, PhaseTimes& times);
 
 void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes& times);
 // Collective when `halos` has peers. Physical conditions of every block, then the halos of W.

@@ -6,9 +6,11 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "flow/flow_block.hpp"
+#include "flow/grid_motion.hpp"
 #include "flow/halo_plan.hpp"
 #include "flow/solver.hpp"
 
@@ -59,12 +61,13 @@ struct StepState {
 };
 
 // Advances every block of this rank by one step with `ctl` (the phases of step_phases.hpp composed);
-// on success updates `state`. On failure the blocks hold the failed update (the caller restores the last
-// good checkpoint or stops). `halos` is the W / dQ plan of these blocks (HaloKind::cells); collective
-// when it has peers. block_sums, block and the first bad cell are per local block, in local order.
+// on success updates `state`. `poses`: one per block, each block's pose at the step's new time, or empty
+// for each block's legacy motion (begin_step). On failure the blocks hold the failed update (the caller
+// restores the last good checkpoint or stops). `halos` is the W / dQ plan of these blocks (HaloKind::cells);
+// collective when it has peers. block_sums, block and the first bad cell are per local block, in local order.
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                          Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
-                         PhaseTimes& times);
+                         PhaseTimes& times, std::span<const GridPose> poses = {});
 
 // The L2 norm per equation of R/V over all cells of these blocks' sums, added in the order given.
 std::array<double, 5> l2_of(const std::vector<ResidualSums>& sums);

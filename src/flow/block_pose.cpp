@@ -1,0 +1,16 @@
+#include "flow/block_pose.hpp"
+
+namespace freeflight::flow {
+
+void set_grid_pose(FlowBlock& fb, const GridPose& p) {
+  const bool moved = !(p.pose.R == fb.pose.pose.R && p.pose.t == fb.pose.pose.t);
+  if (moved) {
+    place_vertices(p.pose, fb.vertices0, fb.grid.vertices());
+    grid::update_metrics(fb.grid, fb.metrics);
+  }
+  if (moved || !(p.velocity == fb.pose.velocity) || !(p.omega == fb.pose.omega))
+    compute_grid_speeds(p, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
+  fb.pose = p;
+}
+
+}  // namespace freeflight::flow
