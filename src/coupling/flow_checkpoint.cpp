@@ -17,6 +17,68 @@ namespace freeflight::coupling {
 namespace {
 
 constexpr std::uint64_t max_blocks = 100000;
+constexpr std::uint64_t max_bodies = 100000;
+
+void write_vec3(ByteWriter& w, const Vec3& v) {
+  w.value<double>(v.x);
+  w.value<double>(v.y);
+  w.value<double>(v.z);
+}
+
+Vec3 read_vec3(ByteReader& r) {
+  Vec3 v;
+  v.x = r.value<double>();
+  v.y = r.value<double>();
+  v.z = r.value<double>();
+  return v;
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// R^T R = I within `tol` and det R > 0 (a proper rotation, not a reflection).
+bool is_rotation(const Mat3& m, double tol) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (!std::isfinite(m(i, j))) return false;
+      const double d = dot(m.column(i), m.column(j)) - (i == j ? 1.0 : 0.0);
+      if (!(std::abs(d) <= tol)) return false;
+    }
+  return dot(m.column(0), cross(m.column(1), m.column(2))) > 0.0;
+}
+
+void write_frame_and_bodies(ByteWriter& w, const FlowRunState& run) {
+  write_vec3(w, run.frame_offset);
+  write_vec3(w, run.frame_velocity);
+  w.value<std::uint64_t>(run.bodies.size());
+  for (const motion::BodyKinematics& b : run.bodies) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) w.value<double>(b.pose.R(i, j));
+    write_vec3(w, b.pose.t);
+    write_vec3(w, b.velocity);
+    write_vec3(w, b.omega);
+  }
+}
+
+void read_frame_and_bodies(ByteReader& r, FlowRunState& run) {
+  run.frame_offset = read_vec3(r);
+  run.frame_velocity = read_vec3(r);
+  if (!finite(run.frame_offset) || !finite(run.frame_velocity))
+    r.corrupt("its frame offset or velocity is not finite");
+  // Bodies are read one by one (no reservation): a count beyond the bytes left ends as "truncated".
+  const std::uint64_t n = r.count(max_bodies, "the body count");
+  for (std::uint64_t b = 0; b < n; ++b) {
+    motion::BodyKinematics k;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) k.pose.R(i, j) = r.value<double>();
+    k.pose.t = read_vec3(r);
+    k.velocity = read_vec3(r);
+    k.omega = read_vec3(r);
+    if (!is_rotation(k.pose.R, 1e-6)) r.corrupt(fmt::format("body {}'s attitude is not a rotation", b + 1));
+    if (!finite(k.pose.t) || !finite(k.velocity) || !finite(k.omega))
+      r.corrupt(fmt::format("body {}'s position or velocity is not finite", b + 1));
+    run.bodies.push_back(k);
+  }
+}
 
 void write_run_state(ByteWriter& w, CheckpointMeta meta, const FlowRunState& run, std::size_t blocks) {
   meta.step = run.state.steps_done;
@@ -26,6 +88,7 @@ void write_run_state(ByteWriter& w, CheckpointMeta meta, const FlowRunState& run
   w.value<double>(run.state.dt_previous);
   w.value<double>(run.state.cfl);
   for (double v : run.first_l2) w.value<double>(v);
+  write_frame_and_bodies(w, run);
   w.value<std::uint64_t>(run.history.size());
   for (const ResidualRow& r : run.history) {
     w.value<std::int64_t>(r.step);
@@ -82,6 +145,7 @@ FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
   if (!std::isfinite(st.dt_previous) || st.dt_previous < 0.0 || !std::isfinite(st.cfl) || st.cfl < 0.0)
     r.corrupt(fmt::format("its previous time step {} or CFL {} is out of range", st.dt_previous, st.cfl));
   for (double& v : cp.run.first_l2) v = r.value<double>();
+  if (opened.version >= 3) read_frame_and_bodies(r, cp.run);
   // One residual row per step done, steps 1..n in order.
   const std::uint64_t nh = r.count(std::uint64_t(cp.meta.step), "the residual history length");
   cp.run.history.reserve(nh);

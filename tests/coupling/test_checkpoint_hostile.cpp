@@ -6,11 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 
 #include "core/checksum.hpp"
@@ -119,6 +121,66 @@ TEST(FlowCheckpointCounts, MoreBlocksOrHistoryRowsThanTheFileHoldsAreRefused) {
   const fs::path rows = small_checkpoint("many_rows.checkpoint");
   patch_count(rows, Count::history, std::uint64_t(1) << 31);
   expect_corrupt(rows);
+}
+
+// Format 3's frame and body poses (coupling/flow_checkpoint.hpp): the body count, then per body R, t,
+// velocity, omega, found after the frame offset's distinctive bytes.
+fs::path checkpoint_with_a_body(const std::string& name) {
+  FlowCheckpoint cp;
+  cp.run.frame_offset = {1234.5, -6789.25, 0.125};
+  cp.run.bodies = {motion::BodyKinematics{RigidTransform::identity(), {0.5, 0.0, 0.0}, {0.0, 0.0, 0.25}}};
+  cp.q = {{1.0}};
+  cp.q_prev = {{2.0}};
+  const fs::path f = scratch(name);
+  write_flow_checkpoint(f, cp);
+  return f;
+}
+
+// Writes `value` at `offset` bytes after the frame offset's start and makes the checksum valid again.
+template <class T>
+void patch_after_frame(const fs::path& f, std::size_t offset, T value) {
+  std::string b = slurp(f);
+  const double frame[3] = {1234.5, -6789.25, 0.125};
+  const std::size_t at = b.find(std::string(reinterpret_cast<const char*>(frame), 24));
+  ASSERT_NE(at, std::string::npos) << "the checkpoint layout changed: update this test";
+  ASSERT_GE(b.size(), at + offset + sizeof(T) + 8);
+  std::memcpy(b.data() + at + offset, &value, sizeof(T));
+  const std::uint64_t sum = fnv1a64(std::string_view(b).substr(0, b.size() - 8));
+  std::memcpy(b.data() + b.size() - 8, &sum, 8);
+  spit(f, b);
+}
+
+constexpr std::size_t body_count_at = 48;      // after X_C and V_C
+constexpr std::size_t first_body_at = 48 + 8;  // its R(0,0)
+
+TEST(FlowCheckpointCounts, FrameAndBodiesReadAndAHugeBodyCountIsRefused) {
+  const fs::path good = checkpoint_with_a_body("body_good.checkpoint");
+  patch_after_frame(good, body_count_at, std::uint64_t(1));  // unchanged: the patching itself is sound
+  const FlowCheckpoint cp = read_flow_checkpoint(good);
+  ASSERT_EQ(cp.run.bodies.size(), 1u);
+  EXPECT_EQ(cp.run.bodies[0].omega, (Vec3{0.0, 0.0, 0.25}));
+  const fs::path many = checkpoint_with_a_body("body_many.checkpoint");
+  patch_after_frame(many, body_count_at, std::uint64_t(99999));
+  expect_corrupt(many);
+  const fs::path huge = checkpoint_with_a_body("body_huge.checkpoint");
+  patch_after_frame(huge, body_count_at, ~std::uint64_t(0));
+  expect_corrupt(huge);
+}
+
+// A pose that would put the grids at NaN or mirror them is refused, not handed to a restart.
+TEST(FlowCheckpointCounts, ABodyPoseThatIsNotARotationOrNotFiniteIsRefused) {
+  const fs::path nan = checkpoint_with_a_body("body_nan.checkpoint");
+  patch_after_frame(nan, first_body_at + 9 * 8, std::nan(""));  // t.x
+  expect_corrupt(nan);
+  const fs::path mirror = checkpoint_with_a_body("body_mirror.checkpoint");
+  patch_after_frame(mirror, first_body_at + 8 * 8, -1.0);  // R(2,2): a reflection, still orthonormal
+  expect_corrupt(mirror);
+  const fs::path stretched = checkpoint_with_a_body("body_stretched.checkpoint");
+  patch_after_frame(stretched, first_body_at, 1.001);  // R(0,0)
+  expect_corrupt(stretched);
+  const fs::path frame = checkpoint_with_a_body("frame_inf.checkpoint");
+  patch_after_frame(frame, 24, std::numeric_limits<double>::infinity());  // V_C.x
+  expect_corrupt(frame);
 }
 
 // A directory opens as a stream, then threw std::ios_base::failure ("internal error") on the first read.
