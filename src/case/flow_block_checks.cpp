@@ -298,6 +298,7 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
     const FlowBlockConfig& bc = cfg.blocks[b];
     const BlockTables& t = tables[b];
     std::optional<grid::StructuredBlock> g = generate(bc, t);
+    if (g) coupling::scale_grid(*g, cfg.grid_scale);  // in flow units, as the motion's point and speeds
     if (bc.motion.rotates() && cfg.time.integrator == flow::Integrator::steady)
       t.motion->fail("rate",
                      fmt::format("found {}, expected no rotation in a steady run (integrator = \"steady\" "

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "case/flow_block_checks.hpp"
+#include "case/flow_units.hpp"
 #include "case/interface_deck.hpp"
 #include "core/constants.hpp"
 #include "coupling/cgns_boundary_kinds.hpp"
@@ -221,6 +222,11 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   if (const auto c = root.optional_table("case")) cfg.title = c->string_or("name", "flow");
 
   const Table fs = root.table("freestream");
+  // Dimensional or not (Mach + altitude, or Mach + pressure + temperature, with [reference]): every
+  // time, speed, rate and length below is read through `units` into flow units.
+  const FlowUnits units = parse_flow_units(root);
+  cfg.scales = units.scales;
+  cfg.grid_scale = units.grid_scale();
   cfg.freestream.mach = fs.number("mach");
   fs.expect(cfg.freestream.mach >= 0.0 && cfg.freestream.mach < 50.0, "mach", "a Mach number 0 < M < 50");
   cfg.freestream.alpha = fs.quantity_or("alpha", Dimension::angle, 0.0);
@@ -401,14 +407,14 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
 
     tables.motion = b.optional_table("motion");
     if (const auto& m = tables.motion) {
-      bc.motion.velocity = m->vec3_or("velocity", Dimension::none, Vec3{});
+      bc.motion.velocity = units.velocity_or(*m, "velocity", Vec3{});
       // Grid speeds are Mach numbers: above the free stream's own limit is a unit slip (m/s written).
       m->expect(norm(bc.motion.velocity) < 50.0, "velocity",
                 "a grid speed below Mach 50 (speeds here are Mach numbers, not m/s)");
-      const double rate = m->number_or("rate", 0.0);
+      const double rate = units.rate_or(*m, "rate", 0.0);
       if (rate != 0.0) {
         bc.motion.omega = rate * unit_axis(*m, "axis");
-        bc.motion.point = m->vec3_or("point", Dimension::none, Vec3{});
+        bc.motion.point = units.point_or(*m, "point", Vec3{});
       }
     }
     cfg.blocks.push_back(std::move(bc));
@@ -452,8 +458,9 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   a.min = t.number_or("cfl_min", std::min(a.min, c.cfl));
   t.expect(a.min > 0.0 && a.min <= c.cfl, "cfl_min", "a floor 0 < cfl_min <= cfl");
   if (!steady) {
-    c.dt = t.number("dt");
-    t.expect(c.dt > 0.0, "dt", "a positive non-dimensional time step");
+    c.dt = units.time(t, "dt");
+    t.expect(c.dt > 0.0, "dt",
+             units.scales.dimensional ? "a positive time step" : "a positive non-dimensional time step");
   }
   c.newton = int(t.integer_in_or("newton_iterations", 1, 100, 1, "1 to 100 Newton sub-iterations"));
   c.inner = int(t.integer_in_or("inner_iterations", 1, 1000, 4, "1 to 1000 Gauss-Seidel sweeps"));
@@ -470,7 +477,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
              "a step number above the previous entry's");
     prev = e.at_step;
     if (s.has("dt")) {
-      e.dt = s.number("dt");
+      e.dt = units.time(s, "dt");
       s.expect(*e.dt > 0, "dt", "a positive time step");
     }
     if (s.has("cfl")) {
@@ -502,6 +509,20 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     cfg.output.vtk = o->boolean_or("vtk", true);
     cfg.output.plot3d = o->boolean_or("plot3d", true);
     cfg.output.cgns = o->boolean_or("cgns", false);
+    if (o->has("load_units")) {
+      const std::string lu = o->string("load_units");
+      if (lu != "si" && lu != "imperial")
+        o->fail("load_units", fmt::format("found \"{}\", expected one of \"si\" (N, N m), \"imperial\" (lbf, "
+                                          "ft lbf)",
+                                          lu));
+      if (!units.scales.dimensional)
+        o->fail("load_units",
+                fmt::format("found \"{}\", expected no load_units in a non-dimensional deck (its "
+                            "loads are non-dimensional): give [freestream] altitude, or pressure "
+                            "and temperature",
+                            lu));
+      cfg.load_units = lu == "imperial" ? coupling::LoadUnits::imperial : coupling::LoadUnits::si;
+    }
     cfg.output.checkpoint_every =
         o->integer_in_or("checkpoint_every", 0, max_steps, 0, "0 (at the end only) or a positive interval");
     cfg.output.checkpoint_minutes = o->number_or("checkpoint_minutes", 10.0);
@@ -515,8 +536,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       p.expect(probe_names.insert(pc.name).second, "name", "a name no other probe has (it names its files)");
       // <name>_<step>.csv must not be the wall table's file (coupling/flow_output.hpp).
       p.expect(pc.name != "wall_surface", "name", "a name other than wall_surface (the wall table's files)");
-      pc.start = p.vec3("start", Dimension::none);
-      pc.end = p.vec3("end", Dimension::none);
+      pc.start = units.point(p, "start");
+      pc.end = units.point(p, "end");
       pc.count = int(p.integer_in_or("count", 1, 1000000, 101, "1 to 1000000 sample points"));
       cfg.output.probes.push_back(pc);
     }

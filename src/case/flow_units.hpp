@@ -7,6 +7,7 @@
 // either). Angles always need their unit. Grid coordinates are in `grid_unit` (x* = x grid_unit / L_ref).
 // The object is made once per deck, before any key that needs it is read.
 
+#include <string>
 #include <string_view>
 
 #include "case/deck_table.hpp"
@@ -18,6 +19,10 @@ namespace freeflight::deck {
 struct FlowUnits {
   ReferenceScales scales;  // all 1 for a non-dimensional deck
   double grid_unit = 1.0;  // metres per grid unit (dimensional decks), 1 otherwise
+  // What made the deck dimensional, for messages: "[freestream] altitude" or "[freestream] pressure and
+  // temperature"; empty for a non-dimensional deck.
+  std::string dimensional_by;
+  double pressure = 1.0;  // p_inf, Pa (dimensional decks; = scales.pressure() / gamma), 1 otherwise
   // Non-dimensional length per grid unit: grid_unit / L_ref (1 for a non-dimensional deck).
   double grid_scale() const { return scales.dimensional ? grid_unit / scales.length : 1.0; }
 
@@ -43,7 +48,11 @@ struct FlowUnits {
 };
 
 // The units of a flow deck from its [freestream] and [reference] tables (grid units, reference length);
-// non-dimensional when it gives neither an altitude nor a pressure and temperature. Throws InputError.
+// non-dimensional when it gives neither an altitude nor a pressure and temperature. Dimensional:
+//   [freestream] altitude = "20000 ft" (US 1976, motion/atmosphere.hpp), or pressure = "..." and
+//   temperature = "..." (rho = p / (R T), a = sqrt(gamma R T), R of the 1976 Standard), each with its unit;
+//   [reference] length = "2 ft" (L_ref, with its unit) and grid_unit = "in" (any length unit).
+// gamma is [freestream] gamma (default 1.4). Throws InputError naming the key.
 FlowUnits parse_flow_units(const Table& root);
 
 }  // namespace freeflight::deck

@@ -33,7 +33,8 @@ constexpr std::array moment_units{Unit{"N*m", 1.0}, Unit{"ft*lbf", lbf_ft}, Unit
 constexpr std::array time_units{Unit{"s", 1.0}, Unit{"ms", 0.001}, Unit{"min", 60.0}};
 constexpr std::array angle_units{Unit{"rad", 1.0}, Unit{"deg", c::deg}};
 constexpr std::array angular_rate_units{Unit{"rad/s", 1.0}, Unit{"deg/s", c::deg},
-                                        Unit{"rpm", 2.0 * c::pi / 60.0}, Unit{"rev/s", 2.0 * c::pi}};
+                                        Unit{"rpm", 2.0 * c::pi / 60.0}, Unit{"rev/s", 2.0 * c::pi},
+                                        Unit{"Hz", 2.0 * c::pi}};  // Hz: cycles per second
 constexpr std::array velocity_units{Unit{"m/s", 1.0}, Unit{"ft/s", c::foot}, Unit{"kt", c::knot},
                                     Unit{"km/h", 1000.0 / 3600.0}};
 constexpr std::array acceleration_units{Unit{"m/s^2", 1.0}, Unit{"ft/s^2", c::foot}, Unit{"g0", c::g0}};

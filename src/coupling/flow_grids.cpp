@@ -49,6 +49,11 @@ std::vector<grid::BlockInterface> file_interfaces_of(const FlowConfig& cfg, Cgns
 
 }  // namespace
 
+void scale_grid(grid::StructuredBlock& g, double scale) {
+  if (scale == 1.0) return;
+  for (double& x : g.vertices().storage()) x *= scale;
+}
+
 std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg,
                                               std::vector<grid::BlockInterface>* from_files) {
   FileBlocks plot3d;
@@ -85,6 +90,7 @@ std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg,
         break;
     }
     g.set_index(int(b));
+    scale_grid(g, cfg.grid_scale);
     out.push_back(std::move(g));
   }
   if (from_files) *from_files = file_interfaces_of(cfg, cgns);  // from the files already read

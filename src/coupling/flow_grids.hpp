@@ -10,8 +10,12 @@
 
 namespace freeflight::coupling {
 
-// Grid b is the deck's block b (index b). With `from_files`, also the files' interfaces (file_interfaces
-// below) from the same reads. Throws InputError naming the file.
+// Multiplies every vertex coordinate of `g` (ghost vertices included) by `scale` (FlowConfig::grid_scale);
+// a scale of 1 leaves the grid untouched, bit for bit.
+void scale_grid(grid::StructuredBlock& g, double scale);
+
+// Grid b is the deck's block b (index b), in flow units (scaled by cfg.grid_scale). With `from_files`, also
+// the files' interfaces (file_interfaces below) from the same reads. Throws InputError naming the file.
 std::vector<grid::StructuredBlock> make_grids(const FlowConfig& cfg,
                                               std::vector<grid::BlockInterface>* from_files = nullptr);
 

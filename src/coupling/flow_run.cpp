@@ -42,16 +42,20 @@ double total(const std::array<double, 5>& a) {
   return std::sqrt(s);
 }
 
-std::vector<std::string> residual_columns() {
+// `time` is t* (units of L_ref / a_inf); a dimensional case adds `time_s`, the same time in seconds.
+std::vector<std::string> residual_columns(const ReferenceScales& scales) {
   std::vector<std::string> c = {"step", "time"};
+  if (scales.dimensional) c.push_back("time_s");
   for (const char* e : {"mass", "xmom", "ymom", "zmom", "energy"}) c.push_back(fmt::format("l2_{}", e));
   for (const char* e : {"mass", "xmom", "ymom", "zmom", "energy"}) c.push_back(fmt::format("l2_{}_norm", e));
   c.push_back("l2_norm");
   return c;
 }
 
-void write_residual_row(io::CsvTable& csv, const ResidualRow& r, const std::array<double, 5>& first) {
+void write_residual_row(io::CsvTable& csv, const ResidualRow& r, const std::array<double, 5>& first,
+                        const ReferenceScales& scales) {
   std::vector<double> row = {double(r.step), r.time};
+  if (scales.dimensional) row.push_back(r.time * scales.time());
   for (double v : r.l2) row.push_back(v);
   // An equation whose first residual is exactly zero (a 2-D case's z-momentum) is normalised by 1.
   for (int c = 0; c < 5; ++c) row.push_back(r.l2[c] / (first[c] > 0.0 ? first[c] : 1.0));
@@ -427,8 +431,8 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       if (!root) return;
       for (const std::filesystem::path& f : flow_checkpoint_files(ckpt)) ctx.record_output(f);
       ctx.record_output(dir / "residuals.csv");
-      csv = io::CsvTable(dir / "residuals.csv", residual_columns());
-      for (const ResidualRow& r : history) write_residual_row(csv, r, first);
+      csv = io::CsvTable(dir / "residuals.csv", residual_columns(cfg.scales));
+      for (const ResidualRow& r : history) write_residual_row(csv, r, first, cfg.scales);
       csv.flush();
     });
 
@@ -514,7 +518,7 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
       // Every step's row reaches the file at once (tail -f); a failure to write stops every rank.
       parallel::collectively([&] {
         if (!root) return;
-        write_residual_row(csv, history.back(), first);
+        write_residual_row(csv, history.back(), first, cfg.scales);
         csv.flush();
       });
       const double t0 = total(first);
@@ -599,12 +603,22 @@ std::string summarize(const FlowConfig& cfg) {
   const FlowFreestream& fs = cfg.freestream;
   std::string s = fmt::format("flow case '{}': Mach {}, alpha {:.4g} deg, beta {:.4g} deg, gamma {}\n",
                               cfg.title, fs.mach, fs.alpha * 180.0 / M_PI, fs.beta * 180.0 / M_PI, fs.gamma);
+  if (const ReferenceScales& r = cfg.scales; r.dimensional) {
+    const double v = fs.mach * r.velocity();
+    s += fmt::format(
+        "scales: rho_inf {:.6g} kg/m^3, a_inf {:.6g} m/s, p_inf {:.6g} Pa, T_inf {:.6g} K, L_ref {:.6g} m, "
+        "q_inf {:.6g} Pa, free-stream velocity {:.6g} m/s, time unit L_ref/a_inf {:.6g} s; grid unit "
+        "{:.6g} m (x* = {:.6g} x)\n",
+        r.density, r.speed_of_sound, r.pressure() / fs.gamma, r.temperature, r.length,
+        0.5 * r.density * v * v, v, r.time(), cfg.grid_scale * r.length, cfg.grid_scale);
+  }
   // Only the settings that apply: local time steps by CFL in a steady run, a fixed dt otherwise.
   const flow::StepControls& c = cfg.time.controls;
   const bool steady = cfg.time.integrator == flow::Integrator::steady;
   s += fmt::format("numerics: {} flux, {} reconstruction, {}", name_of(cfg.numerics.scheme),
                    name_of(cfg.numerics.limiter), name_of(cfg.time.integrator));
   s += steady ? fmt::format(" (local time steps), CFL {}", c.cfl) : fmt::format(", dt {}", c.dt);
+  if (!steady && cfg.scales.dimensional) s += fmt::format(" ({:.6g} s)", c.dt * cfg.scales.time());
   if (steady && cfg.time.cfl_control.enabled) {
     const flow::CflSettings& a = cfg.time.cfl_control;
     const bool scheduled = std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),

@@ -130,6 +130,9 @@ struct FlowConfig {
   // 1 everywhere for a non-dimensional deck; SI scales for a dimensional one (core/reference_scales.hpp).
   ReferenceScales scales;
   LoadUnits load_units = LoadUnits::si;
+  // Non-dimensional length per grid unit (grid_unit / L_ref): make_grids multiplies every vertex of every
+  // grid (generated or read) by it; the generators' and the grid files' numbers are in grid units.
+  double grid_scale = 1.0;
 };
 
 struct FlowResult {
