@@ -159,10 +159,11 @@ TEST(FlowUnits, ABareTimeSpeedOrRateInADimensionalDeckIsRefused) {
             "u.toml:9:6: values.dt: found \"2\", expected a time with its unit: this deck is dimensional "
             "([freestream] pressure and temperature): give a unit, e.g. \"0.001 s\"");
   const auto velocity = [](const FlowUnits& u, const Table& t) { u.velocity_or(t, "v", {}); };
-  EXPECT_NE(read_error(altitude_20kft, ref_2ft_in, "v = [0.5, 0, 0]", velocity)
-                .find("expected a speed with its unit: this deck is dimensional ([freestream] altitude): give "
-                      "a unit, e.g. \"300 m/s\""),
-            std::string::npos);
+  EXPECT_NE(
+      read_error(altitude_20kft, ref_2ft_in, "v = [0.5, 0, 0]", velocity)
+          .find("expected a speed with its unit: this deck is dimensional ([freestream] altitude): give "
+                "a unit, e.g. \"300 m/s\""),
+      std::string::npos);
   const auto rate = [](const FlowUnits& u, const Table& t) { u.rate(t, "rate"); };
   EXPECT_NE(read_error(altitude_20kft, ref_2ft_in, "rate = 0.1", rate).find("e.g. \"10 deg/s\""),
             std::string::npos);
@@ -180,14 +181,16 @@ TEST(FlowUnits, AUnitInANonDimensionalDeckIsRefused) {
 
 TEST(FlowUnits, APointIsAllInGridUnitsOrAllWithUnits) {
   const auto point = [](const FlowUnits& u, const Table& t) { u.point(t, "p"); };
-  EXPECT_EQ(read_error(altitude_20kft, ref_2ft_in, "p = [1, \"2 in\", 3]", point),
-            "u.toml:8:5: values.p: found [ 1, '2 in', 3 ], expected three values all with a unit or all bare");
+  EXPECT_EQ(
+      read_error(altitude_20kft, ref_2ft_in, "p = [1, \"2 in\", 3]", point),
+      "u.toml:8:5: values.p: found [ 1, '2 in', 3 ], expected three values all with a unit or all bare");
 }
 
 TEST(FlowUnits, TheFreeStreamIsGivenOneWay) {
-  EXPECT_EQ(error_of("altitude = \"3 km\"\npressure = \"50 kPa\"", ref_2ft_in),
-            "u.toml:4:12: freestream.pressure: found \"50 kPa\", expected no pressure with altitude = \"3 km\": "
-            "the free stream is Mach + altitude (US 1976) or Mach + pressure + temperature, not both");
+  EXPECT_EQ(
+      error_of("altitude = \"3 km\"\npressure = \"50 kPa\"", ref_2ft_in),
+      "u.toml:4:12: freestream.pressure: found \"50 kPa\", expected no pressure with altitude = \"3 km\": "
+      "the free stream is Mach + altitude (US 1976) or Mach + pressure + temperature, not both");
   EXPECT_NE(error_of("pressure = \"50 kPa\"", ref_2ft_in)
                 .find("freestream.temperature: missing: a free stream given by its pressure needs its "
                       "temperature too"),
@@ -200,9 +203,10 @@ TEST(FlowUnits, FreeStreamValuesNeedTheirUnitAndRange) {
   EXPECT_EQ(error_of("altitude = 6000", ref_2ft_in),
             "u.toml:3:12: freestream.altitude: found 6000, expected a geometric altitude with its unit, e.g. "
             "\"20000 ft\"");
-  EXPECT_EQ(error_of("altitude = \"100 km\"", ref_2ft_in),
-            "u.toml:3:12: freestream.altitude: found \"100 km\", expected a geometric altitude from -5000 m to "
-            "86000 m (-16404 ft to 282152 ft), the range of the US 1976 atmosphere");
+  EXPECT_EQ(
+      error_of("altitude = \"100 km\"", ref_2ft_in),
+      "u.toml:3:12: freestream.altitude: found \"100 km\", expected a geometric altitude from -5000 m to "
+      "86000 m (-16404 ft to 282152 ft), the range of the US 1976 atmosphere");
   EXPECT_NE(error_of("pressure = 101325\ntemperature = \"288 K\"", ref_2ft_in)
                 .find("expected a static pressure with its unit"),
             std::string::npos);
@@ -223,15 +227,17 @@ TEST(FlowUnits, ADimensionalDeckNeedsAReferenceLengthAndAGridUnit) {
                 .find("reference.length: missing: a dimensional deck ([freestream] altitude) needs the "
                       "reference length L_ref with its unit"),
             std::string::npos);
-  EXPECT_EQ(error_of(altitude_20kft, "[reference]\nlength = 2\ngrid_unit = \"in\""),
-            "u.toml:5:10: reference.length: found 2, expected a reference length with its unit, e.g. \"2 ft\"");
+  EXPECT_EQ(
+      error_of(altitude_20kft, "[reference]\nlength = 2\ngrid_unit = \"in\""),
+      "u.toml:5:10: reference.length: found 2, expected a reference length with its unit, e.g. \"2 ft\"");
   EXPECT_NE(error_of(altitude_20kft, "[reference]\nlength = \"2 ft\"")
                 .find("reference.grid_unit: missing: a dimensional deck ([freestream] altitude) needs the "
                       "unit of the grid's numbers"),
             std::string::npos);
-  EXPECT_NE(error_of(altitude_20kft, "[reference]\nlength = \"2 ft\"\ngrid_unit = \"furlong\"")
-                .find("reference.grid_unit: found \"furlong\", expected a length unit (m, cm, mm, km, ft, in"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(altitude_20kft, "[reference]\nlength = \"2 ft\"\ngrid_unit = \"furlong\"")
+          .find("reference.grid_unit: found \"furlong\", expected a length unit (m, cm, mm, km, ft, in"),
+      std::string::npos);
   EXPECT_NE(error_of(altitude_20kft, "[reference]\nlength = \"0 ft\"\ngrid_unit = \"in\"")
                 .find("expected a positive reference length"),
             std::string::npos);
