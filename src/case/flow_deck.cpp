@@ -410,7 +410,9 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
       bc.motion.velocity = units.velocity_or(*m, "velocity", Vec3{});
       // Grid speeds are Mach numbers: above the free stream's own limit is a unit slip (m/s written).
       m->expect(norm(bc.motion.velocity) < 50.0, "velocity",
-                "a grid speed below Mach 50 (speeds here are Mach numbers, not m/s)");
+                units.scales.dimensional
+                    ? fmt::format("a grid speed below Mach 50 ({:.6g} m/s)", 50.0 * units.scales.velocity())
+                    : std::string("a grid speed below Mach 50 (speeds here are Mach numbers, not m/s)"));
       const double rate = units.rate_or(*m, "rate", 0.0);
       if (rate != 0.0) {
         bc.motion.omega = rate * unit_axis(*m, "axis");

@@ -195,6 +195,15 @@ TEST(DimensionalFlow, MachAndAltitudeGiveTheNonDimensionalRunAndTimesInSeconds) 
   EXPECT_NEAR(cd.output.probes[0].start.x, -0.4, 1e-16);
   EXPECT_NEAR(cd.output.probes[0].end.x, 1.4, 1e-15);
 
+  // The check summary and the run log state the scales (the 1976 state at 20,000 ft, L_ref = 0.6096 m).
+  const std::string summary = coupling::summarize(cd);
+  EXPECT_NE(summary.find("scales: rho_inf 0.653118 kg/m^3, a_inf 316.056 m/s, p_inf 46600.7 Pa, T_inf "
+                         "248.564 K, L_ref 0.6096 m, q_inf 130482 Pa, free-stream velocity 632.112 m/s, "
+                         "time unit L_ref/a_inf 0.00192877 s; grid unit 0.0254 m"),
+            std::string::npos)
+      << summary;
+  EXPECT_EQ(coupling::summarize(cn).find("scales:"), std::string::npos);
+
   coupling::RunContext xn, xd;
   xn.output_dir = fresh_dir("nondimensional");
   xd.output_dir = fresh_dir("dimensional");
