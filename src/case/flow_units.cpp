@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/constants.hpp"
 #include "motion/atmosphere.hpp"
@@ -46,32 +47,18 @@ KindInfo info(Kind k) {
   return {Dimension::none, "", "", "", false};
 }
 
-// The number and the unit of a string value ("0.5 ft" -> 0.5, "ft"); nothing when it starts with no
-// number (the getters then say what is wrong with it).
-struct Written {
-  double value = 0.0;
-  std::string_view unit;
-};
-std::optional<Written> split(const toml::node& n) {
+// Whether a value is written with a unit: a string with text after its number. A string that starts
+// with no number counts as having one, so that the unit-aware getter reports what is wrong with it.
+bool has_unit(const toml::node& n) {
   const auto* s = n.as_string();
-  if (!s) return std::nullopt;
+  if (!s) return false;
   std::string_view text = s->get();
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  Written w;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), w.value);
-  if (ec != std::errc{}) return std::nullopt;
-  w.unit = std::string_view(end, std::size_t(text.data() + text.size() - end));
-  while (!w.unit.empty() && w.unit.front() == ' ') w.unit.remove_prefix(1);
-  while (!w.unit.empty() && w.unit.back() == ' ') w.unit.remove_suffix(1);
-  return w;
-}
-
-// Whether a value is written with a unit: a string with text after its number. A string that is no
-// number at all counts as having one, so that the unit-aware getter reports it.
-bool has_unit(const toml::node& n) {
-  if (!n.is_string()) return false;
-  const std::optional<Written> w = split(n);
-  return !w || !w->unit.empty();
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{}) return true;
+  return std::string_view(end, std::size_t(text.data() + text.size() - end)).find_first_not_of(' ') !=
+         std::string_view::npos;
 }
 
 // How the elements of a value are written: all bare, all with a unit, or some of each.
@@ -87,7 +74,6 @@ Units units_of(const Table& t, std::string_view key) {
   }
   return has_unit(*n) ? Units::given : Units::bare;
 }
-
 
 [[noreturn]] void refuse_unit(const Table& t, std::string_view key, const KindInfo& i) {
   t.fail(key, fmt::format("found {}, expected {} as a plain number in {}: this deck is non-dimensional (its "
