@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "flow/gas.hpp"
+#include "flow/wall_faces.hpp"
 #include "grid/cell_locator.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
@@ -295,48 +296,29 @@ namespace {
 std::vector<double> wall_rows(const flow::FlowBlock& fb, std::size_t block, double gamma,
                               const Vec3& freestream_velocity) {
   std::vector<double> rows;
-  const GhostedArray<double> f = output_fields(fb, gamma);
   const RelativeFreestream rel = relative_freestream(freestream_velocity, fb.motion);
   const double q_ref = 0.5 * rel.mach * rel.mach;
-  const auto n = fb.cells();
-  for (const flow::BoundaryRegion& r : fb.boundaries) {
-    if (r.kind != flow::BcKind::tangent_wall) continue;
-    const int dir = flow::side_dir(r.side);
-    const bool high = flow::side_is_high(r.side);
-    IndexBox box = r.cells;
-    box.lo[dir] = high ? n[dir] - 1 : 0;
-    box.hi[dir] = box.lo[dir] + 1;
-    for_each_index(box, [&](int i, int j, int k) {
-      std::array<int, 3> face{i, j, k}, ghost{i, j, k};
-      if (high) face[dir] += 1;
-      ghost[dir] += high ? 1 : -1;
-      const Vec3 s = fb.metrics.area(dir, face[0], face[1], face[2]);
-      const double area = norm(s);
-      // S points towards increasing index: into the fluid on a low side, out of it on a high side.
-      const Vec3 nrm = (high ? -1.0 : 1.0) / area * s;
-      const Vec3 xc = fb.metrics.face_center(dir, face[0], face[1], face[2]);
-      const auto avg = [&](int var) {
-        return 0.5 * (f(i, j, k, var) + f(ghost[0], ghost[1], ghost[2], var));
-      };
-      const double p = avg(out_pressure);
-      const double row[] = {double(block + 1),
-                            double(i + 1),
-                            double(j + 1),
-                            double(k + 1),
-                            xc.x,
-                            xc.y,
-                            xc.z,
-                            nrm.x,
-                            nrm.y,
-                            nrm.z,
-                            area,
-                            avg(out_density),
-                            p,
-                            (p - 1.0 / gamma) / q_ref,
-                            avg(out_mach_relative)};
-      rows.insert(rows.end(), std::begin(row), std::end(row));
-    });
-  }
+  flow::for_each_wall_face(fb, [&](const flow::WallFace& f) {
+    const double area = norm(f.s_into_fluid);
+    const Vec3 nrm = f.s_into_fluid / area;
+    const double p = f.w[flow::p_p];
+    const double row[] = {double(block + 1),
+                          double(f.cell[0] + 1),
+                          double(f.cell[1] + 1),
+                          double(f.cell[2] + 1),
+                          f.centroid.x,
+                          f.centroid.y,
+                          f.centroid.z,
+                          nrm.x,
+                          nrm.y,
+                          nrm.z,
+                          area,
+                          f.w[flow::p_rho],
+                          p,
+                          (p - 1.0 / gamma) / q_ref,
+                          flow::relative_mach(f, gamma)};
+    rows.insert(rows.end(), std::begin(row), std::end(row));
+  });
   return rows;
 }
 

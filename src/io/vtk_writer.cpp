@@ -143,6 +143,63 @@ void write_vts(const std::filesystem::path& file, const VtkBlock& b, std::option
   write_file(file, xml, app.data(), "\n  </AppendedData>\n</VTKFile>\n");
 }
 
+void write_vtp(const std::filesystem::path& file, const VtkSurface& s, std::optional<double> time) {
+  if (s.points.size() % 3 != 0 || s.quads.size() % 4 != 0)
+    throw RunError(fmt::format("VTK output: {}: {} point coordinates and {} quad corners (3 and 4 per item)",
+                               file.string(), s.points.size(), s.quads.size()));
+  const std::size_t np = s.points.size() / 3, nq = s.quads.size() / 4;
+  for (std::int64_t q : s.quads)
+    if (q < 0 || std::uint64_t(q) >= np)
+      throw RunError(fmt::format("VTK output: {}: a quad refers to point {} of {}", file.string(), q, np));
+  Appended app;
+  std::string xml = "<?xml version=\"1.0\"?>\n";
+  xml += fmt::format("<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"{}\" header_type=\"UInt64\">\n",
+                     byte_order_name());
+  xml += "  <PolyData>\n";
+  if (time)
+    xml += fmt::format(
+        "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+        "format=\"ascii\">{:.17g}</DataArray>\n    </FieldData>\n",
+        *time);
+  xml += fmt::format(
+      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
+      "NumberOfPolys=\"{}\">\n",
+      np, nq);
+  xml += "      <CellData>\n";
+  for (const VtkSurfaceField& f : s.fields) {
+    if (f.components != 1 && f.components != 3)
+      throw RunError(
+          fmt::format("VTK output: field '{}' has {} components (1 or 3 allowed)", f.name, f.components));
+    if (f.values.size() != nq * std::size_t(f.components))
+      throw RunError(fmt::format("VTK output: field '{}' has {} values for {} quads of {} components", f.name,
+                                 f.values.size(), nq, f.components));
+    xml += fmt::format(
+        "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"appended\" "
+        "offset=\"{}\"/>\n",
+        xml_escape(f.name), f.components, app.offset());
+    app.add(f.values);
+  }
+  xml += "      </CellData>\n      <Points>\n";
+  xml += fmt::format(
+      "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" "
+      "offset=\"{}\"/>\n",
+      app.offset());
+  app.add(s.points);
+  xml += "      </Points>\n      <Polys>\n";
+  xml += fmt::format(
+      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\"{}\"/>\n",
+      app.offset());
+  app.add(s.quads);
+  std::vector<std::int64_t> offsets(nq);
+  for (std::size_t q = 0; q < nq; ++q) offsets[q] = std::int64_t(4 * (q + 1));
+  xml +=
+      fmt::format("        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n",
+                  app.offset());
+  app.add(offsets);
+  xml += "      </Polys>\n    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _";
+  write_file(file, xml, app.data(), "\n  </AppendedData>\n</VTKFile>\n");
+}
+
 void write_vtm(const std::filesystem::path& vtm_file, std::span<const std::string> names,
                std::span<const std::filesystem::path> vts_files) {
   if (names.size() != vts_files.size()) throw RunError("VTK output: one name per .vts file is needed");

@@ -1,7 +1,8 @@
 #pragma once
 // VTK XML output for ParaView (DESIGN.md "Files users touch"; docs/output-files.md): one StructuredGrid
-// file (.vts) per block and a multiblock file (.vtm) listing them. Binary data in the appended section,
-// raw (no base64), 64-bit size headers (header_type="UInt64"), the machine's byte order.
+// file (.vts) per block and a multiblock file (.vtm) listing them, and PolyData surfaces of quads (.vtp).
+// Binary data in the appended section, raw (no base64), 64-bit size headers (header_type="UInt64"), the
+// machine's byte order.
 //
 // The writer takes plain views, no grid or flow types: points are the interior vertices
 // (n = cells + 1, 3 components), cell data are any number of named scalar or 3-vector fields read from
@@ -9,6 +10,7 @@
 // cell field "iblank".
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -47,5 +49,22 @@ void write_vtm(const std::filesystem::path& vtm_file, std::span<const std::strin
 // in the order given). Returns the .vtm path.
 std::filesystem::path write_vtk_multiblock(const std::filesystem::path& vtm_file,
                                            std::span<const VtkBlock> blocks, std::optional<double> time = {});
+
+// A surface of quadrilaterals with cell data, for write_vtp. Plain arrays, no grid types.
+struct VtkSurfaceField {
+  std::string name;
+  int components = 1;          // 1 (scalar) or 3 (vector)
+  std::vector<double> values;  // components per quad, quad after quad
+};
+struct VtkSurface {
+  std::vector<double> points;       // x, y, z per point
+  std::vector<std::int64_t> quads;  // 4 point indices per quad (0-based), counter-clockwise seen from
+                                    // the side its normal points to
+  std::vector<VtkSurfaceField> fields;
+};
+
+// Writes `surface` as a PolyData .vtp file (appended raw data, as write_vts), `time` as "TimeValue".
+// Throws RunError when a field or a quad does not fit or the file cannot be written.
+void write_vtp(const std::filesystem::path& file, const VtkSurface& surface, std::optional<double> time = {});
 
 }  // namespace freeflight::io
