@@ -31,6 +31,12 @@ freeflight_tests(flow)
 freeflight_tests(overset)
 freeflight_tests(coupling)
 freeflight_tests(case)
+# The wall surface .vtp read back by VTK's own reader (Debian's python3-vtk9, in /usr/bin); skipped when
+# that Python has no VTK.
+add_test(NAME coupling.surface_vtp_reader
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_surface_vtp.py $<TARGET_FILE:test_coupling>
+                 ${CMAKE_CURRENT_BINARY_DIR}/surface_vtp_work)
+set_tests_properties(coupling.surface_vtp_reader PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 freeflight_tests(app)
 
 # Each bad deck under tests/case/bad/ must be refused by `freeflight check` with its expected message.
