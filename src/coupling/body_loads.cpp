@@ -14,14 +14,15 @@ constexpr std::size_t per_entry = 7;  // force (3), moment (3), area
 }
 
 std::vector<flow::WallLoads> reduce_body_loads(const FlowBlockSet& set, std::size_t bodies, double p_ref,
-                                               std::span<const Vec3> moment_points) {
+                                               std::span<const Vec3> moment_points,
+                                               flow::WallPressure pressure) {
   const parallel::BlockDistribution& d = set.distribution;
   const std::size_t np = d.blocks();
   std::vector<double> table(np * bodies * per_entry, 0.0);
   std::vector<flow::WallLoads> piece(bodies);
   for (std::size_t i = 0; i < set.local.size() && i < d.local.size(); ++i) {
     std::fill(piece.begin(), piece.end(), flow::WallLoads{});
-    flow::accumulate_wall_loads(set.local[i], p_ref, moment_points, piece);
+    flow::accumulate_wall_loads(set.local[i], p_ref, moment_points, piece, pressure);
     for (std::size_t b = 0; b < bodies; ++b) {
       double* e = &table[(d.local[i] * bodies + b) * per_entry];
       const flow::WallLoads& l = piece[b];

@@ -20,8 +20,10 @@ namespace freeflight::coupling {
 // merged over the ranks (parallel::merge_disjoint) and added in piece order, so every rank gets the same
 // loads, and 1, 2 or 3 ranks agree bit for bit (the pieces do not depend on the rank count). Non-
 // dimensional, frame C axes, moments about moment_points[body] (C coordinates; one per body).
+// `pressure`: flow/surface_loads.hpp (wall_flux needs the pieces' face fluxes of the current state).
 std::vector<flow::WallLoads> reduce_body_loads(const FlowBlockSet& set, std::size_t bodies, double p_ref,
-                                               std::span<const Vec3> moment_points);
+                                               std::span<const Vec3> moment_points,
+                                               flow::WallPressure pressure = flow::WallPressure::face_state);
 
 // A force and a moment in one set of axes (and units).
 struct ForceMoment {

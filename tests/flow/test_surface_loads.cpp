@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "flow/gas.hpp"
+#include "flow/solver.hpp"
 #include "flow/surface_loads.hpp"
 #include "flow/wall_faces.hpp"
 #include "flow_test_grids.hpp"
@@ -144,6 +145,33 @@ TEST(SurfaceLoads, RefusesABodyBeyondTheListAndMismatchedSpans) {
   const Vec3 pts[2] = {};
   EXPECT_THROW(accumulate_wall_loads(fb, p_inf, pts, l), std::invalid_argument);
   EXPECT_THROW(accumulate_wall_loads(fb, p_inf, std::span<const Vec3>(pts, 1), l), std::invalid_argument);
+}
+
+// At rest under a uniform pressure the solver's wall flux carries exactly that pressure: the wall_flux
+// loads equal the face-state loads on the low (jmin) and the high (jmax) side alike.
+TEST(SurfaceLoads, WallFluxPressureAtRestIsThePressure) {
+  const std::array<int, 3> n{4, 3, 3};
+  std::vector<BoundaryRegion> regions = testing::all_round(BcKind::tangent_wall, n);
+  regions[2].body = 0;  // jmin
+  regions[3].body = 1;  // jmax
+  FlowBlock fb = block(testing::perturbed_box(n), regions);
+  const Vec5 rest{1.0, 0.0, 0.0, 0.0, 0.9};
+  for_each_index(fb.w.layout().with_ghosts(), [&](int i, int j, int k) { put5(fb.w, i, j, k, rest); });
+  for_each_index(fb.q.layout().with_ghosts(),
+                 [&](int i, int j, int k) { put5(fb.q, i, j, k, to_conserved(rest, gam)); });
+  apply_boundaries(fb, rest, gam);
+  Numerics num;
+  num.flux.gamma = gam;
+  compute_residual(fb, num);
+  std::vector<WallLoads> state(2), flux(2);
+  const Vec3 pts[2] = {{0.1, 0.2, 0.3}, {1.0, -1.0, 0.5}};
+  accumulate_wall_loads(fb, p_inf, pts, state, WallPressure::face_state);
+  accumulate_wall_loads(fb, p_inf, pts, flux, WallPressure::wall_flux);
+  for (int b = 0; b < 2; ++b) {
+    EXPECT_GT(norm(state[b].force), 0.1);
+    EXPECT_LE(norm(flux[b].force - state[b].force), 1e-14);
+    EXPECT_LE(norm(flux[b].moment - state[b].moment), 1e-14);
+  }
 }
 
 // The wall state is the mean of the cell and its ghost; its velocity relative to the wall is that mean.
