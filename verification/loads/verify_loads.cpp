@@ -169,8 +169,8 @@ RampLoads ramp_loads(std::array<int, 3> cells, double upstream, double corner_di
 
 double order(double coarse, double fine) { return std::log2(coarse / fine); }
 
-// Coarse (49 x 12) and medium (99 x 25) ramps: the force beyond 0.3 of the corner to 1 %, the whole
-// face's error falling, the moment transfer to round-off.
+// Coarse (49 x 12) and medium (99 x 25) ramps: the force beyond 0.3 of the corner to 1 % (measured
+// 0.23 % and 0.13 %), the whole face's error falling (4.4 %, 2.1 %), the moment transfer to round-off.
 TEST(RampLoads, WallForceIsTheObliqueShockPressureTimesTheArea) {
   const RampLoads c = ramp_loads({49, 12, 1}, 0.5, 0.3, "ramp_c");
   const RampLoads m = ramp_loads({99, 25, 1}, 0.5, 0.3, "ramp_m");
@@ -197,6 +197,7 @@ TEST(WedgeLoads, WallForceIsTheObliqueShockPressureTimesTheArea) {
   EXPECT_LE(m.transfer, 1e-14);
 }
 
+// Measured: window 1.31e-3, 3.50e-4, 1.69e-4; whole face 2.10e-2, 1.05e-2, 5.29e-3 (orders 0.99, 0.99).
 TEST(RampLoadsFine, ConvergesOnThreeGrids) {
   const RampLoads c = ramp_loads({99, 25, 1}, 0.5, 0.3, "ramp_fc");
   const RampLoads m = ramp_loads({199, 50, 1}, 0.5, 0.3, "ramp_fm");
@@ -210,6 +211,7 @@ TEST(RampLoadsFine, ConvergesOnThreeGrids) {
   EXPECT_LE(f.window_error, 0.002);
 }
 
+// Measured: window 1.28e-3, 3.59e-4, 1.65e-4; whole face 2.20e-2, 1.11e-2, 5.55e-3 (orders 0.99, 0.99).
 TEST(WedgeLoadsFine, ConvergesOnThreeGrids) {
   const RampLoads c = ramp_loads({72, 24, 1}, 0.0, 0.3, "wedge_fc");
   const RampLoads m = ramp_loads({144, 48, 1}, 0.0, 0.3, "wedge_fm");
