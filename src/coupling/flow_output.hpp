@@ -84,8 +84,9 @@ int sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
 // region order: block (1-based), i, j, k (1-based index of the wall face's interior cell), x, y, z (face
 // centroid), nx, ny, nz (unit normal into the fluid), area, then density, pressure, cp and mach_relative
 // on the face (flow/wall_faces.hpp: the average of the interior cell and its ghost, i.e. the value the
-// wall condition imposes and the loads integrate), with cp = (p - 1/gamma) / (|V_rel|^2 / 2) against the block's relative free stream. Rank 0
-// writes the CSV; returns false (writing nothing) when the case has no tangent wall.
+// wall condition imposes and the loads integrate), with cp = (p - 1/gamma) / (|V_rel|^2 / 2) against the
+// block's relative free stream. Rank 0 writes the CSV; returns false (writing nothing) when the case has no
+// tangent wall.
 bool write_wall_surface(const std::filesystem::path& file, const FlowBlockSet& set, double gamma,
                         const Vec3& freestream_velocity);
 const std::vector<std::string>& wall_surface_columns();
