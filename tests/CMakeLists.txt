@@ -15,6 +15,15 @@ foreach(np 1 2 3)
   set_tests_properties(parallel.flow_ranks_${np} PROPERTIES LABELS "mpi" ENVIRONMENT
                        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 endforeach()
+# The body loads reduced over 1, 2 and 3 ranks equal one rank's, bit for bit.
+add_executable(test_body_loads_ranks parallel/main.cpp parallel/ranks/test_body_loads_ranks.cpp)
+target_link_libraries(test_body_loads_ranks PRIVATE freeflight::coupling GTest::gtest)
+foreach(np 1 2 3)
+  add_test(NAME parallel.body_loads_ranks_${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}
+                                                        $<TARGET_FILE:test_body_loads_ranks>)
+  set_tests_properties(parallel.body_loads_ranks_${np} PROPERTIES LABELS "mpi" ENVIRONMENT
+                       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endforeach()
 freeflight_tests(io)
 freeflight_tests(grid)
 freeflight_tests(motion)
@@ -22,6 +31,12 @@ freeflight_tests(flow)
 freeflight_tests(overset)
 freeflight_tests(coupling)
 freeflight_tests(case)
+# The wall surface .vtp read back by VTK's own reader (Debian's python3-vtk9, in /usr/bin); skipped when
+# that Python has no VTK.
+add_test(NAME coupling.surface_vtp_reader
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_surface_vtp.py $<TARGET_FILE:test_coupling>
+                 ${CMAKE_CURRENT_BINARY_DIR}/surface_vtp_work)
+set_tests_properties(coupling.surface_vtp_reader PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 freeflight_tests(app)
 
 # Each bad deck under tests/case/bad/ must be refused by `freeflight check` with its expected message.
