@@ -498,7 +498,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   {
     std::vector<std::string> block_names;
     for (const BlockTables& bt : block_tables) block_names.push_back(bt.name);
-    parse_frame_and_bodies(root, parse_flow_units(root), block_names, cfg);
+    parse_frame_and_bodies(root, units, block_names, cfg);
   }
 
   // Still air is a valid free stream only when some grid moves through it (the translating frame).
