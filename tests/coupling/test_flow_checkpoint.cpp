@@ -76,20 +76,21 @@ TEST(FlowCheckpoint, FrameAndBodyPosesRoundTripBitForBit) {
   EXPECT_EQ(back_none.q, none.q);
 }
 
-// A format 2 file written by the freeflight before frame C (the fuzz seed of a two-block BDF2 run).
+// A format 2 file written by the freeflight before frame C: the fuzz seed of a two-block BDF2 run
+// (fuzz/seed-decks/flow_two_blocks.toml, 3 steps) as it was then, kept in tests/coupling/data.
 TEST(FlowCheckpoint, AFormatTwoFileReadsWithTheFrameAtRestAndNoBodies) {
-  const fs::path f =
-      fs::path(FREEFLIGHT_SOURCE_DIR) / "fuzz/corpus/flow_checkpoint/two_blocks_bdf2.checkpoint";
+  const fs::path f = fs::path(FREEFLIGHT_SOURCE_DIR) / "tests/coupling/data/flow_checkpoint_v2.checkpoint";
   const std::string bytes = test::slurp(f);
   ASSERT_GE(bytes.size(), 16u);
   std::uint32_t version = 0;
   std::memcpy(&version, bytes.data() + 12, 4);
-  ASSERT_EQ(version, 2u) << "the seed is no longer a format 2 file: keep a format 2 file for this test";
+  ASSERT_EQ(version, 2u);
   const FlowCheckpoint cp = read_flow_checkpoint(f);
   EXPECT_EQ(cp.run.frame_offset, Vec3{});
   EXPECT_EQ(cp.run.frame_velocity, Vec3{});
   EXPECT_TRUE(cp.run.bodies.empty());
   EXPECT_EQ(cp.q.size(), 2u);
-  EXPECT_EQ(cp.run.history.size(), std::size_t(cp.run.state.steps_done));
+  EXPECT_EQ(cp.run.state.steps_done, 3);
+  EXPECT_EQ(cp.run.history.size(), 3u);
   EXPECT_TRUE(cp.run.state.have_previous);
 }
