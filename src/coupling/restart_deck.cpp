@@ -7,6 +7,7 @@
 
 #include "core/checksum.hpp"
 #include "flow/boundary.hpp"
+#include "motion/pose_source.hpp"
 
 namespace freeflight::coupling {
 
@@ -48,6 +49,34 @@ std::uint64_t grid_hash(const grid::StructuredBlock& g) {
       for (int i = 0; i < n[0]; ++i) push(v, g.vertex(i, j, k));
   return hash_doubles(v);
 }
+
+namespace {
+
+// A pose source as one deck entry: its kind and every number that shapes the motion (a table by its size
+// and a hash of its rows, so a changed file is caught without listing it).
+std::string describe_motion(const motion::PoseSource& source) {
+  auto v3 = [](const Vec3& v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); };
+  if (std::holds_alternative<motion::FixedPose>(source)) return "fixed";
+  if (const auto* c = std::get_if<motion::ConstantRateMotion>(&source))
+    return fmt::format("constant velocity {} omega {} point {}", v3(c->velocity), v3(c->omega), v3(c->point));
+  if (const auto* o = std::get_if<motion::OscillationMotion>(&source))
+    return fmt::format(
+        "oscillation point {} axis {} mean {} amplitude {} frequency {} phase {} plunge {} along {} phase {}",
+        v3(o->point), v3(o->axis), o->mean_angle, o->amplitude, o->frequency, o->phase, o->plunge_amplitude,
+        v3(o->plunge_direction), o->plunge_phase);
+  const auto& t = std::get<motion::PoseTable>(source);
+  std::vector<double> all;
+  for (std::size_t n = 0; n < t.time.size(); ++n) {
+    const Vec3& x = t.position[n];
+    const Quat& q = t.attitude[n];
+    all.insert(all.end(), {t.time[n], x.x, x.y, x.z, q.w, q.x, q.y, q.z});
+  }
+  Fnv1a64 h;
+  h.add(all.data(), all.size() * sizeof(double));
+  return fmt::format("table of {} rows, hash {:016x}", t.time.size(), h.value());
+}
+
+}  // namespace
 
 std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
                                          const std::vector<std::uint64_t>& grid_hashes) {
@@ -106,9 +135,36 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
                          flow::to_string(r.side), r.cells.lo[0], r.cells.lo[1], r.cells.lo[2], r.cells.hi[0],
                          r.cells.hi[1], r.cells.hi[2]);
     e.add(k + ".boundaries", bcs);
+    std::string bodies;
+    for (const flow::BoundaryRegion& r : bc.boundaries)
+      bodies += fmt::format("{}{}", bodies.empty() ? "" : ", ", r.body);
+    e.add(k + ".region_bodies", "[" + bodies + "]");
     e.add(k + ".grid_speed", bc.motion.velocity);
     e.add(k + ".rotation", bc.motion.omega);
     e.add(k + ".rotation_point", bc.motion.point);
+  }
+  // The scales turn the same non-dimensional run into other seconds and newtons: the histories a restart
+  // appends to would change their meaning, so they stay (like the telemetry units of a trajectory).
+  e.add("scales.dimensional", cfg.scales.dimensional ? "true" : "false");
+  e.add("scales.length (m)", cfg.scales.length);
+  e.add("scales.density (kg/m^3)", cfg.scales.density);
+  e.add("scales.speed_of_sound (m/s)", cfg.scales.speed_of_sound);
+  e.add("grid_scale", cfg.grid_scale);
+  e.add("output.load_units", cfg.load_units == LoadUnits::si ? "si" : "imperial");
+  e.add("frame.velocity", cfg.frame.velocity);
+  e.add("frame.follow", double(cfg.frame.follow_body));
+  e.add("bodies", double(cfg.bodies.size()));
+  for (std::size_t b = 0; b < cfg.bodies.size(); ++b) {
+    const FlowBodyConfig& body = cfg.bodies[b];
+    const std::string k = fmt::format("body {}", b + 1);
+    e.add(k + ".name", body.name);
+    std::string blocks;
+    for (const int blk : body.blocks) blocks += fmt::format("{}{}", blocks.empty() ? "" : ", ", blk + 1);
+    e.add(k + ".blocks", "[" + blocks + "]");
+    e.add(k + ".reference_point", body.reference_point);
+    e.add(k + ".reference_area", body.reference_area);
+    e.add(k + ".reference_length", body.reference_length);
+    e.add(k + ".motion", describe_motion(body.motion));
   }
   const FlowOutputConfig& o = cfg.output;
   e.add("output.stem", o.stem, R::output);
