@@ -15,6 +15,14 @@
 
 namespace freeflight::coupling {
 
+// The output variables (flow/output_fields.hpp).
+using flow::out_count;
+using flow::out_density;
+using flow::out_mach;
+using flow::out_mach_relative;
+using flow::out_pressure;
+using flow::out_velocity;
+
 const std::vector<std::string>& cgns_output_names() {
   // SIDS data names where SIDS has the quantity (Density, Pressure, VelocityX/Y/Z, Mach); the relative
   // ones in the same style, so ParaView's reader joins ...X/Y/Z into vectors as it does for Velocity.
@@ -65,7 +73,8 @@ std::vector<std::string> zone_names(const std::vector<std::string>& blocks) {
 }  // namespace
 
 std::filesystem::path write_flow_cgns(const std::filesystem::path& dir, const std::string& stem, long step,
-                                      const FlowBlockSet& set, double gamma, double time,
+                                      const FlowBlockSet& set, double gamma,
+                                      std::span<const Vec3> frame_velocity, double time,
                                       const OutputRecorder& record) {
   const parallel::BlockDistribution& d = set.distribution;
   const std::filesystem::path file = dir / fmt::format("{}_{:06d}.cgns", stem, step);
@@ -87,7 +96,7 @@ std::filesystem::path write_flow_cgns(const std::filesystem::path& dir, const st
   // interior cells, each i fastest.
   auto produce = [&](std::size_t b) {
     const flow::FlowBlock& fb = set.local[local_of[b]];
-    const GhostedArray<double> f = output_fields(fb, gamma);
+    const GhostedArray<double> f = flow::output_fields(fb, gamma, frame_velocity[local_of[b]]);
     const std::size_t nv = std::size_t(fb.grid.vertex_box().count());
     const std::size_t nc = std::size_t(fb.grid.cell_count());
     std::vector<double> data(3 * nv + (out_count + 1) * nc);

@@ -17,6 +17,7 @@
 #include "grid/cell_locator.hpp"
 #include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
+#include "io/fortran_records.hpp"
 #include "io/vtk_writer.hpp"
 #include "parallel/block_gather.hpp"
 #include "parallel/collective_error.hpp"
@@ -24,44 +25,27 @@
 
 namespace freeflight::coupling {
 
-const std::vector<std::string>& output_names() {
-  static const std::vector<std::string> names = {"density",
-                                                 "pressure",
-                                                 "velocity_x",
-                                                 "velocity_y",
-                                                 "velocity_z",
-                                                 "velocity_relative_x",
-                                                 "velocity_relative_y",
-                                                 "velocity_relative_z",
-                                                 "mach_relative",
-                                                 "energy_relative",
-                                                 "mach"};
-  return names;
-}
+// The output variables (flow/output_fields.hpp).
+using flow::out_count;
+using flow::out_density;
+using flow::out_energy_relative;
+using flow::out_mach;
+using flow::out_mach_relative;
+using flow::out_pressure;
+using flow::out_velocity;
+using flow::out_velocity_relative;
+using flow::output_fields;
+using flow::output_names;
 
-GhostedArray<double> output_fields(const flow::FlowBlock& fb, double gamma) {
-  GhostedArray<double> out(fb.cells(), fb.w.layout().ghosts, out_count, 0.0);
-  for_each_index(fb.w.layout().interior().grown(1), [&](int i, int j, int k) {
-    const Vec5 w = flow::get5(fb.w, i, j, k);
-    const Vec3 v = flow::velocity_of(w);
-    const Vec3 xt{fb.grid_velocity(i, j, k, 0), fb.grid_velocity(i, j, k, 1), fb.grid_velocity(i, j, k, 2)};
-    const Vec3 vr = v - xt;
-    const double a = std::sqrt(gamma * w[flow::p_p] / w[flow::p_rho]);
-    out(i, j, k, out_density) = w[flow::p_rho];
-    out(i, j, k, out_pressure) = w[flow::p_p];
-    for (int d = 0; d < 3; ++d) {
-      out(i, j, k, out_velocity + d) = v[d];
-      out(i, j, k, out_velocity_relative + d) = vr[d];
-    }
-    out(i, j, k, out_mach_relative) = norm(vr) / a;
-    out(i, j, k, out_energy_relative) = w[flow::p_p] / (gamma - 1.0) + 0.5 * w[flow::p_rho] * dot(vr, vr);
-    out(i, j, k, out_mach) = norm(v) / a;
-  });
-  return out;
+std::vector<Vec3> legacy_frame_velocities(const FlowBlockSet& set) {
+  std::vector<Vec3> v;
+  for (const flow::FlowBlock& fb : set.local) v.push_back(fb.motion.velocity);
+  return v;
 }
 
 std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std::string& stem, long step,
-                                     const FlowBlockSet& set, double gamma, double time,
+                                     const FlowBlockSet& set, double gamma,
+                                     std::span<const Vec3> frame_velocity, double time,
                                      const OutputRecorder& record) {
   const std::string name = fmt::format("{}_{:06d}", stem, step);
   const std::filesystem::path vtm = dir / (name + ".vtm");
@@ -76,7 +60,7 @@ std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std
   parallel::collectively([&] {
     for (std::size_t i = 0; i < set.local.size(); ++i) {
       const flow::FlowBlock& fb = set.local[i];
-      const GhostedArray<double> fields = output_fields(fb, gamma);
+      const GhostedArray<double> fields = output_fields(fb, gamma, frame_velocity[i]);
       const ArrayView<const double> f = fields.view();
       io::VtkBlock vb;
       vb.name = fb.grid.name();
@@ -101,30 +85,9 @@ std::filesystem::path write_flow_vtk(const std::filesystem::path& dir, const std
   return vtm;
 }
 
-namespace {
-
-// Every write and the close checked (core/output_file.hpp): a full disk is a WriteError with its reason.
-class FortranFile {
- public:
-  explicit FortranFile(const std::filesystem::path& p) : m_f(p) {}
-  template <class T>
-  void record(const std::vector<T>& v) {
-    const std::uint32_t bytes = static_cast<std::uint32_t>(v.size() * sizeof(T));
-    m_f.write(&bytes, 4);
-    m_f.write(v.data(), v.size() * sizeof(T));
-    m_f.write(&bytes, 4);
-  }
-  void close() { m_f.close(); }
-
- private:
-  OutputFile m_f;
-};
-
-}  // namespace
-
-RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const flow::GridMotion& motion) {
+RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const Vec3& frame_velocity) {
   RelativeFreestream r;
-  r.velocity = freestream_velocity - motion.velocity;
+  r.velocity = freestream_velocity - frame_velocity;
   r.mach = norm(r.velocity);
   r.alpha_deg = std::atan2(r.velocity.y, r.velocity.x) * 180.0 / M_PI;
   return r;
@@ -132,10 +95,10 @@ RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const fl
 
 std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
                                         const FlowBlockSet& set, double gamma,
-                                        const Vec3& freestream_velocity, double time,
-                                        const OutputRecorder& record) {
+                                        const Vec3& freestream_velocity, std::span<const Vec3> frame_velocity,
+                                        double time, const OutputRecorder& record) {
   const parallel::BlockDistribution& d = set.distribution;
-  std::optional<FortranFile> q;
+  std::optional<io::FortranRecordFile> q;
   std::exception_ptr open_error;
   if (d.rank == 0) {
     try {
@@ -159,7 +122,7 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
   constexpr std::size_t trailer = 3;
   auto produce = [&](std::size_t b) {
     const flow::FlowBlock& fb = set.local[local_of[b]];
-    const GhostedArray<double> f = output_fields(fb, gamma);
+    const GhostedArray<double> f = output_fields(fb, gamma, frame_velocity[local_of[b]]);
     const std::int64_t n = fb.grid.cell_count();
     std::vector<double> data(static_cast<std::size_t>(8 * n) + trailer);
     std::size_t m = 0;
@@ -177,7 +140,7 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
       for (int c = 0; c < 8; ++c) data[static_cast<std::size_t>(c * n) + m] = v[c];
       ++m;
     });
-    const RelativeFreestream rel = relative_freestream(freestream_velocity, fb.motion);
+    const RelativeFreestream rel = relative_freestream(freestream_velocity, frame_velocity[local_of[b]]);
     data[data.size() - 3] = rel.mach;
     data[data.size() - 2] = rel.alpha_deg;
     data[data.size() - 1] = fb.motion.rotates() ? 1.0 : 0.0;
@@ -234,10 +197,11 @@ int sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
 }
 
 void write_probe(const std::filesystem::path& file, const Vec3& start, const Vec3& end, int count,
-                 const FlowBlockSet& set, double gamma) {
+                 const FlowBlockSet& set, double gamma, std::span<const Vec3> frame_velocity) {
   const parallel::BlockDistribution& d = set.distribution;
   std::vector<GhostedArray<double>> fields;
-  for (const flow::FlowBlock& fb : set.local) fields.push_back(output_fields(fb, gamma));
+  for (std::size_t i = 0; i < set.local.size(); ++i)
+    fields.push_back(output_fields(set.local[i], gamma, frame_velocity[i]));
   const std::size_t np = static_cast<std::size_t>(std::max(count, 0));
   auto point = [&](std::size_t p) {
     const double s = count > 1 ? double(p) / (count - 1) : 0.0;
@@ -293,10 +257,10 @@ namespace {
 
 // The rows of one block's tangent-wall faces, concatenated (wall_surface_columns() values each).
 std::vector<double> wall_rows(const flow::FlowBlock& fb, std::size_t block, double gamma,
-                              const Vec3& freestream_velocity) {
+                              const Vec3& freestream_velocity, const Vec3& frame_velocity) {
   std::vector<double> rows;
-  const GhostedArray<double> f = output_fields(fb, gamma);
-  const RelativeFreestream rel = relative_freestream(freestream_velocity, fb.motion);
+  const GhostedArray<double> f = output_fields(fb, gamma, frame_velocity);
+  const RelativeFreestream rel = relative_freestream(freestream_velocity, frame_velocity);
   const double q_ref = 0.5 * rel.mach * rel.mach;
   const auto n = fb.cells();
   for (const flow::BoundaryRegion& r : fb.boundaries) {
@@ -343,13 +307,16 @@ std::vector<double> wall_rows(const flow::FlowBlock& fb, std::size_t block, doub
 }  // namespace
 
 bool write_wall_surface(const std::filesystem::path& file, const FlowBlockSet& set, double gamma,
-                        const Vec3& freestream_velocity) {
+                        const Vec3& freestream_velocity, std::span<const Vec3> frame_velocity) {
   const parallel::BlockDistribution& d = set.distribution;
   std::vector<std::size_t> local_of(d.blocks(), 0);
   for (std::size_t i = 0; i < d.local.size(); ++i) local_of[d.local[i]] = i;
   std::vector<double> all;
   parallel::gather_blocks_to_root(
-      d, [&](std::size_t b) { return wall_rows(set.local[local_of[b]], b, gamma, freestream_velocity); },
+      d,
+      [&](std::size_t b) {
+        return wall_rows(set.local[local_of[b]], b, gamma, freestream_velocity, frame_velocity[local_of[b]]);
+      },
       [&](std::size_t, std::span<const double> rows) { all.insert(all.end(), rows.begin(), rows.end()); });
   bool written = false;
   parallel::collectively([&] {

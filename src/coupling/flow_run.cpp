@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <exception>
 #include <optional>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "core/stop_request.hpp"
 #include "coupling/flow_block_set.hpp"
 #include "coupling/flow_cgns_output.hpp"
 #include "coupling/flow_checkpoint.hpp"
@@ -19,6 +17,7 @@
 #include "coupling/flow_grids.hpp"
 #include "coupling/flow_output.hpp"
 #include "coupling/restart_deck.hpp"
+#include "coupling/run_loop.hpp"
 #include "flow/gas.hpp"
 #include "grid/derived_block.hpp"
 #include "grid/metrics.hpp"
@@ -255,18 +254,6 @@ std::string finished_reason(const FlowConfig& cfg, const FlowRunState& run) {
   return {};
 }
 
-// The last sound checkpoint, named when a later write fails (a bad write never replaces it).
-struct GoodCheckpoint {
-  std::filesystem::path file;
-  long step = -1;  // -1: none yet
-  std::string note() const {
-    return step < 0 ? std::string("; no checkpoint had been written yet")
-                    : fmt::format("; the checkpoint of step {} in {} is still good", step, file.string());
-  }
-};
-
-const char* signal_name(int s) { return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "a signal"; }
-
 }  // namespace
 
 RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint) {
@@ -294,306 +281,417 @@ RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::pa
   return rc;
 }
 
-FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) {
+namespace {
+
+// One flow run driven by the run skeleton (coupling/run_loop.hpp): the state that lives through the run
+// and the hooks of the loop, each a member function. The integrator's slots for frame C, the grid poses
+// and the body loads are marked "Slot:".
+class FlowRunner {
+ public:
+  FlowRunner(const FlowConfig& cfg, const RunContext& ctx);
+  FlowResult run();
+
+ private:
+  void report_balance();
+  // Restores the checkpoint being restarted from; true when that run is already finished (nothing done).
+  bool restart();
+  RunDriver driver();
+  RunSchedule schedule() const;
+  // The hooks.
+  void step(long step);
+  StepAgreement reduce(const StepRequests& requests);
+  void fail() const;
+  StepEnd record();
+  void progress() const;
+  void write_fields(long step);
+  GoodCheckpoint checkpoint(CheckpointLevel level, const std::string& stop_reason);
+  std::string finish();
+  void conclude(const RunEnd& end);
+
   using clock = std::chrono::steady_clock;
-  const auto t_start = clock::now();
-  const double gamma = cfg.freestream.gamma;
-  const Vec5 w_inf = freestream_state(cfg.freestream);
-  flow::Numerics num = cfg.numerics;
-  num.flux.gamma = gamma;
-  const bool root = parallel::is_root();
+  const FlowConfig& m_cfg;
+  const RunContext& m_ctx;
+  const clock::time_point m_start = clock::now();
+  const double m_gamma;
+  const Vec5 m_w_inf;
+  flow::Numerics m_num;
+  const bool m_root = parallel::is_root();
+  std::vector<std::uint64_t> m_hashes;
+  FlowBlockSet m_set;
+  // The velocity the output's relative fields are taken against, per block of this rank (set.local).
+  // Slot: with frame C, V_C of the step on every block (DESIGN.md "Flow solver").
+  std::vector<Vec3> m_frame_velocity;
+  FlowResult m_res;
+  FlowRunState m_run;
+  bool m_have_first = false;
+  CheckpointMeta m_meta;  // what the checkpoints record of this deck, so a restart with another is refused
+  GoodCheckpoint m_restart;
+  std::filesystem::path m_ckpt;
+  io::CsvTable m_csv;  // rank 0's
+  // Automatic CFL control (flow/cfl_controller.hpp): st.cfl is the controller's CFL. A deck's CFL schedule
+  // stays in charge: its value in force is the ceiling, and an entry at this step restarts the control
+  // from its value (not again when the step is redone). Without one the ceiling is cfl_max.
+  bool m_auto_cfl = false;
+  bool m_cfl_scheduled = false;
+  flow::CflSettings m_cfl_rules;
+  long m_redoing = 0;
+  bool m_converged = false;
+  // The step in hand.
+  long m_step = 0;
+  flow::StepControls m_ctl;
+  FlowRunState m_before;
+  long m_sub_before = 0;
+  flow::StepOutcome m_outcome;
+  std::exception_ptr m_step_error;
+  GlobalStep m_global;
+};
 
-  FlowResult res;
-  std::vector<std::uint64_t> hashes;
-  FlowBlockSet set = distribute_flow_blocks(cfg, hashes);
-  const parallel::BlockDistribution& dist = set.distribution;
-  std::vector<flow::FlowBlock>& blocks = set.local;  // this rank's
-  {
-    // The balance of cells over the ranks (the slowest rank sets the pace): the imbalance is the largest
-    // rank's cells over the mean.
-    std::vector<std::int64_t> counts;
-    for (const std::array<int, 3>& n : set.cells) counts.push_back(std::int64_t(n[0]) * n[1] * n[2]);
-    const std::vector<std::int64_t> load = parallel::cells_per_rank(dist, counts);
-    std::int64_t total = 0, largest = 0;
-    for (const std::int64_t c : load) {
-      total += c;
-      largest = std::max(largest, c);
-    }
-    std::string s;
-    for (std::size_t r = 0; r < load.size(); ++r) s += fmt::format("{}{}", r ? ", " : "", load[r]);
-    res.imbalance = total > 0 ? double(largest) * double(dist.ranks) / double(total) : 1.0;
-    if (dist.ranks > 1 || set.pieces.size() > cfg.blocks.size())
-      log::info(
-          "{} block(s) in {} piece(s), {} interface patch(es), on {} rank(s); cells per rank: {} "
-          "(imbalance {:.3f}: the largest over the mean)",
-          cfg.blocks.size(), dist.blocks(), set.interfaces.size(), dist.ranks, s, res.imbalance);
-    if (dist.ranks > int(dist.blocks()))
-      log::info("{} of the {} ranks own no piece: set [partition] max_piece_cells to split the blocks",
-                dist.ranks - int(dist.blocks()), dist.ranks);
+FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
+    : m_cfg(cfg),
+      m_ctx(ctx),
+      m_gamma(cfg.freestream.gamma),
+      m_w_inf(freestream_state(cfg.freestream)),
+      m_num(cfg.numerics) {
+  m_num.flux.gamma = m_gamma;
+  m_set = distribute_flow_blocks(cfg, m_hashes);
+  m_frame_velocity = legacy_frame_velocities(m_set);
+  m_meta.deck = flow_deck_entries(cfg, m_hashes);
+  m_meta.fingerprint = physics_fingerprint(m_meta.deck);
+  m_ckpt = ctx.output_dir / (cfg.output.stem + ".checkpoint");
+  m_auto_cfl = cfg.time.integrator == flow::Integrator::steady && cfg.time.cfl_control.enabled;
+  m_cfl_scheduled = std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),
+                                [](const flow::ScheduleEntry& e) { return bool(e.cfl); });
+  m_cfl_rules = cfg.time.cfl_control;
+}
+
+// The balance of cells over the ranks (the slowest rank sets the pace): the imbalance is the largest
+// rank's cells over the mean.
+void FlowRunner::report_balance() {
+  const parallel::BlockDistribution& dist = m_set.distribution;
+  std::vector<std::int64_t> counts;
+  for (const std::array<int, 3>& n : m_set.cells) counts.push_back(std::int64_t(n[0]) * n[1] * n[2]);
+  const std::vector<std::int64_t> load = parallel::cells_per_rank(dist, counts);
+  std::int64_t total = 0, largest = 0;
+  for (const std::int64_t c : load) {
+    total += c;
+    largest = std::max(largest, c);
   }
-  FlowRunState run;
-  flow::StepState& st = run.state;
-  std::array<double, 5>& first = run.first_l2;
-  std::vector<ResidualRow>& history = run.history;
-  bool have_first = false;
-  // What the checkpoints record of this deck, so a restart with another deck is refused.
-  CheckpointMeta meta;
-  meta.deck = flow_deck_entries(cfg, hashes);
-  meta.fingerprint = physics_fingerprint(meta.deck);
-  GoodCheckpoint good;
+  std::string s;
+  for (std::size_t r = 0; r < load.size(); ++r) s += fmt::format("{}{}", r ? ", " : "", load[r]);
+  m_res.imbalance = total > 0 ? double(largest) * double(dist.ranks) / double(total) : 1.0;
+  if (dist.ranks > 1 || m_set.pieces.size() > m_cfg.blocks.size())
+    log::info(
+        "{} block(s) in {} piece(s), {} interface patch(es), on {} rank(s); cells per rank: {} "
+        "(imbalance {:.3f}: the largest over the mean)",
+        m_cfg.blocks.size(), dist.blocks(), m_set.interfaces.size(), dist.ranks, s, m_res.imbalance);
+  if (dist.ranks > int(dist.blocks()))
+    log::info("{} of the {} ranks own no piece: set [partition] max_piece_cells to split the blocks",
+              dist.ranks - int(dist.blocks()), dist.ranks);
+}
 
-  if (!ctx.restart_from.empty()) {
-    // Each rank reads the shared checkpoint's header and its own blocks: any rank count may continue.
-    FlowCheckpoint cp;
-    std::vector<std::string> allowed;
-    parallel::collectively([&] {
-      cp = read_flow_checkpoint(ctx.restart_from,
-                                [&](std::size_t b) { return b < dist.blocks() && dist.owns(b); });
-      allowed = check_restart_deck(ctx.restart_from.string(), cp.meta.deck, meta.deck, cp.meta.step);
-      if (cp.q.size() != dist.blocks())
-        throw InputError(fmt::format("{}: holds {} block piece(s), the case has {}",
-                                     ctx.restart_from.string(), cp.q.size(), dist.blocks()));
-      for (std::size_t i = 0; i < blocks.size(); ++i) {
-        const std::size_t b = dist.local[i];
-        if (cp.q[b].size() != blocks[i].q.storage().size() ||
-            cp.q_prev[b].size() != blocks[i].q.storage().size())
-          throw InputError(fmt::format("{}: block {} has another size than in the case",
-                                       ctx.restart_from.string(), b + 1));
-        blocks[i].q.storage() = std::move(cp.q[b]);
-        blocks[i].q_n.storage() = std::move(cp.q_prev[b]);
-      }
-    });
-    run = std::move(cp.run);
-    have_first = !history.empty();
-    for (const std::string& a : allowed) log::info("restart: changed since the checkpoint: {}", a);
-    const std::string done = finished_reason(cfg, run);
-    if (!done.empty()) {
-      // A restart of a finished run does nothing: no step, no file.
-      res.already_finished = true;
-      res.steps = st.steps_done;
-      res.time = st.time;
-      res.checkpoint = ctx.restart_from;
-      res.stop_reason = fmt::format("already finished: {}; nothing to do", done);
-      log::info("{}: {}", ctx.restart_from.string(), res.stop_reason);
-      return res;
+bool FlowRunner::restart() {
+  const parallel::BlockDistribution& dist = m_set.distribution;
+  std::vector<flow::FlowBlock>& blocks = m_set.local;
+  flow::StepState& st = m_run.state;
+  // Each rank reads the shared checkpoint's header and its own blocks: any rank count may continue.
+  FlowCheckpoint cp;
+  std::vector<std::string> allowed;
+  parallel::collectively([&] {
+    cp = read_flow_checkpoint(m_ctx.restart_from,
+                              [&](std::size_t b) { return b < dist.blocks() && dist.owns(b); });
+    allowed = check_restart_deck(m_ctx.restart_from.string(), cp.meta.deck, m_meta.deck, cp.meta.step);
+    if (cp.q.size() != dist.blocks())
+      throw InputError(fmt::format("{}: holds {} block piece(s), the case has {}",
+                                   m_ctx.restart_from.string(), cp.q.size(), dist.blocks()));
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const std::size_t b = dist.local[i];
+      if (cp.q[b].size() != blocks[i].q.storage().size() ||
+          cp.q_prev[b].size() != blocks[i].q.storage().size())
+        throw InputError(fmt::format("{}: block {} has another size than in the case",
+                                     m_ctx.restart_from.string(), b + 1));
+      blocks[i].q.storage() = std::move(cp.q[b]);
+      blocks[i].q_n.storage() = std::move(cp.q_prev[b]);
     }
-    good = {ctx.restart_from, st.steps_done};
-    for (flow::FlowBlock& fb : blocks)
-      if (fb.motion.rotates())
-        flow::update_grid_motion(fb.motion, st.time, fb.vertices0, fb.grid, fb.metrics, fb.gflux,
-                                 fb.grid_velocity);
-    log::info("restarting from {} at step {} (t = {})", ctx.restart_from.string(), st.steps_done, st.time);
+  });
+  m_run = std::move(cp.run);
+  m_have_first = !m_run.history.empty();
+  for (const std::string& a : allowed) log::info("restart: changed since the checkpoint: {}", a);
+  const std::string done = finished_reason(m_cfg, m_run);
+  if (!done.empty()) {
+    // A restart of a finished run does nothing: no step, no file.
+    m_res.already_finished = true;
+    m_res.steps = st.steps_done;
+    m_res.time = st.time;
+    m_res.checkpoint = m_ctx.restart_from;
+    m_res.stop_reason = fmt::format("already finished: {}; nothing to do", done);
+    log::info("{}: {}", m_ctx.restart_from.string(), m_res.stop_reason);
+    return true;
   }
+  m_restart = {m_ctx.restart_from, st.steps_done};
+  // Slot: frame C and the grid poses come from the checkpoint instead of this closed form.
+  for (flow::FlowBlock& fb : blocks)
+    if (fb.motion.rotates())
+      flow::update_grid_motion(fb.motion, st.time, fb.vertices0, fb.grid, fb.metrics, fb.gflux,
+                               fb.grid_velocity);
+  log::info("restarting from {} at step {} (t = {})", m_ctx.restart_from.string(), st.steps_done, st.time);
+  return false;
+}
 
-  const std::filesystem::path& dir = ctx.output_dir;
-  const std::filesystem::path ckpt = dir / (cfg.output.stem + ".checkpoint");
-  io::CsvTable csv;  // rank 0's
-  auto t_checkpoint = clock::now();
+RunSchedule FlowRunner::schedule() const {
+  RunSchedule s;
+  s.output_at = m_cfg.output.at_steps;
+  s.output_every = m_cfg.output.every;
+  s.checkpoint_every = m_cfg.output.checkpoint_every;
+  s.checkpoint_minutes = m_cfg.output.checkpoint_minutes;
+  s.progress = ProgressAt::before_files;  // a step is reported as soon as its residual is known
+  s.restart = m_restart;
+  return s;
+}
+
+RunDriver FlowRunner::driver() {
+  RunDriver d;
+  d.steps_done = [this] { return m_run.state.steps_done; };
   // Histories reach the disk before the checkpoint that stands for them: a restart never misses a row.
-  auto checkpoint_now = [&](bool from_previous_level, const std::string& stop) {
+  // Slot: the loads histories, one per body, open here too.
+  d.open_histories = [this] {
     parallel::collectively([&] {
-      if (root) csv.sync();
+      if (!m_root) return;
+      for (const std::filesystem::path& f : flow_checkpoint_files(m_ckpt)) m_ctx.record_output(f);
+      m_ctx.record_output(m_ctx.output_dir / "residuals.csv");
+      m_csv = io::CsvTable(m_ctx.output_dir / "residuals.csv", residual_columns());
+      for (const ResidualRow& r : m_run.history) write_residual_row(m_csv, r, m_run.first_l2);
+      m_csv.flush();
     });
-    meta.stop_reason = stop;
-    write_checkpoint(ckpt, set, run, meta, from_previous_level);
-    good = {ckpt, st.steps_done};
-    t_checkpoint = clock::now();
   };
+  d.more_steps = [this] { return m_run.state.steps_done < m_cfg.time.steps; };
+  // Slot: before_step sets frame C (V_C, X_C) and every block's flow::GridPose of the step.
+  d.step = [this](long s) { step(s); };
+  d.reduce = [this](const StepRequests& r) { return reduce(r); };
+  d.fail = [this] { fail(); };
+  d.record = [this] { return record(); };
+  d.output = [this](long s) { write_fields(s); };
+  d.checkpoint = [this](CheckpointLevel l, const std::string& why) { return checkpoint(l, why); };
+  d.progress = [this] { progress(); };
+  d.finish = [this] { return finish(); };
+  return d;
+}
 
-  auto write_fields = [&](long step) {
-    const auto t0 = clock::now();
-    flow::evaluate_residual(blocks, set.halos, num, w_inf);  // ghost primitives for output and probes
-    if (cfg.output.vtk) write_flow_vtk(dir, cfg.output.stem, step, set, gamma, st.time, ctx.record_output);
-    if (cfg.output.cgns) write_flow_cgns(dir, cfg.output.stem, step, set, gamma, st.time, ctx.record_output);
-    if (cfg.output.plot3d)
-      write_flow_plot3d(dir, cfg.output.stem, step, set, gamma, flow::velocity_of(w_inf), st.time,
-                        ctx.record_output);
-    const std::filesystem::path wall_file = dir / fmt::format("wall_surface_{:06d}.csv", step);
-    parallel::collectively([&] { ctx.record_output(wall_file); });
-    write_wall_surface(wall_file, set, gamma, flow::velocity_of(w_inf));
-    for (std::size_t p = 0; p < cfg.output.probes.size(); ++p) {
-      const ProbeConfig& pc = cfg.output.probes[p];
-      const std::string name = pc.name.empty() ? fmt::format("probe{}", p + 1) : pc.name;
-      const std::filesystem::path file = dir / fmt::format("{}_{:06d}.csv", name, step);
-      parallel::collectively([&] { ctx.record_output(file); });
-      write_probe(file, pc.start, pc.end, pc.count, set, gamma);
-    }
-    res.output_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-  };
-
-  // A failed write (full disk) stops the run naming the file, the system's reason and the good checkpoint.
-  try {
-    parallel::collectively([&] {
-      if (!root) return;
-      for (const std::filesystem::path& f : flow_checkpoint_files(ckpt)) ctx.record_output(f);
-      ctx.record_output(dir / "residuals.csv");
-      csv = io::CsvTable(dir / "residuals.csv", residual_columns());
-      for (const ResidualRow& r : history) write_residual_row(csv, r, first);
-      csv.flush();
-    });
-
-    const flow::StepControls base = cfg.time.controls;
-    // Automatic CFL control (flow/cfl_controller.hpp): st.cfl is the controller's CFL. A deck's CFL
-    // schedule stays in charge: its value in force is the ceiling, and an entry at this step restarts the
-    // control from its value (not again when the step is redone). Without one the ceiling is cfl_max.
-    const bool auto_cfl = cfg.time.integrator == flow::Integrator::steady && cfg.time.cfl_control.enabled;
-    const bool cfl_scheduled = std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),
-                                           [](const flow::ScheduleEntry& e) { return bool(e.cfl); });
-    flow::CflSettings cfl_rules = cfg.time.cfl_control;
-    long redoing = 0;
-    bool converged = false;
-    while (st.steps_done < cfg.time.steps) {
-      const long step = st.steps_done + 1;
-      flow::StepControls ctl = flow::controls_at(base, cfg.time.schedule, step);
-      if (auto_cfl) {
-        const bool scheduled =
-            std::any_of(cfg.time.schedule.begin(), cfg.time.schedule.end(),
-                        [&](const flow::ScheduleEntry& e) { return e.at_step == step && e.cfl; });
-        if (st.cfl <= 0.0 || (scheduled && redoing != step)) st.cfl = ctl.cfl;
-        if (cfl_scheduled) cfl_rules.max = ctl.cfl;
-        ctl.cfl = st.cfl;
-      }
-      const FlowRunState before = run;
-      const long sub_before = res.times.sub_iterations;
-      flow::StepOutcome o;
-      std::exception_ptr step_error;
-      try {
-        o = flow::advance_step(blocks, set.halos, num, cfg.time.integrator, ctl, w_inf, st, res.times);
-      } catch (...) {
-        step_error = std::current_exception();
-      }
-      // The stop request and rank 0's wall-clock checkpoint decision travel in the step's one reduction,
-      // so every rank stops, or checkpoints, after the same step.
-      const double minutes = std::chrono::duration<double>(clock::now() - t_checkpoint).count() / 60.0;
-      const bool wall_due = cfg.output.checkpoint_minutes > 0.0 && minutes >= cfg.output.checkpoint_minutes;
-      const GlobalStep g = reduce_step(set, o, int(res.times.sub_iterations - sub_before - 1),
-                                       step_error != nullptr, stop_requested(), root && wall_due);
-      if (g.threw) parallel::rethrow_first_error(step_error);
-      if (g.failed) {
-        // Every rank stops here: the last good level goes to the checkpoint, and the owner of the first bad
-        // block (the block one rank stepping all of them would have named) says what went wrong.
-        run = before;
-        const std::optional<double> retry =
-            auto_cfl ? flow::cfl_after_failed_step(cfl_rules, st.cfl) : std::nullopt;
-        if (retry) {  // redo the step from its saved state (q_n) with the CFL cut
-          for (flow::FlowBlock& fb : blocks) fb.q = fb.q_n;
-          log::info("step {}: non-physical update at CFL {:.3g}; redoing the step at CFL {:.3g}", step,
-                    st.cfl, *retry);
-          st.cfl = *retry;
-          redoing = step;
-          continue;
-        }
-        checkpoint_now(true, "");
-        const std::size_t bad_block = std::size_t(g.failure % long(dist.blocks()));
-        parallel::collectively([&] {
-          if (!o.failed || dist.local[std::size_t(o.block)] != bad_block) return;
-          const std::array<int, 3> c = set.block_cell(bad_block, o.bad.cell);
-          throw RunError(fmt::format(
-              "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}{}",
-              set.labels[bad_block], c[0], c[1], c[2], step, equation_name(o.bad.equation), o.bad.value,
-              o.bad.equation == 5 ? "negative pressure"
-                                  : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
-              st.steps_done, ckpt.string(),
-              auto_cfl ? fmt::format("; the step failed at CFL {:.3g} of the automatic CFL control, and a "
-                                     "further cut would pass its floor cfl_min = {:.3g}: lower `cfl` (the "
-                                     "start) or `cfl_min`, try limiter = \"first_order\" for the start, or "
-                                     "check the free stream and boundary conditions",
-                                     st.cfl, cfg.time.cfl_control.min)
-                       : std::string()));
-        });
-        throw RunError("a step failed but no rank reported it");  // unreachable: the owner threw above
-      }
-      if (!have_first) {
-        first = g.l2;
-        have_first = true;
-      }
-      if (auto_cfl)
-        st.cfl = flow::cfl_after_good_step(cfl_rules, st.cfl, total(g.l2),
-                                           history.empty() ? 0.0 : total(history.back().l2));
-      history.push_back({step, st.time, g.l2});
-      // Every step's row reaches the file at once (tail -f); a failure to write stops every rank.
-      parallel::collectively([&] {
-        if (!root) return;
-        write_residual_row(csv, history.back(), first);
-        csv.flush();
-      });
-      const double t0 = total(first);
-      const double drop = total(g.l2) / (t0 > 0.0 ? t0 : 1.0);
-      res.residual_drop = drop;
-
-      ProgressInfo pi;
-      pi.step = step;
-      pi.total_steps = cfg.time.steps;
-      pi.time = st.time;
-      pi.residual = drop;
-      if (cfg.time.residual_orders > 0.0) pi.residual_target = std::pow(10.0, -cfg.time.residual_orders);
-      pi.note =
-          fmt::format("L2 {:.3e}", total(g.l2)) + (auto_cfl ? fmt::format(", CFL {:.3g}", ctl.cfl) : "");
-      if (root) ctx.progress(pi);
-
-      // Every rank holds the same norms, so every rank takes the same decision.
-      converged = cfg.time.residual_orders > 0.0 && drop <= std::pow(10.0, -cfg.time.residual_orders);
-      const bool last = converged || st.steps_done >= cfg.time.steps;
-      if (g.stop_signal != 0 && !last) {
-        // SIGINT / SIGTERM: this step is done; keep it and stop (no field output: a restart goes on).
-        checkpoint_now(false, "");
-        res.interrupted_by = g.stop_signal;
-        res.stop_reason = fmt::format("interrupted by {} after step {}", signal_name(g.stop_signal), step);
-        break;
-      }
-      if (!last && (std::find(cfg.output.at_steps.begin(), cfg.output.at_steps.end(), step) !=
-                        cfg.output.at_steps.end() ||
-                    (cfg.output.every > 0 && step % cfg.output.every == 0)))
-        write_fields(step);
-      if (!last &&
-          ((cfg.output.checkpoint_every > 0 && step % cfg.output.checkpoint_every == 0) || g.checkpoint_due))
-        checkpoint_now(false, "");
-      if (converged) break;
-    }
-    if (res.interrupted_by == 0) {
-      const double orders = res.residual_drop > 0.0 ? -std::log10(res.residual_drop) : 0.0;
-      if (converged)
-        res.stop_reason = fmt::format("converged: the residual dropped {:.2f} orders (target {}) in {} steps",
-                                      orders, cfg.time.residual_orders, st.steps_done);
-      else if (cfg.time.residual_orders > 0.0) {
-        res.target_missed = true;
-        res.stop_reason = fmt::format(
-            "residual target missed: the residual dropped {:.2f} of {} orders in the {} steps allowed",
-            orders, cfg.time.residual_orders, st.steps_done);
-      } else {
-        res.stop_reason =
-            fmt::format("finished {} steps; the residual dropped {:.2f} orders", st.steps_done, orders);
-      }
-      write_fields(st.steps_done);
-      checkpoint_now(false, converged ? "converged" : "steps");
-    }
-  } catch (const WriteError& e) {
-    throw WriteError(e.what() + good.note());
+void FlowRunner::step(long step) {
+  flow::StepState& st = m_run.state;
+  m_step = step;
+  m_ctl = flow::controls_at(m_cfg.time.controls, m_cfg.time.schedule, step);
+  if (m_auto_cfl) {
+    const bool scheduled =
+        std::any_of(m_cfg.time.schedule.begin(), m_cfg.time.schedule.end(),
+                    [&](const flow::ScheduleEntry& e) { return e.at_step == step && e.cfl; });
+    if (st.cfl <= 0.0 || (scheduled && m_redoing != step)) st.cfl = m_ctl.cfl;
+    if (m_cfl_scheduled) m_cfl_rules.max = m_ctl.cfl;
+    m_ctl.cfl = st.cfl;
   }
+  m_before = m_run;
+  m_sub_before = m_res.times.sub_iterations;
+  m_outcome = {};
+  m_step_error = nullptr;
+  // The one call of the flow step (the gridpose helper's begin_step takes the step's poses through it).
+  try {
+    m_outcome = flow::advance_step(m_set.local, m_set.halos, m_num, m_cfg.time.integrator, m_ctl, m_w_inf, st,
+                                   m_res.times);
+  } catch (...) {
+    m_step_error = std::current_exception();
+  }
+}
 
-  res.steps = st.steps_done;
-  res.time = st.time;
-  res.first_l2 = first;
-  res.last_l2 = history.empty() ? first : history.back().l2;
-  res.checkpoint = ckpt;
-  res.distribution = dist;
-  res.blocks.resize(dist.blocks());
-  for (std::size_t i = 0; i < blocks.size(); ++i) res.blocks[dist.local[i]] = std::move(blocks[i]);
-  res.times = sum_over_ranks(res.times);
-  res.wall_seconds = std::chrono::duration<double>(clock::now() - t_start).count();
-  const flow::PhaseTimes& t = res.times;
+StepAgreement FlowRunner::reduce(const StepRequests& requests) {
+  // Slot: the body loads of the step are summed over the ranks here, in the same fixed block order.
+  m_global = reduce_step(m_set, m_outcome, int(m_res.times.sub_iterations - m_sub_before - 1),
+                         m_step_error != nullptr, requests.stop_signal, requests.checkpoint_due);
+  if (m_global.threw) parallel::rethrow_first_error(m_step_error);
+  StepAgreement a;
+  a.stop_signal = m_global.stop_signal;
+  a.checkpoint_due = m_global.checkpoint_due;
+  if (!m_global.failed) return a;
+  // Every rank goes back to the step's start. Under the automatic CFL control the step is redone from
+  // its saved state (q_n) with the CFL cut, while the cut stays above the floor.
+  m_run = m_before;
+  flow::StepState& st = m_run.state;
+  const std::optional<double> retry =
+      m_auto_cfl ? flow::cfl_after_failed_step(m_cfl_rules, st.cfl) : std::nullopt;
+  if (!retry) {
+    a.verdict = StepVerdict::failed;
+    return a;
+  }
+  for (flow::FlowBlock& fb : m_set.local) fb.q = fb.q_n;
+  log::info("step {}: non-physical update at CFL {:.3g}; redoing the step at CFL {:.3g}", m_step, st.cfl,
+            *retry);
+  st.cfl = *retry;
+  m_redoing = m_step;
+  a.verdict = StepVerdict::redo;
+  return a;
+}
+
+// The owner of the first bad block (the block one rank stepping all of them would have named) says what
+// went wrong; the last good level is in the checkpoint by now.
+void FlowRunner::fail() const {
+  const parallel::BlockDistribution& dist = m_set.distribution;
+  const flow::StepState& st = m_run.state;
+  const flow::StepOutcome& o = m_outcome;
+  const std::size_t bad_block = std::size_t(m_global.failure % long(dist.blocks()));
+  parallel::collectively([&] {
+    if (!o.failed || dist.local[std::size_t(o.block)] != bad_block) return;
+    const std::array<int, 3> c = m_set.block_cell(bad_block, o.bad.cell);
+    throw RunError(fmt::format(
+        "{}: cell ({}, {}, {}): step {}: {} became {} ({}); the checkpoint of step {} is kept in {}{}",
+        m_set.labels[bad_block], c[0], c[1], c[2], m_step, equation_name(o.bad.equation), o.bad.value,
+        o.bad.equation == 5 ? "negative pressure"
+                            : (std::isfinite(o.bad.value) ? "negative density" : "not finite"),
+        st.steps_done, m_ckpt.string(),
+        m_auto_cfl ? fmt::format("; the step failed at CFL {:.3g} of the automatic CFL control, and a "
+                                 "further cut would pass its floor cfl_min = {:.3g}: lower `cfl` (the "
+                                 "start) or `cfl_min`, try limiter = \"first_order\" for the start, or "
+                                 "check the free stream and boundary conditions",
+                                 st.cfl, m_cfg.time.cfl_control.min)
+                   : std::string()));
+  });
+}
+
+StepEnd FlowRunner::record() {
+  flow::StepState& st = m_run.state;
+  std::vector<ResidualRow>& history = m_run.history;
+  const std::array<double, 5>& l2 = m_global.l2;
+  if (!m_have_first) {
+    m_run.first_l2 = l2;
+    m_have_first = true;
+  }
+  if (m_auto_cfl)
+    st.cfl = flow::cfl_after_good_step(m_cfl_rules, st.cfl, total(l2),
+                                       history.empty() ? 0.0 : total(history.back().l2));
+  history.push_back({m_step, st.time, l2});
+  // Every step's row reaches the file at once (tail -f); a failure to write stops every rank.
+  // Slot: the loads rows of the step, one per body, written alike.
+  parallel::collectively([&] {
+    if (!m_root) return;
+    write_residual_row(m_csv, history.back(), m_run.first_l2);
+    m_csv.flush();
+  });
+  const double t0 = total(m_run.first_l2);
+  m_res.residual_drop = total(l2) / (t0 > 0.0 ? t0 : 1.0);
+  // Every rank holds the same norms, so every rank takes the same decision.
+  m_converged =
+      m_cfg.time.residual_orders > 0.0 && m_res.residual_drop <= std::pow(10.0, -m_cfg.time.residual_orders);
+  if (m_converged) return StepEnd::stop;
+  return st.steps_done >= m_cfg.time.steps ? StepEnd::last : StepEnd::go_on;
+}
+
+void FlowRunner::progress() const {
+  ProgressInfo pi;
+  pi.step = m_step;
+  pi.total_steps = m_cfg.time.steps;
+  pi.time = m_run.state.time;
+  pi.residual = m_res.residual_drop;
+  if (m_cfg.time.residual_orders > 0.0) pi.residual_target = std::pow(10.0, -m_cfg.time.residual_orders);
+  pi.note = fmt::format("L2 {:.3e}", total(m_global.l2)) +
+            (m_auto_cfl ? fmt::format(", CFL {:.3g}", m_ctl.cfl) : "");
+  if (m_root) m_ctx.progress(pi);
+}
+
+// Slot: the wall-surface output with the loads' fields joins the fields here.
+void FlowRunner::write_fields(long step) {
+  const auto t0 = clock::now();
+  const std::filesystem::path& dir = m_ctx.output_dir;
+  const std::string& stem = m_cfg.output.stem;
+  const double time = m_run.state.time;
+  const Vec3 v_inf = flow::velocity_of(m_w_inf);
+  flow::evaluate_residual(m_set.local, m_set.halos, m_num,
+                          m_w_inf);  // ghost primitives for output and probes
+  if (m_cfg.output.vtk)
+    write_flow_vtk(dir, stem, step, m_set, m_gamma, m_frame_velocity, time, m_ctx.record_output);
+  if (m_cfg.output.cgns)
+    write_flow_cgns(dir, stem, step, m_set, m_gamma, m_frame_velocity, time, m_ctx.record_output);
+  if (m_cfg.output.plot3d)
+    write_flow_plot3d(dir, stem, step, m_set, m_gamma, v_inf, m_frame_velocity, time, m_ctx.record_output);
+  const std::filesystem::path wall_file = dir / fmt::format("wall_surface_{:06d}.csv", step);
+  parallel::collectively([&] { m_ctx.record_output(wall_file); });
+  write_wall_surface(wall_file, m_set, m_gamma, v_inf, m_frame_velocity);
+  for (std::size_t p = 0; p < m_cfg.output.probes.size(); ++p) {
+    const ProbeConfig& pc = m_cfg.output.probes[p];
+    const std::string name = pc.name.empty() ? fmt::format("probe{}", p + 1) : pc.name;
+    const std::filesystem::path file = dir / fmt::format("{}_{:06d}.csv", name, step);
+    parallel::collectively([&] { m_ctx.record_output(file); });
+    write_probe(file, pc.start, pc.end, pc.count, m_set, m_gamma, m_frame_velocity);
+  }
+  m_res.output_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+}
+
+// After a failed step the last good level is (q_n, q_nm1); after a good one it is (q, q_n).
+GoodCheckpoint FlowRunner::checkpoint(CheckpointLevel level, const std::string& stop_reason) {
+  parallel::collectively([&] {
+    if (m_root) m_csv.sync();
+  });
+  m_meta.stop_reason = stop_reason;
+  write_checkpoint(m_ckpt, m_set, m_run, m_meta, level == CheckpointLevel::last_good);
+  return {m_ckpt, m_run.state.steps_done};
+}
+
+std::string FlowRunner::finish() {
+  const long steps = m_run.state.steps_done;
+  const double orders = m_res.residual_drop > 0.0 ? -std::log10(m_res.residual_drop) : 0.0;
+  if (m_converged) {
+    m_res.stop_reason = fmt::format("converged: the residual dropped {:.2f} orders (target {}) in {} steps",
+                                    orders, m_cfg.time.residual_orders, steps);
+  } else if (m_cfg.time.residual_orders > 0.0) {
+    m_res.target_missed = true;
+    m_res.stop_reason = fmt::format(
+        "residual target missed: the residual dropped {:.2f} of {} orders in the {} steps allowed", orders,
+        m_cfg.time.residual_orders, steps);
+  } else {
+    m_res.stop_reason = fmt::format("finished {} steps; the residual dropped {:.2f} orders", steps, orders);
+  }
+  return m_converged ? "converged" : "steps";
+}
+
+// The result and the run's last log lines.
+void FlowRunner::conclude(const RunEnd& end) {
+  const parallel::BlockDistribution& dist = m_set.distribution;
+  if (end.interrupted_by != 0) {
+    // SIGINT / SIGTERM: the step was done and kept (no field output: a restart goes on).
+    m_res.interrupted_by = end.interrupted_by;
+    m_res.stop_reason = fmt::format("interrupted by {} after step {}", signal_name(end.interrupted_by),
+                                    m_run.state.steps_done);
+  }
+  m_res.steps = m_run.state.steps_done;
+  m_res.time = m_run.state.time;
+  m_res.first_l2 = m_run.first_l2;
+  m_res.last_l2 = m_run.history.empty() ? m_run.first_l2 : m_run.history.back().l2;
+  m_res.checkpoint = m_ckpt;
+  m_res.distribution = dist;
+  m_res.blocks.resize(dist.blocks());
+  for (std::size_t i = 0; i < m_set.local.size(); ++i)
+    m_res.blocks[dist.local[i]] = std::move(m_set.local[i]);
+  m_res.times = sum_over_ranks(m_res.times);
+  m_res.wall_seconds = std::chrono::duration<double>(clock::now() - m_start).count();
+  const flow::PhaseTimes& t = m_res.times;
   const double solve = t.bcs + t.residual + t.jacobians + t.sweeps + t.update + t.motion + t.exchange;
-  res.us_per_cell_iteration = t.cell_iterations > 0 ? 1e6 * solve / double(t.cell_iterations) : 0.0;
+  m_res.us_per_cell_iteration = t.cell_iterations > 0 ? 1e6 * solve / double(t.cell_iterations) : 0.0;
   log::info(
       "phases ({} s{}): residual {:.3f}  jacobians {:.3f}  sweeps {:.3f}  boundary conditions {:.3f}  "
       "exchange {:.3f} ({:.1f} % halo share)  update {:.3f}  motion {:.3f}  output {:.3f}",
       dist.ranks > 1 ? "rank" : "wall", dist.ranks > 1 ? ", summed over ranks; output: rank 0" : "",
       t.residual, t.jacobians, t.sweeps, t.bcs, t.exchange, solve > 0.0 ? 100.0 * t.exchange / solve : 0.0,
-      t.update, t.motion, res.output_seconds);
+      t.update, t.motion, m_res.output_seconds);
   log::info("{} steps, {} Newton sub-iterations, {:.3f} us per cell per sub-iteration, residual drop {:.3e}",
-            res.steps, t.sub_iterations, res.us_per_cell_iteration, res.residual_drop);
-  return res;
+            m_res.steps, t.sub_iterations, m_res.us_per_cell_iteration, m_res.residual_drop);
 }
+
+FlowResult FlowRunner::run() {
+  report_balance();
+  if (!m_ctx.restart_from.empty() && restart()) return m_res;
+  conclude(run_loop(schedule(), driver()));
+  return m_res;
+}
+
+}  // namespace
+
+FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) { return FlowRunner(cfg, ctx).run(); }
 
 std::string summarize(const FlowConfig& cfg) {
   const FlowFreestream& fs = cfg.freestream;

@@ -7,7 +7,6 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -18,8 +17,8 @@
 #include "core/frames.hpp"
 #include "core/freestream_direction.hpp"
 #include "core/log.hpp"
-#include "core/stop_request.hpp"
 #include "coupling/restart_deck.hpp"
+#include "coupling/run_loop.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
 #include "motion/telemetry_frame.hpp"
 #include "parallel/collective_error.hpp"
@@ -96,7 +95,11 @@ class Runner {
   void checkpoint(long step, const std::string& stop_reason);
   void restore();
   long total_steps() const { return static_cast<long>(std::ceil(m_cfg.end_time / m_cfg.dt - 1e-9)); }
-  std::string checkpoint_note() const;
+  // The run skeleton's hooks (coupling/run_loop.hpp) and what they call.
+  RunDriver driver();
+  void open_telemetry();
+  void take_step();
+  void check_stops(const BodyRun& b, double a0, double alt, double m, double t, double t1);
 
   const TrajectoryConfig& m_cfg;
   const RunContext& m_ctx;
@@ -104,10 +107,11 @@ class Runner {
   long m_step = 0;
   CheckpointMeta m_meta;  // what the checkpoints record of the deck
   std::vector<std::string> m_allowed;
-  // The last sound checkpoint, named when a later write fails: a bad write never replaces it.
-  std::filesystem::path m_good_file;
-  long m_good_step = -1;
-  std::chrono::steady_clock::time_point m_last_checkpoint = std::chrono::steady_clock::now();
+  TrajectoryResult m_result;
+  // The step in hand: the first body's Mach number and altitude at its end (the progress line), and
+  // the failure that sent every body back to the step's start (empty: none).
+  double m_mach = 0.0, m_altitude = 0.0;
+  std::string m_failure;
 };
 
 motion::AtmosphereState Runner::air_at(const motion::GravityField& g, const Vec3& position) const {
@@ -321,15 +325,6 @@ void Runner::checkpoint(long step, const std::string& stop_reason) {
     for (BodyRun& b : m_bodies) b.writer.sync();
     write_trajectory_checkpoint(trajectory_checkpoint_file(m_ctx.output_dir), c);
   });
-  m_good_file = trajectory_checkpoint_file(m_ctx.output_dir);
-  m_good_step = step;
-  m_last_checkpoint = std::chrono::steady_clock::now();
-}
-
-std::string Runner::checkpoint_note() const {
-  return m_good_step < 0 ? std::string("; no checkpoint had been written yet")
-                         : fmt::format("; the checkpoint of step {} in {} is still good", m_good_step,
-                                       m_good_file.string());
 }
 
 void Runner::restore() {
@@ -380,15 +375,221 @@ std::string Runner::finished_reason() {
   return {};
 }
 
+RunDriver Runner::driver() {
+  RunDriver d;
+  d.steps_done = [this] { return m_step; };
+  d.open_histories = [this] { open_telemetry(); };
+  d.more_steps = [this] {
+    if (m_step < total_steps()) return true;
+    m_result.stop_reason = "end time";
+    return false;
+  };
+  d.step = [this](long) { take_step(); };
+  // A stop request, and rank 0's wall-clock checkpoint decision, agreed over the ranks (one small
+  // reduction per step, only with more than one rank). Every rank integrates the same motion, so a failed
+  // step failed on every rank.
+  d.reduce = [this](const StepRequests& r) {
+    std::array<double, 2> agree = {-double(r.stop_signal), r.checkpoint_due ? -1.0 : 0.0};
+    if (parallel::size() > 1) parallel::min(agree);
+    StepAgreement a;
+    a.verdict = m_failure.empty() ? StepVerdict::good : StepVerdict::failed;
+    a.stop_signal = int(-agree[0]);
+    a.checkpoint_due = agree[1] != 0.0;
+    return a;
+  };
+  d.fail = [this] { throw RunError(m_failure); };
+  d.record = [this] {
+    // Every row of the step reaches the file at once (tail -f; a kill -9 loses no finished row).
+    parallel::collectively([&] {
+      if (parallel::is_root())
+        for (BodyRun& b : m_bodies) b.writer.flush();
+    });
+    if (!m_result.stop_reason.empty()) return StepEnd::stop;
+    return m_step >= total_steps() ? StepEnd::last : StepEnd::go_on;
+  };
+  d.checkpoint = [this](CheckpointLevel, const std::string& stop_reason) {
+    checkpoint(m_step, stop_reason);  // after a failed step the state is back at its start already
+    return GoodCheckpoint{trajectory_checkpoint_file(m_ctx.output_dir), m_step};
+  };
+  d.progress = [this] {
+    ProgressInfo p;
+    p.step = m_step;
+    p.total_steps = total_steps();
+    p.time = static_cast<double>(m_step) * m_cfg.dt;
+    p.end_time = m_cfg.end_time;
+    p.note = fmt::format("Mach {:.3f}  alt {:.0f} m", m_mach, m_altitude);
+    m_ctx.progress(p);
+  };
+  d.finish = [this] {
+    if (m_result.stop_reason == "end time")
+      m_result.stop_note = fmt::format("stopped at the end time: t = {:.6g} s (step {})",
+                                       static_cast<double>(m_step) * m_cfg.dt, m_step);
+    return m_result.stop_reason;
+  };
+  return d;
+}
+
+// The telemetry files are rank 0's (every rank samples, so all take the same stop decisions).
+void Runner::open_telemetry() {
+  const bool restart = !m_ctx.restart_from.empty();
+  parallel::collectively([&] {
+    for (BodyRun& b : m_bodies) {
+      std::vector<std::string> hinges;
+      for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
+      const std::vector<std::string> ejectors = ejector_column_names(*b.cfg);
+      const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
+      if (&b == &m_bodies.front())
+        for (const std::filesystem::path& f :
+             trajectory_checkpoint_files(trajectory_checkpoint_file(m_ctx.output_dir)))
+          m_ctx.record_output(f);
+      m_ctx.record_output(file);
+      if (restart) {
+        // A restart into a new directory carries the telemetry written so far along.
+        const std::filesystem::path old = telemetry_file(m_ctx.restart_from.parent_path(), b.cfg->body.name);
+        if (parallel::is_root()) {
+          if (!std::filesystem::exists(file) && std::filesystem::exists(old))
+            std::filesystem::copy_file(old, file);
+          // Back to the last row an uninterrupted run has at this step: the last on the telemetry
+          // grid (a finished run's extra final row goes, it is written again when the run ends).
+          const long every = std::max(1L, m_cfg.telemetry_every);
+          b.writer = TelemetryWriter::resume(
+              file, m_cfg.units, hinges, static_cast<double>(m_step - m_step % every) * m_cfg.dt, ejectors);
+        }
+      } else {
+        if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges, ejectors);
+        // Released at t = 0: the first row is the released store (its release rates, the ejectors
+        // pushing), the state the first step starts from.
+        if (b.cfg->release_time <= 0.0) release(b, 0.0);
+        sample(b, 0.0, nullptr);
+        if (parallel::is_root()) b.writer.flush();  // the header and first row at once (tail -f)
+      }
+    }
+  });
+}
+
+// One step of every body as one unit: on a failure (motion no longer finite, altitude outside the
+// atmosphere model) every body goes back to its state at the step's start, which the loop checkpoints
+// before fail() names it.
+void Runner::take_step() {
+  const double dt = m_cfg.dt;
+  const long total = total_steps();
+  const double t = static_cast<double>(m_step) * dt;
+  const double t1 = static_cast<double>(m_step + 1) * dt;
+  std::vector<BodyRun> good;
+  for (const BodyRun& b : m_bodies) {
+    BodyRun g;
+    g.released = b.released;
+    g.state = b.state;
+    g.ejectors = b.ejectors;
+    good.push_back(std::move(g));
+  }
+  const long step_before = m_step;
+  std::vector<double> altitude_before;
+  m_mach = 0.0;
+  m_altitude = 0.0;
+  m_failure.clear();
+  try {
+    for (BodyRun& b : m_bodies) {
+      altitude_before.push_back(b.integ->gravity().altitude(b.state.main.position));
+      // Split the step at release and at the ejectors' time breaks, where the loads jump or have a
+      // corner.
+      std::vector<double> cuts;
+      const double tr = b.cfg->release_time;
+      if (!b.released && tr > t && tr < t1) cuts.push_back(tr);
+      for (const motion::Ejector& e : b.cfg->ejectors)
+        for (const double break_time : motion::ejector_time_breaks(e))
+          if (tr + break_time > t && tr + break_time < t1) cuts.push_back(tr + break_time);
+      std::sort(cuts.begin(), cuts.end());
+      cuts.push_back(t1);
+      double ta = t;
+      for (const double tb : cuts) {
+        if (!b.released && tr <= ta) release(b, ta);
+        advance(b, ta, tb);
+        ta = tb;
+      }
+      if (!b.released && tr <= t1) release(b, t1);
+      if (!finite(b.state))
+        throw RunError(
+            fmt::format("body \"{}\": the motion is no longer finite (NaN or infinity) in the step from "
+                        "t = {} s to {} s (step {})",
+                        b.cfg->body.name, t, t1, m_step + 1));
+    }
+    ++m_step;
+    for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+      BodyRun& b = m_bodies[i];
+      double m = b.mach;
+      const bool write = m_step % std::max(1L, m_cfg.telemetry_every) == 0 || m_step >= total;
+      if (write) {
+        sample(b, t1, &m);
+      } else if (m_cfg.stop_below_mach >= 0.0) {
+        const motion::AeroLoads a = aero(b, b.state.main);
+        m = a.mach;
+      } else if (i == 0) {
+        m = mach_of(b);  // for the progress line between telemetry rows
+      }
+      b.mach = m;
+      const double alt = b.integ->gravity().altitude(b.state.main.position);
+      if (i == 0) {
+        m_mach = m;
+        m_altitude = alt;
+      }
+      check_stops(b, altitude_before[i], alt, m, t, t1);
+    }
+    // A stop between telemetry rows: the last row is still the state the run stopped at.
+    if (!m_result.stop_reason.empty() && m_step % std::max(1L, m_cfg.telemetry_every) != 0 && m_step < total)
+      for (BodyRun& b : m_bodies) sample(b, t1, nullptr);
+  } catch (const WriteError&) {
+    throw;
+  } catch (const RunError& e) {
+    // Back to the last good state (the start of this step), kept as the checkpoint it names.
+    for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+      m_bodies[i].released = good[i].released;
+      m_bodies[i].state = good[i].state;
+      m_bodies[i].ejectors = good[i].ejectors;
+    }
+    m_step = step_before;
+    m_failure = fmt::format("{}; the last good state (step {}, t = {} s) is kept in {}", e.what(), m_step, t,
+                            trajectory_checkpoint_file(m_ctx.output_dir).string());
+  }
+}
+
+// The stop conditions a body meets at the end of the step from t to t1 (altitude a0 at t, alt and Mach m
+// at t1); the first met is the run's.
+void Runner::check_stops(const BodyRun& b, double a0, double alt, double m, double t, double t1) {
+  TrajectoryResult& result = m_result;
+  if (m_cfg.stop_at_ground && alt <= 0.0 && result.stop_reason != "ground") {
+    result.stop_reason = "ground";
+    // The impact inside the step, by linear interpolation of the CG altitude.
+    result.impact_time = a0 > alt ? t + m_cfg.dt * a0 / (a0 - alt) : t1;
+    result.impact_speed = norm(b.state.main.velocity);
+    result.stop_note = fmt::format(
+        "stopped at the ground: body \"{}\" hit it at t = {:.6g} s (step {}) at {:.4g} m/s, Mach "
+        "{:.4g}",
+        b.cfg->body.name, result.impact_time, m_step, result.impact_speed, m);
+    if (m_step <= 2 && m_cfg.atmosphere.release_altitude <= 0.0)
+      result.stop_note +=
+          "; the release altitude is 0 m: set [atmosphere] altitude to the height of the release";
+  }
+  if (m_cfg.stop_below_mach >= 0.0 && b.released && m < m_cfg.stop_below_mach && result.stop_reason.empty()) {
+    result.stop_reason = fmt::format("Mach below {}", m_cfg.stop_below_mach);
+    result.stop_note =
+        fmt::format("stopped: body \"{}\" fell below Mach {} (Mach {:.4g}) at t = {} s (step {})",
+                    b.cfg->body.name, m_cfg.stop_below_mach, m, t1, m_step);
+  }
+}
+
 TrajectoryResult Runner::run() {
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
   prepare();
-  const bool restart = !m_ctx.restart_from.empty();
   const double dt = m_cfg.dt;
-  TrajectoryResult result;
+  TrajectoryResult& result = m_result;
   result.checkpoint = trajectory_checkpoint_file(m_ctx.output_dir);
-  if (restart) {
+  RunSchedule schedule;
+  schedule.checkpoint_every = m_cfg.checkpoint_every;
+  schedule.checkpoint_minutes = m_cfg.checkpoint_minutes;
+  schedule.progress = ProgressAt::after_files;
+  if (!m_ctx.restart_from.empty()) {
     for (const std::string& a : m_allowed) log::info("restart: changed since the checkpoint: {}", a);
     const std::string done = finished_reason();
     if (!done.empty()) {
@@ -402,201 +603,16 @@ TrajectoryResult Runner::run() {
       log::info("{}: {}", m_ctx.restart_from.string(), result.stop_note);
       return result;
     }
-    m_good_file = m_ctx.restart_from;
-    m_good_step = m_step;
+    schedule.restart = {m_ctx.restart_from, m_step};
     log::info("restarting from {} at step {} (t = {} s)", m_ctx.restart_from.string(), m_step,
               static_cast<double>(m_step) * dt);
   }
-
-  const long total = total_steps();
-  try {
-    // The telemetry files are rank 0's (every rank samples, so all take the same stop decisions).
-    parallel::collectively([&] {
-      for (BodyRun& b : m_bodies) {
-        std::vector<std::string> hinges;
-        for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
-        const std::vector<std::string> ejectors = ejector_column_names(*b.cfg);
-        const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
-        if (&b == &m_bodies.front())
-          for (const std::filesystem::path& f :
-               trajectory_checkpoint_files(trajectory_checkpoint_file(m_ctx.output_dir)))
-            m_ctx.record_output(f);
-        m_ctx.record_output(file);
-        if (restart) {
-          // A restart into a new directory carries the telemetry written so far along.
-          const std::filesystem::path old =
-              telemetry_file(m_ctx.restart_from.parent_path(), b.cfg->body.name);
-          if (parallel::is_root()) {
-            if (!std::filesystem::exists(file) && std::filesystem::exists(old))
-              std::filesystem::copy_file(old, file);
-            // Back to the last row an uninterrupted run has at this step: the last on the telemetry
-            // grid (a finished run's extra final row goes, it is written again when the run ends).
-            const long every = std::max(1L, m_cfg.telemetry_every);
-            b.writer = TelemetryWriter::resume(file, m_cfg.units, hinges,
-                                               static_cast<double>(m_step - m_step % every) * dt, ejectors);
-          }
-        } else {
-          if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges, ejectors);
-          // Released at t = 0: the first row is the released store (its release rates, the ejectors
-          // pushing), the state the first step starts from.
-          if (b.cfg->release_time <= 0.0) release(b, 0.0);
-          sample(b, 0.0, nullptr);
-          if (parallel::is_root()) b.writer.flush();  // the header and first row at once (tail -f)
-        }
-      }
-    });
-    while (true) {
-      const double t = static_cast<double>(m_step) * dt;
-      if (m_step >= total) {
-        result.stop_reason = "end time";
-        break;
-      }
-      const double t1 = static_cast<double>(m_step + 1) * dt;
-      // The step as one unit: on a failure (motion no longer finite, altitude outside the atmosphere
-      // model) every body goes back to its state at t, which is checkpointed and named.
-      std::vector<BodyRun> good;
-      for (const BodyRun& b : m_bodies) {
-        BodyRun g;
-        g.released = b.released;
-        g.state = b.state;
-        g.ejectors = b.ejectors;
-        good.push_back(std::move(g));
-      }
-      const long step_before = m_step;
-      std::vector<double> altitude_before;
-      double mach = 0.0, altitude = 0.0;
-      bool any_released = false;
-      try {
-        for (BodyRun& b : m_bodies) {
-          altitude_before.push_back(b.integ->gravity().altitude(b.state.main.position));
-          // Split the step at release and at the ejectors' time breaks, where the loads jump or have a
-          // corner.
-          std::vector<double> cuts;
-          const double tr = b.cfg->release_time;
-          if (!b.released && tr > t && tr < t1) cuts.push_back(tr);
-          for (const motion::Ejector& e : b.cfg->ejectors)
-            for (const double break_time : motion::ejector_time_breaks(e))
-              if (tr + break_time > t && tr + break_time < t1) cuts.push_back(tr + break_time);
-          std::sort(cuts.begin(), cuts.end());
-          cuts.push_back(t1);
-          double ta = t;
-          for (const double tb : cuts) {
-            if (!b.released && tr <= ta) release(b, ta);
-            advance(b, ta, tb);
-            ta = tb;
-          }
-          if (!b.released && tr <= t1) release(b, t1);
-          if (!finite(b.state))
-            throw RunError(
-                fmt::format("body \"{}\": the motion is no longer finite (NaN or infinity) in the step from "
-                            "t = {} s to {} s (step {})",
-                            b.cfg->body.name, t, t1, m_step + 1));
-        }
-        ++m_step;
-        for (std::size_t i = 0; i < m_bodies.size(); ++i) {
-          BodyRun& b = m_bodies[i];
-          double m = b.mach;
-          const bool write = m_step % std::max(1L, m_cfg.telemetry_every) == 0 || m_step >= total;
-          if (write) {
-            sample(b, t1, &m);
-          } else if (m_cfg.stop_below_mach >= 0.0) {
-            const motion::AeroLoads a = aero(b, b.state.main);
-            m = a.mach;
-          } else if (i == 0) {
-            m = mach_of(b);  // for the progress line between telemetry rows
-          }
-          b.mach = m;
-          const double alt = b.integ->gravity().altitude(b.state.main.position);
-          if (i == 0) {
-            mach = m;
-            altitude = alt;
-          }
-          any_released = any_released || b.released;
-          if (m_cfg.stop_at_ground && alt <= 0.0 && result.stop_reason != "ground") {
-            result.stop_reason = "ground";
-            // The impact inside the step, by linear interpolation of the CG altitude.
-            const double a0 = altitude_before[i];
-            result.impact_time = a0 > alt ? t + dt * a0 / (a0 - alt) : t1;
-            result.impact_speed = norm(b.state.main.velocity);
-            result.stop_note = fmt::format(
-                "stopped at the ground: body \"{}\" hit it at t = {:.6g} s (step {}) at {:.4g} m/s, Mach "
-                "{:.4g}",
-                b.cfg->body.name, result.impact_time, m_step, result.impact_speed, m);
-            if (m_step <= 2 && m_cfg.atmosphere.release_altitude <= 0.0)
-              result.stop_note +=
-                  "; the release altitude is 0 m: set [atmosphere] altitude to the height of the release";
-          }
-          if (m_cfg.stop_below_mach >= 0.0 && b.released && m < m_cfg.stop_below_mach &&
-              result.stop_reason.empty()) {
-            result.stop_reason = fmt::format("Mach below {}", m_cfg.stop_below_mach);
-            result.stop_note =
-                fmt::format("stopped: body \"{}\" fell below Mach {} (Mach {:.4g}) at t = {} s (step {})",
-                            b.cfg->body.name, m_cfg.stop_below_mach, m, t1, m_step);
-          }
-        }
-        // A stop between telemetry rows: the last row is still the state the run stopped at.
-        if (!result.stop_reason.empty() && m_step % std::max(1L, m_cfg.telemetry_every) != 0 &&
-            m_step < total)
-          for (BodyRun& b : m_bodies) sample(b, t1, nullptr);
-      } catch (const WriteError&) {
-        throw;
-      } catch (const RunError& e) {
-        // Back to the last good state (the start of this step), kept as the checkpoint it names.
-        for (std::size_t i = 0; i < m_bodies.size(); ++i) {
-          m_bodies[i].released = good[i].released;
-          m_bodies[i].state = good[i].state;
-          m_bodies[i].ejectors = good[i].ejectors;
-        }
-        m_step = step_before;
-        checkpoint(m_step, "");
-        throw RunError(fmt::format("{}; the last good state (step {}, t = {} s) is kept in {}", e.what(),
-                                   m_step, t, trajectory_checkpoint_file(m_ctx.output_dir).string()));
-      }
-      // Every row of the step reaches the file at once (tail -f; a kill -9 loses no finished row).
-      parallel::collectively([&] {
-        if (parallel::is_root())
-          for (BodyRun& b : m_bodies) b.writer.flush();
-      });
-      // A stop request, and rank 0's wall-clock checkpoint decision, agreed over the ranks (one small
-      // reduction per step, only with more than one rank).
-      const double minutes = std::chrono::duration<double>(clock::now() - m_last_checkpoint).count() / 60.0;
-      std::array<double, 2> agree = {
-          -double(stop_requested()),
-          parallel::is_root() && m_cfg.checkpoint_minutes > 0.0 && minutes >= m_cfg.checkpoint_minutes ? -1.0
-                                                                                                       : 0.0};
-      if (parallel::size() > 1) parallel::min(agree);
-      const int stop_signal = int(-agree[0]);
-      const bool finishing = !result.stop_reason.empty() || m_step >= total;
-      if (!finishing && ((m_cfg.checkpoint_every > 0 && m_step % m_cfg.checkpoint_every == 0) ||
-                         agree[1] != 0.0 || stop_signal != 0))
-        checkpoint(m_step, "");
-      ProgressInfo p;
-      p.step = m_step;
-      p.total_steps = total;
-      p.time = t1;
-      p.end_time = m_cfg.end_time;
-      p.note = fmt::format("Mach {:.3f}  alt {:.0f} m", mach, altitude);
-      m_ctx.progress(p);
-      if (!finishing && stop_signal != 0) {
-        result.interrupted_by = stop_signal;
-        result.stop_reason = "interrupted";
-        result.stop_note = fmt::format("interrupted by {} after step {} (t = {} s)",
-                                       stop_signal == SIGINT    ? "SIGINT"
-                                       : stop_signal == SIGTERM ? "SIGTERM"
-                                                                : "a signal",
-                                       m_step, t1);
-        break;
-      }
-      if (!result.stop_reason.empty()) break;
-    }
-    if (result.interrupted_by == 0) {
-      if (result.stop_reason == "end time")
-        result.stop_note = fmt::format("stopped at the end time: t = {:.6g} s (step {})",
-                                       static_cast<double>(m_step) * dt, m_step);
-      checkpoint(m_step, result.stop_reason);
-    }
-  } catch (const WriteError& e) {
-    throw WriteError(e.what() + checkpoint_note());
+  const RunEnd end = run_loop(schedule, driver());
+  if (end.interrupted_by != 0) {
+    result.interrupted_by = end.interrupted_by;
+    result.stop_reason = "interrupted";
+    result.stop_note = fmt::format("interrupted by {} after step {} (t = {} s)",
+                                   signal_name(end.interrupted_by), m_step, static_cast<double>(m_step) * dt);
   }
   result.steps = m_step;
   result.time = static_cast<double>(m_step) * dt;

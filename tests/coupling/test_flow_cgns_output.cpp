@@ -43,8 +43,8 @@ TEST(FlowCgnsOutput, EveryBlockIsAZoneWithTheVtkVariables) {
   const fs::path dir = test::scratch_dir("ff_test_flow_cgns_output_", "zones");
   const FlowBlockSet set = two_blocks();
   std::vector<fs::path> recorded;
-  const fs::path file =
-      write_flow_cgns(dir, "flow", 7, set, 1.4, 0.25, [&](const fs::path& p) { recorded.push_back(p); });
+  const fs::path file = write_flow_cgns(dir, "flow", 7, set, 1.4, legacy_frame_velocities(set), 0.25,
+                                        [&](const fs::path& p) { recorded.push_back(p); });
   EXPECT_EQ(file, dir / "flow_000007.cgns");
   EXPECT_EQ(recorded, std::vector<fs::path>{file});
   ASSERT_TRUE(fs::exists(file));
@@ -63,12 +63,12 @@ TEST(FlowCgnsOutput, EveryBlockIsAZoneWithTheVtkVariables) {
     const flow::FlowBlock& fb = set.local[z == 1 ? 1 : 0];
     int nfields = 0;
     ASSERT_EQ(cg_nfields(fn, 1, z, 1, &nfields), CG_OK);
-    EXPECT_EQ(nfields, out_count + 1);
+    EXPECT_EQ(nfields, flow::out_count + 1);
     const auto n = fb.cells();
     cgsize_t cmin[3] = {1, 1, 1}, cmax[3] = {n[0], n[1], n[2]};
     const std::size_t nc = std::size_t(fb.grid.cell_count());
-    const GhostedArray<double> f = output_fields(fb, 1.4);
-    for (int c = 0; c < out_count; ++c) {
+    const GhostedArray<double> f = flow::output_fields(fb, 1.4, fb.motion.velocity);
+    for (int c = 0; c < flow::out_count; ++c) {
       std::vector<double> v(nc);
       const std::string& field = cgns_output_names()[std::size_t(c)];
       ASSERT_EQ(cg_field_read(fn, 1, z, 1, field.c_str(), CGNS_ENUMV(RealDouble), cmin, cmax, v.data()),

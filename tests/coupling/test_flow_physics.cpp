@@ -86,12 +86,12 @@ TEST(OneGamma, AGammaOtherThan14IsOneGammaThroughTheRunAndItsOutput) {
   const FlowResult r = run_flow(cfg, ctx);
   const Vec5 q_inf = flow::to_conserved(freestream_state(cfg.freestream), gamma);
   const flow::FlowBlock& fb = r.blocks[0];
-  const GhostedArray<double> out = output_fields(fb, gamma);
+  const GhostedArray<double> out = flow::output_fields(fb, gamma, fb.motion.velocity);
   double dev = 0.0, dev_out = 0.0;
   for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
     for (int c = 0; c < 5; ++c) dev = std::max(dev, std::abs(fb.q(i, j, k, c) - q_inf[c]));
-    dev_out = std::max(dev_out, std::abs(out(i, j, k, out_pressure) - 1.0 / gamma));
-    dev_out = std::max(dev_out, std::abs(out(i, j, k, out_mach) - 0.7));
+    dev_out = std::max(dev_out, std::abs(out(i, j, k, flow::out_pressure) - 1.0 / gamma));
+    dev_out = std::max(dev_out, std::abs(out(i, j, k, flow::out_mach) - 0.7));
   });
   EXPECT_LT(dev, 1e-13);
   EXPECT_LT(dev_out, 1e-13);
