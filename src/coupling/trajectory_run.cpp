@@ -96,6 +96,7 @@ class Runner {
   void restore();
   long total_steps() const { return static_cast<long>(std::ceil(m_cfg.end_time / m_cfg.dt - 1e-9)); }
   // The run skeleton's hooks (coupling/run_loop.hpp) and what they call.
+  bool restart_finished();
   RunDriver driver();
   void open_telemetry();
   void take_step();
@@ -578,47 +579,54 @@ void Runner::check_stops(const BodyRun& b, double a0, double alt, double m, doub
   }
 }
 
+// A restart: says what changed since the checkpoint; true, with the result set, when the run it continues
+// is already finished (a restart of a finished run does nothing: no step, no file).
+bool Runner::restart_finished() {
+  const double dt = m_cfg.dt;
+  for (const std::string& a : m_allowed) log::info("restart: changed since the checkpoint: {}", a);
+  const std::string done = finished_reason();
+  if (!done.empty()) {
+    m_result.already_finished = true;
+    m_result.steps = m_step;
+    m_result.time = static_cast<double>(m_step) * dt;
+    m_result.checkpoint = m_ctx.restart_from;
+    m_result.stop_reason = "already finished";
+    m_result.stop_note = fmt::format("already finished: {}; nothing to do", done);
+    log::info("{}: {}", m_ctx.restart_from.string(), m_result.stop_note);
+    return true;
+  }
+  log::info("restarting from {} at step {} (t = {} s)", m_ctx.restart_from.string(), m_step,
+            static_cast<double>(m_step) * dt);
+  return false;
+}
+
 TrajectoryResult Runner::run() {
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
   prepare();
   const double dt = m_cfg.dt;
-  TrajectoryResult& result = m_result;
-  result.checkpoint = trajectory_checkpoint_file(m_ctx.output_dir);
+  m_result.checkpoint = trajectory_checkpoint_file(m_ctx.output_dir);
   RunSchedule schedule;
   schedule.checkpoint_every = m_cfg.checkpoint_every;
   schedule.checkpoint_minutes = m_cfg.checkpoint_minutes;
-  schedule.progress = ProgressAt::after_files;
+  schedule.progress = ProgressAt::after_files;  // a step is reported once its checkpoint is written
   if (!m_ctx.restart_from.empty()) {
-    for (const std::string& a : m_allowed) log::info("restart: changed since the checkpoint: {}", a);
-    const std::string done = finished_reason();
-    if (!done.empty()) {
-      // A restart of a finished run does nothing: no step, no file.
-      result.already_finished = true;
-      result.steps = m_step;
-      result.time = static_cast<double>(m_step) * dt;
-      result.checkpoint = m_ctx.restart_from;
-      result.stop_reason = "already finished";
-      result.stop_note = fmt::format("already finished: {}; nothing to do", done);
-      log::info("{}: {}", m_ctx.restart_from.string(), result.stop_note);
-      return result;
-    }
+    if (restart_finished()) return m_result;
     schedule.restart = {m_ctx.restart_from, m_step};
-    log::info("restarting from {} at step {} (t = {} s)", m_ctx.restart_from.string(), m_step,
-              static_cast<double>(m_step) * dt);
   }
   const RunEnd end = run_loop(schedule, driver());
   if (end.interrupted_by != 0) {
-    result.interrupted_by = end.interrupted_by;
-    result.stop_reason = "interrupted";
-    result.stop_note = fmt::format("interrupted by {} after step {} (t = {} s)",
-                                   signal_name(end.interrupted_by), m_step, static_cast<double>(m_step) * dt);
+    m_result.interrupted_by = end.interrupted_by;
+    m_result.stop_reason = "interrupted";
+    m_result.stop_note =
+        fmt::format("interrupted by {} after step {} (t = {} s)", signal_name(end.interrupted_by), m_step,
+                    static_cast<double>(m_step) * dt);
   }
-  result.steps = m_step;
-  result.time = static_cast<double>(m_step) * dt;
+  m_result.steps = m_step;
+  m_result.time = static_cast<double>(m_step) * dt;
   log::info("trajectory: {} steps in {:.3f} s of wall time", m_step,
             std::chrono::duration<double>(clock::now() - t_start).count());
-  return result;
+  return m_result;
 }
 
 RestartCheck check_restart(const TrajectoryConfig& config, const std::filesystem::path& checkpoint) {

@@ -312,6 +312,52 @@ TEST(FlowOutput, MovingGridWritesItsGeometryWithEachSnapshot) {
   EXPECT_NE(points[0], points[1]);
 }
 
+// The relative fields are taken against the background grid, V - V_C, on every block (DESIGN.md "Flow
+// solver": a block's own grid speed x_t = V_C + omega x (x - point) would make them jump across an
+// overlap with a rotating store grid). A uniform stream over a box that translates and turns: the probe
+// reads the relative velocity V_inf - V_C and its Mach number at every point, where V - x_t differs by
+// omega x r (up to 0.4 x 0.5 = 0.2 here). V_C of this deck is its block's [block.motion] velocity.
+TEST(FlowOutput, RelativeFieldsOfARotatingBlockAreTakenAgainstTheFrameVelocity) {
+  FlowConfig cfg;
+  cfg.title = "turning box";
+  cfg.freestream.mach = 0.7;
+  cfg.freestream.alpha = 4.0 * pi / 180.0;
+  FlowBlockConfig b;
+  b.source = BlockSource::box;
+  b.box.cells = {6, 5, 4};
+  for (int s = 0; s < 6; ++s)
+    b.boundaries.push_back(
+        {flow::BcKind::farfield, static_cast<flow::Side>(s), IndexBox{{0, 0, 0}, b.box.cells}});
+  b.motion.velocity = {-0.3, 0.1, 0.0};
+  b.motion.omega = {0.0, 0.0, 0.4};
+  b.motion.point = {0.5, 0.5, 0.5};
+  cfg.blocks.push_back(b);
+  cfg.time.integrator = flow::Integrator::bdf2;
+  cfg.time.controls.dt = 0.05;
+  cfg.time.controls.newton = 2;
+  cfg.time.steps = 3;
+  cfg.output.vtk = false;
+  cfg.output.plot3d = false;
+  cfg.output.probes = {{"line", {0.05, 0.05, 0.5}, {0.95, 0.95, 0.5}, 7}};
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("frame_velocity");
+  run_flow(cfg, ctx);
+  const io::CsvData d = io::read_csv(ctx.output_dir / "line_000003.csv");
+  ASSERT_EQ(d.rows.size(), 7u);
+  const Vec3 v_inf = 0.7 * freestream_direction(cfg.freestream.alpha, 0.0);
+  const Vec3 rel = v_inf - b.motion.velocity;
+  for (const auto& row : d.rows) {
+    ASSERT_EQ(row[std::size_t(d.column("found"))], 1.0);
+    const Vec3 vr{row[std::size_t(d.column("velocity_relative_x"))],
+                  row[std::size_t(d.column("velocity_relative_y"))],
+                  row[std::size_t(d.column("velocity_relative_z"))]};
+    // The free stream is preserved to round-off on the moving grid (verification/freestream: 1e-12 over
+    // 50 steps); the interpolation of a uniform field adds round-off only.
+    EXPECT_LT(norm(vr - rel), 1e-12);
+    EXPECT_NEAR(row[std::size_t(d.column("mach_relative"))], norm(rel), 1e-12);
+  }
+}
+
 // Probes: a point below the ramp wall lies in no cell of the block (before, the dual cells of centroids
 // through the ghost layer reached there and the probe said found = 1 with ghost values); a point
 // outside the box is not found; a point exactly on a block face, inside or at the wall, is.
