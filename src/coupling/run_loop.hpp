@@ -4,13 +4,17 @@
 //     before_step -> step -> reduce -> [failure: last good checkpoint, throw | redo] -> record
 //       -> output -> checkpoint -> progress -> stop
 //
-// and after the last step the final output and checkpoint. The loop takes the decisions that every run
-// takes alike: the stop request (SIGINT / SIGTERM, core/stop_request.hpp) and the wall-clock checkpoint,
-// both agreed over the ranks in the step's reduction so every rank stops or checkpoints after the same
-// step; the output and checkpoint steps; a failed step's last good checkpoint; a WriteError (full disk)
-// annotated with the last sound checkpoint; the final output and checkpoint. What a run steps, reduces,
-// writes and reports is its driver's: a plain struct of hooks, each called once per step at most (never
-// from a kernel), so a std::function costs nothing that shows.
+// (progress ahead of output where the run asks for it: ProgressAt) and after the last step the final
+// output and checkpoint. The last step writes only those: no periodic output or checkpoint, and a stop
+// request that arrives with it changes nothing.
+//
+// The loop takes the decisions that every run takes alike: the stop request (SIGINT / SIGTERM,
+// core/stop_request.hpp) and the wall-clock checkpoint, both agreed over the ranks in the step's reduction
+// so every rank stops or checkpoints after the same step; the output and checkpoint steps; a failed
+// step's last good checkpoint; a WriteError (full disk) annotated with the last sound checkpoint; the
+// final output and checkpoint. What a run steps, reduces, writes and reports is its driver's: a plain
+// struct of hooks, each called once per step at most (never from a kernel), so a std::function costs
+// nothing that shows.
 //
 // Output comes before the checkpoint of the same step: a checkpoint stands for every file written before
 // it, so a restart from it never misses an output (histories likewise reach the disk first).
@@ -39,7 +43,7 @@ enum class ProgressAt { before_files, after_files };
 
 // The run's decisions by step number and wall clock.
 struct RunSchedule {
-  std::vector<long> output_at;      // field output after these steps (never after the last: see finish)
+  std::vector<long> output_at;      // field output after these steps (the last step's is the final one)
   long output_every = 0;            // and every so many steps (0: never)
   long checkpoint_every = 0;        // a checkpoint every so many steps (0: none but the final)
   double checkpoint_minutes = 0.0;  // and after a step ending this long after the last checkpoint (0: never)
