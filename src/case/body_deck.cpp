@@ -272,6 +272,17 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
                       cfg.bodies[std::size_t(body)].origin));
   }
 
+  // With bodies or a frame, every grid moves through them: a block's own [block.motion] would be
+  // overridden (a block in no body is fixed in C and moves at V_C), so it is refused.
+  if (!cfg.bodies.empty() || root.optional_table("frame")) {
+    for (std::size_t k = 0; k < cfg.blocks.size() && k < block_tables.size(); ++k)
+      if (const std::optional<Table> bm = block_tables[k].optional_table("motion"))
+        throw InputError(fmt::format(
+            "{}: block[{}].motion: block {} '{}' has its own motion in a deck with {}: give a grid speed "
+            "as [frame] velocity and a moving block as a [[body]] with its [body.motion]",
+            bm->where(), k + 1, k + 1, block_names[k], cfg.bodies.empty() ? "[frame]" : "[[body]]"));
+  }
+
   // Which body each region's loads count in: its `body` key (walls only), else its block's body for walls.
   for (std::size_t k = 0; k < cfg.blocks.size() && k < block_tables.size(); ++k) {
     std::vector<flow::BoundaryRegion>& regions = cfg.blocks[k].boundaries;
@@ -300,11 +311,8 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
     cfg.frame.velocity = units.velocity_or(*f, "velocity", Vec3{});
     f->expect(norm(cfg.frame.velocity) < max_grid_speed, "velocity",
               "a speed below Mach 50 (speeds are in free-stream speeds of sound, or give a unit)");
-    if (steady && norm(cfg.frame.velocity) > 0.0) {
-      const Vec3& v = cfg.frame.velocity;
-      refuse_steady(*f, "velocity", fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v.x, v.y, v.z),
-                    "no frame velocity");
-    }
+    // A constant V_C moves no vertex: a steady run solves the flow that is steady in C (the legacy
+    // [block.motion] velocity of the ramp frames is the same thing).
     if (f->has("follow")) cfg.frame.follow_body = body_named(*f, "follow", cfg.bodies);
   }
 

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "case/body_deck.hpp"
 #include "case/boundary_coverage.hpp"
 #include "case/memory_estimate.hpp"
 #include "coupling/flow_connectivity.hpp"
 #include "coupling/flow_grids.hpp"
+#include "coupling/frame_motion.hpp"
 #include "grid/generators.hpp"
 
 namespace freeflight::deck {
@@ -284,6 +286,81 @@ void check_rotation_speed(std::size_t b, const FlowBlockConfig& bc, const BlockT
                                t.motion->raw("rate"), label(b, t), fastest));
 }
 
+// The times at which the bodies' and the frame's motion is checked: the run's start and end, 64 instants
+// between, and every row of a pose table in that span (a constant or oscillating motion is caught at any
+// instant; a table between its rows follows a spline of its rows).
+std::vector<double> motion_check_times(const coupling::FlowConfig& cfg) {
+  const double end = run_end_time(cfg.time);
+  std::vector<double> times = {0.0};
+  for (int n = 1; n <= 64 && end > 0.0; ++n) times.push_back(end * n / 64.0);
+  for (const coupling::FlowBodyConfig& b : cfg.bodies)
+    if (const auto* table = std::get_if<motion::PoseTable>(&b.motion))
+      for (const double t : table->time)
+        if (t > 0.0 && t < end) times.push_back(t);
+  return times;
+}
+
+// With bodies or a frame (coupling/frame_motion.hpp), each block's motion is its body's pose history or
+// V_C: the same two checks as for [block.motion], over the run's time. A symmetry plane may only slide
+// and turn within itself; a grid point at Mach 50 or more is a unit slip.
+void check_body_motion(const coupling::FlowConfig& cfg, const std::vector<grid::StructuredBlock>& grids) {
+  if (cfg.bodies.empty() && cfg.frame.follow_body < 0 && norm(cfg.frame.velocity) == 0.0) return;
+  const std::vector<int> body = coupling::body_of_blocks(cfg.bodies, cfg.blocks.size());
+  auto where = [&](int b) {
+    return b >= 0 ? fmt::format("body '{}' ({})", cfg.bodies[std::size_t(b)].name,
+                                cfg.bodies[std::size_t(b)].origin)
+                  : std::string("[frame] velocity");
+  };
+  for (const double t : motion_check_times(cfg)) {
+    const coupling::FrameState fs = coupling::frame_state(cfg.frame, cfg.bodies, t);
+    for (std::size_t k = 0; k < grids.size(); ++k) {
+      const int b = body[k];
+      flow::GridPose p;
+      p.velocity = fs.velocity;
+      if (b >= 0) {
+        p.pose = fs.in_c[std::size_t(b)].pose;
+        p.velocity = fs.in_c[std::size_t(b)].velocity + fs.velocity;
+        p.omega = fs.in_c[std::size_t(b)].omega;
+      }
+      const grid::StructuredBlock& g = grids[k];
+      double fastest = 0.0, extent = 0.0;
+      for_each_index(g.vertex_box(), [&](int i, int j, int kk) {
+        const Vec3 x = p.pose.apply(g.vertex(i, j, kk));
+        fastest = std::max(fastest, norm(p.velocity_at(x)));
+        extent = std::max(extent, norm(x - p.pose.t));
+      });
+      if (fastest >= 50.0)
+        throw InputError(fmt::format(
+            "{}: block {} '{}' moves at Mach {:.4g} at its farthest vertex at t = {:.6g}, expected below "
+            "Mach "
+            "50 (speeds in free-stream speeds of sound and rates in radians per unit time, or with units?)",
+            where(b), k + 1, g.name(), fastest, t));
+      const double tolerance = 1e-9 * (norm(p.velocity) + norm(p.omega) * extent);
+      const std::vector<flow::BoundaryRegion>& regions = cfg.blocks[k].boundaries;
+      for (std::size_t r = 0; r < regions.size(); ++r) {
+        const flow::BoundaryRegion& reg = regions[r];
+        if (reg.kind != flow::BcKind::symmetry) continue;
+        const int d = flow::side_dir(reg.side);
+        IndexBox box = reg.cells;
+        box.lo[d] = flow::side_is_high(reg.side) ? g.cells()[std::size_t(d)] - 1 : 0;
+        box.hi[d] = box.lo[d] + 1;
+        for_each_index(box, [&](int i, int j, int kk) {
+          const FacePoint f = face_point(g, reg.side, {i, j, kk});
+          const Vec3 n = p.pose.apply_vector(f.normal);
+          const double through = dot(p.velocity_at(p.pose.apply(f.centre)), n);
+          if (std::abs(through) <= tolerance) return;
+          throw InputError(fmt::format(
+              "{}: block {} '{}' moves through its symmetry plane (boundary region {}, face {}, normal "
+              "({:.4g}, {:.4g}, {:.4g}) at its reference pose) at speed {:.4g} at cell ({}, {}, {}) at t = "
+              "{:.6g}, but a symmetry plane may only move within itself",
+              where(b), k + 1, g.name(), r + 1, flow::to_string(reg.side), f.normal.x + 0.0, f.normal.y + 0.0,
+              f.normal.z + 0.0, through, i + 1, j + 1, kk + 1, t));
+        });
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>& tables,
@@ -314,6 +391,8 @@ void check_flow_blocks(const coupling::FlowConfig& cfg, std::vector<BlockTables>
       grids.push_back(std::move(*g));
     }
   }
+
+  if (made == cfg.blocks.size()) check_body_motion(cfg, grids);
 
   std::vector<Receivers> receivers = deck_receivers(cfg);
   Uncovered uncovered = Uncovered::error_not_automatic;

@@ -168,8 +168,13 @@ std::vector<BlockInterface> connect_blocks(const FlowConfig& cfg,
       out.push_back(std::move(f));
     }
   }
+  // Blocks move with their body (coupling/flow_bodies.hpp) or by their own [block.motion], never both.
+  std::vector<int> body(cfg.blocks.size(), -1);
+  for (std::size_t b = 0; b < cfg.bodies.size(); ++b)
+    for (const int k : cfg.bodies[b].blocks) body[std::size_t(k)] = int(b);
   for (const BlockInterface& f : out)
-    if (!same_motion(cfg.blocks[std::size_t(f.block)].motion, cfg.blocks[std::size_t(f.donor)].motion))
+    if (body[std::size_t(f.block)] != body[std::size_t(f.donor)] ||
+        !same_motion(cfg.blocks[std::size_t(f.block)].motion, cfg.blocks[std::size_t(f.donor)].motion))
       throw InputError(
           fmt::format("{}: an interface ({}) joins {} to {}, which move differently; point-matched blocks "
                       "must move as one",

@@ -144,7 +144,9 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
     const RelativeFreestream rel = relative_freestream(freestream_velocity, frame_velocity[local_of[b]]);
     data[data.size() - 3] = rel.mach;
     data[data.size() - 2] = rel.alpha_deg;
-    data[data.size() - 1] = fb.motion.rotates() ? 1.0 : 0.0;
+    const flow::GridPose& pose = fb.pose;  // the grid moves once it has turned or is turning
+    data[data.size() - 1] =
+        norm(pose.omega) > 0.0 || !(pose.pose.R == Mat3::identity()) || norm(pose.pose.t) > 0.0 ? 1.0 : 0.0;
     return data;
   };
   std::vector<grid::Plot3dGridBlock> centres;

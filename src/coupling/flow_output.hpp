@@ -52,12 +52,12 @@ struct RelativeFreestream {
 RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const Vec3& frame_velocity);
 
 // <dir>/<stem>_<step>.q (relative variables at cell centres) and the cell centres as a Plot3D grid:
-// <dir>/<stem>_cells.xyz when no block rotates, else <dir>/<stem>_<step>_cells.xyz for each snapshot, so
-// every q file keeps the geometry it was computed on. Multi-grid, binary, Fortran records
-// (io/fortran_records.hpp), little endian, double precision. Each block's q header holds (Mach relative to
-// the background grid, alpha relative to it in degrees, 0, time) (relative_freestream). One file holds every
-// block: rank 0 writes it, each block's data coming from its owner in block order. Returns the grid file
-// written.
+// <dir>/<stem>_cells.xyz when no grid moves (every block at its reference pose, not turning), else
+// <dir>/<stem>_<step>_cells.xyz for each snapshot, so every q file keeps the geometry it was computed on.
+// Multi-grid, binary, Fortran records (io/fortran_records.hpp), little endian, double precision. Each block's
+// q header holds (Mach relative to the background grid, alpha relative to it in degrees, 0, time)
+// (relative_freestream). One file holds every block: rank 0 writes it, each block's data coming from its
+// owner in block order. Returns the grid file written.
 std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
                                         const FlowBlockSet& set, double gamma,
                                         const Vec3& freestream_velocity, std::span<const Vec3> frame_velocity,
@@ -82,9 +82,9 @@ int sample_point(const Vec3& x, const std::vector<flow::FlowBlock>& blocks,
 // region order: block (1-based), i, j, k (1-based index of the wall face's interior cell), x, y, z (face
 // centroid), nx, ny, nz (unit normal into the fluid), area, then density, pressure, cp and mach_relative
 // on the face (flow/wall_faces.hpp: the average of the interior cell and its ghost, i.e. the value the
-// wall condition imposes and the loads integrate), with cp = (p - 1/gamma) / (|V_inf - V_C|^2 / 2) against the
-// relative free stream |V_inf - V_C|. Rank 0 writes the CSV; returns false (writing nothing) when the case has no
-// tangent wall.
+// wall condition imposes and the loads integrate), with cp = (p - 1/gamma) / (|V_inf - V_C|^2 / 2) against
+// the relative free stream |V_inf - V_C|. Rank 0 writes the CSV; returns false (writing nothing) when the
+// case has no tangent wall.
 bool write_wall_surface(const std::filesystem::path& file, const FlowBlockSet& set, double gamma,
                         const Vec3& freestream_velocity, std::span<const Vec3> frame_velocity);
 const std::vector<std::string>& wall_surface_columns();

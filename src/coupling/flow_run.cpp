@@ -10,16 +10,21 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "coupling/body_loads.hpp"
 #include "coupling/flow_block_set.hpp"
 #include "coupling/flow_cgns_output.hpp"
 #include "coupling/flow_checkpoint.hpp"
 #include "coupling/flow_connectivity.hpp"
 #include "coupling/flow_grids.hpp"
 #include "coupling/flow_output.hpp"
+#include "coupling/flow_surface_output.hpp"
+#include "coupling/frame_motion.hpp"
+#include "coupling/loads_history.hpp"
 #include "coupling/restart_deck.hpp"
-#include "flow/block_pose.hpp"
 #include "coupling/run_loop.hpp"
+#include "flow/block_pose.hpp"
 #include "flow/gas.hpp"
+#include "flow/step_phases.hpp"
 #include "grid/derived_block.hpp"
 #include "grid/metrics.hpp"
 #include "grid/plot3d.hpp"
@@ -312,6 +317,10 @@ class FlowRunner {
   GoodCheckpoint checkpoint(CheckpointLevel level, const std::string& stop_reason);
   std::string finish();
   void conclude(const RunEnd& end);
+  // Frame C at time t from the pose sources, and the grid poses of this rank's pieces at it.
+  std::vector<flow::GridPose> frame_at(double t);
+  void keep_frame(FrameState fs);  // the frame the grids are now at: output, checkpoint
+  std::vector<flow::WallLoads> body_loads();
 
   using clock = std::chrono::steady_clock;
   const FlowConfig& m_cfg;
@@ -323,9 +332,16 @@ class FlowRunner {
   const bool m_root = parallel::is_root();
   std::vector<std::uint64_t> m_hashes;
   FlowBlockSet m_set;
-  // The velocity the output's relative fields are taken against, per block of this rank (set.local).
-  // Slot: with frame C, V_C of the step on every block (DESIGN.md "Flow solver").
+  // The velocity the output's relative fields are taken against, per block of this rank (set.local):
+  // V_C on every block with frame C (DESIGN.md "Flow solver"), else each block's [block.motion] velocity.
   std::vector<Vec3> m_frame_velocity;
+  // Frame C (coupling/frame_motion.hpp): with bodies or a [frame], every grid's pose comes from the frame
+  // and the bodies' pose sources; without, each block keeps its legacy [block.motion] (flow::pose_of).
+  bool m_framed = false;
+  std::vector<int> m_block_body;  // per deck block: its body, -1 fixed in C
+  FrameState m_frame;             // at the time the grids are at
+  std::vector<LoadsFormat> m_load_formats;
+  std::vector<LoadsHistory> m_loads;  // rank 0's, per body
   FlowResult m_res;
   FlowRunState m_run;
   bool m_have_first = false;
@@ -360,6 +376,27 @@ FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
   m_num.flux.gamma = m_gamma;
   m_set = distribute_flow_blocks(cfg, m_hashes);
   m_frame_velocity = legacy_frame_velocities(m_set);
+  m_framed = !cfg.bodies.empty() || cfg.frame.follow_body >= 0 || norm(cfg.frame.velocity) > 0.0;
+  if (m_framed) {
+    m_block_body = body_of_blocks(cfg.bodies, cfg.blocks.size());
+    // The grids start at the bodies' poses of t = 0 (ghost vertices were joined at the reference pose).
+    flow::set_grid_poses(m_set.local, frame_at(0.0), m_res.times);
+  }
+  for (std::size_t b = 0; b < cfg.bodies.size(); ++b) {
+    // The coefficients' dynamic pressure: the air relative to the body's reference point at t = 0, else
+    // the free stream's, else rho_inf a_inf^2 / 2 (still air and a body at rest).
+    const FrameState f0 = frame_state(cfg.frame, cfg.bodies, 0.0);
+    const Vec3 v_ref = f0.inertial[b].velocity_at(f0.inertial[b].pose.apply(cfg.bodies[b].reference_point));
+    double mach = norm(flow::velocity_of(m_w_inf) - v_ref);
+    if (!(mach > 0.0)) mach = cfg.freestream.mach > 0.0 ? cfg.freestream.mach : 1.0;
+    LoadsFormat f;
+    f.scales = cfg.scales;
+    f.units = cfg.load_units;
+    f.mach_ref = mach;
+    f.reference_area = cfg.bodies[b].reference_area;
+    f.reference_length = cfg.bodies[b].reference_length;
+    m_load_formats.push_back(f);
+  }
   m_meta.deck = flow_deck_entries(cfg, m_hashes);
   m_meta.fingerprint = physics_fingerprint(m_meta.deck);
   m_ckpt = ctx.output_dir / (cfg.output.stem + ".checkpoint");
@@ -433,8 +470,27 @@ bool FlowRunner::restart() {
     return true;
   }
   m_restart = {m_ctx.restart_from, st.steps_done};
-  // Slot: frame C and the grid poses come from the checkpoint instead of this closed form.
-  for (flow::FlowBlock& fb : blocks) flow::set_grid_pose(fb, flow::pose_of(fb.motion, st.time));
+  if (m_framed && m_run.bodies.size() == m_cfg.bodies.size()) {
+    // Frame C and the bodies' poses as the checkpoint holds them (a free flight's come from its 6-DOF,
+    // not from a closed form).
+    FrameState fs;
+    fs.time = st.time;
+    fs.offset = m_run.frame_offset;
+    fs.velocity = m_run.frame_velocity;
+    fs.in_c = m_run.bodies;
+    for (const motion::BodyKinematics& c : fs.in_c) {
+      motion::BodyKinematics k = c;
+      k.pose = RigidTransform::translation(fs.offset) * c.pose;
+      k.velocity = c.velocity + fs.velocity;
+      fs.inertial.push_back(k);
+    }
+    flow::set_grid_poses(blocks, grid_poses(m_set, m_block_body, fs), m_res.times);
+    keep_frame(std::move(fs));
+  } else if (m_framed) {
+    flow::set_grid_poses(blocks, frame_at(st.time), m_res.times);
+  } else {
+    for (flow::FlowBlock& fb : blocks) flow::set_grid_pose(fb, flow::pose_of(fb.motion, st.time));
+  }
   log::info("restarting from {} at step {} (t = {})", m_ctx.restart_from.string(), st.steps_done, st.time);
   return false;
 }
@@ -463,6 +519,14 @@ RunDriver FlowRunner::driver() {
       m_csv = io::CsvTable(m_ctx.output_dir / "residuals.csv", residual_columns(m_cfg.scales));
       for (const ResidualRow& r : m_run.history) write_residual_row(m_csv, r, m_run.first_l2, m_cfg.scales);
       m_csv.flush();
+      // One loads history per body; a restart cuts each back to its step and appends.
+      for (std::size_t b = 0; b < m_cfg.bodies.size(); ++b) {
+        const std::filesystem::path f = loads_file(m_ctx.output_dir, m_cfg.bodies[b].name);
+        m_ctx.record_output(f);
+        m_loads.push_back(m_ctx.restart_from.empty()
+                              ? LoadsHistory(f, m_load_formats[b])
+                              : LoadsHistory::resume(f, m_load_formats[b], m_run.state.steps_done));
+      }
     });
   };
   d.more_steps = [this] { return m_run.state.steps_done < m_cfg.time.steps; };
@@ -496,8 +560,11 @@ void FlowRunner::step(long step) {
   m_step_error = nullptr;
   // The one call of the flow step (the gridpose helper's begin_step takes the step's poses through it).
   try {
+    std::vector<flow::GridPose> poses;  // none: each block's legacy motion at the step's end
+    if (m_framed)
+      poses = frame_at(m_cfg.time.integrator == flow::Integrator::steady ? st.time : st.time + m_ctl.dt);
     m_outcome = flow::advance_step(m_set.local, m_set.halos, m_num, m_cfg.time.integrator, m_ctl, m_w_inf, st,
-                                   m_res.times);
+                                   m_res.times, poses);
   } catch (...) {
     m_step_error = std::current_exception();
   }
@@ -569,11 +636,20 @@ StepEnd FlowRunner::record() {
                                        history.empty() ? 0.0 : total(history.back().l2));
   history.push_back({m_step, st.time, l2});
   // Every step's row reaches the file at once (tail -f); a failure to write stops every rank.
-  // Slot: the loads rows of the step, one per body, written alike.
+  if (m_framed) keep_frame(m_frame);  // the step's frame into the run state (checkpoints)
+  const std::vector<flow::WallLoads> loads = body_loads();
+  if (!loads.empty()) {
+    m_res.load_times.push_back(st.time);
+    m_res.body_loads.push_back(loads);
+  }
   parallel::collectively([&] {
     if (!m_root) return;
     write_residual_row(m_csv, history.back(), m_run.first_l2, m_cfg.scales);
     m_csv.flush();
+    for (std::size_t b = 0; b < loads.size(); ++b) {
+      m_loads[b].write(m_step, st.time, loads[b], m_frame.in_c[b].pose.R);
+      m_loads[b].flush();
+    }
   });
   const double t0 = total(m_run.first_l2);
   m_res.residual_drop = total(l2) / (t0 > 0.0 ? t0 : 1.0);
@@ -614,6 +690,12 @@ void FlowRunner::write_fields(long step) {
   const std::filesystem::path wall_file = dir / fmt::format("wall_surface_{:06d}.csv", step);
   parallel::collectively([&] { m_ctx.record_output(wall_file); });
   write_wall_surface(wall_file, m_set, m_gamma, v_inf, m_frame_velocity);
+  {
+    // The wall surface for ParaView: cp against the free stream relative to frame C.
+    const Vec3 rel = v_inf - (m_framed ? m_frame.velocity : Vec3{});
+    const double q_ref = dot(rel, rel) > 0.0 ? 0.5 * dot(rel, rel) : 0.5;
+    write_flow_surface(dir, stem, step, m_set, m_gamma, 1.0 / m_gamma, q_ref, time, m_ctx.record_output);
+  }
   for (std::size_t p = 0; p < m_cfg.output.probes.size(); ++p) {
     const ProbeConfig& pc = m_cfg.output.probes[p];
     const std::string name = pc.name.empty() ? fmt::format("probe{}", p + 1) : pc.name;
@@ -627,7 +709,9 @@ void FlowRunner::write_fields(long step) {
 // After a failed step the last good level is (q_n, q_nm1); after a good one it is (q, q_n).
 GoodCheckpoint FlowRunner::checkpoint(CheckpointLevel level, const std::string& stop_reason) {
   parallel::collectively([&] {
-    if (m_root) m_csv.sync();
+    if (!m_root) return;
+    m_csv.sync();
+    for (LoadsHistory& h : m_loads) h.sync();
   });
   m_meta.stop_reason = stop_reason;
   write_checkpoint(m_ckpt, m_set, m_run, m_meta, level == CheckpointLevel::last_good);
@@ -684,6 +768,38 @@ void FlowRunner::conclude(const RunEnd& end) {
             m_res.steps, t.sub_iterations, m_res.us_per_cell_iteration, m_res.residual_drop);
 }
 
+std::vector<flow::GridPose> FlowRunner::frame_at(double t) {
+  FrameState fs = frame_state(m_cfg.frame, m_cfg.bodies, t);
+  std::vector<flow::GridPose> poses = grid_poses(m_set, m_block_body, fs);
+  m_frame = std::move(fs);
+  return poses;
+}
+
+void FlowRunner::keep_frame(FrameState fs) {
+  m_run.frame_offset = fs.offset;
+  m_run.frame_velocity = fs.velocity;
+  m_run.bodies = fs.in_c;
+  m_frame_velocity.assign(m_set.local.size(), fs.velocity);
+  m_frame = std::move(fs);
+}
+
+// Collective. The pressure loads of every body on the state just reached: ghosts and face fluxes of
+// that state first (a residual evaluation), then the force the numerical flux carries through each wall
+// face (flow::WallPressure::wall_flux: the discrete momentum balance's own, whose drag on a closed body
+// in subsonic flow converges to zero; the wall cell's state does not), about each body's reference point.
+std::vector<flow::WallLoads> FlowRunner::body_loads() {
+  if (m_cfg.bodies.empty()) return {};
+  const auto t0 = clock::now();
+  flow::evaluate_residual(m_set.local, m_set.halos, m_num, m_w_inf);
+  std::vector<Vec3> points;
+  for (std::size_t b = 0; b < m_cfg.bodies.size(); ++b)
+    points.push_back(m_frame.reference_point(m_cfg.bodies, b));
+  std::vector<flow::WallLoads> loads =
+      reduce_body_loads(m_set, m_cfg.bodies.size(), 1.0 / m_gamma, points, flow::WallPressure::wall_flux);
+  m_res.loads_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  return loads;
+}
+
 FlowResult FlowRunner::run() {
   report_balance();
   if (!m_ctx.restart_from.empty() && restart()) return m_res;
@@ -694,6 +810,57 @@ FlowResult FlowRunner::run() {
 }  // namespace
 
 FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) { return FlowRunner(cfg, ctx).run(); }
+
+namespace {
+
+std::string vec(const Vec3& v) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x, v.y, v.z); }
+
+std::string describe_motion(const motion::PoseSource& source) {
+  if (std::holds_alternative<motion::FixedPose>(source)) return "fixed";
+  if (const auto* c = std::get_if<motion::ConstantRateMotion>(&source))
+    return fmt::format("constant velocity {}, rotation {} rad per unit time about {} through {}",
+                       vec(c->velocity), norm(c->omega),
+                       vec(norm(c->omega) > 0.0 ? c->omega / norm(c->omega) : Vec3{}), vec(c->point));
+  if (const auto* o = std::get_if<motion::OscillationMotion>(&source)) {
+    std::string s = fmt::format("oscillation at omega {:.6g} rad per unit time (period {:.6g})", o->frequency,
+                                2.0 * M_PI / o->frequency);
+    if (o->amplitude != 0.0 || o->mean_angle != 0.0)
+      s += fmt::format(", pitch {:.4g} deg + {:.4g} deg sin(omega t + {:.4g} deg) about {} through {}",
+                       o->mean_angle * 180.0 / M_PI, o->amplitude * 180.0 / M_PI, o->phase * 180.0 / M_PI,
+                       vec(o->axis), vec(o->point));
+    if (o->plunge_amplitude != 0.0)
+      s += fmt::format(", plunge {:.6g} sin(omega t + {:.4g} deg) along {}", o->plunge_amplitude,
+                       o->plunge_phase * 180.0 / M_PI, vec(o->plunge_direction));
+    return s;
+  }
+  const auto& t = std::get<motion::PoseTable>(source);
+  return fmt::format("pose table of {} rows, t = {:.6g} to {:.6g}", t.time.size(), t.time.front(),
+                     t.time.back());
+}
+
+}  // namespace
+
+std::string describe_frame_and_bodies(const FlowConfig& cfg) {
+  std::string s;
+  if (cfg.frame.follow_body >= 0)
+    s += fmt::format(
+        "frame C: pinned to body '{}' (V_C is its reference point's velocity; the background holds "
+        "still)\n",
+        cfg.bodies[std::size_t(cfg.frame.follow_body)].name);
+  else if (norm(cfg.frame.velocity) > 0.0)
+    s += fmt::format("frame C: V_C = {} (the background's grid speed)\n", vec(cfg.frame.velocity));
+  else if (!cfg.bodies.empty())
+    s += "frame C: the inertial frame (translating mode: bodies move through the background)\n";
+  for (std::size_t b = 0; b < cfg.bodies.size(); ++b) {
+    const FlowBodyConfig& body = cfg.bodies[b];
+    std::string blocks;
+    for (const int k : body.blocks) blocks += fmt::format("{}{}", blocks.empty() ? "" : ", ", k + 1);
+    s += fmt::format("body {} '{}': blocks {}; {}; loads about {}, S_ref {:.6g}, L_ref {:.6g}\n", b + 1,
+                     body.name, blocks, describe_motion(body.motion), vec(body.reference_point),
+                     body.reference_area, body.reference_length);
+  }
+  return s;
+}
 
 std::string summarize(const FlowConfig& cfg) {
   const FlowFreestream& fs = cfg.freestream;
@@ -783,6 +950,7 @@ std::string summarize(const FlowConfig& cfg) {
     }
     s += fmt::format("; {} Gauss-Seidel sweeps\n", name_of(cfg.numerics.smoother));
   }
+  s += describe_frame_and_bodies(cfg);
   s += fmt::format("output: {}{}{}{} probes, to '{}_*'\n", cfg.output.vtk ? "VTK, " : "",
                    cfg.output.cgns ? "CGNS, " : "", cfg.output.plot3d ? "Plot3D q, " : "",
                    cfg.output.probes.size(), cfg.output.stem);

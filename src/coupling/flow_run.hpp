@@ -23,6 +23,7 @@
 #include "flow/flow_block.hpp"
 #include "flow/grid_motion.hpp"
 #include "flow/solver.hpp"
+#include "flow/surface_loads.hpp"
 #include "flow/time_stepper.hpp"
 #include "grid/generators.hpp"
 #include "parallel/block_distribution.hpp"
@@ -156,6 +157,11 @@ struct FlowResult {
   bool target_missed = false;     // residual_orders set and not reached
   int interrupted_by = 0;         // the signal that stopped it (core/stop_request.hpp), 0 when none
   bool already_finished = false;  // a restart of a finished run: nothing was done or written
+  // The bodies' pressure loads after every step of this process (coupling/body_loads.hpp: non-
+  // dimensional, frame C axes, about each body's reference point), and the times they belong to.
+  std::vector<std::vector<flow::WallLoads>> body_loads;
+  std::vector<double> load_times;
+  double loads_seconds = 0.0;  // wall time of the loads (their residual evaluation and reduction)
 };
 
 // The free stream's primitive state (rho = 1, a = 1).
@@ -173,6 +179,9 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx);
 // Checks a restart of `cfg` from `checkpoint` without writing anything: InputError when the checkpoint is
 // unusable or was written by a run of another deck (naming what differs). Collective.
 RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint);
+
+// The lines of the summary about frame C and the bodies (empty without them).
+std::string describe_frame_and_bodies(const FlowConfig& cfg);
 
 // A human-readable summary of the case for `freeflight check`.
 std::string summarize(const FlowConfig& cfg);

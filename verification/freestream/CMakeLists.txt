@@ -9,3 +9,5 @@ add_test(NAME verification.freestream.translating COMMAND verify_freestream --gt
 add_test(NAME verification.freestream.rotating COMMAND verify_freestream --gtest_filter=*RotatingAboutAnObliqueAxis)
 set_tests_properties(verification.freestream.static verification.freestream.translating
                      verification.freestream.rotating PROPERTIES LABELS verification)
+add_test(NAME verification.freestream.pose_history COMMAND verify_freestream --gtest_filter=*PoseHistory*)
+set_tests_properties(verification.freestream.pose_history PROPERTIES LABELS verification)

@@ -100,5 +100,24 @@ TEST(FreeStreamDecks, RotatingAboutAnObliqueAxis) {
   EXPECT_LT(o.deviation, tolerance);
 }
 
+// Issue 8: the same grid driven by a pose table (accelerating translation, a turn about a changing axis),
+// through [[body]] and frame C: translating (the vertices move through C = I) with BDF2, and pinned (C
+// follows the reference point, V_C changes every step, the vertices only turn) with backward Euler.
+TEST(FreeStreamDecks, PoseHistoryTranslatingBdf2) {
+  const Outcome o = run_deck("pose_history.toml");
+  EXPECT_EQ(o.steps, 50);
+  EXPECT_GT(o.grid_flux, 0.01);
+  EXPECT_GT(o.vertex_move, 1.0);  // 1.5 rad of turn and 1.4 grid units of translation by t = 5
+  EXPECT_LT(o.deviation, tolerance);
+}
+
+TEST(FreeStreamDecks, PoseHistoryPinnedBackwardEuler) {
+  const Outcome o = run_deck("pose_history_pinned.toml");
+  EXPECT_EQ(o.steps, 50);
+  EXPECT_GT(o.grid_flux, 0.01);
+  EXPECT_GT(o.vertex_move, 0.5);  // the turn alone moves vertices O(1); the translation is V_C's
+  EXPECT_LT(o.deviation, tolerance);
+}
+
 }  // namespace
 }  // namespace freeflight
