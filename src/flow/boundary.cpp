@@ -1,5 +1,6 @@
 #include "flow/boundary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -111,7 +112,10 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
     for (int layer = 1; layer <= 2; ++layer) {
       std::array<int, 3> gh = c, src = c;
       gh[d] = c[d] + out * layer;         // ghost cell
-      src[d] = c[d] - out * (layer - 1);  // its mirror image inside
+      // Its mirror image inside; a block one cell thick has no second cell to mirror, so both layers
+      // mirror the one cell (reading past it would read the opposite face's ghost, whatever the last fill
+      // left there: the run would depend on its history, and a restart or an output would change it).
+      src[d] = std::clamp(c[d] - out * (layer - 1), 0, nd - 1);
       Vec5 v{};
       switch (region.kind) {
         case BcKind::tangent_wall:

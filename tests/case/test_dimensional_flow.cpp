@@ -247,3 +247,87 @@ TEST(DimensionalFlow, MachAndAltitudeGiveTheNonDimensionalRunAndTimesInSeconds) 
   expect_same_flow(rn, xn.output_dir, rf, xf.output_dir);
   fs::remove(file);
 }
+
+// The same ramp as a [[body]] whose wall carries the loads: the non-dimensional run's loads history and
+// the dimensional runs' (SI and imperial) hold the same loads, converted by the reference scales
+// (F = F* rho_inf a_inf^2 L_ref^2, M = M* ... L_ref^3) and by the pound-force and foot (lbf = 4.4482216152605
+// N, ft lbf = 1.3558179483314004 N m), and identical coefficients.
+TEST(DimensionalFlow, LoadsComeOutInNewtonsAndPoundsByTheReferenceScales) {
+  const std::string ramp = "generator = \"ramp\"\ncells = [24, 10, 2]\n";
+  auto as_body = [](std::string deck, std::string_view load_units) {
+    const std::string old = "  [block.motion]\n";
+    deck.replace(deck.find(old), old.size(),
+                 "[[body]]\nname = \"ramp\"\nblocks = [1]\nreference_area = 0.1\n  [body.motion]\n  kind = "
+                 "\"constant\"\n");
+    if (!load_units.empty())
+      deck.replace(deck.find("[output]\n"), 9, fmt::format("[output]\nload_units = \"{}\"\n", load_units));
+    return deck;
+  };
+  const Values nd{ramp + "upstream_length = 0.5\nramp_length = 1.5\nheight = 1.0\nspan = 0.1",
+                  "0.05",
+                  "[-0.5, 0, 0]",
+                  "0.05",
+                  "[0.5, 0.2, 0.05]",
+                  "[-0.4, 0.6, 0.05]",
+                  "[1.4, 0.6, 0.05]"};
+  const double l_ref = 2.0 * constants::foot;
+  const double a = motion::us1976(20000.0 * constants::foot).speed_of_sound;
+  const double t_ref = l_ref / a;
+  Values dim{ramp + "upstream_length = 12\nramp_length = 36\nheight = 24\nspan = 2.4",
+             si(0.05 * t_ref, "s"),
+             fmt::format("[{}, \"0 m/s\", \"0 m/s\"]", si(-0.5 * a, "m/s")),
+             si(0.05 / t_ref, "rad/s"),
+             "[12, 4.8, 1.2]",
+             "[\"-0.8 ft\", \"1.2 ft\", \"1.2 in\"]",
+             "[33.6, 14.4, 1.2]"};
+  const std::string free = "altitude = \"20000 ft\"",
+                    ref = "[reference]\nlength = \"2 ft\"\ngrid_unit = \"in\"";
+  const coupling::FlowConfig cn = parse(as_body(ramp_deck("", "", nd), ""));
+  // The reference area in the dimensional deck: 0.1 L_ref^2 = 57.6 in^2.
+  std::string dim_deck = as_body(ramp_deck(free, ref, dim), "si");
+  dim_deck.replace(dim_deck.find("reference_area = 0.1"), 20, "reference_area = \"57.6 in^2\"");
+  const coupling::FlowConfig cs = parse(dim_deck);
+  std::string imp_deck = as_body(ramp_deck(free, ref, dim), "imperial");
+  imp_deck.replace(imp_deck.find("reference_area = 0.1"), 20, "reference_area = \"57.6 in^2\"");
+  const coupling::FlowConfig ci = parse(imp_deck);
+  ASSERT_EQ(cs.bodies.size(), 1u);
+  EXPECT_NEAR(cs.bodies[0].reference_area, 0.1, 1e-15);
+
+  coupling::RunContext xn, xs, xi;
+  xn.output_dir = fresh_dir("loads_nd");
+  xs.output_dir = fresh_dir("loads_si");
+  xi.output_dir = fresh_dir("loads_imperial");
+  coupling::run_flow(cn, xn);
+  coupling::run_flow(cs, xs);
+  coupling::run_flow(ci, xi);
+  const Csv ln = read_csv(xn.output_dir / "loads_ramp.csv");
+  const Csv ls = read_csv(xs.output_dir / "loads_ramp.csv");
+  const Csv li = read_csv(xi.output_dir / "loads_ramp.csv");
+  ASSERT_EQ(ln.rows.size(), 4u);
+  ASSERT_EQ(ls.rows.size(), 4u);
+  ASSERT_EQ(li.rows.size(), 4u);
+  const ReferenceScales& s = cs.scales;
+  const double lbf = 4.4482216152605, ft_lbf = 1.3558179483314004;
+  double largest = 0.0;
+  for (std::size_t r = 0; r < 4; ++r) {
+    for (const char* f : {"Fx_C", "Fy_C", "Fz_C", "Fx_body", "Fy_body"}) {
+      const double nd_value = ln.rows[r][ln.column(f)];
+      largest = std::max(largest, std::abs(nd_value));
+      const double tol = 1e-11 * s.force();  // the states' round-off (1e-12, above) on loads of order 0.1
+      EXPECT_NEAR(ls.rows[r][ls.column(std::string(f) + "_N")], nd_value * s.force(), tol) << f;
+      EXPECT_NEAR(li.rows[r][li.column(std::string(f) + "_lbf")], nd_value * s.force() / lbf, tol / lbf) << f;
+    }
+    for (const char* m : {"Mx_C", "My_C", "Mz_C", "Mz_body"}) {
+      const double nd_value = ln.rows[r][ln.column(m)];
+      const double tol = 1e-11 * s.moment();
+      EXPECT_NEAR(ls.rows[r][ls.column(std::string(m) + "_N_m")], nd_value * s.moment(), tol) << m;
+      EXPECT_NEAR(li.rows[r][li.column(std::string(m) + "_ft_lbf")], nd_value * s.moment() / ft_lbf,
+                  tol / ft_lbf)
+          << m;
+    }
+    for (const char* c : {"CX", "CY", "Cn"})
+      EXPECT_NEAR(ls.rows[r][ls.column(c)], ln.rows[r][ln.column(c)], 1e-10) << c;
+    EXPECT_NEAR(ls.rows[r][ls.column("time_s")], 0.05 * double(r + 1) * t_ref, 1e-13 * t_ref);
+  }
+  EXPECT_GT(largest, 1e-3);  // the ramp's wall does carry a load
+}

@@ -18,6 +18,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "case/case.hpp"
 #include "coupling/flow_run.hpp"
@@ -27,12 +29,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-coupling::FlowResult run(const coupling::FlowConfig& cfg, const std::string& name) {
+coupling::FlowResult run(const coupling::FlowConfig& cfg, const std::string& name,
+                         const fs::path& restart_from = {}) {
   coupling::RunContext ctx;
   ctx.output_dir = fs::temp_directory_path() / ("ff_verify_frames_" + name);
-  fs::remove_all(ctx.output_dir);
-  fs::create_directories(ctx.output_dir);
+  if (restart_from.empty()) {
+    fs::remove_all(ctx.output_dir);
+    fs::create_directories(ctx.output_dir);
+  }
   ctx.quiet = true;
+  ctx.restart_from = restart_from;
   return coupling::run_flow(cfg, ctx);
 }
 
@@ -87,6 +93,33 @@ TEST(PinnedTranslating, PlateLoadsAgreeToRoundOff) {
   EXPECT_LT(move_p, 0.5 * move_t);   // ...the pinned run's only turn about the reference point
   EXPECT_GT(motion, 0.05 * scale);   // the motion matters to the loads
   EXPECT_LT(diff, 1e-9 * scale);     // and the two modes agree to round-off
+}
+
+// A pinned run stopped at step 15 and restarted goes on bit for bit: frame C and the body's pose come
+// back from the checkpoint (FlowRunState::frame_offset, frame_velocity, bodies), not from a closed form.
+TEST(PinnedTranslating, PinnedRestartContinuesBitForBit) {
+  const deck::Case c =
+      deck::load_case(fs::path(FREEFLIGHT_SOURCE_DIR) / "verification/frames/plate_frames.toml");
+  ASSERT_TRUE(c.flow);
+  coupling::FlowConfig pinned = *c.flow;
+  pinned.frame.follow_body = 0;
+  const coupling::FlowResult whole = run(pinned, "whole");
+  coupling::FlowConfig half = pinned;
+  half.time.steps = 15;
+  const coupling::FlowResult first = run(half, "halves");
+  const coupling::FlowResult second = run(pinned, "halves", first.checkpoint);
+  ASSERT_EQ(second.body_loads.size(), 15u);
+  for (std::size_t s = 0; s < 15; ++s) {
+    EXPECT_EQ(second.body_loads[s][0].force, whole.body_loads[15 + s][0].force) << s;
+    EXPECT_EQ(second.body_loads[s][0].moment, whole.body_loads[15 + s][0].moment) << s;
+  }
+  for (std::size_t b = 0; b < whole.blocks.size(); ++b)
+    EXPECT_EQ(second.blocks[b].q.storage(), whole.blocks[b].q.storage()) << b;
+  std::ifstream in(fs::temp_directory_path() / "ff_verify_frames_halves" / "loads_plate.csv");
+  std::string line;
+  int rows = -1;  // the header
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 30);
 }
 
 }  // namespace

@@ -182,6 +182,7 @@ TEST(RampLoads, WallForceIsTheObliqueShockPressureTimesTheArea) {
     EXPECT_LE(r.transfer, 1e-14);
   }
   EXPECT_LE(m.window_error, 0.01);
+  EXPECT_LE(m.window_error_flux, 0.01);  // the runs' loads histories take the wall flux's pressure
   EXPECT_LT(m.whole_error, c.whole_error);
 }
 
@@ -192,6 +193,7 @@ TEST(WedgeLoads, WallForceIsTheObliqueShockPressureTimesTheArea) {
              c.window_error, m.window_error, c.whole_error, m.whole_error,
              order(c.whole_error, m.whole_error));
   EXPECT_LE(m.window_error, 0.01);
+  EXPECT_LE(m.window_error_flux, 0.01);
   EXPECT_LE(m.whole_error, 0.03);
   EXPECT_LT(m.whole_error, c.whole_error);
   EXPECT_LE(m.transfer, 1e-14);
