@@ -65,6 +65,10 @@ set_tests_properties(cli.results_folder PROPERTIES LABELS "cli")
 add_test(NAME plot.convergence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/test_plot_convergence.py
                                        ${PROJECT_SOURCE_DIR}/scripts/freeflight_plot.py)
 set_tests_properties(plot.convergence PROPERTIES LABELS "cli")
+# The forced-oscillation derivatives script on a loads history with a known answer.
+add_test(NAME script.oscillation_derivatives COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/test_oscillation_script.py
+                                                  ${PROJECT_SOURCE_DIR}/scripts/oscillation_derivatives.py)
+set_tests_properties(script.oscillation_derivatives PROPERTIES LABELS "cli")
 
 # Every example deck users are pointed at must stay valid.
 file(GLOB example_decks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/*.toml)
