@@ -106,7 +106,7 @@ motion::PoseTable read_table_motion(const Table& m, const FlowUnits& units, File
     if (!m.has("time_unit"))
       m.fail("time_unit", "a dimensional deck needs the unit of the file's times, such as time_unit = \"s\"");
     f.time_scale = units.time_from_si(unit_in_si(m, "time_unit", Dimension::time));
-    file_time = {f.time_scale, " " + m.string("time_unit")};
+    file_time = {f.time_scale, fmt::format(" {}", m.string("time_unit"))};
     // Positions without a unit are in grid units, as every coordinate of the deck.
     f.length_scale = m.has("length_unit")
                          ? units.length_from_si(unit_in_si(m, "length_unit", Dimension::length))

@@ -10,7 +10,7 @@
 // of relative order (omega c / U)^2 = 0.04 times coefficients that the runs show to be small: halving the
 // frequency moves the damping by 0.3 %) and fine grids (the example's 40 cells on the plate and twice as
 // many agree to 0.1 % in C_m_alpha and 0.1 % in the damping). Measured: C_m_alpha within 0.2 %, the damping
-// within 0.3 %. The bounds, 1 % and 2 %, leave room for those errors and still fail for an error of the
+// within 0.4 %. The bounds, 1 % and 2 %, leave room for those errors and still fail for an error of the
 // kind that matters: a step whose implicit system is not converged lags, and 3 Newton sub-iterations of
 // 6 sweeps instead of 12 of 16 put the damping 14 % off; a one-sided time level or a wrong grid speed in
 // the moving far field or wall does more. First-order piston theory (M -> infinity) gives -1 and -0.667
