@@ -111,7 +111,7 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
 
     for (int layer = 1; layer <= 2; ++layer) {
       std::array<int, 3> gh = c, src = c;
-      gh[d] = c[d] + out * layer;         // ghost cell
+      gh[d] = c[d] + out * layer;  // ghost cell
       // Its mirror image inside; a block one cell thick has no second cell to mirror, so both layers
       // mirror the one cell (reading past it would read the opposite face's ghost, whatever the last fill
       // left there: the run would depend on its history, and a restart or an output would change it).

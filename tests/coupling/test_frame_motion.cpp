@@ -33,7 +33,8 @@ FlowBodyConfig oscillating_store() {
 }
 
 // The inertial position of body point x_b at t.
-Vec3 inertial_point(const FrameConfig& f, const std::vector<FlowBodyConfig>& bodies, double t, const Vec3& xb) {
+Vec3 inertial_point(const FrameConfig& f, const std::vector<FlowBodyConfig>& bodies, double t,
+                    const Vec3& xb) {
   const FrameState s = frame_state(f, bodies, t);
   return s.in_c[0].pose.apply(xb) + s.offset;
 }
@@ -76,8 +77,7 @@ TEST(FrameMotion, GridSpeedIsTheInertialVelocityInEveryMode) {
     // A point of block 1: x_t at its C position is the rate of change of its inertial position.
     const Vec3 xb{0.9, -0.3, 0.2};
     const double h = 1e-5;
-    const Vec3 v_fd =
-        (inertial_point(f, bodies, t + h, xb) - inertial_point(f, bodies, t - h, xb)) / (2 * h);
+    const Vec3 v_fd = (inertial_point(f, bodies, t + h, xb) - inertial_point(f, bodies, t - h, xb)) / (2 * h);
     const Vec3 x_c = poses[1].pose.apply(xb);
     EXPECT_LT(norm(poses[1].velocity_at(x_c) - v_fd), 1e-8);
   }

@@ -89,10 +89,10 @@ TEST(PinnedTranslating, PlateLoadsAgreeToRoundOff) {
       "plate on a pose history, 30 steps: largest load %.4e; pinned - translating %.3e (%.2e of it); "
       "fixed plate - translating %.3e; largest vertex displacement: translating %.3f, pinned %.3f\n",
       scale, diff, diff / scale, motion, move_t, move_p);
-  EXPECT_GT(move_t, 1.0);            // the translating run's vertices travel with the body...
-  EXPECT_LT(move_p, 0.5 * move_t);   // ...the pinned run's only turn about the reference point
-  EXPECT_GT(motion, 0.05 * scale);   // the motion matters to the loads
-  EXPECT_LT(diff, 1e-9 * scale);     // and the two modes agree to round-off
+  EXPECT_GT(move_t, 1.0);           // the translating run's vertices travel with the body...
+  EXPECT_LT(move_p, 0.5 * move_t);  // ...the pinned run's only turn about the reference point
+  EXPECT_GT(motion, 0.05 * scale);  // the motion matters to the loads
+  EXPECT_LT(diff, 1e-9 * scale);    // and the two modes agree to round-off
 }
 
 // A pinned run stopped at step 15 and restarted goes on bit for bit: frame C and the body's pose come

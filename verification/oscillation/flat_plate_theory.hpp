@@ -30,7 +30,8 @@ struct PitchDerivatives {
 
 inline PitchDerivatives flat_plate_linear_theory(double mach, double pivot_fraction) {
   const double b = std::sqrt(mach * mach - 1.0), h = pivot_fraction;
-  return {4.0 / b * (h - 0.5), -4.0 / b * (1.0 / 3.0 - h + h * h) + 4.0 / (b * b * b) * (1.0 / 3.0 - h / 2.0)};
+  return {4.0 / b * (h - 0.5),
+          -4.0 / b * (1.0 / 3.0 - h + h * h) + 4.0 / (b * b * b) * (1.0 / 3.0 - h / 2.0)};
 }
 
 inline PitchDerivatives flat_plate_piston_theory(double mach, double pivot_fraction) {
