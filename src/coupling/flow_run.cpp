@@ -382,10 +382,10 @@ FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
     // The grids start at the bodies' poses of t = 0 (ghost vertices were joined at the reference pose).
     flow::set_grid_poses(m_set.local, frame_at(0.0), m_res.times);
   }
+  // The coefficients' dynamic pressure: the air relative to each body's reference point at t = 0, else
+  // the free stream's, else rho_inf a_inf^2 / 2 (still air and a body at rest).
+  const FrameState f0 = frame_state(cfg.frame, cfg.bodies, 0.0);
   for (std::size_t b = 0; b < cfg.bodies.size(); ++b) {
-    // The coefficients' dynamic pressure: the air relative to the body's reference point at t = 0, else
-    // the free stream's, else rho_inf a_inf^2 / 2 (still air and a body at rest).
-    const FrameState f0 = frame_state(cfg.frame, cfg.bodies, 0.0);
     const Vec3 v_ref = f0.inertial[b].velocity_at(f0.inertial[b].pose.apply(cfg.bodies[b].reference_point));
     double mach = norm(flow::velocity_of(m_w_inf) - v_ref);
     if (!(mach > 0.0)) mach = cfg.freestream.mach > 0.0 ? cfg.freestream.mach : 1.0;
