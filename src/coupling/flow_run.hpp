@@ -17,6 +17,7 @@
 #include "coupling/deck_fingerprint.hpp"
 #include "coupling/flow_block_set.hpp"
 #include "coupling/flow_bodies.hpp"
+#include "coupling/overset_config.hpp"
 #include "coupling/run_context.hpp"
 #include "flow/boundary.hpp"
 #include "flow/cfl_controller.hpp"
@@ -134,6 +135,8 @@ struct FlowConfig {
   // Non-dimensional length per grid unit (grid_unit / L_ref): make_grids multiplies every vertex of every
   // grid (generated or read) by it; the generators' and the grid files' numbers are in grid units.
   double grid_scale = 1.0;
+  // Overset assembly ([overset]; coupling/overset_config.hpp); disabled: the blocks never overlap.
+  OversetConfig overset;
 };
 
 struct FlowResult {

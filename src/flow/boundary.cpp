@@ -70,6 +70,7 @@ bool ghost_jacobian(BcKind kind, const OutwardFace& face, Block5& dqg_dqi) {
     case BcKind::supersonic_inflow:
     case BcKind::periodic:
     case BcKind::polar_axis:  // the collapsed face has no area: its Jacobians vanish
+    case BcKind::overset:     // its cells are receivers: not in the implicit operator
       return false;
   }
   return false;
@@ -134,6 +135,7 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
           v = ctx.freestream;
           break;
         case BcKind::extrapolation:
+        case BcKind::overset:
           v = get5(w, c[0], c[1], c[2]);
           break;
         case BcKind::polar_axis:

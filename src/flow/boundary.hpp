@@ -26,6 +26,9 @@ enum class BcKind {
   periodic,           // the deck's name for a self-interface with a translation (grid::BlockInterface);
                       // never a region of the flow solver: apply_boundary refuses it (std::logic_error)
   polar_axis,         // a face collapsed to a line (the axis of a body of revolution, a sphere's pole)
+  overset,            // an outer boundary that receives from other grids (overset/): the cells next to it
+                      // are receivers; its ghosts repeat the boundary cell (zeroth order), never read by a
+                      // solving cell's stencil
 };
 std::string_view to_string(BcKind k);
 inline constexpr EnumName<BcKind> bc_kind_names[] = {{BcKind::tangent_wall, "tangent_wall"},
@@ -34,7 +37,8 @@ inline constexpr EnumName<BcKind> bc_kind_names[] = {{BcKind::tangent_wall, "tan
                                                      {BcKind::extrapolation, "extrapolation"},
                                                      {BcKind::symmetry, "symmetry"},
                                                      {BcKind::periodic, "periodic"},
-                                                     {BcKind::polar_axis, "polar_axis"}};
+                                                     {BcKind::polar_axis, "polar_axis"},
+                                                     {BcKind::overset, "overset"}};
 constexpr std::span<const EnumName<BcKind>> enum_names(BcKind) { return bc_kind_names; }
 
 // Faces are named by grid::Side (grid/block_face.hpp), shared with block-to-block interfaces.

@@ -1,0 +1,42 @@
+#pragma once
+// Donor search in one grid (DESIGN.md "Overset assembly" step 4): a bounding-volume hierarchy over the
+// reference cell boxes, built once (grids move rigidly: a query point is mapped into the grid's
+// reference frame, so the tree never needs rebuilding or refitting), a stencil walk from a hint cell
+// (the previous step's donor), and the trilinear interpolation weights over the eight surrounding cell
+// centres by Newton inversion (grid/cell_locator.hpp conventions: weights[a + 2b + 4c] for cell
+// base + (a, b, c); the first ghost layer's centres at block boundaries).
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "grid/cell_locator.hpp"
+#include "overset/overset_grid.hpp"
+#include "overset/solid_body.hpp"
+
+namespace freeflight::overset {
+
+class DonorLocator {
+ public:
+  // Keeps a reference: `grid` must outlive the locator.
+  explicit DonorLocator(const OversetGrid& grid);
+
+  // The cell of the grid containing `p_ref` (reference coordinates) and its interpolation stencil, or
+  // nullopt when the point is outside every interior cell. `hint` only speeds the search (a walk from it;
+  // the tree when the walk fails), never changes the answer's cell beyond ties on shared faces.
+  std::optional<grid::CellLocation> locate(const Vec3& p_ref,
+                                           std::optional<std::array<int, 3>> hint = {}) const;
+
+  const Box3& bounds() const { return m_bounds; }  // reference bounding box of the interior cells
+
+ private:
+  const OversetGrid* m_grid;
+  Box3 m_bounds;
+  // BVH over interior cell boxes: the implementation's own (overset/donor_locator.cpp).
+  std::vector<Box3> m_node_box;
+  std::vector<int> m_node_child, m_node_first, m_node_count;
+  std::vector<int> m_cells;  // flat interior cell indices in leaf order
+};
+
+}  // namespace freeflight::overset

@@ -1,0 +1,46 @@
+#pragma once
+// Inside / outside of a closed triangulated surface (DESIGN.md "Overset assembly" step 2), robust to
+// points on or next to the surface: a bounding-volume hierarchy over the triangles, a distance test that
+// reports points within `on_tolerance` of the surface as on it, and for the others a ray-crossing parity
+// decided with exact orientation predicates and a consistent tie rule, so that a ray through an edge or a
+// vertex counts once. Hole cutting treats `on_surface` as inside (blanked).
+
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "overset/tri_surface.hpp"
+
+namespace freeflight::overset {
+
+enum class PointSide { outside, inside, on_surface };
+
+struct Box3 {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  bool contains(const Vec3& p) const {
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+  }
+};
+
+class SolidBody {
+ public:
+  SolidBody() = default;
+  // `surface` must be closed (every edge shared by exactly two triangles; std::invalid_argument naming the
+  // first open edge otherwise). `on_tolerance`: relative to the surface's bounding-box diagonal.
+  explicit SolidBody(TriSurface surface, double on_tolerance = 1e-10);
+
+  PointSide classify(const Vec3& p) const;
+  const Box3& bounds() const { return m_bounds; }
+  const TriSurface& surface() const { return m_surface; }
+
+ private:
+  TriSurface m_surface;
+  Box3 m_bounds;
+  double m_tolerance = 0.0;
+  // BVH: implementation's own (overset/solid_body.cpp)
+  std::vector<Box3> m_node_box;
+  std::vector<int> m_node_child;  // first child or -1 for a leaf
+  std::vector<int> m_node_first, m_node_count;
+  std::vector<int> m_order;  // triangles in leaf order
+};
+
+}  // namespace freeflight::overset
