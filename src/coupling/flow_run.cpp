@@ -90,10 +90,6 @@ void write_checkpoint(const std::filesystem::path& file, const FlowBlockSet& set
 
 }  // namespace
 
-namespace {
-
-// The deck's boundary regions of block `bc` that fall on piece p, in the piece's indices; periodic
-// regions are interfaces by now (flow_connectivity.cpp).
 std::vector<flow::BoundaryRegion> piece_boundaries(const FlowBlockConfig& bc, const grid::BlockPiece& p,
                                                    const std::array<int, 3>& parent_cells) {
   std::vector<flow::BoundaryRegion> out;
@@ -104,6 +100,8 @@ std::vector<flow::BoundaryRegion> piece_boundaries(const FlowBlockConfig& bc, co
   }
   return out;
 }
+
+namespace {
 
 // Every rank makes every grid (cheap next to a block's flow arrays) to learn the sizes and names and to
 // join the blocks; the pieces depend on the grids and max_piece_cells only. A rank sets up only the

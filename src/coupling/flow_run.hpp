@@ -170,6 +170,11 @@ struct FlowResult {
 // The free stream's primitive state (rho = 1, a = 1).
 Vec5 freestream_state(const FlowFreestream& fs);
 
+// The deck's boundary regions of block `bc` that fall on piece p, in the piece's indices; periodic
+// regions are interfaces by now (flow_connectivity.cpp).
+std::vector<flow::BoundaryRegion> piece_boundaries(const FlowBlockConfig& bc, const grid::BlockPiece& p,
+                                                   const std::array<int, 3>& parent_cells);
+
 // Builds this rank's pieces of `cfg` (grids generated or read, joined, split, metrics, BCs, motion, uniform
 // free stream) and the halo plan between them. Collective.
 FlowBlockSet build_flow_blocks(const FlowConfig& cfg);

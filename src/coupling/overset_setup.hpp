@@ -1,0 +1,34 @@
+#pragma once
+// The overset assembly of a flow case (DESIGN.md "Overset assembly"; issue 9): every piece of every deck
+// block as an overset::OversetGrid (every rank holds all of them: any rank may search any donor), the
+// hierarchy from the deck (superblocks from the block-to-block interfaces, dynamic groups from the
+// bodies, super dynamic groups from [[body]] group, priorities), the closing surfaces read, and the
+// Assembler built once.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "coupling/flow_run.hpp"
+#include "grid/block_interface.hpp"
+#include "grid/block_split.hpp"
+#include "grid/structured_block.hpp"
+#include "overset/assembly.hpp"
+
+namespace freeflight::coupling {
+
+// `grids`: the deck's blocks (make_grids), `pieces` and `piece_interfaces` as in FlowBlockSet, `names`
+// the pieces' names. Each piece's reference geometry gets its true ghost vertices over the interfaces
+// (a local, all-pieces vertex halo) and its metrics. Throws InputError (naming the deck block or the
+// closing surface's file and deck line) for a closing surface that cannot be read or a body surface that
+// cannot be closed.
+overset::Assembler make_overset_assembler(const FlowConfig& cfg, std::span<const grid::StructuredBlock> grids,
+                                          std::span<const grid::BlockPiece> pieces,
+                                          std::span<const grid::BlockInterface> piece_interfaces,
+                                          std::span<const std::string> names);
+
+// The superblock of every piece: pieces joined by block-to-block interfaces (union-find), numbered by
+// their first piece.
+std::vector<int> superblocks_of(std::size_t pieces, std::span<const grid::BlockInterface> piece_interfaces);
+
+}  // namespace freeflight::coupling
