@@ -1,0 +1,85 @@
+#pragma once
+// A bounding-volume hierarchy over axis-aligned boxes (triangles of a body surface, cells of a donor
+// grid): built once by median splits, refitted (same topology, new boxes) when the boxes move, queried
+// for the boxes that contain a point or overlap a box. Nodes in one array, children adjacent.
+
+#include <span>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "overset/solid_body.hpp"
+
+namespace freeflight::overset {
+
+class BoxTree {
+ public:
+  BoxTree() = default;
+  explicit BoxTree(std::span<const Box3> boxes, int leaf_size = 4);
+  void refit(std::span<const Box3> boxes);  // the same boxes (count and ids), moved
+
+  // f(id) for every box containing p (boundary included), in no particular order; f returns true to stop.
+  template <class F>
+  void for_each_containing(const Vec3& p, F&& f) const;
+  // f(id) for every box overlapping b; f returns true to stop.
+  template <class F>
+  void for_each_overlapping(const Box3& b, F&& f) const;
+
+  const Box3& bounds() const { return m_nodes.empty() ? m_empty : m_nodes[0].box; }
+  bool empty() const { return m_nodes.empty(); }
+
+ private:
+  struct Node {
+    Box3 box;
+    int first = 0;  // leaf: first index into m_ids; inner: index of the left child (right = first + 1)
+    int count = 0;  // leaf: number of ids; inner: 0
+  };
+  std::vector<Node> m_nodes;
+  std::vector<int> m_ids;
+  Box3 m_empty;
+};
+
+// Implementation of the templates: an explicit stack (no recursion in the hot path).
+template <class F>
+void BoxTree::for_each_containing(const Vec3& p, F&& f) const {
+  if (m_nodes.empty()) return;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = m_nodes[std::size_t(stack[--top])];
+    if (!n.box.contains(p)) continue;
+    if (n.count > 0) {
+      for (int i = n.first; i < n.first + n.count; ++i)
+        if (f(m_ids[std::size_t(i)])) return;
+    } else {
+      stack[top++] = n.first;
+      stack[top++] = n.first + 1;
+    }
+  }
+}
+
+inline bool overlaps(const Box3& a, const Box3& b) {
+  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
+         b.lo.z <= a.hi.z;
+}
+
+template <class F>
+void BoxTree::for_each_overlapping(const Box3& b, F&& f) const {
+  if (m_nodes.empty()) return;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = m_nodes[std::size_t(stack[--top])];
+    if (!overlaps(n.box, b)) continue;
+    if (n.count > 0) {
+      for (int i = n.first; i < n.first + n.count; ++i)
+        if (f(m_ids[std::size_t(i)])) return;
+    } else {
+      stack[top++] = n.first;
+      stack[top++] = n.first + 1;
+    }
+  }
+}
+
+}  // namespace freeflight::overset
