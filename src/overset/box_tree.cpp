@@ -74,6 +74,8 @@ BoxTree::BoxTree(std::span<const Box3> boxes, int leaf_size) {
     jobs.push_back({left + 1, mid, job.hi, job.depth + 1});
     jobs.push_back({left, job.lo, mid, job.depth + 1});
   }
+  m_boxes.resize(std::size_t(n));
+  for (int i = 0; i < n; ++i) m_boxes[std::size_t(i)] = boxes[std::size_t(m_ids[std::size_t(i)])];
 }
 
 // Children always have larger indices than their parent (they are appended after it), so one backward
@@ -84,8 +86,10 @@ void BoxTree::refit(std::span<const Box3> boxes) {
     Node& node = m_nodes[k];
     Box3 box;
     if (node.count > 0) {
-      for (int i = node.first; i < node.first + node.count; ++i)
-        box = merged(box, boxes[std::size_t(m_ids[std::size_t(i)])]);
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        m_boxes[std::size_t(i)] = boxes[std::size_t(m_ids[std::size_t(i)])];
+        box = merged(box, m_boxes[std::size_t(i)]);
+      }
     } else {
       box = merged(m_nodes[std::size_t(node.first)].box, m_nodes[std::size_t(node.first + 1)].box);
     }

@@ -35,6 +35,7 @@ class BoxTree {
   };
   std::vector<Node> m_nodes;
   std::vector<int> m_ids;
+  std::vector<Box3> m_boxes;  // the boxes in m_ids order, so that leaves test each box, not only their union
   Box3 m_empty;
 };
 
@@ -50,7 +51,7 @@ void BoxTree::for_each_containing(const Vec3& p, F&& f) const {
     if (!n.box.contains(p)) continue;
     if (n.count > 0) {
       for (int i = n.first; i < n.first + n.count; ++i)
-        if (f(m_ids[std::size_t(i)])) return;
+        if (m_boxes[std::size_t(i)].contains(p) && f(m_ids[std::size_t(i)])) return;
     } else {
       stack[top++] = n.first;
       stack[top++] = n.first + 1;
@@ -74,7 +75,7 @@ void BoxTree::for_each_overlapping(const Box3& b, F&& f) const {
     if (!overlaps(n.box, b)) continue;
     if (n.count > 0) {
       for (int i = n.first; i < n.first + n.count; ++i)
-        if (f(m_ids[std::size_t(i)])) return;
+        if (overlaps(m_boxes[std::size_t(i)], b) && f(m_ids[std::size_t(i)])) return;
     } else {
       stack[top++] = n.first;
       stack[top++] = n.first + 1;
