@@ -5,6 +5,7 @@
 // decided with exact orientation predicates and a consistent tie rule, so that a ray through an edge or a
 // vertex counts once. Hole cutting treats `on_surface` as inside (blanked).
 
+#include <memory>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -13,6 +14,8 @@
 namespace freeflight::overset {
 
 enum class PointSide { outside, inside, on_surface };
+
+class BoxTree;
 
 struct Box3 {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -35,12 +38,10 @@ class SolidBody {
  private:
   TriSurface m_surface;
   Box3 m_bounds;
-  double m_tolerance = 0.0;
-  // BVH: implementation's own (overset/solid_body.cpp)
-  std::vector<Box3> m_node_box;
-  std::vector<int> m_node_child;  // first child or -1 for a leaf
-  std::vector<int> m_node_first, m_node_count;
-  std::vector<int> m_order;  // triangles in leaf order
+  double m_tolerance = 0.0;  // absolute: on_tolerance x the bounding-box diagonal
+  // The triangles' BVH; shared between copies (immutable once built) and forward-declared, since
+  // box_tree.hpp includes this header for Box3.
+  std::shared_ptr<const BoxTree> m_tree;
 };
 
 }  // namespace freeflight::overset

@@ -40,6 +40,11 @@ TriSurface sheet_surface(std::span<const Vec3> points, int ni, int nj);
 // Appends `b` to `a` (point indices of b shifted).
 void append(TriSurface& a, const TriSurface& b);
 
+// Merges points within `tolerance` (absolute) of each other into one (the first in point order keeps its
+// coordinates) and drops the triangles that lose a vertex by it: joins an appended closing surface to the
+// wall surface it closes.
+void weld(TriSurface& s, double tolerance);
+
 // The enclosed volume (divergence theorem; exact for a closed, consistently oriented surface).
 double enclosed_volume(const TriSurface& s);
 
