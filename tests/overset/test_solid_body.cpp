@@ -110,6 +110,58 @@ TEST(SolidBody, BoxLatticeAndVertexRaysMatchTheAnalyticAnswer) {
   for (const Vec3& v : s.points) EXPECT_TRUE(has_side(body, v, PointSide::on_surface));
 }
 
+TEST(SolidBody, RotatedOffsetCubeThroughItsVertices) {
+  // A generic rotation and a far offset: vertex coordinates are rounded, triangles are seen at odd
+  // angles, and rays through vertices meet them in every configuration.
+  const double a = 0.7, b = -0.4, c = 1.1;
+  const Vec3 r0{std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), -std::sin(b)};
+  const Vec3 t0{-std::sin(a), std::cos(a), 0.0};
+  const Vec3 r1 = normalized(std::cos(c) * t0 + std::sin(c) * cross(r0, t0));
+  const Vec3 r2 = cross(r0, r1);  // (r0, r1, r2): an orthonormal right-handed frame
+  const Vec3 offset{1e3, -2e3, 5e2};
+  TriSurface s = solid_box({0, 0, 0}, {1, 1, 1}, {3, 3, 3});
+  for (Vec3& x : s.points) x = offset + x.x * r0 + x.y * r1 + x.z * r2;
+  const SolidBody cube(s);
+  // Analytic: the local coordinates; points within 1e-8 of a face (far above the rounding of 1e-13
+  // here and the surface tolerance 1.7e-10) are left out.
+  auto expected = [&](const Vec3& q, bool& clear) {
+    const Vec3 d = q - offset;
+    const Vec3 l{dot(d, r0), dot(d, r1), dot(d, r2)};
+    bool in = true;
+    double margin = 1e300;
+    for (int k = 0; k < 3; ++k) {
+      if (l[k] < 0.0 || l[k] > 1.0) in = false;
+      margin = std::min({margin, std::abs(l[k]), std::abs(l[k] - 1.0)});
+    }
+    // More than 1e-8 from every face plane: more than 1e-8 from the surface, inside or out.
+    clear = margin > 1e-8;
+    return in ? PointSide::inside : PointSide::outside;
+  };
+  int checked = 0;
+  for (const Vec3& v : s.points)
+    for (double dx : {-1.9, -0.7, -0.25, 0.25, 0.7, 1.9}) {
+      const Vec3 q{v.x + dx, v.y, v.z};
+      bool clear = false;
+      const PointSide e = expected(q, clear);
+      if (!clear) continue;
+      EXPECT_TRUE(has_side(cube, q, e));
+      ++checked;
+    }
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vec3 centre = offset + 0.5 * (r0 + r1 + r2);
+  for (int n = 0; n < 3000; ++n) {
+    const Vec3 q = centre + Vec3{u(rng), u(rng), u(rng)};
+    bool clear = false;
+    const PointSide e = expected(q, clear);
+    if (!clear) continue;
+    EXPECT_TRUE(has_side(cube, q, e));
+    ++checked;
+  }
+  EXPECT_GT(checked, 2000);
+  for (const Vec3& v : s.points) EXPECT_TRUE(has_side(cube, v, PointSide::on_surface));
+}
+
 TEST(SolidBody, OrientationDoesNotChangeTheAnswer) {
   // The box block's walls face into the block; the parity of crossings does not depend on it.
   grid::BoxParams p;
