@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "grid/point_index.hpp"
@@ -57,6 +58,71 @@ void weld(TriSurface& s, double tolerance) {
   }
   s.points = std::move(merged);
   s.triangles = std::move(tris);
+}
+
+int orient_consistently(TriSurface& s) {
+  // (low, high, triangle): the edges of every triangle, sorted so that the uses of an edge are adjacent.
+  struct Use {
+    std::uint32_t lo, hi, tri;
+  };
+  std::vector<Use> uses;
+  uses.reserve(3 * s.triangles.size());
+  for (std::uint32_t t = 0; t < s.triangles.size(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t p = s.triangles[t][std::size_t(e)], q = s.triangles[t][std::size_t((e + 1) % 3)];
+      uses.push_back({std::min(p, q), std::max(p, q), t});
+    }
+  std::sort(uses.begin(), uses.end(), [](const Use& a, const Use& b) {
+    return std::tie(a.lo, a.hi, a.tri) < std::tie(b.lo, b.hi, b.tri);
+  });
+  // Neighbours across the edges used by exactly two triangles (non-manifold edges do not propagate).
+  std::vector<std::vector<std::pair<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>>>> next(
+      s.triangles.size());
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
+    if (j - i == 2) {
+      next[uses[i].tri].push_back({uses[i + 1].tri, {uses[i].lo, uses[i].hi}});
+      next[uses[i + 1].tri].push_back({uses[i].tri, {uses[i].lo, uses[i].hi}});
+    }
+    i = j;
+  }
+  // +1: walks lo -> hi.
+  auto walks = [&](std::uint32_t t, std::uint32_t lo, std::uint32_t hi) {
+    const Tri& tri = s.triangles[t];
+    for (int e = 0; e < 3; ++e)
+      if (tri[std::size_t(e)] == lo && tri[std::size_t((e + 1) % 3)] == hi) return 1;
+    return -1;
+  };
+  std::vector<char> done(s.triangles.size(), 0);
+  std::vector<std::uint32_t> stack;
+  int flipped = 0;
+  for (std::uint32_t seed = 0; seed < s.triangles.size(); ++seed) {
+    if (done[seed]) continue;
+    done[seed] = 1;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      for (const auto& [u, edge] : next[t]) {
+        const bool agree = walks(t, edge.first, edge.second) != walks(u, edge.first, edge.second);
+        if (done[u]) {
+          if (!agree)
+            throw std::invalid_argument(
+                "orient_consistently: the surface cannot be oriented (at the edge of points " +
+                std::to_string(edge.first) + " and " + std::to_string(edge.second) + ")");
+          continue;
+        }
+        if (!agree) {
+          std::swap(s.triangles[u][1], s.triangles[u][2]);
+          ++flipped;
+        }
+        done[u] = 1;
+        stack.push_back(u);
+      }
+    }
+  }
+  return flipped;
 }
 
 TriSurface wall_surface(std::span<const OversetGrid* const> grids, double weld_tolerance) {

@@ -45,6 +45,12 @@ void append(TriSurface& a, const TriSurface& b);
 // wall surface it closes.
 void weld(TriSurface& s, double tolerance);
 
+// Flips triangles so that every edge shared by two triangles is walked in opposite directions, each
+// connected piece taking the orientation of its first triangle: the wall triangles come first, so a closing
+// sheet appended (and welded) after them takes theirs whichever way its points run. Returns the number of
+// triangles flipped; std::invalid_argument when a piece cannot be oriented (a Moebius strip).
+int orient_consistently(TriSurface& s);
+
 // The enclosed volume (divergence theorem; exact for a closed, consistently oriented surface).
 double enclosed_volume(const TriSurface& s);
 

@@ -183,5 +183,26 @@ TEST(TriSurface, SheetClosesAnOpenBoxAfterWelding) {
   EXPECT_THROW(sheet_surface(sheet, 5, 3), std::invalid_argument);
 }
 
+TEST(TriSurface, ClosingSheetTakesTheWallsOrientation) {
+  grid::BoxParams p;
+  p.cells = {2, 3, 2};
+  const grid::StructuredBlock block = grid::make_box(p);
+  using grid::Side;
+  TriSurface s = surface_of(grid_of(block, {Side::imin, Side::imax, Side::jmin, Side::jmax, Side::kmin}));
+  const std::size_t walls = s.triangles.size();
+  // The kmax face with i fastest: normal +z, against the walls (which face into the block, -z there).
+  std::vector<Vec3> sheet;
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 0; i <= 2; ++i) sheet.push_back(block.vertex(i, j, 2));
+  append(s, sheet_surface(sheet, 3, 4));
+  weld(s, 1e-9);
+  EXPECT_THROW(SolidBody{s}, std::invalid_argument);  // closed, but walked the same way at the seam
+  EXPECT_EQ(orient_consistently(s), 2 * 2 * 3);       // exactly the sheet's triangles flip
+  for (std::size_t t = walls; t < s.triangles.size(); ++t) EXPECT_LT(normal_of(s, t).z, 0.0);
+  EXPECT_NO_THROW(SolidBody{s});
+  EXPECT_NEAR(enclosed_volume(s), -1.0, 1e-12);
+  EXPECT_EQ(orient_consistently(s), 0);
+}
+
 }  // namespace
 }  // namespace freeflight::overset
