@@ -2,22 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 namespace freeflight::grid {
 
-namespace {
-
-// Tolerance on local coordinates for "inside": points on a shared face belong to either cell.
-constexpr double inside_tol = 1e-10;
-
-bool inside_unit(const Vec3& l) {
+bool inside_unit_cube(const Vec3& l, double tol) {
   for (int d = 0; d < 3; ++d)
-    if (!(l[d] >= -inside_tol && l[d] <= 1.0 + inside_tol)) return false;
+    if (!(l[d] >= -tol && l[d] <= 1.0 + tol)) return false;
   return true;
 }
-
-}  // namespace
 
 std::array<double, 8> trilinear_weights(const Vec3& l) {
   std::array<double, 8> w{};
@@ -51,17 +43,74 @@ TrilinearInverse invert_trilinear(const std::array<Vec3, 8>& x, const Vec3& p) {
   return {l, false};
 }
 
-CellLocator::CellLocator(const StructuredBlock& block, const BlockMetrics& metrics)
-    : m_block(&block), m_metrics(&metrics) {}
-
-std::optional<Vec3> CellLocator::inside_cell(const Vec3& p, const std::array<int, 3>& c) const {
+std::array<Vec3, 8> cell_corners(const StructuredBlock& block, const std::array<int, 3>& c) {
   std::array<Vec3, 8> x;
   for (int n = 0; n < 8; ++n)
-    x[n] = m_block->vertex(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + ((n >> 2) & 1));
-  const TrilinearInverse inv = invert_trilinear(x, p);
-  if (inv.converged && inside_unit(inv.local)) return inv.local;
+    x[n] = block.vertex(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + ((n >> 2) & 1));
+  return x;
+}
+
+std::optional<Vec3> locate_in_cell(const StructuredBlock& block, const std::array<int, 3>& c, const Vec3& p) {
+  const TrilinearInverse inv = invert_trilinear(cell_corners(block, c), p);
+  if (inv.converged && inside_unit_cube(inv.local)) return inv.local;
   return std::nullopt;
 }
+
+std::optional<CellHit> walk_to_cell(const StructuredBlock& block, const Vec3& p, std::array<int, 3> c,
+                                    int max_steps) {
+  const auto n = block.cells();
+  for (int d = 0; d < 3; ++d) c[d] = std::clamp(c[d], 0, n[d] - 1);
+  for (int step = 0; step < max_steps; ++step) {
+    const TrilinearInverse inv = invert_trilinear(cell_corners(block, c), p);
+    if (inv.converged && inside_unit_cube(inv.local)) return CellHit{c, inv.local};
+    bool moved = false;
+    for (int d = 0; d < 3; ++d) {
+      const int s = inv.local[d] < -inside_tolerance ? -1 : (inv.local[d] > 1 + inside_tolerance ? 1 : 0);
+      const int next = std::clamp(c[d] + s, 0, n[d] - 1);
+      moved = moved || next != c[d];
+      c[d] = next;
+    }
+    if (!moved) return std::nullopt;  // pushed against the block boundary: outside, or a curved boundary
+  }
+  return std::nullopt;  // cycling
+}
+
+InterpolationStencil interpolation_stencil(const BlockMetrics& metrics, const Vec3& p,
+                                           const std::array<int, 3>& cell, const Vec3& local) {
+  const auto n = metrics.cells;
+  std::array<int, 3> base;
+  for (int d = 0; d < 3; ++d) base[d] = std::clamp(cell[d] - 1 + (local[d] >= 0.5 ? 1 : 0), -1, n[d] - 1);
+  InterpolationStencil s;
+  // Dual cells visited, to stop a cycle (a fixed array: this runs once per receiver per step).
+  constexpr int max_steps = 64;
+  std::array<std::array<int, 3>, max_steps> seen;
+  int seen_count = 0;
+  for (int step = 0; step < max_steps; ++step) {
+    std::array<Vec3, 8> x;
+    for (int m = 0; m < 8; ++m)
+      x[m] = metrics.centroid(base[0] + (m & 1), base[1] + ((m >> 1) & 1), base[2] + ((m >> 2) & 1));
+    const TrilinearInverse inv = invert_trilinear(x, p);
+    s.base = base;
+    s.local = inv.local;
+    if (inv.converged && inside_unit_cube(inv.local)) break;
+    // Cycling between dual cells: keep the last (extrapolating) one.
+    if (std::find(seen.begin(), seen.begin() + seen_count, base) != seen.begin() + seen_count) break;
+    seen[std::size_t(seen_count++)] = base;
+    bool moved = false;
+    for (int d = 0; d < 3; ++d) {
+      const int st = inv.local[d] < -inside_tolerance ? -1 : (inv.local[d] > 1 + inside_tolerance ? 1 : 0);
+      const int next = std::clamp(base[d] + st, -1, n[d] - 1);
+      moved = moved || next != base[d];
+      base[d] = next;
+    }
+    if (!moved) break;
+  }
+  s.weights = trilinear_weights(s.local);
+  return s;
+}
+
+CellLocator::CellLocator(const StructuredBlock& block, const BlockMetrics& metrics)
+    : m_block(&block), m_metrics(&metrics) {}
 
 std::array<int, 3> CellLocator::guess(const Vec3& p) const {
   // Nearest centroid on a coarse lattice of about 8^3 cells.
@@ -81,89 +130,35 @@ std::array<int, 3> CellLocator::guess(const Vec3& p) const {
   return best;
 }
 
-std::optional<std::array<int, 3>> CellLocator::walk(const Vec3& p, std::array<int, 3> c) const {
+std::optional<CellHit> CellLocator::exhaustive(const Vec3& p) const {
   const auto n = m_block->cells();
-  const int max_steps = n[0] + n[1] + n[2] + 16;
-  for (int step = 0; step < max_steps; ++step) {
-    std::array<Vec3, 8> x;
-    for (int m = 0; m < 8; ++m)
-      x[m] = m_block->vertex(c[0] + (m & 1), c[1] + ((m >> 1) & 1), c[2] + ((m >> 2) & 1));
-    const TrilinearInverse inv = invert_trilinear(x, p);
-    if (inv.converged && inside_unit(inv.local)) return c;
-    bool moved = false;
-    for (int d = 0; d < 3; ++d) {
-      const int s = inv.local[d] < -inside_tol ? -1 : (inv.local[d] > 1 + inside_tol ? 1 : 0);
-      const int next = std::clamp(c[d] + s, 0, n[d] - 1);
-      moved = moved || next != c[d];
-      c[d] = next;
-    }
-    if (!moved) return std::nullopt;  // pushed against the block boundary: outside, or a curved boundary
-  }
-  return std::nullopt;  // cycling
-}
-
-std::optional<std::array<int, 3>> CellLocator::exhaustive(const Vec3& p) const {
-  std::optional<std::array<int, 3>> found;
-  const auto n = m_block->cells();
-  for (int k = 0; k < n[2] && !found; ++k)
-    for (int j = 0; j < n[1] && !found; ++j)
-      for (int i = 0; i < n[0] && !found; ++i) {
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
         Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-        for (int m = 0; m < 8; ++m) {
-          const Vec3 v = m_block->vertex(i + (m & 1), j + ((m >> 1) & 1), k + ((m >> 2) & 1));
+        for (const Vec3& v : cell_corners(*m_block, {i, j, k}))
           for (int d = 0; d < 3; ++d) {
             lo[d] = std::min(lo[d], v[d]);
             hi[d] = std::max(hi[d], v[d]);
           }
-        }
         const double pad = 1e-9 * norm(hi - lo);
         bool in_box = true;
         for (int d = 0; d < 3; ++d) in_box = in_box && p[d] >= lo[d] - pad && p[d] <= hi[d] + pad;
-        if (in_box && inside_cell(p, {i, j, k})) found = std::array<int, 3>{i, j, k};
+        if (!in_box) continue;
+        if (const auto l = locate_in_cell(*m_block, {i, j, k}, p)) return CellHit{{i, j, k}, *l};
       }
-  return found;
-}
-
-InterpolationStencil CellLocator::stencil(const Vec3& p, const std::array<int, 3>& cell,
-                                          const Vec3& local) const {
-  const auto n = m_block->cells();
-  std::array<int, 3> base;
-  for (int d = 0; d < 3; ++d) base[d] = std::clamp(cell[d] - 1 + (local[d] >= 0.5 ? 1 : 0), -1, n[d] - 1);
-  InterpolationStencil s;
-  std::set<std::array<int, 3>> seen;
-  for (int step = 0; step < 64; ++step) {
-    std::array<Vec3, 8> x;
-    for (int m = 0; m < 8; ++m)
-      x[m] = m_metrics->centroid(base[0] + (m & 1), base[1] + ((m >> 1) & 1), base[2] + ((m >> 2) & 1));
-    const TrilinearInverse inv = invert_trilinear(x, p);
-    s.base = base;
-    s.local = inv.local;
-    if (inv.converged && inside_unit(inv.local)) break;
-    if (!seen.insert(base).second) break;  // cycling between dual cells: keep the last (extrapolating) one
-    bool moved = false;
-    for (int d = 0; d < 3; ++d) {
-      const int st = inv.local[d] < -inside_tol ? -1 : (inv.local[d] > 1 + inside_tol ? 1 : 0);
-      const int next = std::clamp(base[d] + st, -1, n[d] - 1);
-      moved = moved || next != base[d];
-      base[d] = next;
-    }
-    if (!moved) break;
-  }
-  s.weights = trilinear_weights(s.local);
-  return s;
+  return std::nullopt;
 }
 
 std::optional<CellLocation> CellLocator::locate(const Vec3& p, std::optional<std::array<int, 3>> hint) const {
   const auto n = m_block->cells();
-  std::array<int, 3> start = hint ? *hint : guess(p);
-  for (int d = 0; d < 3; ++d) start[d] = std::clamp(start[d], 0, n[d] - 1);
-  std::optional<std::array<int, 3>> cell = walk(p, start);
-  if (!cell) cell = exhaustive(p);
-  if (!cell) return std::nullopt;
+  std::optional<CellHit> hit = walk_to_cell(*m_block, p, hint ? *hint : guess(p), n[0] + n[1] + n[2] + 16);
+  if (!hit) hit = exhaustive(p);
+  if (!hit) return std::nullopt;
   CellLocation loc;
-  loc.cell = *cell;
-  loc.local = *inside_cell(p, *cell);
-  loc.stencil = stencil(p, loc.cell, loc.local);
+  loc.cell = hit->cell;
+  loc.local = hit->local;
+  loc.stencil = interpolation_stencil(*m_metrics, p, loc.cell, loc.local);
   return loc;
 }
 

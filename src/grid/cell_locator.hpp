@@ -39,6 +39,30 @@ struct InterpolationStencil {
   Vec3 local;  // position within the dual cell of centroids
 };
 
+// Local coordinates inside the unit cube up to `tol`: points on a shared face belong to either cell.
+inline constexpr double inside_tolerance = 1e-10;
+bool inside_unit_cube(const Vec3& local, double tol = inside_tolerance);
+
+// A cell (any index with vertices, ghosts included) and a point's local coordinates in it.
+struct CellHit {
+  std::array<int, 3> cell{-1, -1, -1};
+  Vec3 local;
+};
+
+// The shared building blocks of CellLocator and overset::DonorLocator (block and metrics passed in):
+// the eight vertices of cell c (corner order a + 2b + 4c);
+std::array<Vec3, 8> cell_corners(const StructuredBlock& block, const std::array<int, 3>& c);
+// p's local coordinates in cell c when the Newton inversion converged inside it;
+std::optional<Vec3> locate_in_cell(const StructuredBlock& block, const std::array<int, 3>& c, const Vec3& p);
+// the stencil walk over interior cells from `start` (clamped into the block), one cell per direction
+// per step toward the point; nullopt when pushed against the block boundary or after `max_steps`;
+std::optional<CellHit> walk_to_cell(const StructuredBlock& block, const Vec3& p, std::array<int, 3> start,
+                                    int max_steps);
+// the dual cell of centroids (ghost layer -1 / n included) around p, found by the same walk on
+// centroids starting from the located `cell`, and its trilinear weights.
+InterpolationStencil interpolation_stencil(const BlockMetrics& metrics, const Vec3& p,
+                                           const std::array<int, 3>& cell, const Vec3& local);
+
 struct CellLocation {
   std::array<int, 3> cell{-1, -1, -1};  // interior cell (0-based) containing the point
   Vec3 local;                           // the point's coordinates in that cell's trilinear map
@@ -55,11 +79,8 @@ class CellLocator {
   std::optional<CellLocation> locate(const Vec3& p, std::optional<std::array<int, 3>> hint = {}) const;
 
  private:
-  std::optional<Vec3> inside_cell(const Vec3& p, const std::array<int, 3>& c) const;
-  std::optional<std::array<int, 3>> walk(const Vec3& p, std::array<int, 3> c) const;
-  std::optional<std::array<int, 3>> exhaustive(const Vec3& p) const;
+  std::optional<CellHit> exhaustive(const Vec3& p) const;
   std::array<int, 3> guess(const Vec3& p) const;
-  InterpolationStencil stencil(const Vec3& p, const std::array<int, 3>& cell, const Vec3& local) const;
 
   const StructuredBlock* m_block;
   const BlockMetrics* m_metrics;

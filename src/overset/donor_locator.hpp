@@ -12,6 +12,7 @@
 
 #include "core/vec3.hpp"
 #include "grid/cell_locator.hpp"
+#include "overset/box_tree.hpp"
 #include "overset/overset_grid.hpp"
 #include "overset/solid_body.hpp"
 
@@ -28,15 +29,16 @@ class DonorLocator {
   std::optional<grid::CellLocation> locate(const Vec3& p_ref,
                                            std::optional<std::array<int, 3>> hint = {}) const;
 
-  const Box3& bounds() const { return m_bounds; }  // reference bounding box of the interior cells
+  // Reference bounding box of the interior cells (inflated as the tree's boxes: a point outside it is
+  // outside the grid).
+  const Box3& bounds() const { return m_bounds; }
 
  private:
+  std::optional<grid::CellHit> search_tree(const Vec3& p_ref) const;
+
   const OversetGrid* m_grid;
   Box3 m_bounds;
-  // BVH over interior cell boxes: the implementation's own (overset/donor_locator.cpp).
-  std::vector<Box3> m_node_box;
-  std::vector<int> m_node_child, m_node_first, m_node_count;
-  std::vector<int> m_cells;  // flat interior cell indices in leaf order
+  BoxTree m_tree;  // over the interior cells' vertex boxes (inflated); ids: i + ni (j + nj k)
 };
 
 }  // namespace freeflight::overset
