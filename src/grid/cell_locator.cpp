@@ -18,27 +18,36 @@ std::array<double, 8> trilinear_weights(const Vec3& l) {
   return w;
 }
 
-TrilinearInverse invert_trilinear(const std::array<Vec3, 8>& x, const Vec3& p) {
-  Vec3 l{0.5, 0.5, 0.5};
+TrilinearInverse invert_trilinear(const std::array<Vec3, 8>& x, const Vec3& p, const Vec3& start) {
+  // The map in monomial form, x(u, v, w) - p = c0 + c1 u + c2 v + c3 w + c4 uv + c5 vw + c6 wu + c7 uvw:
+  // half the work per iteration of summing eight shape functions (donor search runs this per receiver).
+  const Vec3 c0 = x[0] - p, c1 = x[1] - x[0], c2 = x[2] - x[0], c3 = x[4] - x[0];
+  const Vec3 c4 = x[3] - x[2] - x[1] + x[0], c5 = x[6] - x[4] - x[2] + x[0], c6 = x[5] - x[4] - x[1] + x[0];
+  const Vec3 c7 = x[7] - x[6] - x[5] - x[3] + x[4] + x[2] + x[1] - x[0];
+  Vec3 l = start;
+  double previous_step = 0.0;
   for (int it = 0; it < 40; ++it) {
-    Vec3 r = -p, d0{}, d1{}, d2{};
-    for (int n = 0; n < 8; ++n) {
-      const int a = n & 1, b = (n >> 1) & 1, c = (n >> 2) & 1;
-      const double wa = a ? l.x : 1 - l.x, wb = b ? l.y : 1 - l.y, wc = c ? l.z : 1 - l.z;
-      const double sa = a ? 1.0 : -1.0, sb = b ? 1.0 : -1.0, sc = c ? 1.0 : -1.0;
-      r += (wa * wb * wc) * x[n];
-      d0 += (sa * wb * wc) * x[n];
-      d1 += (wa * sb * wc) * x[n];
-      d2 += (wa * wb * sc) * x[n];
-    }
-    // Solve [d0 d1 d2] dl = -r by Cramer's rule.
-    const double det = dot(d0, cross(d1, d2));
+    const double u = l.x, v = l.y, w = l.z;
+    const Vec3 r =
+        c0 + u * c1 + v * c2 + w * c3 + (u * v) * c4 + (v * w) * c5 + (w * u) * c6 + (u * v * w) * c7;
+    const Vec3 d0 = c1 + v * c4 + w * c6 + (v * w) * c7;
+    const Vec3 d1 = c2 + u * c4 + w * c5 + (w * u) * c7;
+    const Vec3 d2 = c3 + v * c5 + u * c6 + (u * v) * c7;
+    // Solve [d0 d1 d2] dl = -r by Cramer's rule (the cofactor rows are the three cross products).
+    const Vec3 n12 = cross(d1, d2), n20 = cross(d2, d0), n01 = cross(d0, d1);
+    const double det = dot(d0, n12);
     if (!(std::abs(det) > 0.0)) return {l, false};
-    const Vec3 dl{-dot(r, cross(d1, d2)) / det, -dot(d0, cross(r, d2)) / det, -dot(d0, cross(d1, r)) / det};
+    const Vec3 dl{-dot(r, n12) / det, -dot(r, n20) / det, -dot(r, n01) / det};
     l += dl;
     // Keep far-away iterates bounded; a point that far out is outside anyway.
     for (int d = 0; d < 3; ++d) l[d] = std::clamp(l[d], -3.0, 4.0);
-    if (norm(dl) < 1e-13) return {l, true};
+    const double step = norm(dl);
+    if (step < 1e-13) return {l, true};
+    // Quadratic convergence: the error left after this step is about K step^2 with K = step / previous^2;
+    // stopping when that is below 1e-14 saves the final confirming iteration of the plain test.
+    if (step < 1e-6 && previous_step > 0.0 && step * step * step < 1e-14 * previous_step * previous_step)
+      return {l, true};
+    previous_step = step;
   }
   return {l, false};
 }
@@ -60,26 +69,38 @@ std::optional<CellHit> walk_to_cell(const StructuredBlock& block, const Vec3& p,
                                     int max_steps) {
   const auto n = block.cells();
   for (int d = 0; d < 3; ++d) c[d] = std::clamp(c[d], 0, n[d] - 1);
+  Vec3 guess{0.5, 0.5, 0.5};
+  std::array<int, 3> before{-1, -1, -1};  // the cell before c: stepping back to it is a cycle
   for (int step = 0; step < max_steps; ++step) {
-    const TrilinearInverse inv = invert_trilinear(cell_corners(block, c), p);
+    const TrilinearInverse inv = invert_trilinear(cell_corners(block, c), p, guess);
     if (inv.converged && inside_unit_cube(inv.local)) return CellHit{c, inv.local};
+    const std::array<int, 3> current = c;
     bool moved = false;
     for (int d = 0; d < 3; ++d) {
       const int s = inv.local[d] < -inside_tolerance ? -1 : (inv.local[d] > 1 + inside_tolerance ? 1 : 0);
       const int next = std::clamp(c[d] + s, 0, n[d] - 1);
       moved = moved || next != c[d];
+      // The point's coordinates in the next cell, about: Newton's start there.
+      guess[d] = std::clamp(inv.local[d] - (next - c[d]), 0.0, 1.0);
       c[d] = next;
     }
-    if (!moved) return std::nullopt;  // pushed against the block boundary: outside, or a curved boundary
+    if (!moved) return std::nullopt;       // pushed against the block boundary: outside, or a curved boundary
+    if (c == before) return std::nullopt;  // bouncing between two cells
+    before = current;
   }
-  return std::nullopt;  // cycling
+  return std::nullopt;  // out of steps (a longer cycle, or a far hint)
 }
 
 InterpolationStencil interpolation_stencil(const BlockMetrics& metrics, const Vec3& p,
                                            const std::array<int, 3>& cell, const Vec3& local) {
   const auto n = metrics.cells;
   std::array<int, 3> base;
-  for (int d = 0; d < 3; ++d) base[d] = std::clamp(cell[d] - 1 + (local[d] >= 0.5 ? 1 : 0), -1, n[d] - 1);
+  // Newton's start: the point's place in the dual cell if the cells were uniform.
+  Vec3 guess;
+  for (int d = 0; d < 3; ++d) {
+    base[d] = std::clamp(cell[d] - 1 + (local[d] >= 0.5 ? 1 : 0), -1, n[d] - 1);
+    guess[d] = std::clamp(local[d] + 0.5 - (base[d] - cell[d] + 1), 0.0, 1.0);
+  }
   InterpolationStencil s;
   // Dual cells visited, to stop a cycle (a fixed array: this runs once per receiver per step).
   constexpr int max_steps = 64;
@@ -89,7 +110,7 @@ InterpolationStencil interpolation_stencil(const BlockMetrics& metrics, const Ve
     std::array<Vec3, 8> x;
     for (int m = 0; m < 8; ++m)
       x[m] = metrics.centroid(base[0] + (m & 1), base[1] + ((m >> 1) & 1), base[2] + ((m >> 2) & 1));
-    const TrilinearInverse inv = invert_trilinear(x, p);
+    const TrilinearInverse inv = invert_trilinear(x, p, guess);
     s.base = base;
     s.local = inv.local;
     if (inv.converged && inside_unit_cube(inv.local)) break;
@@ -101,6 +122,7 @@ InterpolationStencil interpolation_stencil(const BlockMetrics& metrics, const Ve
       const int st = inv.local[d] < -inside_tolerance ? -1 : (inv.local[d] > 1 + inside_tolerance ? 1 : 0);
       const int next = std::clamp(base[d] + st, -1, n[d] - 1);
       moved = moved || next != base[d];
+      guess[d] = std::clamp(inv.local[d] - (next - base[d]), 0.0, 1.0);
       base[d] = next;
     }
     if (!moved) break;

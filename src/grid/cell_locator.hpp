@@ -29,8 +29,10 @@ struct TrilinearInverse {
   bool converged = false;  // Newton converged (|step| < 1e-13) within its iteration limit
 };
 
-// Newton inversion of x(xi) = sum_n N_n(xi) corners[n] for the point p, started at the centre.
-TrilinearInverse invert_trilinear(const std::array<Vec3, 8>& corners, const Vec3& p);
+// Newton inversion of x(xi) = sum_n N_n(xi) corners[n] for the point p, started at `start` (by default
+// the centre; a nearby guess saves iterations).
+TrilinearInverse invert_trilinear(const std::array<Vec3, 8>& corners, const Vec3& p,
+                                  const Vec3& start = {0.5, 0.5, 0.5});
 std::array<double, 8> trilinear_weights(const Vec3& local);
 
 struct InterpolationStencil {
