@@ -5,6 +5,22 @@
 
 namespace freeflight::grid {
 
+namespace {
+
+// The values at (c + (a, b, c')) of a 3-component array in corner order a + 2b + 4c': one offset
+// computation instead of eight (this runs for every walk step and stencil of every receiver).
+std::array<Vec3, 8> gather_corners(const GhostedArray<double>& a, const std::array<int, 3>& c) {
+  const ArrayLayout& l = a.layout();
+  const double* x = a.storage().data() + l.offset(c[0], c[1], c[2]);
+  const std::int64_t sj = l.stride_j(), sk = l.stride_k(), sc = l.stride_comp();
+  const std::array<std::int64_t, 8> off{0, 1, sj, sj + 1, sk, sk + 1, sk + sj, sk + sj + 1};
+  std::array<Vec3, 8> r;
+  for (int n = 0; n < 8; ++n) r[n] = {x[off[n]], x[off[n] + sc], x[off[n] + 2 * sc]};
+  return r;
+}
+
+}  // namespace
+
 bool inside_unit_cube(const Vec3& l, double tol) {
   for (int d = 0; d < 3; ++d)
     if (!(l[d] >= -tol && l[d] <= 1.0 + tol)) return false;
@@ -53,10 +69,7 @@ TrilinearInverse invert_trilinear(const std::array<Vec3, 8>& x, const Vec3& p, c
 }
 
 std::array<Vec3, 8> cell_corners(const StructuredBlock& block, const std::array<int, 3>& c) {
-  std::array<Vec3, 8> x;
-  for (int n = 0; n < 8; ++n)
-    x[n] = block.vertex(c[0] + (n & 1), c[1] + ((n >> 1) & 1), c[2] + ((n >> 2) & 1));
-  return x;
+  return gather_corners(block.vertices(), c);
 }
 
 std::optional<Vec3> locate_in_cell(const StructuredBlock& block, const std::array<int, 3>& c, const Vec3& p) {
@@ -107,10 +120,7 @@ InterpolationStencil interpolation_stencil(const BlockMetrics& metrics, const Ve
   std::array<std::array<int, 3>, max_steps> seen;
   int seen_count = 0;
   for (int step = 0; step < max_steps; ++step) {
-    std::array<Vec3, 8> x;
-    for (int m = 0; m < 8; ++m)
-      x[m] = metrics.centroid(base[0] + (m & 1), base[1] + ((m >> 1) & 1), base[2] + ((m >> 2) & 1));
-    const TrilinearInverse inv = invert_trilinear(x, p, guess);
+    const TrilinearInverse inv = invert_trilinear(gather_corners(metrics.cell_centroid, base), p, guess);
     s.base = base;
     s.local = inv.local;
     if (inv.converged && inside_unit_cube(inv.local)) break;
