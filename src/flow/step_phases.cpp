@@ -76,8 +76,10 @@ void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes&
   for (FlowBlock& fb : blocks) compute_primitives(fb, gamma);
 }
 
-void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
-                 PhaseTimes& times) {
+namespace {
+
+void conditions_and_halos(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream,
+                          double gamma, PhaseTimes& times) {
   {
     Stopwatch sw(times.bcs);
     for (FlowBlock& fb : blocks) apply_boundaries(fb, freestream, gamma);
@@ -86,16 +88,30 @@ void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& 
   halos.exchange(views_of(blocks, &FlowBlock::w), halo_tag_w);
 }
 
+}  // namespace
+
+void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
+                 PhaseTimes& times, OversetFill* overset) {
+  conditions_and_halos(blocks, halos, freestream, gamma, times);
+  if (overset == nullptr) return;
+  {
+    Stopwatch sw(times.overset);
+    overset->fill(blocks, gamma);
+  }
+  conditions_and_halos(blocks, halos, freestream, gamma, times);
+}
+
 void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times) {
   Stopwatch sw(times.residual);
   for (FlowBlock& fb : blocks) compute_residual(fb, num);
 }
 
 void fill_ghosts_and_residuals(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream,
-                               const Numerics& num, PhaseTimes& times) {
+                               const Numerics& num, PhaseTimes& times, OversetFill* overset) {
   const double gamma = num.flux.gamma;
-  if (halos.plan().peers.empty()) {  // nothing travels: one loop per direction is faster (~5 % on 64^3)
-    fill_ghosts(blocks, halos, freestream, gamma, times);
+  // Nothing travels: one loop per direction is faster (~5 % on 64^3). With an overset fill, no overlap.
+  if (halos.plan().peers.empty() || overset != nullptr) {
+    fill_ghosts(blocks, halos, freestream, gamma, times, overset);
     compute_residuals(blocks, num, times);
     return;
   }
@@ -186,10 +202,10 @@ void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& ou
 
 bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                           const StepPlan& step, const Vec5& freestream, int m, StepOutcome& out,
-                          PhaseTimes& times) {
+                          PhaseTimes& times, OversetFill* overset) {
   const double gamma = num.flux.gamma;
   update_primitives(blocks, gamma, times);
-  fill_ghosts_and_residuals(blocks, halos, freestream, num, times);
+  fill_ghosts_and_residuals(blocks, halos, freestream, num, times, overset);
   if (m == 0) {
     out.block_sums.clear();
     for (const FlowBlock& fb : blocks) out.block_sums.push_back(residual_sums(fb));

@@ -6,8 +6,9 @@
 //   begin_step                       time levels; every grid to its pose of the step's time
 //   for each Newton sub-iteration m  (newton_sub_iteration does all of these)
 //     update_primitives              W of every block's interior from Q
-//     fill_ghosts                    physical conditions of every block, then block-to-block halos
-//                                    (next: overset fringes)
+//     fill_ghosts                    physical conditions of every block, then block-to-block halos;
+//                                    with an overset fill (flow/overset_fill.hpp): then the receivers
+//                                    from their donors, the physical conditions and the halos again
 //     compute_residuals              R of every block (these two overlapped: fill_ghosts_and_residuals)
 //     form_rhs                       local time steps and -G
 //     assemble_implicit_operators    face Jacobians and diagonal inverses
@@ -25,6 +26,7 @@
 #include "flow/flow_block.hpp"
 #include "flow/grid_motion.hpp"
 #include "flow/halo_plan.hpp"
+#include "flow/overset_fill.hpp"
 #include "flow/solver.hpp"
 #include "flow/time_stepper.hpp"
 
@@ -53,15 +55,20 @@ StepPlan begin_step(std::vector<FlowBlock>& blocks, std::span<const GridPose> po
 void set_grid_poses(std::vector<FlowBlock>& blocks, std::span<const GridPose> poses, PhaseTimes& times);
 
 void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes& times);
-// Collective when `halos` has peers. Physical conditions of every block, then the halos of W.
+// Collective when `halos` or `overset` has peers. Physical conditions of every block, then the halos of W.
+// With `overset` (non-null on every rank or on none; it may be empty here): then the overset fill (its
+// receivers' Q and W from donors whose ghosts are now filled, orphans from their neighbours), then the
+// physical conditions and halos once more, since a receiver may lie next to a physical boundary or
+// under another block's ghosts. Without it the result is the plain one, bit for bit.
 void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
-                 PhaseTimes& times);
+                 PhaseTimes& times, OversetFill* overset = nullptr);
 void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times);
 // fill_ghosts then compute_residuals, bit for bit, with the halo messages in flight while the faces
 // that read no ghost are computed (post, compute the interior, finish, then the faces near the ghosts).
-// Without remote peers it is the two phases one after the other.
+// Without remote peers, or with `overset` (correctness first: no overlap), it is the two phases one
+// after the other.
 void fill_ghosts_and_residuals(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream,
-                               const Numerics& num, PhaseTimes& times);
+                               const Numerics& num, PhaseTimes& times, OversetFill* overset = nullptr);
 // Time steps and the right-hand side of Newton sub-iteration m (0-based).
 void form_rhs(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m, PhaseTimes& times);
 void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma,
@@ -75,10 +82,10 @@ int solve_newton(std::vector<FlowBlock>& blocks, BlockHalos& halos, Smoother smo
 void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& out, PhaseTimes& times);
 
 // One Newton sub-iteration m of the step: primitives to update. At m == 0 the residual norms go into
-// `out`. Returns false when an update was bad (out.failed).
+// `out`. Returns false when an update was bad (out.failed). `overset`: as in fill_ghosts.
 bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                           const StepPlan& step, const Vec5& freestream, int m, StepOutcome& out,
-                          PhaseTimes& times);
+                          PhaseTimes& times, OversetFill* overset = nullptr);
 
 // The step is done: its time, count and levels into `state`.
 void end_step(const StepPlan& step, StepState& state);

@@ -1,7 +1,8 @@
 #pragma once
 // Pressure loads on the walls of one block (issue 8 item 3; thesis eq. 55-56), non-dimensional and in
-// frame C axes. Every face of a tangent-wall region tagged with a body (BoundaryRegion::body >= 0)
-// carries a constant pressure, the wall state of flow/wall_faces.hpp, and adds to its body
+// frame C axes. Every face of a tangent-wall region tagged with a body (BoundaryRegion::body >= 0) whose
+// cell solves (iblank active: an overset hole or receiver's face counts in no body, DESIGN.md "Overset
+// assembly") carries a constant pressure, the wall state of flow/wall_faces.hpp, and adds to its body
 //   dF = -(p_wall - p_ref) S,    dM = -(p_wall - p_ref) (integral of x x n dA - point x S),
 // with S the face's area vector into the fluid (out of the body) and the first moment integrated exactly
 // over the bilinear face (flow/grid_motion.hpp face_moment), so that a uniform pressure on a closed

@@ -55,22 +55,22 @@ StepControls controls_at(const StepControls& base, const std::vector<ScheduleEnt
 }
 
 std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHalos& halos,
-                                        const Numerics& num, const Vec5& freestream) {
+                                        const Numerics& num, const Vec5& freestream, OversetFill* overset) {
   check_one_gamma(num, freestream);
   PhaseTimes unused;
   update_primitives(blocks, num.flux.gamma, unused);
-  fill_ghosts_and_residuals(blocks, halos, freestream, num, unused);
+  fill_ghosts_and_residuals(blocks, halos, freestream, num, unused, overset);
   return l2_of(sums_of(blocks));
 }
 
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                          Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
-                         PhaseTimes& times, std::span<const GridPose> poses) {
+                         PhaseTimes& times, std::span<const GridPose> poses, OversetFill* overset) {
   check_one_gamma(num, freestream);
   const StepPlan step = begin_step(blocks, poses, integ, ctl, state, times);
   StepOutcome out;
   for (int m = 0; m < ctl.newton; ++m)
-    if (!newton_sub_iteration(blocks, halos, num, step, freestream, m, out, times)) return out;
+    if (!newton_sub_iteration(blocks, halos, num, step, freestream, m, out, times, overset)) return out;
   end_step(step, state);
   return out;
 }

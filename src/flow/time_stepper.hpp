@@ -16,6 +16,8 @@
 
 namespace freeflight::flow {
 
+class OversetFill;  // flow/overset_fill.hpp
+
 struct StepControls {
   double dt = 1.0;               // non-dimensional time step (unsteady)
   double cfl = 5.0;              // local time steps in steady runs
@@ -35,9 +37,10 @@ struct ScheduleEntry {
 StepControls controls_at(const StepControls& base, const std::vector<ScheduleEntry>& schedule, long step);
 
 // Wall time spent per phase, seconds. `exchange` is the block-to-block halo share (W and dQ, local copies
-// and messages), `bcs` the physical conditions alone.
+// and messages), `bcs` the physical conditions alone, `overset` the overset fill (stencils, its messages).
 struct PhaseTimes {
   double motion = 0, bcs = 0, residual = 0, jacobians = 0, sweeps = 0, update = 0, exchange = 0;
+  double overset = 0;
   long sub_iterations = 0;   // Newton sub-iterations done (all steps)
   long cell_iterations = 0;  // cells x sub-iterations
 };
@@ -65,9 +68,12 @@ struct StepState {
 // for each block's legacy motion (begin_step). On failure the blocks hold the failed update (the caller
 // restores the last good checkpoint or stops). `halos` is the W / dQ plan of these blocks (HaloKind::cells);
 // collective when it has peers. block_sums, block and the first bad cell are per local block, in local order.
+// `overset`: the overset fill of these blocks, non-null on every rank or on none (step_phases.hpp
+// fill_ghosts); without it the step is the plain one, bit for bit.
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                          Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
-                         PhaseTimes& times, std::span<const GridPose> poses = {});
+                         PhaseTimes& times, std::span<const GridPose> poses = {},
+                         OversetFill* overset = nullptr);
 
 // The L2 norm per equation of R/V over all cells of these blocks' sums, added in the order given.
 std::array<double, 5> l2_of(const std::vector<ResidualSums>& sums);
@@ -75,6 +81,7 @@ std::array<double, 5> l2_of(const std::vector<ResidualSums>& sums);
 // Ghost-filled primitives and the residual of the current Q, with no update (output, first norms, tests):
 // the same phases as a step's first sub-iteration. The L2 is of these blocks only (a rank's share).
 std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHalos& halos,
-                                        const Numerics& num, const Vec5& freestream);
+                                        const Numerics& num, const Vec5& freestream,
+                                        OversetFill* overset = nullptr);
 
 }  // namespace freeflight::flow

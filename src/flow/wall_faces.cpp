@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "flow/gas.hpp"
+#include "grid/structured_block.hpp"
 
 namespace freeflight::flow {
 
@@ -33,6 +34,7 @@ WallFace wall_face(const FlowBlock& fb, const BoundaryRegion& r, int i, int j, i
   f.high = side_is_high(r.side);
   f.body = r.body;
   f.cell = {i, j, k};
+  f.active = fb.grid.iblank()(i, j, k) == grid::iblank_active;
   f.face = f.cell;
   f.ghost = f.cell;
   if (f.high) f.face[f.dir] += 1;

@@ -29,6 +29,8 @@ struct WallFace {
   Vec3 centroid{};             // vertex average of the face
   Vec5 w{};                    // primitive state on the face: (interior + ghost) / 2
   Vec3 grid_velocity{};        // x_t on the face: the mean of the two cells' grid velocities
+  bool active = true;          // its cell solves (iblank active): else a hole or receiver of an overset
+                               // assembly, whose face counts in no loads (DESIGN.md "Overset assembly")
 };
 
 // |V - x_t| / a on the face, from its state.
