@@ -15,6 +15,15 @@ foreach(np 1 2 3)
   set_tests_properties(parallel.flow_ranks_${np} PROPERTIES LABELS "mpi" ENVIRONMENT
                        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 endforeach()
+# The overset fill's packed messages on 1 and 2 ranks equal one rank stepping both blocks, bit for bit.
+add_executable(test_overset_fill_ranks parallel/main.cpp parallel/ranks/test_overset_fill_ranks.cpp)
+target_link_libraries(test_overset_fill_ranks PRIVATE freeflight::flow freeflight::parallel GTest::gtest)
+foreach(np 1 2)
+  add_test(NAME parallel.overset_fill_ranks_${np} COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}
+                                                          $<TARGET_FILE:test_overset_fill_ranks>)
+  set_tests_properties(parallel.overset_fill_ranks_${np} PROPERTIES LABELS "mpi" ENVIRONMENT
+                       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endforeach()
 # The body loads reduced over 1, 2 and 3 ranks equal one rank's, bit for bit.
 add_executable(test_body_loads_ranks parallel/main.cpp parallel/ranks/test_body_loads_ranks.cpp)
 target_link_libraries(test_body_loads_ranks PRIVATE freeflight::coupling GTest::gtest)

@@ -1,0 +1,81 @@
+// The hand-made two-box overset case (tests/flow/test_overset_fill_case.hpp) stepped on the ranks of the
+// run (1 and 2: CTest runs this binary under each; on 2, block A is on rank 0 and B on rank 1, so every
+// stencil travels in the packed messages) gives bit for bit the fields of one rank stepping both blocks.
+// The flow is not uniform (a density bump), so the comparison sees the interpolated values.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "../../flow/test_overset_fill_case.hpp"
+#include "flow/gas.hpp"
+#include "flow/time_stepper.hpp"
+#include "parallel/mpi_env.hpp"
+
+namespace freeflight::flow {
+namespace {
+
+constexpr double gam = 1.4;
+
+std::vector<std::vector<double>> run(const parallel::BlockDistribution& d, Integrator integ, int steps) {
+  const testing::CutCase c = testing::two_box_case();
+  const Vec5 w_inf = freestream_primitive(0.6, 0.2, 0.1, gam);
+  testing::LocalRun r = testing::set_up(c, d, w_inf, gam);
+  for (std::size_t i = 0; i < d.local.size(); ++i) {
+    FlowBlock& fb = r.blocks[i];
+    const testing::CartesianBox& box = d.local[i] == 0 ? testing::box_a : testing::box_b;
+    for_each_index(fb.q.layout().interior(), [&](int a, int b, int k) {
+      const Vec3 x = box.centre({a, b, k});
+      Vec5 w = w_inf;
+      w[p_rho] *= 1.0 + 0.2 * std::exp(-20.0 * (std::pow(x.x - 0.4, 2) + std::pow(x.y - 0.4, 2)));
+      put5(fb.q, a, b, k, to_conserved(w, gam));
+    });
+  }
+  OversetFill fill(build_overset_fill_plan(testing::two_box_receivers(), d));
+  Numerics num;
+  num.flux.gamma = gam;
+  StepControls ctl;
+  ctl.cfl = 5.0;
+  ctl.dt = 0.05;
+  ctl.inner = 4;
+  if (integ != Integrator::steady) ctl.newton = 2;
+  StepState st;
+  PhaseTimes times;
+  for (int s = 0; s < steps; ++s) {
+    const StepOutcome o = advance_step(r.blocks, r.halos, num, integ, ctl, w_inf, st, times, {}, &fill);
+    EXPECT_FALSE(o.failed);
+  }
+  std::vector<std::vector<double>> q;
+  for (const FlowBlock& fb : r.blocks) q.push_back(fb.q.storage());
+  return q;
+}
+
+void expect_ranks_agree_with_one(Integrator integ, int steps) {
+  omp_set_num_threads(1);
+  const testing::CutCase c = testing::two_box_case();
+  const parallel::BlockDistribution all = testing::one_rank(c);
+  const parallel::BlockDistribution mine =
+      parallel::distribute_blocks(testing::cell_counts(c), parallel::size(), parallel::rank());
+  // On two ranks every stencil crosses: A (rank 0) and B (rank 1) exchange one message each way.
+  if (parallel::size() == 2)
+    EXPECT_EQ(build_overset_fill_plan(testing::two_box_receivers(), mine).peers.size(), 1u);
+  const auto ref = run(all, integ, steps);
+  const auto got = run(mine, integ, steps);
+  double mismatches = 0.0;
+  for (std::size_t i = 0; i < mine.local.size(); ++i)
+    if (got[i] != ref[mine.local[i]]) mismatches += 1.0;
+  EXPECT_EQ(parallel::sum(mismatches), 0.0) << "on " << parallel::size() << " ranks";
+  // The receivers moved with the flow: the fill did something to compare.
+  EXPECT_NE(ref[1], run(all, integ, 0)[1]);
+}
+
+TEST(OversetFillRanks, TwoBoxesSteadyIsBitForBitOnAnyRankCount) {
+  expect_ranks_agree_with_one(Integrator::steady, 4);
+}
+
+TEST(OversetFillRanks, TwoBoxesBdf2IsBitForBitOnAnyRankCount) {
+  expect_ranks_agree_with_one(Integrator::bdf2, 3);
+}
+
+}  // namespace
+}  // namespace freeflight::flow
