@@ -68,7 +68,10 @@ class OversetFill {
   bool empty() const;  // no receivers on any rank's side of this rank (nothing to do here)
 
   // Collective when the plan has peers: Q and W of every receiver of this rank's blocks from their donors'
-  // W (ghosts filled), then the orphans from their active neighbours.
+  // W (ghosts filled), then the orphans from their active interior face neighbours (left as they are when
+  // there is none). Every stencil reads W as it was before this fill (a stencil that reaches a receiver
+  // sees its previous value), so the result depends neither on the list order nor on the rank count.
+  // Throws std::out_of_range for a stencil outside its donor's ghost layers.
   void fill(std::vector<FlowBlock>& blocks, double gamma);
 
  private:
@@ -78,8 +81,10 @@ class OversetFill {
 };
 
 // Collective: every time level of the fresh cells (run-wide list, same on every rank) from their donors
-// (ghost members of a stencil take their interior image's levels) or neighbours. Call after the new
-// iblank is in place and before begin_step.
+// (a ghost member of a stencil takes the levels of its nearest interior cell, the index clamped into the
+// block: ghosts hold no time levels) or, without a donor, the mean of their active interior face
+// neighbours (left as they are when there is none); W of each cell from its new Q. Every donor value is
+// taken before any cell is written. Call after the new iblank is in place and before begin_step.
 void initialise_fresh_cells(std::vector<FlowBlock>& blocks, std::span<const RunFreshCell> fresh,
                             const parallel::BlockDistribution& dist, double gamma);
 

@@ -270,6 +270,44 @@ TEST(OversetFill, FreshCellsTakeEveryTimeLevel) {
   EXPECT_LE(max_abs(get5(b.w, 2, 2, 2) - to_primitive(get5(b.q, 2, 2, 2), gam)), 1e-15);
 }
 
+// Holes and receivers are not solved: no residual, no dQ, Q as it was (a hole's valid state keeps the
+// faces next to it finite); the residual norms count the active cells only.
+TEST(OversetFill, HolesAndReceiversKeepTheirStateThroughSteps) {
+  const Vec5 w_inf = freestream_primitive(0.7, 0.1, 0.0, gam);
+  std::vector<FlowBlock> blocks;
+  blocks.push_back(single_block({4, 4, 4}, testing::all_round(BcKind::farfield, {4, 4, 4})));
+  FlowBlock& fb = blocks[0];
+  for_each_index(fb.q.layout().interior(),
+                 [&](int i, int j, int k) { put5(fb.q, i, j, k, to_conserved(w_inf, gam)); });
+  Vec5 other = w_inf;
+  other[p_rho] = 1.4;
+  other[p_p] = 0.9;
+  put5(fb.q, 1, 1, 1, to_conserved(other, gam));
+  put5(fb.q, 2, 1, 1, to_conserved(other, gam));
+  fb.grid.iblank()(1, 1, 1) = grid::iblank_hole;
+  fb.grid.iblank()(2, 1, 1) = grid::iblank_fringe;
+  const Vec5 q0 = get5(fb.q, 1, 1, 1);
+  BlockHalos halos;
+  Numerics num;
+  num.flux.gamma = gam;
+  StepControls ctl;
+  StepState st;
+  PhaseTimes times;
+  OversetFill none;
+  StepOutcome o;
+  for (int s = 0; s < 3; ++s) {
+    o = advance_step(blocks, halos, num, Integrator::steady, ctl, w_inf, st, times, {}, &none);
+    ASSERT_FALSE(o.failed);
+  }
+  EXPECT_EQ(get5(fb.q, 1, 1, 1), q0);
+  EXPECT_EQ(get5(fb.q, 2, 1, 1), q0);
+  EXPECT_EQ(get5(fb.dq, 1, 1, 1), Vec5{});
+  EXPECT_EQ(get5(fb.dq, 2, 1, 1), Vec5{});
+  EXPECT_EQ(get5(fb.res, 2, 1, 1), Vec5{});
+  EXPECT_NE(get5(fb.q, 0, 1, 1), to_conserved(w_inf, gam));  // its neighbours feel it
+  EXPECT_EQ(o.block_sums[0].cells, 62);
+}
+
 // A wall face counts only where its cell solves: a wall cell made a hole drops its face's force and area.
 TEST(OversetFillLoads, AHoleWallCellDropsItsFace) {
   const std::array<int, 3> n{4, 4, 4};
