@@ -57,8 +57,9 @@ void expect_ranks_agree_with_one(Integrator integ, int steps) {
   const parallel::BlockDistribution mine =
       parallel::distribute_blocks(testing::cell_counts(c), parallel::size(), parallel::rank());
   // On two ranks every stencil crosses: A (rank 0) and B (rank 1) exchange one message each way.
-  if (parallel::size() == 2)
+  if (parallel::size() == 2) {
     EXPECT_EQ(build_overset_fill_plan(testing::two_box_receivers(), mine).peers.size(), 1u);
+  }
   const auto ref = run(all, integ, steps);
   const auto got = run(mine, integ, steps);
   double mismatches = 0.0;
@@ -67,6 +68,51 @@ void expect_ranks_agree_with_one(Integrator integ, int steps) {
   EXPECT_EQ(parallel::sum(mismatches), 0.0) << "on " << parallel::size() << " ranks";
   // The receivers moved with the flow: the fill did something to compare.
   EXPECT_NE(ref[1], run(all, integ, 0)[1]);
+}
+
+// Fresh cells both ways (B's from A, A's from B, one without a donor) after a BDF2 step: every level
+// travels in the 15-double messages and lands as one rank computes it.
+std::vector<std::vector<double>> fresh_levels(const parallel::BlockDistribution& d) {
+  const testing::CutCase c = testing::two_box_case();
+  const Vec5 w_inf = freestream_primitive(0.6, 0.2, 0.1, gam);
+  testing::LocalRun r = testing::set_up(c, d, w_inf, gam);
+  for (std::size_t i = 0; i < d.local.size(); ++i) {
+    FlowBlock& fb = r.blocks[i];
+    const testing::CartesianBox& box = d.local[i] == 0 ? testing::box_a : testing::box_b;
+    for_each_index(fb.q.layout().interior(), [&](int a, int b, int k) {
+      const Vec3 x = box.centre({a, b, k});
+      for (int level = 0; level < 3; ++level) {
+        Vec5 w = w_inf;
+        w[p_rho] *= 1.0 + 0.1 * level + 0.3 * x.x * x.y;
+        put5(level == 0 ? fb.q : level == 1 ? fb.q_n : fb.q_nm1, a, b, k, to_conserved(w, gam));
+      }
+    });
+  }
+  std::vector<RunFreshCell> fresh(3);
+  fresh[0] = {1, {1, 4, 2}, true, 0, {}, {}};
+  testing::stencil_at(testing::box_a, testing::box_b.centre(fresh[0].cell), fresh[0].base, fresh[0].weights);
+  fresh[1] = {0, {2, 2, 2}, true, 1, {}, {}};
+  testing::stencil_at(testing::box_b, testing::box_a.centre(fresh[1].cell), fresh[1].base, fresh[1].weights);
+  fresh[2] = {0, {4, 4, 4}, false, 0, {}, {}};
+  initialise_fresh_cells(r.blocks, fresh, d, gam);
+  std::vector<std::vector<double>> out;
+  for (const FlowBlock& fb : r.blocks)
+    for (const GhostedArray<double>* a : {&fb.q, &fb.q_n, &fb.q_nm1, &fb.w}) out.push_back(a->storage());
+  return out;
+}
+
+TEST(OversetFillRanks, FreshCellsAreBitForBitOnAnyRankCount) {
+  const testing::CutCase c = testing::two_box_case();
+  const parallel::BlockDistribution all = testing::one_rank(c);
+  const parallel::BlockDistribution mine =
+      parallel::distribute_blocks(testing::cell_counts(c), parallel::size(), parallel::rank());
+  const auto ref = fresh_levels(all);
+  const auto got = fresh_levels(mine);
+  double mismatches = 0.0;
+  for (std::size_t i = 0; i < mine.local.size(); ++i)
+    for (std::size_t a = 0; a < 4; ++a)
+      if (got[4 * i + a] != ref[4 * mine.local[i] + a]) mismatches += 1.0;
+  EXPECT_EQ(parallel::sum(mismatches), 0.0) << "on " << parallel::size() << " ranks";
 }
 
 TEST(OversetFillRanks, TwoBoxesSteadyIsBitForBitOnAnyRankCount) {
