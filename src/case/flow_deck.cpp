@@ -14,6 +14,7 @@
 #include "case/flow_block_checks.hpp"
 #include "case/flow_units.hpp"
 #include "case/interface_deck.hpp"
+#include "case/overset_deck.hpp"
 #include "core/constants.hpp"
 #include "coupling/cgns_boundary_kinds.hpp"
 #include "grid/cgns_grid.hpp"
@@ -500,6 +501,8 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
     for (const BlockTables& bt : block_tables) block_names.push_back(bt.name);
     parse_frame_and_bodies(root, units, block_names, cfg);
   }
+  // Overset settings: after the blocks (priorities, `overset` regions) and the bodies (their groups).
+  parse_overset(root, block_tables, cfg);
 
   // Still air is a valid free stream only when some grid moves through it (the translating frame).
   const bool any_motion =

@@ -949,6 +949,7 @@ std::string summarize(const FlowConfig& cfg) {
     s += fmt::format("; {} Gauss-Seidel sweeps\n", name_of(cfg.numerics.smoother));
   }
   s += describe_frame_and_bodies(cfg);
+  s += describe_overset(cfg);
   s += fmt::format("output: {}{}{}{} probes, to '{}_*'\n", cfg.output.vtk ? "VTK, " : "",
                    cfg.output.cgns ? "CGNS, " : "", cfg.output.plot3d ? "Plot3D q, " : "",
                    cfg.output.probes.size(), cfg.output.stem);

@@ -191,6 +191,9 @@ RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::pa
 // The lines of the summary about frame C and the bodies (empty without them).
 std::string describe_frame_and_bodies(const FlowConfig& cfg);
 
+// The summary line(s) about the overset settings (empty without [overset]); coupling/overset_summary.cpp.
+std::string describe_overset(const FlowConfig& cfg);
+
 // A human-readable summary of the case for `freeflight check`.
 std::string summarize(const FlowConfig& cfg);
 

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/checksum.hpp"
@@ -31,6 +34,16 @@ class Entries {
 };
 
 std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
+
+// The FNV-1a hash of a file's bytes ("unreadable" when it cannot be read: then it differs from any hash).
+std::string file_hash(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "unreadable";
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Fnv1a64 h;
+  h.add(bytes.data(), bytes.size());
+  return hex(h.value());
+}
 
 void push(std::vector<double>& v, const Vec3& x) { v.insert(v.end(), {x.x, x.y, x.z}); }
 void push(std::vector<double>& v, const Mat3& m) {
@@ -165,6 +178,31 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
     e.add(k + ".reference_area", body.reference_area);
     e.add(k + ".reference_length", body.reference_length);
     e.add(k + ".motion", describe_motion(body.motion));
+  }
+  // Entries only in an overset deck: the checkpoints of other decks keep their entries, and restart.
+  if (const OversetConfig& ov = cfg.overset; ov.enabled) {
+    e.add("overset.fringe_layers", double(ov.assembly.fringe_layers));
+    e.add("overset.minimise_overlap", ov.assembly.minimise_overlap ? "true" : "false");
+    e.add("overset.cap_open_surfaces", ov.cap_open_surfaces ? "true" : "false");
+    e.add("overset.on_surface_tolerance", ov.assembly.on_surface_tolerance);
+    // A limit that stops the run, as the stop conditions: a restart may raise it past a stop.
+    e.add("overset.max_orphans", double(ov.max_orphans), R::stop);
+    std::string priority;
+    for (const int p : ov.priority) priority += fmt::format("{}{}", priority.empty() ? "" : ", ", p);
+    e.add("overset.priority", "[" + priority + "]");
+    e.add("overset.closing_surfaces", double(ov.closing_surfaces.size()));
+    for (std::size_t n = 0; n < ov.closing_surfaces.size(); ++n) {
+      const ClosingSurfaceConfig& cs = ov.closing_surfaces[n];
+      // By its file's name and contents: a moved deck folder restarts, a changed surface does not.
+      e.add(fmt::format("overset.closing_surface {}", n + 1),
+            fmt::format("block {} file {} hash {}", cs.block + 1, cs.file.filename().string(),
+                        file_hash(cs.file)));
+    }
+    for (std::size_t b = 0; b < ov.body_group.size() && b < cfg.bodies.size(); ++b) {
+      const int g = ov.body_group[b];
+      e.add(fmt::format("body {}.group", b + 1),
+            g >= 0 && std::size_t(g) < ov.group_names.size() ? ov.group_names[std::size_t(g)] : "(none)");
+    }
   }
   const FlowOutputConfig& o = cfg.output;
   e.add("output.stem", o.stem, R::output);
