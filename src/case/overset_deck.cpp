@@ -52,8 +52,7 @@ int closing_block(const Table& c, const std::vector<BlockTables>& tables) {
 std::filesystem::path closing_file(const Table& c) {
   const std::filesystem::path file = c.file_path("file");
   const std::string expected =
-      "a Plot3D file of sheets (relative to the deck; each block one vertex thick "
-      "along one direction)";
+      "a Plot3D file (relative to the deck) whose blocks are sheets, one vertex thick along one direction";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     c.fail("file",

@@ -28,7 +28,8 @@ struct OversetConfig {
   std::vector<ClosingSurfaceConfig> closing_surfaces;
   // Per deck block (empty: all 0): a higher priority wins the overlap over a finer cell.
   std::vector<int> priority;
-  // Per body (coupling's body index; empty: none): its super dynamic group, an index into group_names.
+  // Per body (coupling's body index; empty: none): its super dynamic group, an index into group_names
+  // (-1: the body is in no group).
   std::vector<int> body_group;
   std::vector<std::string> group_names;
 };
