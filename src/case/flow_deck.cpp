@@ -358,7 +358,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
             const std::optional<BcKind> k = value_named<BcKind>(fam->string(key));
             if (!k)
               fam->fail(key, fmt::format("found \"{}\", expected a boundary kind (tangent_wall, farfield, "
-                                         "supersonic_inflow, extrapolation, symmetry, polar_axis)",
+                                         "supersonic_inflow, extrapolation, symmetry, polar_axis, overset)",
                                          fam->string(key)));
             overrides[key] = *k;
           }
