@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -67,8 +68,7 @@ std::filesystem::path closing_file(const Table& c) {
     c.fail("file", fmt::format("found {}, expected {}: the file has no blocks", c.raw("file"), expected));
   for (std::size_t b = 0; b < g.blocks.size(); ++b) {
     const std::array<int, 3>& d = g.blocks[b].dims;
-    const long flat = std::count(d.begin(), d.end(), 1);
-    const bool sheet = flat == 1 && std::all_of(d.begin(), d.end(), [](int n) { return n >= 1; }) &&
+    const bool sheet = std::count(d.begin(), d.end(), 1) == 1 &&
                        std::count_if(d.begin(), d.end(), [](int n) { return n >= 2; }) == 2;
     if (!sheet)
       c.fail("file", fmt::format("found {}, expected {}: block {} of the file has {} x {} x {} vertices",
