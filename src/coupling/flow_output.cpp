@@ -97,7 +97,7 @@ RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const Ve
 std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
                                         const FlowBlockSet& set, double gamma,
                                         const Vec3& freestream_velocity, std::span<const Vec3> frame_velocity,
-                                        double time, const OutputRecorder& record) {
+                                        double time, const OutputRecorder& record, bool with_iblank) {
   const parallel::BlockDistribution& d = set.distribution;
   std::optional<io::FortranRecordFile> q;
   std::exception_ptr open_error;
@@ -118,14 +118,16 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
   std::vector<std::size_t> local_of(d.blocks(), 0);
   for (std::size_t i = 0; i < d.local.size(); ++i) local_of[d.local[i]] = i;
 
-  // Per block: the 5 q variables, then the centres' x, y, z, each over the cells, i fastest; then the
-  // header's relative Mach and alpha and whether the grid rotates (what only the owner knows).
+  // Per block: the 5 q variables, then the centres' x, y, z (and the iblank), each over the cells, i
+  // fastest; then the header's relative Mach and alpha and whether the grid rotates (what only the owner
+  // knows).
   constexpr std::size_t trailer = 3;
+  const std::size_t arrays = with_iblank ? 9 : 8;
   auto produce = [&](std::size_t b) {
     const flow::FlowBlock& fb = set.local[local_of[b]];
     const GhostedArray<double> f = output_fields(fb, gamma, frame_velocity[local_of[b]]);
     const std::int64_t n = fb.grid.cell_count();
-    std::vector<double> data(static_cast<std::size_t>(8 * n) + trailer);
+    std::vector<double> data(arrays * static_cast<std::size_t>(n) + trailer);
     std::size_t m = 0;
     for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
       const double rho = f(i, j, k, out_density);
@@ -139,6 +141,7 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
                            x.y,
                            x.z};
       for (int c = 0; c < 8; ++c) data[static_cast<std::size_t>(c * n) + m] = v[c];
+      if (with_iblank) data[static_cast<std::size_t>(8 * n) + m] = double(fb.grid.iblank()(i, j, k));
       ++m;
     });
     const RelativeFreestream rel = relative_freestream(freestream_velocity, frame_velocity[local_of[b]]);
@@ -154,7 +157,7 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
   parallel::gather_blocks_to_root(d, produce, [&](std::size_t b, std::span<const double> all) {
     if (!q) return;
     const std::span<const double> data = all.first(all.size() - trailer);
-    const std::size_t n = data.size() / 8;
+    const std::size_t n = data.size() / arrays;
     q->record(std::vector<double>{all[all.size() - 3], all[all.size() - 2], 0.0, time});
     q->record(std::vector<double>(data.begin(), data.begin() + std::ptrdiff_t(5 * n)));
     moving = moving || all.back() != 0.0;
@@ -162,7 +165,10 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
     c.dims = set.cells[b];
     c.x.assign(data.begin() + std::ptrdiff_t(5 * n), data.begin() + std::ptrdiff_t(6 * n));
     c.y.assign(data.begin() + std::ptrdiff_t(6 * n), data.begin() + std::ptrdiff_t(7 * n));
-    c.z.assign(data.begin() + std::ptrdiff_t(7 * n), data.end());
+    c.z.assign(data.begin() + std::ptrdiff_t(7 * n), data.begin() + std::ptrdiff_t(8 * n));
+    // The grid file holds the cell centres, so the cell iblank is the vertex iblank as it stands.
+    if (with_iblank)
+      for (std::size_t m = 8 * n; m < 9 * n; ++m) c.iblank.push_back(int(data[m]));
     centres.push_back(std::move(c));
   });
   std::filesystem::path grid_file;
@@ -176,7 +182,9 @@ std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const 
     grid_file =
         dir / (moving ? fmt::format("{}_{:06d}_cells.xyz", stem, step) : fmt::format("{}_cells.xyz", stem));
     record(grid_file);
-    grid::write_plot3d(grid_file, centres, grid::Plot3dFormat{});
+    grid::Plot3dFormat format;
+    format.iblank = with_iblank;
+    grid::write_plot3d(grid_file, centres, format);
   });
   return grid_file;
 }

@@ -57,11 +57,13 @@ RelativeFreestream relative_freestream(const Vec3& freestream_velocity, const Ve
 // Multi-grid, binary, Fortran records (io/fortran_records.hpp), little endian, double precision. Each block's
 // q header holds (Mach relative to the background grid, alpha relative to it in degrees, 0, time)
 // (relative_freestream). One file holds every block: rank 0 writes it, each block's data coming from its
-// owner in block order. Returns the grid file written.
+// owner in block order. `with_iblank` (an overset case): the grid file carries each cell's iblank (the
+// centres are its vertices); without it the files are those of a case that never blanks. Returns the grid
+// file written.
 std::filesystem::path write_flow_plot3d(const std::filesystem::path& dir, const std::string& stem, long step,
                                         const FlowBlockSet& set, double gamma,
                                         const Vec3& freestream_velocity, std::span<const Vec3> frame_velocity,
-                                        double time, const OutputRecorder& record);
+                                        double time, const OutputRecorder& record, bool with_iblank = false);
 
 // A line probe: `count` points from start to end, each value trilinearly interpolated from the cell
 // centres around the point (grid/cell_locator.hpp: the dual cell of centroids, with the first ghost

@@ -684,7 +684,8 @@ void FlowRunner::write_fields(long step) {
   if (m_cfg.output.cgns)
     write_flow_cgns(dir, stem, step, m_set, m_gamma, m_frame_velocity, time, m_ctx.record_output);
   if (m_cfg.output.plot3d)
-    write_flow_plot3d(dir, stem, step, m_set, m_gamma, v_inf, m_frame_velocity, time, m_ctx.record_output);
+    write_flow_plot3d(dir, stem, step, m_set, m_gamma, v_inf, m_frame_velocity, time, m_ctx.record_output,
+                      m_cfg.overset.enabled);
   const std::filesystem::path wall_file = dir / fmt::format("wall_surface_{:06d}.csv", step);
   parallel::collectively([&] { m_ctx.record_output(wall_file); });
   write_wall_surface(wall_file, m_set, m_gamma, v_inf, m_frame_velocity);

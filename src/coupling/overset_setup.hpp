@@ -27,6 +27,21 @@ overset::Assembler make_overset_assembler(const FlowConfig& cfg, std::span<const
                                           std::span<const grid::BlockInterface> piece_interfaces,
                                           std::span<const std::string> names);
 
+// The grids of make_overset_assembler without the Assembler: one OversetGrid per piece (reference
+// geometry with true ghost vertices, metrics, wall / overlap / physical patches, superblock, body, group,
+// priority), in piece order.
+std::vector<overset::OversetGrid> make_overset_grids(const FlowConfig& cfg,
+                                                     std::span<const grid::StructuredBlock> grids,
+                                                     std::span<const grid::BlockPiece> pieces,
+                                                     std::span<const grid::BlockInterface> piece_interfaces,
+                                                     std::span<const std::string> names);
+
+// The deck's closing surfaces, read (Plot3D sheets, scaled by cfg.grid_scale) and given the superblock of
+// their deck block's first piece. Throws InputError naming the file and the deck line.
+std::vector<overset::ClosingSurface> read_closing_surfaces(const FlowConfig& cfg,
+                                                           std::span<const grid::BlockPiece> pieces,
+                                                           std::span<const int> superblock);
+
 // The superblock of every piece: pieces joined by block-to-block interfaces (union-find), numbered by
 // their first piece.
 std::vector<int> superblocks_of(std::size_t pieces, std::span<const grid::BlockInterface> piece_interfaces);

@@ -1,0 +1,80 @@
+#include "coupling/overset_setup.hpp"
+
+#include <fmt/core.h>
+
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "grid/plot3d.hpp"
+#include "overset/tri_surface.hpp"
+
+namespace freeflight::coupling {
+
+namespace {
+
+// One Plot3D block as a sheet: exactly one direction with a single vertex; the other two, in order, are
+// the sheet's (ni, nj), so the file's i-fastest order is the sheet's.
+overset::TriSurface sheet_of(const grid::Plot3dGridBlock& b, double scale, const ClosingSurfaceConfig& c,
+                             std::size_t n) {
+  int flat = -1;
+  for (int d = 0; d < 3; ++d)
+    if (b.dims[std::size_t(d)] == 1) flat = flat < 0 ? d : 3;
+  std::array<int, 2> sheet{0, 0};
+  for (int d = 0, m = 0; d < 3 && flat >= 0 && flat < 3; ++d)
+    if (d != flat) sheet[std::size_t(m++)] = b.dims[std::size_t(d)];
+  if (flat < 0 || flat == 3 || sheet[0] < 2 || sheet[1] < 2)
+    throw InputError(fmt::format("{}: closing surface ({}): block {} ({} x {} x {} vertices) is not a sheet of "
+                                 "one vertex layer along exactly one direction",
+                                 c.file.string(), c.origin, n + 1, b.dims[0], b.dims[1], b.dims[2]));
+  std::vector<Vec3> points(b.x.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = Vec3{b.x[i], b.y[i], b.z[i]} * scale;
+  return overset::sheet_surface(points, sheet[0], sheet[1]);
+}
+
+}  // namespace
+
+std::vector<overset::ClosingSurface> read_closing_surfaces(const FlowConfig& cfg,
+                                                           std::span<const grid::BlockPiece> pieces,
+                                                           std::span<const int> superblock) {
+  std::vector<overset::ClosingSurface> out;
+  for (const ClosingSurfaceConfig& c : cfg.overset.closing_surfaces) {
+    int sb = -1;
+    for (std::size_t p = 0; p < pieces.size() && sb < 0; ++p)
+      if (pieces[p].parent == c.block) sb = superblock[p];
+    if (sb < 0)
+      throw InputError(fmt::format("{}: closing surface: block {} of the deck does not exist", c.origin,
+                                   c.block + 1));
+    grid::Plot3dGrid file;
+    try {
+      file = grid::read_plot3d(c.file);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{} (closing surface, {})", e.what(), c.origin));
+    }
+    if (file.blocks.empty())
+      throw InputError(fmt::format("{}: closing surface ({}): the file holds no block", c.file.string(), c.origin));
+    overset::ClosingSurface cs;
+    cs.superblock = sb;
+    for (std::size_t n = 0; n < file.blocks.size(); ++n)
+      overset::append(cs.surface, sheet_of(file.blocks[n], cfg.grid_scale, c, n));
+    out.push_back(std::move(cs));
+  }
+  return out;
+}
+
+overset::Assembler make_overset_assembler(const FlowConfig& cfg, std::span<const grid::StructuredBlock> grids,
+                                          std::span<const grid::BlockPiece> pieces,
+                                          std::span<const grid::BlockInterface> piece_interfaces,
+                                          std::span<const std::string> names) {
+  std::vector<overset::OversetGrid> og = make_overset_grids(cfg, grids, pieces, piece_interfaces, names);
+  const std::vector<int> superblock = superblocks_of(pieces.size(), piece_interfaces);
+  std::vector<overset::ClosingSurface> closing = read_closing_surfaces(cfg, pieces, superblock);
+  try {
+    return overset::Assembler(std::move(og), {piece_interfaces.begin(), piece_interfaces.end()},
+                              std::move(closing), cfg.overset.assembly);
+  } catch (const std::invalid_argument& e) {
+    // A body surface that cannot be closed is the deck's (or its grids') fault.
+    throw InputError(e.what());
+  }
+}
+
+}  // namespace freeflight::coupling
