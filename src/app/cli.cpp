@@ -51,6 +51,17 @@ int dispatch(int argc, char** argv) {
   check_cmd->add_option("case", check_deck, "the case deck (.toml)")->required();
   check_cmd->add_flag("-q,--quiet", check_quiet, "print only errors");
 
+  GridOptions grid;
+  CLI::App* grid_cmd = app.add_subcommand(
+      "grid", "assemble an overset case at t = 0 without solving; writes the grids with iblank to VTK");
+  grid_cmd->add_option("case", grid.deck, "the case deck (.toml)")->required();
+  grid_cmd->add_option("-o,--output", grid.output,
+                       "results folder (default: <deck>-results next to the deck)");
+  grid_cmd->add_flag("-f,--force", grid.force,
+                     "replace a previous run's results: removes the files freeflight wrote in the results "
+                     "folder (listed in its freeflight-run.txt), no others");
+  grid_cmd->add_flag("-q,--quiet", grid.quiet, "print only errors");
+
   std::filesystem::path plot_dir;
   bool plot_quiet = false;
   CLI::App* plot_cmd = app.add_subcommand("plot", "draw PNG plots of a run's telemetry and residuals");
@@ -64,13 +75,18 @@ int dispatch(int argc, char** argv) {
     return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
   }
 
-  if (quiet || run.quiet || check_quiet || plot_quiet) log::settings().level = log::Level::quiet;
+  if (quiet || run.quiet || check_quiet || plot_quiet || grid.quiet)
+    log::settings().level = log::Level::quiet;
   run.quiet = run.quiet || quiet;
   if (*run_cmd) {
     flow::use_threads(threads > 0 ? threads : flow::default_thread_count());
     return run_command(run);
   }
   if (*check_cmd) return check_command(check_deck, check_quiet || quiet);
+  if (*grid_cmd) {
+    grid.quiet = grid.quiet || quiet;
+    return grid_command(grid);
+  }
   return plot_command(plot_dir, plot_quiet || quiet);
 }
 

@@ -14,7 +14,18 @@ struct RunOptions {
   bool quiet = false;
 };
 
+// `freeflight grid`: the overset assembly of a deck at t = 0, written for inspection (no flow solve).
+struct GridOptions {
+  std::filesystem::path deck;
+  std::filesystem::path output;  // empty: next to the deck
+  bool force = false;
+  bool quiet = false;
+};
+
 int run_command(const RunOptions& o);
+// Exit 0, 2 for bad input or a deck without [overset], 3 when the orphans exceed the deck's max_orphans
+// (the files are written all the same).
+int grid_command(const GridOptions& o);
 int check_command(const std::filesystem::path& deck, bool quiet);
 int plot_command(const std::filesystem::path& run_dir, bool quiet);
 

@@ -31,7 +31,8 @@ std::vector<GhostedArray<double>> assembly_fields(std::span<const overset::Overs
   std::vector<GhostedArray<double>> f;
   for (const overset::OversetGrid& g : grids) {
     f.emplace_back(g.cells(), 0, af_count, 0.0);
-    for_each_index(g.block0.cell_box(), [&](int i, int j, int k) { f.back()(i, j, k, af_donor_grid) = -1.0; });
+    for_each_index(g.block0.cell_box(),
+                   [&](int i, int j, int k) { f.back()(i, j, k, af_donor_grid) = -1.0; });
   }
   auto inside = [&](int grid, const std::array<int, 3>& c) {
     if (grid < 0 || std::size_t(grid) >= grids.size()) return false;
@@ -55,12 +56,9 @@ std::vector<GhostedArray<double>> assembly_fields(std::span<const overset::Overs
 
 }  // namespace
 
-std::vector<std::filesystem::path> write_assembly_vtk(const std::filesystem::path& folder,
-                                                      const std::string& stem,
-                                                      std::span<const overset::OversetGrid> grids,
-                                                      std::span<const RigidTransform> poses,
-                                                      const overset::Assembly& assembly,
-                                                      const OutputRecorder& record) {
+std::vector<std::filesystem::path> write_assembly_vtk(
+    const std::filesystem::path& folder, const std::string& stem, std::span<const overset::OversetGrid> grids,
+    std::span<const RigidTransform> poses, const overset::Assembly& assembly, const OutputRecorder& record) {
   if (poses.size() != grids.size() || assembly.iblank.size() != grids.size())
     throw std::invalid_argument("write_assembly_vtk: one pose and one iblank array per grid expected");
   const std::filesystem::path vtm = folder / (stem + ".vtm");
@@ -97,8 +95,8 @@ std::vector<std::filesystem::path> write_assembly_vtk(const std::filesystem::pat
   io::CsvTable t(csv, {"grid", "i", "j", "k", "x", "y", "z"});
   for (const overset::Receiver& r : assembly.receivers)
     if (r.orphan)
-      t.row({double(r.grid), double(r.cell[0] + 1), double(r.cell[1] + 1), double(r.cell[2] + 1), r.position.x,
-             r.position.y, r.position.z});
+      t.row({double(r.grid), double(r.cell[0] + 1), double(r.cell[1] + 1), double(r.cell[2] + 1),
+             r.position.x, r.position.y, r.position.z});
   t.close();
   return files;
 }

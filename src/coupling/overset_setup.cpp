@@ -23,9 +23,10 @@ overset::TriSurface sheet_of(const grid::Plot3dGridBlock& b, double scale, const
   for (int d = 0, m = 0; d < 3 && flat >= 0 && flat < 3; ++d)
     if (d != flat) sheet[std::size_t(m++)] = b.dims[std::size_t(d)];
   if (flat < 0 || flat == 3 || sheet[0] < 2 || sheet[1] < 2)
-    throw InputError(fmt::format("{}: closing surface ({}): block {} ({} x {} x {} vertices) is not a sheet of "
-                                 "one vertex layer along exactly one direction",
-                                 c.file.string(), c.origin, n + 1, b.dims[0], b.dims[1], b.dims[2]));
+    throw InputError(
+        fmt::format("{}: closing surface ({}): block {} ({} x {} x {} vertices) is not a sheet of "
+                    "one vertex layer along exactly one direction",
+                    c.file.string(), c.origin, n + 1, b.dims[0], b.dims[1], b.dims[2]));
   std::vector<Vec3> points(b.x.size());
   for (std::size_t i = 0; i < points.size(); ++i) points[i] = Vec3{b.x[i], b.y[i], b.z[i]} * scale;
   return overset::sheet_surface(points, sheet[0], sheet[1]);
@@ -42,8 +43,8 @@ std::vector<overset::ClosingSurface> read_closing_surfaces(const FlowConfig& cfg
     for (std::size_t p = 0; p < pieces.size() && sb < 0; ++p)
       if (pieces[p].parent == c.block) sb = superblock[p];
     if (sb < 0)
-      throw InputError(fmt::format("{}: closing surface: block {} of the deck does not exist", c.origin,
-                                   c.block + 1));
+      throw InputError(
+          fmt::format("{}: closing surface: block {} of the deck does not exist", c.origin, c.block + 1));
     grid::Plot3dGrid file;
     try {
       file = grid::read_plot3d(c.file);
@@ -51,7 +52,8 @@ std::vector<overset::ClosingSurface> read_closing_surfaces(const FlowConfig& cfg
       throw InputError(fmt::format("{} (closing surface, {})", e.what(), c.origin));
     }
     if (file.blocks.empty())
-      throw InputError(fmt::format("{}: closing surface ({}): the file holds no block", c.file.string(), c.origin));
+      throw InputError(
+          fmt::format("{}: closing surface ({}): the file holds no block", c.file.string(), c.origin));
     overset::ClosingSurface cs;
     cs.superblock = sb;
     for (std::size_t n = 0; n < file.blocks.size(); ++n)
