@@ -61,6 +61,11 @@ add_test(NAME cli.results_folder
          COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_results_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_results_folder.cmake)
 set_tests_properties(cli.results_folder PROPERTIES LABELS "cli")
+# `freeflight grid`: the overset assembly written for ParaView; exit codes 0 / 2 / 3 and the folder rules.
+add_test(NAME cli.grid
+         COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/app/data
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_grid_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_grid.cmake)
+set_tests_properties(cli.grid PROPERTIES LABELS "cli")
 # The plot script's convergence plot: the meaningful curves, each distinct (Debian's python3 has matplotlib).
 add_test(NAME plot.convergence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/test_plot_convergence.py
                                        ${PROJECT_SOURCE_DIR}/scripts/freeflight_plot.py)

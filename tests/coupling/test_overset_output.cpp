@@ -6,8 +6,12 @@
 #include <cstring>
 #include <regex>
 
+#include "coupling/flow_output.hpp"
+#include "coupling/flow_run.hpp"
 #include "coupling/overset_output.hpp"
+#include "flow/gas.hpp"
 #include "grid/generators.hpp"
+#include "grid/plot3d.hpp"
 #include "io/csv_table.hpp"
 #include "test_files.hpp"
 
@@ -126,6 +130,41 @@ TEST(AssemblyVtk, RefusesAMismatchedAssembly) {
   const overset::Assembly a;  // no iblank
   EXPECT_THROW(write_assembly_vtk(test::scratch_dir("overset_output_", "bad"), "x", grids, poses, a),
                std::invalid_argument);
+}
+
+// The flow output's Plot3D grid (cell centres) carries the cells' iblank in an overset case, and no
+// iblank array otherwise (the files of a case that never blanks stay as they were).
+TEST(FlowPlot3dIblank, CentresCarryTheCellIblankOnlyWhenAsked) {
+  FlowConfig cfg;
+  FlowBlockConfig b;
+  b.box.cells = {3, 2, 2};
+  for (flow::Side s : {flow::Side::imin, flow::Side::imax, flow::Side::jmin, flow::Side::jmax,
+                       flow::Side::kmin, flow::Side::kmax})
+    b.boundaries.push_back({flow::BcKind::farfield, s, IndexBox{{0, 0, 0}, b.box.cells}, -1});
+  cfg.blocks = {b};
+  FlowBlockSet set = build_flow_blocks(cfg);
+  ASSERT_EQ(set.local.size(), 1u);
+  set.local[0].grid.iblank()(1, 0, 0) = grid::iblank_hole;
+  set.local[0].grid.iblank()(2, 1, 1) = grid::iblank_fringe;
+  const std::vector<Vec3> frame(1);
+  const Vec3 v_inf = flow::velocity_of(freestream_state(cfg.freestream));
+  for (const bool with : {false, true}) {
+    const std::filesystem::path dir = test::scratch_dir("overset_output_", with ? "p3d_iblank" : "p3d_plain");
+    const std::filesystem::path file = write_flow_plot3d(
+        dir, "flow", 1, set, cfg.freestream.gamma, v_inf, frame, 0.0, [](const std::filesystem::path&) {},
+        with);
+    const grid::Plot3dGrid g = grid::read_plot3d(file);
+    ASSERT_EQ(g.blocks.size(), 1u);
+    EXPECT_EQ(g.format.iblank, with);
+    if (!with) {
+      EXPECT_TRUE(g.blocks[0].iblank.empty());
+      continue;
+    }
+    ASSERT_EQ(g.blocks[0].iblank.size(), 12u);  // one per cell centre, i fastest
+    EXPECT_EQ(g.blocks[0].iblank[1], grid::iblank_hole);
+    EXPECT_EQ(g.blocks[0].iblank[2 + 3 * 1 + 6 * 1], grid::iblank_fringe);
+    EXPECT_EQ(g.blocks[0].iblank[0], grid::iblank_active);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,52 @@
+# `freeflight grid`: the overset assembly without a solve. Exit codes (0 assembled, 2 bad input or no
+# [overset], 3 more orphans than max_orphans, files still written), the files, the results-folder rules.
+# Called by CTest with FREEFLIGHT, DATA (tests/app/data) and WORK (a scratch folder).
+
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+set(FAIL_ON_INTERNAL_ERROR ON)
+
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+foreach(deck overset_grid.toml overset_grid_orphans.toml not_overset.toml)
+  file(COPY ${DATA}/${deck} DESTINATION ${WORK})
+endforeach()
+
+expect_run(0 ${FREEFLIGHT} grid --help)
+expect_contains("${last_out}" "--output")
+
+# A deck without [overset] is refused and nothing is written.
+expect_run(2 ${FREEFLIGHT} grid not_overset.toml)
+expect_contains("${last_err}" "not overset")
+expect_missing(not_overset-results "by a refused deck")
+
+# The assembly: every grid's .vts, the .vtm and the orphans table, and a summary per grid.
+expect_run(0 ${FREEFLIGHT} grid overset_grid.toml)
+expect_contains("${last_out}" "background")
+expect_contains("${last_out}" "receivers")
+expect_contains("${last_out}" "hole cut")
+expect_exists(overset_grid-results/assembly.vtm "the multiblock file")
+expect_exists(overset_grid-results/assembly/assembly_0.vts "the background grid")
+expect_exists(overset_grid-results/assembly/assembly_1.vts "the inner grid")
+expect_exists(overset_grid-results/assembly_orphans.csv "the orphans table")
+file(STRINGS ${WORK}/overset_grid-results/assembly_orphans.csv rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 1)
+  message(FATAL_ERROR "a case without orphans lists ${n} lines (expected only the header)")
+endif()
+
+# As for run: a second assembly refuses the folder without --force, and takes it with --force.
+expect_run(2 ${FREEFLIGHT} grid overset_grid.toml)
+expect_run(0 ${FREEFLIGHT} grid overset_grid.toml --force)
+# --output puts the results elsewhere.
+expect_run(0 ${FREEFLIGHT} grid overset_grid.toml --output elsewhere)
+expect_exists(elsewhere/assembly.vtm "the multiblock file under --output")
+
+# Orphans beyond max_orphans: exit 3, with the files written so that the user can look.
+expect_run(3 ${FREEFLIGHT} grid overset_grid_orphans.toml)
+expect_contains("${last_err}" "orphan")
+expect_exists(overset_grid_orphans-results/assembly.vtm "the multiblock file of a case with orphans")
+file(STRINGS ${WORK}/overset_grid_orphans-results/assembly_orphans.csv rows)
+list(LENGTH rows n)
+if(n LESS 2)
+  message(FATAL_ERROR "the orphans table of a case with orphans lists none")
+endif()
