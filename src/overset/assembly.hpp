@@ -41,6 +41,7 @@ struct AssemblyOptions {
   int fringe_layers = 2;                // the MUSCL stencil reaches two cells
   bool minimise_overlap = true;         // step 3 (implicit hole cutting by cell volume, as ADflow does)
   double on_surface_tolerance = 1e-10;  // SolidBody's, relative to the body's size
+  bool cap_open_surfaces = true;        // close open wall surfaces by capping their boundary loops
 };
 
 // A surface that closes a superblock's body in addition to (or instead of) capping (deck: a closing
