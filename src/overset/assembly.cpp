@@ -330,7 +330,21 @@ std::vector<GhostedArray<int>> Assembler::Impl::cut_holes() {
 
 void Assembler::Impl::minimise_overlap(std::vector<GhostedArray<int>>& marks) {
   // Decided on the marks of the cut (not on other losers), so that the order of the grids does not
-  // matter; losers are marked forced afterwards.
+  // matter; losers are marked forced afterwards. A winner's stencil must lie in its grid's deep field:
+  // field cells with no non-field cell within fringe_layers along an index direction. The loser's
+  // receivers then stay fringe_layers cells away from the winner's own fringes, whose donors in the
+  // losing grid therefore remain field cells (clean stencils both ways).
+  const int L = options.fringe_layers;
+  std::vector<GhostedArray<int>> deep;
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    deep.emplace_back(grids[g].cells(), grid::block_ghosts, 1, 0);
+    for_each_index(grids[g].block0.cell_box(), [&](int i, int j, int k) {
+      deep[g](i, j, k) =
+          marks[g](i, j, k) == mark_field && !near(int(g), {i, j, k}, L, [&](int h, const Cell& t) {
+            return marks[std::size_t(h)](t[0], t[1], t[2]) != mark_field;
+          });
+    });
+  }
   std::vector<std::vector<Cell>> losers(grids.size());
   for (std::size_t g = 0; g < grids.size(); ++g) {
     const OversetGrid& og = grids[g];
@@ -357,12 +371,10 @@ void Assembler::Impl::minimise_overlap(std::vector<GhostedArray<int>>& marks) {
         const bool wins = oh.priority > og.priority ||
                           (oh.priority == og.priority && oh.metrics0.volume(d[0], d[1], d[2]) < vol);
         if (!wins) continue;
-        // The winner must be able to donate: its whole stencil field cells of the cut.
         bool clean = true;
         const Cell& b = found->stencil.base;
         for (int m = 0; m < 8 && clean; ++m)
-          clean = member_value(h, {b[0] + (m & 1), b[1] + ((m >> 1) & 1), b[2] + ((m >> 2) & 1)}, marks) ==
-                  mark_field;
+          clean = member_value(h, {b[0] + (m & 1), b[1] + ((m >> 1) & 1), b[2] + ((m >> 2) & 1)}, deep) == 1;
         if (!clean) continue;
         losers[g].push_back({i, j, k});
         break;
