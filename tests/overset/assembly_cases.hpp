@@ -83,6 +83,28 @@ inline Vec3 interpolated_position(const Assembler& a, std::span<const RigidTrans
   return p;
 }
 
+// No member of a donor stencil is a hole (interior members by the assembly's iblank; ghosts by the
+// ghost iblank, which is the neighbour's over interfaces and active elsewhere).
+inline void expect_field_members(const Assembler&, const Assembly& r, const Donor& d) {
+  for (int n = 0; n < 8; ++n)
+    ASSERT_NE(r.iblank[std::size_t(d.grid)](d.base[0] + (n & 1), d.base[1] + ((n >> 1) & 1),
+                                            d.base[2] + ((n >> 2) & 1)),
+              grid::iblank_hole);
+}
+
+// Whether an active cell lies within 2 cells of c along one index direction (one block).
+inline bool next_to_active(const GhostedArray<int>& ib, const std::array<int, 3>& n,
+                           const std::array<int, 3>& c) {
+  for (int d = 0; d < 3; ++d)
+    for (int s : {-2, -1, 1, 2}) {
+      std::array<int, 3> t = c;
+      t[std::size_t(d)] += s;
+      if (t[std::size_t(d)] < 0 || t[std::size_t(d)] >= n[std::size_t(d)]) continue;
+      if (ib(t[0], t[1], t[2]) == grid::iblank_active) return true;
+    }
+  return false;
+}
+
 inline int count(const GhostedArray<int>& ib, const std::array<int, 3>& n, int value) {
   int c = 0;
   for_each_index(IndexBox{{0, 0, 0}, n}, [&](int i, int j, int k) { c += ib(i, j, k) == value; });

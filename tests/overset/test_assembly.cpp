@@ -40,6 +40,7 @@ void expect_exact_weights(const Assembler& a, const Assembly& r, std::span<const
     double sum = 0;
     for (double w : rc.donor.weights) sum += w;
     ASSERT_NEAR(sum, 1.0, 1e-12);
+    expect_field_members(a, r, rc.donor);
   }
 }
 
@@ -149,7 +150,9 @@ TEST(Assembly, InnerBoxOutsideTheBackgroundReportsOrphansWithPositions) {
   }
   EXPECT_EQ(orphans, r.stats.orphans);
   for (const Receiver& rc : r.receivers)
-    if (rc.grid == 1 && rc.position.x < 2.0) EXPECT_FALSE(rc.orphan) << rc.cell[0];
+    if (rc.grid == 1 && rc.position.x < 2.0) {
+      EXPECT_FALSE(rc.orphan) << rc.cell[0];
+    }
 }
 
 TEST(Assembly, DonorsAcrossABlockInterfaceMatchOneBackgroundBlock) {
@@ -176,10 +179,16 @@ TEST(Assembly, DonorsAcrossABlockInterfaceMatchOneBackgroundBlock) {
   for_each_index(IndexBox{{-2, 0, 0}, {18, 16, 16}}, [&](int i, int j, int k) {
     const int v1 = r1.iblank[0](i, j, k);
     const int v2 = i < 8 ? r2.iblank[0](i, j, k) : r2.iblank[1](i - 8, j, k);
-    if (i >= 0 && i < 16) ASSERT_EQ(v1, v2) << i << " " << j << " " << k;
+    if (i >= 0 && i < 16) {
+      ASSERT_EQ(v1, v2) << i << " " << j << " " << k;
+    }
     // Ghosts over the interface carry the neighbour's value.
-    if (i >= 8 && i < 10) ASSERT_EQ(r2.iblank[0](i, j, k), r2.iblank[1](i - 8, j, k));
-    if (i >= 6 && i < 8) ASSERT_EQ(r2.iblank[1](i - 8, j, k), r2.iblank[0](i, j, k));
+    if (i >= 8 && i < 10) {
+      ASSERT_EQ(r2.iblank[0](i, j, k), r2.iblank[1](i - 8, j, k));
+    }
+    if (i >= 6 && i < 8) {
+      ASSERT_EQ(r2.iblank[1](i - 8, j, k), r2.iblank[0](i, j, k));
+    }
   });
   EXPECT_GT(count(r1.iblank[0], {16, 16, 16}, grid::iblank_fringe), 0);
   ASSERT_EQ(r1.stats.receivers, r2.stats.receivers);

@@ -1,0 +1,149 @@
+// Overset assembly with a body: a sphere grid in a background box (hole cut, fringes around the hole,
+// exact linear interpolation, fresh cells when the sphere moves) and the refusals of the constructor.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "assembly_cases.hpp"
+
+using namespace freeflight;
+using namespace freeflight::overset;
+using namespace freeflight::overset::testing;
+
+namespace {
+
+constexpr double radius = 0.5;
+
+// Background [-2.5, 2.5]^3, h = 0.25 (cell centres at +-0.125, +-0.375, ...); sphere r in [0.5, 1.5].
+Assembler sphere_case(std::vector<grid::BlockInterface>* seam_out = nullptr) {
+  std::vector<OversetGrid> g;
+  g.push_back(box_grid({-2.5, -2.5, -2.5}, {2.5, 2.5, 2.5}, {20, 20, 20}, 0, -1, "background"));
+  std::vector<grid::BlockInterface> seam;
+  g.push_back(sphere_grid(radius, 1.5, {8, 16, 24}, 1, 1, seam));
+  if (seam_out) *seam_out = seam;
+  return Assembler(std::move(g), seam, {}, {});
+}
+
+Vec3 centre(const Assembler& a, int g, int i, int j, int k) {
+  return a.grids()[std::size_t(g)].metrics0.centroid(i, j, k);
+}
+
+}  // namespace
+
+TEST(AssemblyBody, SphereCutsItsHoleWithTwoFringeLayersAndExactDonors) {
+  std::vector<grid::BlockInterface> seam;
+  Assembler a = sphere_case(&seam);
+  EXPECT_FALSE(seam.empty());
+  const std::vector<RigidTransform> poses(2);
+  const Assembly& r = a.assemble(poses);
+  const auto& ib = r.iblank[0];
+  const std::array<int, 3> n{20, 20, 20};
+  // Background cells whose centres lie inside the sphere are holes (the polygonal wall lies inside the
+  // sphere by at most r (1 - cos(pi / 16)) ~ 0.01, far less than any centre's distance to it).
+  int inside = 0;
+  for_each_index(IndexBox{{0, 0, 0}, n}, [&](int i, int j, int k) {
+    if (norm(centre(a, 0, i, j, k)) < radius) {
+      ++inside;
+      ASSERT_EQ(ib(i, j, k), grid::iblank_hole) << i << " " << j << " " << k;
+    }
+  });
+  EXPECT_EQ(inside, 32);
+  // The two cells next to a cut hole along every index direction never solve.
+  for_each_index(IndexBox{{0, 0, 0}, n}, [&](int i, int j, int k) {
+    if (norm(centre(a, 0, i, j, k)) >= radius) return;
+    for (int d = 0; d < 3; ++d)
+      for (int s : {-2, -1, 1, 2}) {
+        std::array<int, 3> c{i, j, k};
+        c[std::size_t(d)] += s;
+        ASSERT_NE(ib(c[0], c[1], c[2]), grid::iblank_active);
+      }
+  });
+  // Every receiver lies next to a solving cell (within 2 along an index direction), and far from the
+  // sphere the background solves.
+  for_each_index(IndexBox{{0, 0, 0}, n}, [&](int i, int j, int k) {
+    if (norm(centre(a, 0, i, j, k)) > 1.6) {
+      ASSERT_EQ(ib(i, j, k), grid::iblank_active);
+    }
+    if (ib(i, j, k) == grid::iblank_fringe) {
+      ASSERT_TRUE(next_to_active(ib, n, {i, j, k})) << i << " " << j << " " << k;
+    }
+  });
+  // The sphere's two outer layers receive.
+  for_each_index(IndexBox{{6, 0, 0}, {8, 16, 24}}, [&](int i, int j, int k) {
+    ASSERT_EQ(r.iblank[1](i, j, k), grid::iblank_fringe) << i << " " << j << " " << k;
+  });
+  EXPECT_EQ(r.stats.orphans, 0);
+  EXPECT_GT(r.stats.receivers, 0);
+  // Weights reproduce x in C at every receiver's centre: Newton's tolerance in local coordinates
+  // (1e-13) times the cell size.
+  for (const Receiver& rc : r.receivers) {
+    ASSERT_FALSE(rc.orphan);
+    const Vec3 p = interpolated_position(a, poses, rc.donor);
+    ASSERT_NEAR(p.x, rc.position.x, 1e-10);
+    ASSERT_NEAR(p.y, rc.position.y, 1e-10);
+    ASSERT_NEAR(p.z, rc.position.z, 1e-10);
+    expect_field_members(a, r, rc.donor);
+  }
+  std::printf("[ stats    ] sphere: holes %lld receivers %lld stencils with receivers %lld\n",
+              (long long)r.stats.holes, (long long)r.stats.receivers,
+              (long long)r.stats.stencils_with_receivers);
+  print_times("sphere", a);
+}
+
+TEST(AssemblyBody, FreshCellsAppearWhenTheSphereMoves) {
+  Assembler a = sphere_case();
+  std::vector<RigidTransform> poses(2);
+  const std::vector<GhostedArray<int>> before = a.assemble(poses).iblank;
+  poses[1] = RigidTransform::translation({0.4, 0.0, 0.0});
+  const Assembly& r = a.assemble(poses);
+  EXPECT_FALSE(r.fresh.empty());
+  EXPECT_EQ(r.stats.fresh, std::int64_t(r.fresh.size()));
+  for (const FreshCell& f : r.fresh) {
+    EXPECT_EQ(f.grid, 0);
+    EXPECT_EQ(before[0](f.cell[0], f.cell[1], f.cell[2]), grid::iblank_hole);
+    EXPECT_NE(r.iblank[0](f.cell[0], f.cell[1], f.cell[2]), grid::iblank_hole);
+    ASSERT_TRUE(f.has_donor);
+    const Vec3 x = centre(a, 0, f.cell[0], f.cell[1], f.cell[2]);
+    const Vec3 p = interpolated_position(a, poses, f.donor);
+    EXPECT_NEAR(norm(p - x), 0.0, 1e-10);
+  }
+  // Every uncovered cell is listed.
+  std::size_t uncovered = 0;
+  for_each_index(IndexBox{{0, 0, 0}, {20, 20, 20}}, [&](int i, int j, int k) {
+    uncovered += before[0](i, j, k) == grid::iblank_hole && r.iblank[0](i, j, k) != grid::iblank_hole;
+  });
+  EXPECT_EQ(uncovered, r.fresh.size());
+  // The background's holes moved with the sphere.
+  for_each_index(IndexBox{{0, 0, 0}, {20, 20, 20}}, [&](int i, int j, int k) {
+    if (norm(centre(a, 0, i, j, k) - Vec3{0.4, 0, 0}) < radius) {
+      ASSERT_EQ(r.iblank[0](i, j, k), grid::iblank_hole);
+    }
+  });
+  print_times("moving sphere (2 calls)", a);
+}
+
+TEST(AssemblyBody, RefusesASuperblockWithTwoBodies) {
+  std::vector<OversetGrid> g;
+  g.push_back(box_grid({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, 0, -1, "a"));
+  g.push_back(box_grid({1, 0, 0}, {2, 1, 1}, {2, 2, 2}, 0, 3, "b"));
+  EXPECT_THROW(Assembler(std::move(g), {}, {}, {}), std::invalid_argument);
+}
+
+TEST(AssemblyBody, RefusesAnOpenBodyWithoutCappingNamingTheGrid) {
+  // One wall face of a box: an open square sheet; without capping it cannot be closed.
+  std::vector<OversetGrid> g;
+  g.push_back(box_grid({-2, -2, -2}, {2, 2, 2}, {4, 4, 4}, 0, -1, "background"));
+  OversetGrid plate = box_grid({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, 1, 0, "plate");
+  plate.walls.push_back(whole(grid::Side::kmin, {2, 2, 2}));
+  g.push_back(plate);
+  AssemblyOptions o;
+  o.cap_open_surfaces = false;
+  try {
+    Assembler bad(g, {}, {}, o);
+    FAIL() << "an open surface was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("plate"), std::string::npos) << e.what();
+  }
+  // Capped, the sheet closes (a flat body of zero volume) and the assembler builds.
+  EXPECT_NO_THROW(Assembler(g, {}, {}, {}));
+}
