@@ -105,10 +105,11 @@ std::string summary(const std::vector<overset::OversetGrid>& grids, const std::v
   s += fmt::format("{:<24} {:>10} {:>10} {:>10} {:>8}\n", "total", all.cells, all.holes, all.receivers,
                    all.orphans);
   s += fmt::format(
-      "assembly: setup {:.3f} s; boxes {:.3f} s, hole cut {:.3f} s, overlap {:.3f} s, fringes {:.3f} s, "
-      "donor "
-      "search {:.3f} s ({} searches)",
-      setup_seconds, t.boxes, t.hole_cut, t.overlap, t.fringes, t.donor_search, t.donor_searches);
+      "assembly (ms): setup {:.3f}; boxes {:.3f}, hole cut {:.3f}, overlap {:.3f}, fringes {:.3f}, donor "
+      "search "
+      "{:.3f} ({} searches)",
+      1e3 * setup_seconds, 1e3 * t.boxes, 1e3 * t.hole_cut, 1e3 * t.overlap, 1e3 * t.fringes,
+      1e3 * t.donor_search, t.donor_searches);
   return s;
 }
 

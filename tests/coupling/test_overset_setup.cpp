@@ -6,10 +6,13 @@
 
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "coupling/flow_connectivity.hpp"
 #include "coupling/flow_grids.hpp"
 #include "coupling/overset_setup.hpp"
 #include "grid/block_split.hpp"
+#include "grid/plot3d.hpp"
+#include "test_files.hpp"
 
 namespace freeflight::coupling {
 namespace {
@@ -155,6 +158,66 @@ TEST(OversetGrids, GhostVerticesAreTheNeighboursTrueVertices) {
   EXPECT_DOUBLE_EQ(g[2].block0.vertex(-2, 1, 1).x, 0.75);
   // The cell metrics see them: the ghost cell beyond the wing piece's imax has the tail's volume.
   EXPECT_NEAR(g[1].metrics0.volume(4, 0, 0), 0.5 / 6.0, 1e-15);
+}
+
+// A closing surface: each block of the file a sheet (one vertex layer along one direction), scaled to flow
+// units, given to the superblock of its deck block; a block that is no sheet is refused naming the file.
+TEST(OversetGrids, ClosingSurfacesAreReadScaledAndGivenTheirSuperblock) {
+  FlowConfig cfg = three_blocks();
+  cfg.grid_scale = 0.5;
+  const Pieces p = pieces_of(cfg);
+  const std::vector<int> sb = superblocks_of(p.pieces.size(), p.interfaces);
+  const std::filesystem::path dir = test::scratch_dir("overset_setup_", "closing");
+  grid::Plot3dGridBlock sheet;  // 3 x 1 x 2 vertices in the plane y = 4 (grid units)
+  sheet.dims = {3, 1, 2};
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < 3; ++i) {
+      sheet.x.push_back(10.0 + i);
+      sheet.y.push_back(4.0);
+      sheet.z.push_back(2.0 * k);
+    }
+  grid::write_plot3d(dir / "root.xyz", std::span(&sheet, 1), grid::Plot3dFormat{});
+  cfg.overset.closing_surfaces = {{2, dir / "root.xyz", "deck.toml:42"}};
+  const std::vector<overset::ClosingSurface> c = read_closing_surfaces(cfg, p.pieces, sb);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].superblock, 1);                 // the store's
+  EXPECT_EQ(c[0].surface.triangles.size(), 4u);  // 2 x 1 quads, two triangles each
+  ASSERT_FALSE(c[0].surface.points.empty());
+  for (const Vec3& x : c[0].surface.points) EXPECT_EQ(x.y, 2.0);  // 4 grid units at scale 0.5
+
+  grid::Plot3dGridBlock solid = sheet;  // 3 x 2 x 1 would be a sheet too; 3 x 1 x 2 -> 3 x 2 x 2 is not
+  solid.dims = {3, 2, 2};
+  for (std::size_t n = 0, m = solid.x.size(); n < m; ++n) {
+    solid.x.push_back(solid.x[n]);
+    solid.y.push_back(5.0);
+    solid.z.push_back(solid.z[n]);
+  }
+  grid::write_plot3d(dir / "solid.xyz", std::span(&solid, 1), grid::Plot3dFormat{});
+  cfg.overset.closing_surfaces = {{0, dir / "solid.xyz", "deck.toml:43"}};
+  try {
+    read_closing_surfaces(cfg, p.pieces, sb);
+    ADD_FAILURE() << "a block that is no sheet was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("solid.xyz"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("deck.toml:43"), std::string::npos) << e.what();
+  }
+  cfg.overset.closing_surfaces = {{0, dir / "missing.xyz", "deck.toml:44"}};
+  EXPECT_THROW(read_closing_surfaces(cfg, p.pieces, sb), InputError);
+}
+
+// The whole setup: the Assembler built from the deck-like case assembles it (the store, apart from the
+// others, overlaps nothing: no receivers; the wing's overset face has no donor grid: orphans).
+TEST(OversetAssemblerSetup, BuildsAndAssemblesTheCase) {
+  const FlowConfig cfg = three_blocks();
+  const Pieces p = pieces_of(cfg);
+  overset::Assembler a = make_overset_assembler(cfg, p.grids, p.pieces, p.interfaces, p.names);
+  ASSERT_EQ(a.grids().size(), 4u);
+  EXPECT_EQ(a.grids()[3].body, 0);
+  const std::vector<RigidTransform> poses(4);
+  const overset::Assembly& r = a.assemble(poses);
+  ASSERT_EQ(r.iblank.size(), 4u);
+  for (const overset::Receiver& x : r.receivers) EXPECT_LT(x.grid, 2) << "only the wing's pieces receive";
+  EXPECT_GT(r.stats.orphans, 0);
 }
 
 }  // namespace
