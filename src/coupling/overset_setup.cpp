@@ -70,9 +70,11 @@ overset::Assembler make_overset_assembler(const FlowConfig& cfg, std::span<const
   std::vector<overset::OversetGrid> og = make_overset_grids(cfg, grids, pieces, piece_interfaces, names);
   const std::vector<int> superblock = superblocks_of(pieces.size(), piece_interfaces);
   std::vector<overset::ClosingSurface> closing = read_closing_surfaces(cfg, pieces, superblock);
+  overset::AssemblyOptions options = cfg.overset.assembly;
+  options.cap_open_surfaces = cfg.overset.cap_open_surfaces;  // the deck's key lives beside the options
   try {
     return overset::Assembler(std::move(og), {piece_interfaces.begin(), piece_interfaces.end()},
-                              std::move(closing), cfg.overset.assembly);
+                              std::move(closing), options);
   } catch (const std::invalid_argument& e) {
     // A body surface that cannot be closed is the deck's (or its grids') fault.
     throw InputError(e.what());

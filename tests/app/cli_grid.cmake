@@ -7,7 +7,7 @@ set(FAIL_ON_INTERNAL_ERROR ON)
 
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-foreach(deck overset_grid.toml overset_grid_orphans.toml not_overset.toml)
+foreach(deck overset_grid.toml overset_grid_orphans.toml not_overset.toml overset_cylinder_grid.toml)
   file(COPY ${DATA}/${deck} DESTINATION ${WORK})
 endforeach()
 
@@ -53,4 +53,10 @@ file(STRINGS ${WORK}/overset_grid_orphans-results/assembly_orphans.csv rows)
 list(LENGTH rows n)
 if(n LESS 2)
   message(FATAL_ERROR "the orphans table of a case with orphans lists none")
+endif()
+
+# A wall cuts holes: the background cells inside the cylinder are blanked, and every receiver has a donor.
+expect_run(0 ${FREEFLIGHT} grid overset_cylinder_grid.toml)
+if(NOT "${last_out}" MATCHES "background +1024 +[1-9][0-9]* +[1-9][0-9]* +0")
+  message(FATAL_ERROR "expected holes and receivers, no orphans, in the background:\n${last_out}")
 endif()
