@@ -22,6 +22,7 @@
 #include "coupling/overset_output.hpp"
 #include "coupling/overset_setup.hpp"
 #include "grid/block_split.hpp"
+#include "parallel/mpi_env.hpp"
 
 namespace freeflight::app {
 
@@ -116,6 +117,10 @@ std::string summary(const std::vector<overset::OversetGrid>& grids, const std::v
 }  // namespace
 
 int grid_command(const GridOptions& o) {
+  // One process assembles every grid (as every rank of a run does); several would write the same files.
+  if (parallel::size() > 1)
+    throw InputError(fmt::format("`freeflight grid` runs on one process, not {} (start it without mpirun)",
+                                 parallel::size()));
   // As for a run: the deck and every grid are checked before the results folder is touched.
   const deck::Case c = deck::load_case(o.deck);
   if (c.type != deck::CaseType::flow || !c.flow)
@@ -129,6 +134,8 @@ int grid_command(const GridOptions& o) {
                     o.deck.string()));
   check_grids(c);
   const fs::path out = o.output.empty() ? default_output_dir(o.deck) : o.output;
+  // Checked now, touching nothing: a folder that cannot take the results stops before the assembly.
+  ResultsFolder folder(out, o.force ? FolderUse::replace : FolderUse::fresh, o.deck, c.input_files);
 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
@@ -139,7 +146,6 @@ int grid_command(const GridOptions& o) {
   const std::vector<RigidTransform> poses = poses_at_start(cfg, pieces);
   const overset::Assembly& a = assembler.assemble(poses);
 
-  ResultsFolder folder(out, o.force ? FolderUse::replace : FolderUse::fresh, o.deck, c.input_files);
   log::start_run_log();
   const std::vector<fs::path> files = coupling::write_assembly_vtk(
       out, "assembly", assembler.grids(), poses, a, [&](const fs::path& f) { folder.record(f); });
