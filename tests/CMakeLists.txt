@@ -64,7 +64,7 @@ set_tests_properties(cli.results_folder PROPERTIES LABELS "cli")
 # `freeflight grid`: the overset assembly written for ParaView; exit codes 0 / 2 / 3 and the folder rules.
 add_test(NAME cli.grid
          COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/app/data
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_grid_work -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_grid.cmake)
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_grid_work -DPYTHON=/usr/bin/python3 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_grid.cmake)
 set_tests_properties(cli.grid PROPERTIES LABELS "cli")
 # The plot script's convergence plot: the meaningful curves, each distinct (Debian's python3 has matplotlib).
 add_test(NAME plot.convergence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/test_plot_convergence.py

@@ -7,7 +7,8 @@ set(FAIL_ON_INTERNAL_ERROR ON)
 
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-foreach(deck overset_grid.toml overset_grid_orphans.toml not_overset.toml overset_cylinder_grid.toml)
+foreach(deck overset_grid.toml overset_grid_orphans.toml not_overset.toml overset_cylinder_grid.toml
+             overset_cylinder_moved.toml overset_cylinder_pose.csv)
   file(COPY ${DATA}/${deck} DESTINATION ${WORK})
 endforeach()
 
@@ -60,3 +61,7 @@ expect_run(0 ${FREEFLIGHT} grid overset_cylinder_grid.toml)
 if(NOT "${last_out}" MATCHES "background +1024 +[1-9][0-9]* +[1-9][0-9]* +0")
   message(FATAL_ERROR "expected holes and receivers, no orphans, in the background:\n${last_out}")
 endif()
+
+# The grids at their poses at t = 0: a body's pose table places the O-grid, and the holes follow it.
+expect_run(0 ${FREEFLIGHT} grid overset_cylinder_moved.toml)
+expect_run(0 ${PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_grid_pose.py overset_cylinder_moved-results)
