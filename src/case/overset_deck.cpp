@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -52,8 +53,7 @@ int closing_block(const Table& c, const std::vector<BlockTables>& tables) {
 std::filesystem::path closing_file(const Table& c) {
   const std::filesystem::path file = c.file_path("file");
   const std::string expected =
-      "a Plot3D file of sheets (relative to the deck; each block one vertex thick "
-      "along one direction)";
+      "a Plot3D file (relative to the deck) whose blocks are sheets, one vertex thick along one direction";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     c.fail("file",
@@ -68,8 +68,7 @@ std::filesystem::path closing_file(const Table& c) {
     c.fail("file", fmt::format("found {}, expected {}: the file has no blocks", c.raw("file"), expected));
   for (std::size_t b = 0; b < g.blocks.size(); ++b) {
     const std::array<int, 3>& d = g.blocks[b].dims;
-    const long flat = std::count(d.begin(), d.end(), 1);
-    const bool sheet = flat == 1 && std::all_of(d.begin(), d.end(), [](int n) { return n >= 1; }) &&
+    const bool sheet = std::count(d.begin(), d.end(), 1) == 1 &&
                        std::count_if(d.begin(), d.end(), [](int n) { return n >= 2; }) == 2;
     if (!sheet)
       c.fail("file", fmt::format("found {}, expected {}: block {} of the file has {} x {} x {} vertices",
