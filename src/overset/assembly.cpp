@@ -192,10 +192,7 @@ void Assembler::Impl::build_bodies(const std::vector<ClosingSurface>& closing) {
       walls = walls || !og.walls.empty();
     }
     TriSurface surface;
-    if (walls) {
-      surface = wall_surface(ptrs);
-      if (options.cap_open_surfaces && !boundary_loops(surface).empty()) cap_boundary_loops(surface);
-    }
+    if (walls) surface = wall_surface(ptrs);
     bool closed_by_deck = false;
     for (const ClosingSurface& cs : closing)
       if (cs.superblock == s) {
@@ -204,6 +201,20 @@ void Assembler::Impl::build_bodies(const std::vector<ClosingSurface>& closing) {
       }
     if (!walls && !closed_by_deck) continue;
     try {
+      if (closed_by_deck) {
+        // A closing sheet's points meet the wall's edge points only to the file's precision: weld them
+        // (relative to the body's size) and give the sheet the walls' orientation.
+        Box3 b;
+        for (const Vec3& p : surface.points)
+          for (int d = 0; d < 3; ++d) {
+            b.lo[d] = std::min(b.lo[d], p[d]);
+            b.hi[d] = std::max(b.hi[d], p[d]);
+          }
+        weld(surface, 1e-6 * norm(b.hi - b.lo));
+        orient_consistently(surface);
+      }
+      // Whatever the closing surfaces leave open is capped.
+      if (options.cap_open_surfaces && !boundary_loops(surface).empty()) cap_boundary_loops(surface);
       bodies[std::size_t(s)].emplace(std::move(surface), options.on_surface_tolerance);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("overset: the body surface of " + first.label +

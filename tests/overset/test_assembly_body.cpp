@@ -147,3 +147,48 @@ TEST(AssemblyBody, RefusesAnOpenBodyWithoutCappingNamingTheGrid) {
   // Capped, the sheet closes (a flat body of zero volume) and the assembler builds.
   EXPECT_NO_THROW(Assembler(g, {}, {}, {}));
 }
+
+TEST(AssemblyBody, ClosingSurfaceClosesAnOpenBodyAsCappingDoes) {
+  // A cube body [-0.5, 0.5]^3 whose imax face is not a wall: closed by a sheet from the deck (capping
+  // off), or by capping alone. Background cells with centres inside (+-0.125, +-0.375) are holes.
+  const auto grids = [] {
+    std::vector<OversetGrid> g;
+    g.push_back(box_grid({-2, -2, -2}, {2, 2, 2}, {16, 16, 16}, 0, -1, "background"));
+    OversetGrid cube = box_grid({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, {4, 4, 4}, 1, 0, "cube");
+    for (grid::Side s :
+         {grid::Side::imin, grid::Side::jmin, grid::Side::jmax, grid::Side::kmin, grid::Side::kmax})
+      cube.walls.push_back(whole(s, {4, 4, 4}));
+    g.push_back(cube);
+    return g;
+  };
+  std::vector<Vec3> sheet;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) sheet.push_back({0.5, -0.5 + 0.25 * i, -0.5 + 0.25 * j});
+  AssemblyOptions no_cap;
+  no_cap.cap_open_surfaces = false;
+  EXPECT_THROW(Assembler(grids(), {}, {}, no_cap), std::invalid_argument);
+  const std::vector<RigidTransform> poses(2);
+  for (int variant = 0; variant < 2; ++variant) {
+    std::vector<ClosingSurface> closing;
+    if (variant == 0) closing.push_back({1, sheet_surface(sheet, 5, 5)});
+    Assembler a(grids(), {}, closing, variant == 0 ? no_cap : AssemblyOptions{});
+    const Assembly& r = a.assemble(poses);
+    int holes_inside = 0;
+    for_each_index(IndexBox{{0, 0, 0}, {16, 16, 16}}, [&](int i, int j, int k) {
+      const Vec3 c = centre(a, 0, i, j, k);
+      const bool inside = std::abs(c.x) < 0.5 && std::abs(c.y) < 0.5 && std::abs(c.z) < 0.5;
+      if (inside) {
+        ASSERT_EQ(r.iblank[0](i, j, k), grid::iblank_hole) << variant;
+        ++holes_inside;
+      }
+      if (std::abs(c.x) > 1.5 || std::abs(c.y) > 1.5 || std::abs(c.z) > 1.5) {
+        ASSERT_EQ(r.iblank[0](i, j, k), grid::iblank_active) << variant;
+      }
+    });
+    EXPECT_EQ(holes_inside, 64);
+    // Two fringe layers on each of the hole's 6 faces (4 x 4 cells); the cube's own grid lies inside its
+    // body, so none of them finds a donor.
+    EXPECT_EQ(r.stats.receivers, 6 * 2 * 16) << variant;
+    EXPECT_EQ(r.stats.orphans, r.stats.receivers) << variant;
+  }
+}
