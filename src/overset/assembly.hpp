@@ -8,8 +8,10 @@
 //     (its wall patches triangulated and capped, plus the closing surfaces) become holes;
 //  3. overlap minimisation (options.minimise_overlap): a cell whose centre lies in a cell of another
 //     superblock that is not a hole and wins (higher priority, or equal priority and a smaller volume)
-//     would rather receive; cells next to `overlap` patches (the outer boundaries of near-body grids)
-//     receive, fringe_layers deep;
+//     would rather receive, provided the winner's stencil lies in its deep field (field cells
+//     fringe_layers away from any non-solving cell, so that both grids' fringes find field donors);
+//     cells next to `overlap` patches (the outer boundaries of near-body grids) receive, fringe_layers
+//     deep;
 //  4. fringes: of the cells that do not solve, those within fringe_layers cells (along one index
 //     direction, across block-to-block interfaces) of a solving cell are receivers, the rest holes; the
 //     fringe_layers layers of cells next to a hole of step 2 never solve;
