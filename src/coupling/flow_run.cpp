@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <optional>
 
 #include "core/error.hpp"
@@ -20,6 +21,8 @@
 #include "coupling/flow_surface_output.hpp"
 #include "coupling/frame_motion.hpp"
 #include "coupling/loads_history.hpp"
+#include "coupling/overset_run.hpp"
+#include "coupling/overset_setup.hpp"
 #include "coupling/restart_deck.hpp"
 #include "coupling/run_loop.hpp"
 #include "flow/block_pose.hpp"
@@ -108,7 +111,9 @@ namespace {
 // pieces it owns (parallel/block_distribution.hpp), then fills their ghost vertices from their neighbours
 // so that ghost cells have their true geometry. `hashes` gets every deck block's grid hash
 // (coupling/restart_deck.hpp).
-FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint64_t>& hashes) {
+// With `assembler` and an overset case, also the overset assembler of every piece (every rank builds all).
+FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint64_t>& hashes,
+                                    std::optional<overset::Assembler>* assembler = nullptr) {
   FlowBlockSet set;
   std::vector<grid::StructuredBlock> grids;
   std::vector<grid::BlockInterface> joins;
@@ -158,6 +163,10 @@ FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint
       set.local.push_back(std::move(fb));
     }
   });
+  if (assembler && cfg.overset.enabled)
+    parallel::collectively([&] {
+      assembler->emplace(make_overset_assembler(cfg, grids, set.pieces, set.interfaces, set.names));
+    });
   grids.clear();
   parallel::collectively([&] {
     for (flow::FlowBlock& fb : set.local) flow::initialise_block(fb, w_inf, cfg.freestream.gamma);
@@ -221,7 +230,8 @@ GlobalStep reduce_step(const FlowBlockSet& set, const flow::StepOutcome& o, int 
 // Phase times and cell counts summed over the ranks (CPU seconds, so us per cell compares with 1 rank).
 flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   std::vector<double> v = {
-      t.motion, t.bcs, t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations), t.exchange};
+      t.motion,   t.bcs,    t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations),
+      t.exchange, t.overset};
   parallel::sum(v);
   flow::PhaseTimes s = t;
   s.motion = v[0];
@@ -232,6 +242,7 @@ flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   s.update = v[5];
   s.cell_iterations = long(v[6]);
   s.exchange = v[7];
+  s.overset = v[8];
   return s;
 }
 
@@ -319,6 +330,10 @@ class FlowRunner {
   std::vector<flow::GridPose> frame_at(double t);
   void keep_frame(FrameState fs);  // the frame the grids are now at: output, checkpoint
   std::vector<flow::WallLoads> body_loads();
+  // The overset assembly at the grids' poses of time t (after frame_at(t) in a framed run); fresh: the
+  // cells uncovered since the last assembly get every time level interpolated.
+  void assemble_overset(double t, bool fresh);
+  flow::OversetFill* overset_fill() { return m_overset ? m_overset->fill() : nullptr; }
 
   using clock = std::chrono::steady_clock;
   const FlowConfig& m_cfg;
@@ -363,6 +378,9 @@ class FlowRunner {
   flow::StepOutcome m_outcome;
   std::exception_ptr m_step_error;
   GlobalStep m_global;
+  // Overset (coupling/overset_run.hpp): assembled before every step whose poses changed.
+  std::unique_ptr<OversetRun> m_overset;
+  std::optional<OrphanExcess> m_orphan_excess;  // this step's assembly left too many orphans
 };
 
 FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
@@ -372,7 +390,9 @@ FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
       m_w_inf(freestream_state(cfg.freestream)),
       m_num(cfg.numerics) {
   m_num.flux.gamma = m_gamma;
-  m_set = distribute_flow_blocks(cfg, m_hashes);
+  std::optional<overset::Assembler> assembler;
+  m_set = distribute_flow_blocks(cfg, m_hashes, &assembler);
+  if (assembler) m_overset = std::make_unique<OversetRun>(std::move(*assembler), cfg.overset.max_orphans);
   m_frame_velocity = legacy_frame_velocities(m_set);
   m_framed = !cfg.bodies.empty() || cfg.frame.follow_body >= 0 || norm(cfg.frame.velocity) > 0.0;
   if (m_framed) {
@@ -380,6 +400,7 @@ FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
     // The grids start at the bodies' poses of t = 0 (ghost vertices were joined at the reference pose).
     flow::set_grid_poses(m_set.local, frame_at(0.0), m_res.times);
   }
+  if (m_overset) assemble_overset(0.0, false);
   // The coefficients' dynamic pressure: the air relative to each body's reference point at t = 0, else
   // the free stream's, else rho_inf a_inf^2 / 2 (still air and a body at rest).
   const FrameState f0 = frame_state(cfg.frame, cfg.bodies, 0.0);
@@ -489,6 +510,7 @@ bool FlowRunner::restart() {
   } else {
     for (flow::FlowBlock& fb : blocks) flow::set_grid_pose(fb, flow::pose_of(fb.motion, st.time));
   }
+  if (m_overset) assemble_overset(st.time, false);
   log::info("restarting from {} at step {} (t = {})", m_ctx.restart_from.string(), st.steps_done, st.time);
   return false;
 }
@@ -517,6 +539,11 @@ RunDriver FlowRunner::driver() {
       m_csv = io::CsvTable(m_ctx.output_dir / "residuals.csv", residual_columns(m_cfg.scales));
       for (const ResidualRow& r : m_run.history) write_residual_row(m_csv, r, m_run.first_l2, m_cfg.scales);
       m_csv.flush();
+      if (m_overset) {
+        m_ctx.record_output(m_ctx.output_dir / "overset.csv");
+        m_ctx.record_output(m_ctx.output_dir / "orphans.csv");
+        m_overset->open_histories(m_ctx.output_dir, m_run.state.steps_done, !m_ctx.restart_from.empty());
+      }
       // One loads history per body; a restart cuts each back to its step and appends.
       for (std::size_t b = 0; b < m_cfg.bodies.size(); ++b) {
         const std::filesystem::path f = loads_file(m_ctx.output_dir, m_cfg.bodies[b].name);
@@ -556,13 +583,28 @@ void FlowRunner::step(long step) {
   m_sub_before = m_res.times.sub_iterations;
   m_outcome = {};
   m_step_error = nullptr;
+  m_orphan_excess.reset();
   // The one call of the flow step (the gridpose helper's begin_step takes the step's poses through it).
   try {
+    const double t_new = m_cfg.time.integrator == flow::Integrator::steady ? st.time : st.time + m_ctl.dt;
     std::vector<flow::GridPose> poses;  // none: each block's legacy motion at the step's end
-    if (m_framed)
-      poses = frame_at(m_cfg.time.integrator == flow::Integrator::steady ? st.time : st.time + m_ctl.dt);
+    if (m_framed) poses = frame_at(t_new);
+    if (m_overset) {
+      // The assembly at the step's poses, and the uncovered cells' levels, before the flow solve.
+      assemble_overset(t_new, true);
+      m_orphan_excess = m_overset->excess(m_set);
+      if (m_orphan_excess) {
+        // No step: the levels shift as begin_step would, so the failed step's checkpoint (last good
+        // level: Q^n) holds the state reached.
+        for (flow::FlowBlock& fb : m_set.local) {
+          if (m_cfg.time.integrator == flow::Integrator::bdf2) fb.q_nm1 = fb.q_n;
+          fb.q_n = fb.q;
+        }
+        return;
+      }
+    }
     m_outcome = flow::advance_step(m_set.local, m_set.halos, m_num, m_cfg.time.integrator, m_ctl, m_w_inf, st,
-                                   m_res.times, poses);
+                                   m_res.times, poses, overset_fill());
   } catch (...) {
     m_step_error = std::current_exception();
   }
@@ -576,6 +618,11 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
   StepAgreement a;
   a.stop_signal = m_global.stop_signal;
   a.checkpoint_due = m_global.checkpoint_due;
+  if (m_orphan_excess) {  // every rank assembled alike: every rank has the same excess
+    m_run = m_before;
+    a.verdict = StepVerdict::failed;
+    return a;
+  }
   if (!m_global.failed) return a;
   // Every rank goes back to the step's start. Under the automatic CFL control the step is redone from
   // its saved state (q_n) with the CFL cut, while the cut stays above the floor.
@@ -601,6 +648,15 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
 void FlowRunner::fail() const {
   const parallel::BlockDistribution& dist = m_set.distribution;
   const flow::StepState& st = m_run.state;
+  if (m_orphan_excess)
+    throw RunError(
+        fmt::format("step {}: the overset assembly left {} orphan(s), more than [overset] max_orphans = {}; "
+                    "the first: {} "
+                    "(every orphan in orphans.csv; `freeflight grid` writes the assembly for ParaView); the "
+                    "checkpoint of "
+                    "step {} is kept in {}",
+                    m_step, m_orphan_excess->orphans, m_orphan_excess->limit, m_orphan_excess->first,
+                    st.steps_done, m_ckpt.string()));
   const flow::StepOutcome& o = m_outcome;
   const std::size_t bad_block = std::size_t(m_global.failure % long(dist.blocks()));
   parallel::collectively([&] {
@@ -648,6 +704,10 @@ StepEnd FlowRunner::record() {
       m_loads[b].write(m_step, st.time, loads[b], m_frame.in_c[b].pose.R);
       m_loads[b].flush();
     }
+    if (m_overset) {
+      m_overset->record(m_set, m_step, st.time);
+      m_overset->flush();
+    }
   });
   const double t0 = total(m_run.first_l2);
   m_res.residual_drop = total(l2) / (t0 > 0.0 ? t0 : 1.0);
@@ -677,8 +737,8 @@ void FlowRunner::write_fields(long step) {
   const std::string& stem = m_cfg.output.stem;
   const double time = m_run.state.time;
   const Vec3 v_inf = flow::velocity_of(m_w_inf);
-  flow::evaluate_residual(m_set.local, m_set.halos, m_num,
-                          m_w_inf);  // ghost primitives for output and probes
+  // ghost primitives for output and probes
+  flow::evaluate_residual(m_set.local, m_set.halos, m_num, m_w_inf, overset_fill());
   if (m_cfg.output.vtk)
     write_flow_vtk(dir, stem, step, m_set, m_gamma, m_frame_velocity, time, m_ctx.record_output);
   if (m_cfg.output.cgns)
@@ -755,7 +815,8 @@ void FlowRunner::conclude(const RunEnd& end) {
   m_res.times = sum_over_ranks(m_res.times);
   m_res.wall_seconds = std::chrono::duration<double>(clock::now() - m_start).count();
   const flow::PhaseTimes& t = m_res.times;
-  const double solve = t.bcs + t.residual + t.jacobians + t.sweeps + t.update + t.motion + t.exchange;
+  const double solve =
+      t.bcs + t.residual + t.jacobians + t.sweeps + t.update + t.motion + t.exchange + t.overset;
   m_res.us_per_cell_iteration = t.cell_iterations > 0 ? 1e6 * solve / double(t.cell_iterations) : 0.0;
   log::info(
       "phases ({} s{}): residual {:.3f}  jacobians {:.3f}  sweeps {:.3f}  boundary conditions {:.3f}  "
@@ -765,6 +826,20 @@ void FlowRunner::conclude(const RunEnd& end) {
       t.update, t.motion, m_res.output_seconds);
   log::info("{} steps, {} Newton sub-iterations, {:.3f} us per cell per sub-iteration, residual drop {:.3e}",
             m_res.steps, t.sub_iterations, m_res.us_per_cell_iteration, m_res.residual_drop);
+  if (m_overset) log::info("{}", m_overset->summary(t.overset));
+}
+
+void FlowRunner::assemble_overset(double t, bool fresh) {
+  std::vector<RigidTransform> poses;
+  if (m_framed) {
+    std::vector<RigidTransform> body_poses;
+    for (const motion::BodyKinematics& k : m_frame.in_c) body_poses.push_back(k.pose);
+    poses = piece_poses(m_set, m_block_body, body_poses);
+  } else {
+    for (const grid::BlockPiece& pc : m_set.pieces)
+      poses.push_back(flow::pose_of(m_cfg.blocks[std::size_t(pc.parent)].motion, t).pose);
+  }
+  m_overset->assemble(m_set, poses, m_gamma, fresh);
 }
 
 std::vector<flow::GridPose> FlowRunner::frame_at(double t) {
@@ -789,7 +864,7 @@ void FlowRunner::keep_frame(FrameState fs) {
 std::vector<flow::WallLoads> FlowRunner::body_loads() {
   if (m_cfg.bodies.empty()) return {};
   const auto t0 = clock::now();
-  flow::evaluate_residual(m_set.local, m_set.halos, m_num, m_w_inf);
+  flow::evaluate_residual(m_set.local, m_set.halos, m_num, m_w_inf, overset_fill());
   std::vector<Vec3> points;
   for (std::size_t b = 0; b < m_cfg.bodies.size(); ++b)
     points.push_back(m_frame.reference_point(m_cfg.bodies, b));
