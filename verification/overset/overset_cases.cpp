@@ -134,4 +134,10 @@ double max_cp_difference(const std::map<double, double>& a, const std::map<doubl
   return d;
 }
 
+double rms_cp_difference(const std::map<double, double>& a, const std::map<double, double>& b) {
+  double s = 0.0;
+  for (const auto& [t, c] : a) s += std::pow(c - cp_at(b, t), 2);
+  return a.empty() ? 0.0 : std::sqrt(s / double(a.size()));
+}
+
 }  // namespace freeflight::verification

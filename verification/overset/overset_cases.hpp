@@ -57,5 +57,7 @@ std::map<double, double> wall_cp(const coupling::FlowResult& r, std::span<const 
 double cp_at(const std::map<double, double>& cp, double t);
 // The largest |a(t) - b(t)| over a's angles (b interpolated).
 double max_cp_difference(const std::map<double, double>& a, const std::map<double, double>& b);
+// The root mean square of a(t) - b(t) over a's angles.
+double rms_cp_difference(const std::map<double, double>& a, const std::map<double, double>& b);
 
 }  // namespace freeflight::verification

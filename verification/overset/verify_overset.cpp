@@ -141,17 +141,20 @@ RampRun ramp_run(const FlowConfig& cfg, const std::string& tag) {
 
 // Runs the ramp alone and with the patch, `scale` times the decks' cells in i and j (both grids).
 void check_ramp(int scale, const std::string& tag) {
-  FlowConfig single = load_overset_deck("ramp_single.toml");
-  FlowConfig patch = load_overset_deck("ramp_patch.toml");
-  for (FlowConfig* c : {&single, &patch})
-    for (coupling::FlowBlockConfig& b : c->blocks) {
+  const auto refined = [&](const std::string& deck) {
+    FlowConfig c = load_overset_deck(deck);
+    for (coupling::FlowBlockConfig& b : c.blocks) {
       std::array<int, 3> n = b.source == coupling::BlockSource::ramp ? b.ramp.cells : b.box.cells;
       n[0] *= scale;
       n[1] *= scale;
       set_cells(b, n);
     }
+    return c;
+  };
   const ObliqueShock ex = oblique_shock_from_table(exact_csv, 2.0, 15.0);
-  const RampRun s = ramp_run(single, tag + "_single");
+  const RampRun s = ramp_run(refined("ramp_single.toml"), tag + "_single");
+  fmt::print("{} ramp alone: {} steps ({} to 4 orders)\n", tag, s.result.steps, s.steps_to_4_orders);
+  const FlowConfig patch = refined("ramp_patch.toml");
   const RampRun o = ramp_run(patch, tag + "_patch");
   const IblankCount ramp_cells = count_iblank(o.result.blocks.at(0));
   const IblankCount patch_cells = count_iblank(o.result.blocks.at(1));
@@ -216,14 +219,15 @@ std::vector<std::size_t> ogrid_blocks(const FlowConfig& cfg) {
   return b;
 }
 
-// The O-grid blocks re-celled: `around` x `radial` for the whole O-grid, the wall spacing a fraction
-// that keeps the first radial cell's size in proportion to the circumferential one (as verification/loads);
+// The O-grid blocks re-celled: `around` x `radial` for the whole O-grid, the wall spacing (a fraction of
+// the radial extent) scaled with the circumferential spacing, as verification/loads does (0.16 / around
+// out to 20);
 // the Cartesian blocks' cells multiplied by `box_scale` in i and j.
 void regrid_cylinder(FlowConfig& cfg, int around, int radial, int box_scale) {
   for (coupling::FlowBlockConfig& b : cfg.blocks) {
     if (b.source == coupling::BlockSource::cylinder_ogrid) {
       const double ratio = double(b.cylinder.cells[0]) / around;
-      b.cylinder.wall_spacing *= ratio * double(b.cylinder.cells[1]) / radial;
+      b.cylinder.wall_spacing *= ratio;
       set_cells(b, {around, radial, b.cylinder.cells[2]});
     } else {
       set_cells(b, {b.box.cells[0] * box_scale, b.box.cells[1] * box_scale, b.box.cells[2]});
@@ -255,16 +259,16 @@ void check_cylinder(int around, const std::string& tag) {
   regrid_cylinder(single, around, around / 2, 1);
   FlowConfig single2 = single;
   regrid_cylinder(single2, 2 * around, around, 1);
-  FlowConfig ov = load_overset_deck("cylinder_overset.toml");
-  regrid_cylinder(ov, around, ov.blocks.at(0).cylinder.cells[1] * around / 32, around / 32);
   const CylinderRun s = cylinder_run(single, tag + "_single");
   const CylinderRun s2 = cylinder_run(single2, tag + "_single_fine");
+  const double estimate = max_cp_difference(s.cp, s2.cp), estimate_rms = rms_cp_difference(s.cp, s2.cp);
+  fmt::print("cylinder {}: discretisation estimate (O-grid alone, {} against {} around) {:.4f}, rms {:.4f}\n",
+             tag, around, 2 * around, estimate, estimate_rms);
+  FlowConfig ov = load_overset_deck("cylinder_overset.toml");
+  regrid_cylinder(ov, around, ov.blocks.at(0).cylinder.cells[1] * around / 32, around / 32);
   const CylinderRun o = cylinder_run(ov, tag + "_overset");
-  const double estimate = max_cp_difference(s.cp, s2.cp);
   const double diff = max_cp_difference(o.cp, s.cp);
-  double rms = 0.0;
-  for (const auto& [t, c] : o.cp) rms += std::pow(c - cp_at(s.cp, t), 2);
-  rms = std::sqrt(rms / double(std::max<std::size_t>(o.cp.size(), 1)));
+  const double rms = rms_cp_difference(o.cp, s.cp);
   IblankCount cells;
   for (const flow::FlowBlock& fb : o.result.blocks) {
     const IblankCount c = count_iblank(fb);
@@ -274,19 +278,22 @@ void check_cylinder(int around, const std::string& tag) {
   }
   fmt::print(
       "cylinder {}: wall cp, overset against the O-grid alone: largest difference {:.4f}, rms {:.4f}; "
-      "discretisation estimate (O-grid {} against {} around) {:.4f}; {} solving, {} receiving, {} holes\n",
-      tag, diff, rms, around, 2 * around, estimate, cells.active, cells.receivers, cells.holes);
+      "discretisation estimate (O-grid {} against {} around) {:.4f}, rms {:.4f}; {} solving, {} receiving, "
+      "{} "
+      "holes\n",
+      tag, diff, rms, around, 2 * around, estimate, estimate_rms, cells.active, cells.receivers, cells.holes);
   std::ofstream md("report_overset_cylinder_" + tag + ".md");
   md << fmt::format(
       "## Overset cylinder ({}), Mach 0.3\n\nWall cp of the O-grid in Cartesian boxes against the O-grid "
       "alone ({} cells around): largest difference {:.4f}, rms {:.4f}. Discretisation-error estimate (the "
-      "O-grid alone on {} against {} around): {:.4f}. Steps: {} (overset), {} (alone).\n",
-      tag, around, diff, rms, around, 2 * around, estimate, o.result.steps, s.result.steps);
+      "O-grid alone on {} against {} around): largest {:.4f}, rms {:.4f}. Steps: {} (overset), {} (alone).\n",
+      tag, around, diff, rms, around, 2 * around, estimate, estimate_rms, o.result.steps, s.result.steps);
   for (const CylinderRun* r : {&s, &s2, &o}) EXPECT_FALSE(r->result.target_missed) << r->result.stop_reason;
   EXPECT_EQ(o.cp.size(), std::size_t(around));
   EXPECT_GT(cells.holes, 0) << "no holes: the box cells inside the cylinder must be blanked";
   EXPECT_GT(cells.receivers, 0);
   EXPECT_LE(diff, estimate);
+  EXPECT_LE(rms, estimate_rms);
   // Issue 9 item 8 on this case too (steady, local time steps): at most 30 % more steps.
   EXPECT_LE(double(o.result.steps), 1.3 * double(s.result.steps));
 }
@@ -300,7 +307,7 @@ TEST(OversetCylinder, SurfacePressureAgainstTheOGridAloneFine) { check_cylinder(
 // body pass (the interpolation and the boxes' discretisation error move with it). A bound of the steady
 // case's discretisation estimate (verification/overset CI: the O-grid alone on 32 and 64 around) is what
 // "the same solution to discretisation error" means here.
-void check_pair(int scale, const std::string& tag, double bound) {
+void check_pair(int scale, const std::string& tag, double bound, double bound_rms) {
   FlowConfig tr = load_overset_deck("cylinder_translating.toml");
   FlowConfig pin = load_overset_deck("cylinder_pinned.toml");
   for (FlowConfig* c : {&tr, &pin}) {
@@ -330,29 +337,30 @@ void check_pair(int scale, const std::string& tag, double bound) {
   });
   fmt::print(
       "cylinder pair {}: {} and {} steps to t = {:.2f}; O-grid moved {:.3f} (translating), {:.3f} (pinned); "
-      "wall cp difference: largest {:.4f}, rms {:.4f} (bound {:.4f})\n",
-      tag, a.steps, b.steps, a.time, moved, moved_pinned, worst, rms, bound);
+      "wall cp difference: largest {:.4f}, rms {:.4f} (bounds {:.4f}, {:.4f})\n",
+      tag, a.steps, b.steps, a.time, moved, moved_pinned, worst, rms, bound, bound_rms);
   std::ofstream md("report_overset_cylinder_pair_" + tag + ".md");
   md << fmt::format(
       "## Overset cylinder, pinned / translating pair ({})\n\nThe O-grid at Mach 0.3 through still air, "
       "{} BDF2 steps to t = {:.2f}: translating through fixed boxes (moved {:.3f}) against fixed with the "
       "boxes given the opposite grid speed. Wall cp difference, cell by cell: largest {:.4f}, rms {:.4f} "
-      "(bound {:.4f}).\n",
-      tag, a.steps, a.time, moved, worst, rms, bound);
+      "(bounds {:.4f}, {:.4f}).\n",
+      tag, a.steps, a.time, moved, worst, rms, bound, bound_rms);
   EXPECT_EQ(a.steps, tr.time.steps);
   EXPECT_EQ(b.steps, pin.time.steps);
   EXPECT_NEAR(moved, 0.3 * a.time, 1e-9);  // the translating O-grid's vertices travel with it...
   EXPECT_LE(moved_pinned, 1e-12);          // ...the pinned one's stay
   EXPECT_LE(worst, bound);
+  EXPECT_LE(rms, bound_rms);
 }
 
-// The bound: the steady CI case's discretisation estimate (OversetCylinder.*Ci prints it: the O-grid
-// alone on 32 against 64 around). PROVISIONAL until measured with the overset code:
-// cylinder_pair_bound below is that estimate as measured on main with the O-grid alone.
-constexpr double cylinder_pair_bound = 0.25;  // PROVISIONAL
-
-TEST(OversetCylinder, PinnedTranslatingPairCi) { check_pair(1, "ci", cylinder_pair_bound); }
-TEST(OversetCylinder, PinnedTranslatingPairFine) { check_pair(2, "fine", cylinder_pair_bound); }
+// The bounds: the steady case's discretisation estimate at the same O-grid resolution, largest and rms
+// wall-cp difference between the O-grid alone on 32 and 64 around (OversetCylinder.*Ci prints it;
+// measured on main: 0.8932 and 0.5126, dominated by the rear stagnation region, where the coarse grid's
+// dissipation lowers the pressure most), and on 64 and 128 around for the fine pair (*Fine; measured:
+// 0.2292 and 0.1266, a factor 3.9 and 4.0 below: second order).
+TEST(OversetCylinder, PinnedTranslatingPairCi) { check_pair(1, "ci", 0.8932, 0.5126); }
+TEST(OversetCylinder, PinnedTranslatingPairFine) { check_pair(2, "fine", 0.2292, 0.1266); }
 
 // ---------------------------------------------------------------------------------------------- vortex
 
@@ -455,22 +463,26 @@ void expect_vortex_run(const VortexOutcome& o, long steps, double t_end) {
   ASSERT_TRUE(std::isfinite(o.l2));
 }
 
-constexpr double single_l2_level0 = 1.0e-3;  // PROVISIONAL
+// Measured on main (one box, Roe, van Albada, 45 BDF2 steps): 1.2730e-2 at the spacing 1/3 (level 0),
+// 2.6506e-3 at 1/6 (level 1: order 2.26); 2.5299e-2 at 2/3 (the same 45 steps: order 1.0 from 2/3 to 1/3,
+// level 0 is not yet in the asymptotic range, 3 cells per core radius). The check allows 10 % for
+// changes of the numerics that leave the case sound.
+constexpr double single_l2_level0 = 1.2730e-2;
 
 // The single grid alone (runs on main before the overset code): the harness's start from the exact
-// vortex and its error measure. Measured on main: single_l2_level0 at level 0.
+// vortex and its error measure.
 TEST(OversetVortex, SingleGridReference) {
   const VortexOutcome s = vortex_case("vortex_single.toml", 0, "vortex_single0");
   expect_vortex_run(s, 45, 15.0);
-  EXPECT_LT(s.l2, 1.5 * single_l2_level0);
-  EXPECT_GT(s.l2, single_l2_level0 / 1.5);
+  EXPECT_NEAR(s.l2 / single_l2_level0, 1.0, 0.1);
 }
 
 // CI: the overset case at level 0 against the single grid at the finer spacing (1/3).
-// Why 2x (the issue's figure): the vortex spends about 1/3 of its path with its core in the coarse
-// background (spacing 2/3: four times the error growth of the finer spacing at second order) and 2/3 in
-// the finer box, so the accumulated error is about 2 x the single grid's if the interpolation at the
-// overset boundaries adds little; more than 2x is an interpolation (or fringe) error of its own.
+// Why 2x (the issue's figure): the vortex spends about 1/3 of its path with its core in the coarser
+// background (spacing 1/2: 2.25 times the error growth of the finer spacing at second order, about 1.5
+// times at level 0, which is pre-asymptotic) and 2/3 in the finer box, so the accumulated error is
+// about 1.4 x the single grid's (1.2 x at level 0) if the interpolation at the overset boundaries adds
+// little; more than 2x is an interpolation (or fringe) error of its own.
 TEST(OversetVortex, CoarseBackgroundFinerMovingBoxCi) {
   const VortexOutcome o = vortex_case("vortex_overset.toml", 0, "vortex_overset0");
   const VortexOutcome s = vortex_case("vortex_single.toml", 0, "vortex_single0");
@@ -489,8 +501,8 @@ TEST(OversetVortex, CoarseBackgroundFinerMovingBoxCi) {
 
 // make verify: three levels (the finer spacing 1/3, 1/6, 1/12): the observed order of the overset error
 // on the finer pair at least 1.8 (second order in space and time; the margin allows the limiter's
-// clipping of the extrema and the coarse background's share), and at most 2x the single grid's error
-// on levels 0 and 1.
+// clipping of the extrema; the single grid's 2.26 from level 0 to 1 shows level 0 is pre-asymptotic, so
+// the coarser pair is reported, not checked), and at most 2x the single grid's error on levels 0 and 1.
 TEST(OversetVortex, OrderOnThreeLevels) {
   std::vector<VortexOutcome> o, s;
   for (int l = 0; l < 3; ++l) {
