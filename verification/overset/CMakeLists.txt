@@ -13,6 +13,7 @@ function(overset_test name filter label)
   set_tests_properties(verification.overset.${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
+overset_test(harness OversetHarness.* verification)
 overset_test(freestream_fixed OversetFreeStream.FixedCubeTurned30Degrees verification)
 overset_test(freestream_moving OversetFreeStream.TranslatingRotatingInnerBox verification)
 overset_test(ramp OversetRamp.PatchAcrossTheShockCi verification)
