@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Writes rotated_box.fmt for verification/overset/freestream_fixed.toml: the cube [-0.5, 0.5]^3 of
-10 x 10 x 10 uniform cells turned by 30 deg about the axis (1, 1, 1) / sqrt(3) through the origin, as a
+20 x 20 x 20 uniform cells turned by 30 deg about the axis (1, 1, 1) / sqrt(3) through the origin, as a
 formatted (ASCII) multi-grid Plot3D file (docs/plot3d.md; 17 significant digits, so the doubles read back
 exactly). The turn puts every face of the inner grid oblique to the background's grid lines, so every
 receiver's donor stencil has eight distinct trilinear weights. Run: python3 make_rotated_box.py"""
 import math
 
-N = 10  # cells per direction
+N = 20  # cells per direction
 HALF = 0.5
 ANGLE = math.radians(30.0)
 AXIS = (1.0 / math.sqrt(3.0),) * 3

@@ -110,6 +110,7 @@ TEST(OversetHarness, WallCpInterpolationIsPeriodic) {
 struct FreeStreamOutcome {
   double deviation = 0.0;  // largest relative deviation from the free stream, solving and receiving cells
   IblankCount cells;       // over all blocks
+  IblankCount background;  // of block 0
   double vertex_move = 0.0;
   long steps = 0;
 };
@@ -123,6 +124,7 @@ FreeStreamOutcome free_stream(const std::string& deck) {
   const double scale[5] = {1.0, 1.0, 1.0, 1.0, q_inf[4]};
   FreeStreamOutcome out;
   out.steps = r.steps;
+  out.background = count_iblank(r.blocks.at(0));
   for (const flow::FlowBlock& fb : r.blocks) {
     const IblankCount c = count_iblank(fb);
     out.cells.active += c.active;
@@ -161,7 +163,11 @@ TEST(OversetFreeStream, FixedCubeTurned30Degrees) {
   const FreeStreamOutcome o = free_stream("freestream_fixed.toml");
   EXPECT_EQ(o.steps, 20);
   EXPECT_GT(o.cells.receivers, 0) << "no receivers: the grids were not assembled";
-  EXPECT_GT(o.cells.holes, 0) << "no holes: the background under the finer cube should not solve";
+  // The cube's edge and corner cells (two layers from two faces) are holes; the background receives
+  // under the cube's field (`freeflight grid freestream_fixed.toml`: 14 background receivers, 3072 cube
+  // receivers, 832 cube holes).
+  EXPECT_GT(o.cells.holes, 0);
+  EXPECT_GT(o.background.receivers, 0) << "the background must receive from the finer cube";
   EXPECT_LT(o.deviation, free_stream_tolerance);
 }
 
