@@ -1,0 +1,37 @@
+#pragma once
+// Hole cutting by solid bodies (step 2 of assembly.hpp): each superblock's closed body surface (its wall
+// patches triangulated, the deck's closing surfaces welded to them and oriented alike, what remains
+// open capped) and the cells of other superblocks whose centres lie inside or on it.
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/ghosted_array.hpp"
+#include "core/rigid_transform.hpp"
+#include "overset/assembly.hpp"
+#include "overset/solid_body.hpp"
+
+namespace freeflight::overset {
+
+// Where the grids are in C for one assembly: poses, their inverses and the bounding boxes in C.
+struct Placement {
+  std::vector<RigidTransform> pose, to_ref;  // per grid: reference -> C, C -> reference
+  std::vector<Box3> grid_box, sb_box;        // per grid, per superblock
+};
+
+// The closed body of every superblock (nullopt: no walls and no closing surface). `members`: the grids
+// of each superblock. Throws std::invalid_argument naming the superblock's first grid when the surface
+// cannot be closed.
+std::vector<std::optional<SolidBody>> superblock_bodies(std::span<const OversetGrid> grids,
+                                                        const std::vector<std::vector<int>>& members,
+                                                        std::span<const ClosingSurface> closing,
+                                                        const AssemblyOptions& options);
+
+// Sets marks[g] to `hole` at the interior cells of grid g whose centres lie inside or on the body of
+// another superblock.
+void cut_holes(std::span<const OversetGrid> grids, const std::vector<std::vector<int>>& members,
+               const std::vector<std::optional<SolidBody>>& bodies, const Placement& at,
+               std::vector<GhostedArray<int>>& marks, int hole);
+
+}  // namespace freeflight::overset
