@@ -56,7 +56,14 @@ std::vector<std::optional<SolidBody>> superblock_bodies(std::span<const OversetG
       }
       // Whatever the closing surfaces leave open is capped.
       if (options.cap_open_surfaces && !boundary_loops(surface).empty()) cap_boundary_loops(surface);
-      bodies[s].emplace(std::move(surface), options.on_surface_tolerance);
+      const Box3 b = bounds_of(surface);
+      const double size = norm(b.hi - b.lo);
+      const double volume = enclosed_volume(surface);
+      bodies[s].emplace(std::move(surface), options.on_surface_tolerance);  // refuses an open surface
+      // The walls face the flow (wall_surface), so a solid encloses a positive volume. Walls that face
+      // into what they enclose bound the flow itself (a ramp floor or a duct, capped; a box walled all
+      // round): that superblock is a domain, not a body, and cuts nothing. A flat wall encloses nothing.
+      if (!(volume > 1e-9 * size * size * size)) bodies[s].reset();
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("overset: the body surface of " + first.label +
                                   "'s superblock cannot be closed: " + e.what());

@@ -20,7 +20,8 @@ struct Placement {
   std::vector<Box3> grid_box, sb_box;        // per grid, per superblock
 };
 
-// The closed body of every superblock (nullopt: no walls and no closing surface). `members`: the grids
+// The closed body of every superblock (nullopt: no walls and no closing surface, or walls that enclose
+// the flow rather than a solid: a domain's floor, a duct). `members`: the grids
 // of each superblock. Throws std::invalid_argument naming the superblock's first grid when the surface
 // cannot be closed.
 std::vector<std::optional<SolidBody>> superblock_bodies(std::span<const OversetGrid> grids,

@@ -151,14 +151,21 @@ TEST(AssemblyBody, RefusesAnOpenBodyWithoutCappingNamingTheGrid) {
 TEST(AssemblyBody, ClosingSurfaceClosesAnOpenBodyAsCappingDoes) {
   // A cube body [-0.5, 0.5]^3 whose imax face is not a wall: closed by a sheet from the deck (capping
   // off), or by capping alone. Background cells with centres inside (+-0.125, +-0.375) are holes.
+  // The cube's walls are faces of five slab grids around it (the flow on their side, so the walls face
+  // out of the cube), welded at the cube's edges; its +x face is open.
   const auto grids = [] {
     std::vector<OversetGrid> g;
     g.push_back(box_grid({-2, -2, -2}, {2, 2, 2}, {16, 16, 16}, 0, -1, "background"));
-    OversetGrid cube = box_grid({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, {4, 4, 4}, 1, 0, "cube");
-    for (grid::Side s :
-         {grid::Side::imin, grid::Side::jmin, grid::Side::jmax, grid::Side::kmin, grid::Side::kmax})
-      cube.walls.push_back(whole(s, {4, 4, 4}));
-    g.push_back(cube);
+    const auto slab = [&](Vec3 lo, Vec3 hi, std::array<int, 3> n, grid::Side wall, const char* name) {
+      OversetGrid s = box_grid(lo, hi, n, 1, 0, name);
+      s.walls.push_back(whole(wall, n));
+      g.push_back(s);
+    };
+    slab({-1.0, -0.5, -0.5}, {-0.5, 0.5, 0.5}, {2, 4, 4}, grid::Side::imax, "cube -x");
+    slab({-0.5, -1.0, -0.5}, {0.5, -0.5, 0.5}, {4, 2, 4}, grid::Side::jmax, "cube -y");
+    slab({-0.5, 0.5, -0.5}, {0.5, 1.0, 0.5}, {4, 2, 4}, grid::Side::jmin, "cube +y");
+    slab({-0.5, -0.5, -1.0}, {0.5, 0.5, -0.5}, {4, 4, 2}, grid::Side::kmax, "cube -z");
+    slab({-0.5, -0.5, 0.5}, {0.5, 0.5, 1.0}, {4, 4, 2}, grid::Side::kmin, "cube +z");
     return g;
   };
   std::vector<Vec3> sheet;
@@ -167,7 +174,7 @@ TEST(AssemblyBody, ClosingSurfaceClosesAnOpenBodyAsCappingDoes) {
   AssemblyOptions no_cap;
   no_cap.cap_open_surfaces = false;
   EXPECT_THROW(Assembler(grids(), {}, {}, no_cap), std::invalid_argument);
-  const std::vector<RigidTransform> poses(2);
+  const std::vector<RigidTransform> poses(6);
   for (int variant = 0; variant < 2; ++variant) {
     std::vector<ClosingSurface> closing;
     if (variant == 0) closing.push_back({1, sheet_surface(sheet, 5, 5)});
@@ -186,9 +193,9 @@ TEST(AssemblyBody, ClosingSurfaceClosesAnOpenBodyAsCappingDoes) {
       }
     });
     EXPECT_EQ(holes_inside, 64);
-    // Two fringe layers on each of the hole's 6 faces (4 x 4 cells); the cube's own grid lies inside its
-    // body, so none of them finds a donor.
+    // Two fringe layers on each of the hole's 6 faces (4 x 4 cells); those of the five walled faces lie
+    // in a slab and take donors there, the open face's 2 x 16 have no grid beside them: orphans.
     EXPECT_EQ(r.stats.receivers, 6 * 2 * 16) << variant;
-    EXPECT_EQ(r.stats.orphans, r.stats.receivers) << variant;
+    EXPECT_EQ(r.stats.orphans, 2 * 16) << variant;
   }
 }
