@@ -244,6 +244,62 @@ FlowConfig cylinder_bdf2() {
   return cfg;
 }
 
+// Overset (issue 9): a one-block cylinder O-grid (seam joined automatically; wall inside, `overset` outside)
+// moving at Mach 0.1 through a Cartesian background split into pieces, so that receivers and donors sit on
+// different ranks and the assembly runs every step.
+FlowConfig overset_cylinder() {
+  FlowConfig cfg;
+  cfg.freestream.mach = 0.3;
+  cfg.freestream.alpha = 0.05;
+  FlowBlockConfig bg;
+  bg.source = BlockSource::box;
+  bg.box.lo = {-4.0, -4.0, 0.0};
+  bg.box.hi = {4.0, 4.0, 0.1};
+  bg.box.cells = {32, 32, 1};
+  bg.box.name = "background";
+  const IndexBox bg_all{{0, 0, 0}, {32, 32, 1}};
+  bg.boundaries = {{BcKind::farfield, Side::imin, bg_all}, {BcKind::farfield, Side::imax, bg_all},
+                   {BcKind::farfield, Side::jmin, bg_all}, {BcKind::farfield, Side::jmax, bg_all},
+                   {BcKind::symmetry, Side::kmin, bg_all}, {BcKind::symmetry, Side::kmax, bg_all}};
+  FlowBlockConfig og;
+  og.source = BlockSource::cylinder_ogrid;
+  og.cylinder.radius = 0.5;
+  og.cylinder.outer_radius = 1.5;
+  og.cylinder.cells = {48, 12, 1};
+  og.cylinder.blocks = 1;
+  og.cylinder.name = "ogrid";
+  og.cylinder.index = 1;
+  const IndexBox og_all{{0, 0, 0}, {48, 12, 1}};
+  og.boundaries = {{BcKind::tangent_wall, Side::jmin, og_all, 0},
+                   {BcKind::overset, Side::jmax, og_all},
+                   {BcKind::symmetry, Side::kmin, og_all},
+                   {BcKind::symmetry, Side::kmax, og_all}};
+  cfg.blocks = {bg, og};
+  FlowBodyConfig body;
+  body.name = "cylinder";
+  body.blocks = {1};
+  body.motion = motion::ConstantRateMotion{{0.1, 0.0, 0.0}, {}, {}};
+  cfg.bodies = {body};
+  cfg.overset.enabled = true;
+  cfg.connectivity.max_piece_cells = 300;  // the background in 4 pieces, the O-grid in 2
+  cfg.time.integrator = flow::Integrator::bdf2;
+  cfg.time.controls.dt = 0.2;
+  cfg.time.controls.newton = 2;
+  cfg.time.controls.inner = 3;
+  cfg.time.steps = 8;
+  cfg.output.every = 4;
+  cfg.output.checkpoint_every = 4;
+  return cfg;
+}
+
+TEST(MpiFlow, OversetCylinderRunsToTheEnd) {
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("overset");
+  const FlowResult r = run_flow(overset_cylinder(), ctx);
+  EXPECT_EQ(r.steps, 8);
+  EXPECT_GE(r.distribution.blocks(), 4u);
+}
+
 TEST(MpiFlow, SplitRampRunsToTheEnd) {
   RunContext ctx;
   ctx.output_dir = fresh_dir("split");
