@@ -38,6 +38,13 @@ Box3 transformed_box(const Box3& b, const RigidTransform& T) {
   return r;
 }
 
+bool same_pose(const RigidTransform& a, const RigidTransform& b) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (a.R(r, c) != b.R(r, c)) return false;
+  return a.t.x == b.t.x && a.t.y == b.t.y && a.t.z == b.t.z;
+}
+
 void grow(Box3& a, const Box3& b) {
   for (int d = 0; d < 3; ++d) {
     a.lo[d] = std::min(a.lo[d], b.lo[d]);
@@ -63,6 +70,29 @@ struct Assembler::Impl {
   std::vector<GhostedArray<int>> previous_iblank;
   // The previous donor's grid and containing cell per interior cell (grid -1: none).
   std::vector<std::vector<std::pair<int, Cell>>> previous_donor;
+
+  // Overlap minimisation's searches of grid g's cell centres in grid h, kept while neither grid moves
+  // (bit for bit the same poses: background boxes, or bodies at rest): the same point gives the same
+  // cell, so only the decisions are taken again. Per flat cell of g.
+  struct PairSearch {
+    RigidTransform pose_g, pose_h;
+    std::vector<char> state;  // 0: not searched, 1: outside h, 2: inside (hit), 3: inside, base known
+    std::vector<grid::CellHit> hit;
+    std::vector<Cell> base;
+  };
+  std::vector<PairSearch> pair_search;  // [g * grids + h]
+  PairSearch& pair(std::size_t g, std::size_t h) {
+    PairSearch& ps = pair_search[g * grids.size() + h];
+    const std::size_t n = std::size_t(grids[g].block0.cell_count());
+    if (ps.state.size() != n || !same_pose(ps.pose_g, at.pose[g]) || !same_pose(ps.pose_h, at.pose[h])) {
+      ps.pose_g = at.pose[g];
+      ps.pose_h = at.pose[h];
+      ps.state.assign(n, 0);
+      ps.hit.resize(n);
+      ps.base.resize(n);
+    }
+    return ps;
+  }
 
   std::int64_t flat(int g, const Cell& c) const {
     const auto n = grids[std::size_t(g)].cells();
@@ -109,25 +139,37 @@ void Assembler::Impl::minimise_overlap(std::vector<GhostedArray<int>>& marks) {
         others.push_back(int(h));
     if (others.empty()) continue;
     std::vector<std::optional<Cell>> hint(grids.size());
+    std::vector<PairSearch*> searches(grids.size(), nullptr);
+    for (int h : others) searches[std::size_t(h)] = &pair(g, std::size_t(h));
     for_each_index(og.block0.cell_box(), [&](int i, int j, int k) {
       if (marks[g](i, j, k) != mark_field) return;
+      const std::size_t f = std::size_t(flat(int(g), {i, j, k}));
       const Vec3 x = at.pose[g].apply(og.metrics0.centroid(i, j, k));
       const double vol = og.metrics0.volume(i, j, k);
       for (int h : others) {
-        if (!at.grid_box[std::size_t(h)].contains(x)) continue;
+        PairSearch& ps = *searches[std::size_t(h)];
         const Vec3 p = at.to_ref[std::size_t(h)].apply(x);
         const DonorLocator& loc = locators[std::size_t(h)];
-        if (!loc.bounds().contains(p)) continue;
-        const auto found = loc.locate(p, hint[std::size_t(h)]);
-        if (!found) continue;
-        hint[std::size_t(h)] = found->cell;
+        if (ps.state[f] == 0) {
+          std::optional<grid::CellHit> found;
+          if (at.grid_box[std::size_t(h)].contains(x) && loc.bounds().contains(p))
+            found = loc.containing_cell(p, hint[std::size_t(h)]);
+          ps.state[f] = found ? 2 : 1;
+          if (found) ps.hit[f] = *found;
+        }
+        if (ps.state[f] == 1) continue;
+        hint[std::size_t(h)] = ps.hit[f].cell;
         const OversetGrid& oh = grids[std::size_t(h)];
-        const Cell& d = found->cell;
+        const Cell& d = ps.hit[f].cell;
         const bool wins = oh.priority > og.priority ||
                           (oh.priority == og.priority && oh.metrics0.volume(d[0], d[1], d[2]) < vol);
         if (!wins) continue;
+        if (ps.state[f] == 2) {  // only for a winner: the stencil costs a second walk
+          ps.base[f] = loc.stencil(p, ps.hit[f]).base;
+          ps.state[f] = 3;
+        }
         bool clean = true;
-        const Cell& b = found->stencil.base;
+        const Cell& b = ps.base[f];
         for (int m = 0; m < 8 && clean; ++m)
           clean = neighbours.member_value(h, {b[0] + (m & 1), b[1] + ((m >> 1) & 1), b[2] + ((m >> 2) & 1)},
                                           deep) == 1;
@@ -251,6 +293,7 @@ Assembler::Assembler(std::vector<OversetGrid> grids, std::vector<grid::BlockInte
   m.bodies = superblock_bodies(m.grids, m.sb_grids, closing, m.options);
   m.locators.reserve(m.grids.size());
   for (const OversetGrid& g : m.grids) m.locators.emplace_back(g);
+  m.pair_search.resize(m.grids.size() * m.grids.size());
   m.neighbours = CellNeighbours(m.grids, interfaces);
   m.previous_donor.assign(m.grids.size(), {});
 }

@@ -58,17 +58,27 @@ std::optional<grid::CellHit> DonorLocator::search_tree(const Vec3& p) const {
   return hit;
 }
 
-std::optional<grid::CellLocation> DonorLocator::locate(const Vec3& p_ref,
-                                                       std::optional<std::array<int, 3>> hint) const {
+std::optional<grid::CellHit> DonorLocator::containing_cell(const Vec3& p_ref,
+                                                           std::optional<std::array<int, 3>> hint) const {
   if (!m_bounds.contains(p_ref)) return std::nullopt;
   std::optional<grid::CellHit> hit;
   if (hint) hit = grid::walk_to_cell(m_grid->block0, p_ref, *hint, max_walk_steps);
   if (!hit) hit = search_tree(p_ref);
+  return hit;
+}
+
+grid::InterpolationStencil DonorLocator::stencil(const Vec3& p_ref, const grid::CellHit& hit) const {
+  return grid::interpolation_stencil(m_grid->metrics0, p_ref, hit.cell, hit.local);
+}
+
+std::optional<grid::CellLocation> DonorLocator::locate(const Vec3& p_ref,
+                                                       std::optional<std::array<int, 3>> hint) const {
+  const std::optional<grid::CellHit> hit = containing_cell(p_ref, hint);
   if (!hit) return std::nullopt;
   grid::CellLocation loc;
   loc.cell = hit->cell;
   loc.local = hit->local;
-  loc.stencil = grid::interpolation_stencil(m_grid->metrics0, p_ref, loc.cell, loc.local);
+  loc.stencil = stencil(p_ref, *hit);
   return loc;
 }
 

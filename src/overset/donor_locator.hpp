@@ -29,6 +29,12 @@ class DonorLocator {
   std::optional<grid::CellLocation> locate(const Vec3& p_ref,
                                            std::optional<std::array<int, 3>> hint = {}) const;
 
+  // locate in two parts, for callers that need the stencil only for some cells (overlap minimisation
+  // compares the containing cell's volume first): the containing cell, then its stencil.
+  std::optional<grid::CellHit> containing_cell(const Vec3& p_ref,
+                                               std::optional<std::array<int, 3>> hint = {}) const;
+  grid::InterpolationStencil stencil(const Vec3& p_ref, const grid::CellHit& hit) const;
+
   // Reference bounding box of the interior cells (inflated as the tree's boxes: a point outside it is
   // outside the grid).
   const Box3& bounds() const { return m_bounds; }
