@@ -333,6 +333,8 @@ class FlowRunner {
   // The overset assembly at the grids' poses of time t (after frame_at(t) in a framed run); fresh: the
   // cells uncovered since the last assembly get every time level interpolated.
   void assemble_overset(double t, bool fresh);
+  // Every piece's pose in C at time t from the pose sources (no state changes).
+  std::vector<RigidTransform> overset_poses(double t) const;
   flow::OversetFill* overset_fill() { return m_overset ? m_overset->fill() : nullptr; }
 
   using clock = std::chrono::steady_clock;
@@ -510,7 +512,15 @@ bool FlowRunner::restart() {
   } else {
     for (flow::FlowBlock& fb : blocks) flow::set_grid_pose(fb, flow::pose_of(fb.motion, st.time));
   }
-  if (m_overset) assemble_overset(st.time, false);
+  if (m_overset) {
+    // The assembly history of the straight run: the poses of the step before (the fresh cells' Q^{n-1}
+    // stencils are found at them), then those of the checkpoint's step.
+    if (st.steps_done >= 1)
+      m_overset->assemble(m_set,
+                          overset_poses(m_run.history.size() >= 2 ? m_run.history.end()[-2].time : 0.0),
+                          m_gamma, false);
+    assemble_overset(st.time, false);
+  }
   log::info("restarting from {} at step {} (t = {})", m_ctx.restart_from.string(), st.steps_done, st.time);
   return false;
 }
@@ -619,6 +629,14 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
   a.stop_signal = m_global.stop_signal;
   a.checkpoint_due = m_global.checkpoint_due;
   if (m_orphan_excess) {  // every rank assembled alike: every rank has the same excess
+    // The failed step's orphans reach orphans.csv, so that the user sees where they are.
+    parallel::collectively([&] {
+      if (!m_root) return;
+      const flow::StepState& st = m_before.state;
+      m_overset->record(m_set, m_step,
+                        m_cfg.time.integrator == flow::Integrator::steady ? st.time : st.time + m_ctl.dt);
+      m_overset->flush();
+    });
     m_run = m_before;
     a.verdict = StepVerdict::failed;
     return a;
@@ -836,10 +854,22 @@ void FlowRunner::assemble_overset(double t, bool fresh) {
     for (const motion::BodyKinematics& k : m_frame.in_c) body_poses.push_back(k.pose);
     poses = piece_poses(m_set, m_block_body, body_poses);
   } else {
-    for (const grid::BlockPiece& pc : m_set.pieces)
-      poses.push_back(flow::pose_of(m_cfg.blocks[std::size_t(pc.parent)].motion, t).pose);
+    poses = overset_poses(t);
   }
   m_overset->assemble(m_set, poses, m_gamma, fresh);
+}
+
+std::vector<RigidTransform> FlowRunner::overset_poses(double t) const {
+  std::vector<RigidTransform> poses;
+  if (m_framed) {
+    std::vector<RigidTransform> body_poses;
+    for (const motion::BodyKinematics& k : frame_state(m_cfg.frame, m_cfg.bodies, t).in_c)
+      body_poses.push_back(k.pose);
+    return piece_poses(m_set, m_block_body, body_poses);
+  }
+  for (const grid::BlockPiece& pc : m_set.pieces)
+    poses.push_back(flow::pose_of(m_cfg.blocks[std::size_t(pc.parent)].motion, t).pose);
+  return poses;
 }
 
 std::vector<flow::GridPose> FlowRunner::frame_at(double t) {

@@ -74,9 +74,13 @@ std::vector<flow::RunFreshCell> run_fresh_cells(const overset::Assembly& a) {
     f.cell = c.cell;
     f.has_donor = c.has_donor;
     if (c.has_donor) {
+      // The donor's current state Q^n at the stencil of the previous poses (the grids stood there at
+      // t_n); Q^{n-1} at the stencil of the poses before (coupling: the flow's levels are q and q_n).
       f.donor_block = std::uint32_t(c.donor.grid);
-      f.base = c.donor.base;
-      f.weights = c.donor.weights;
+      for (std::size_t l = 0; l < 2; ++l) {
+        f.base[l] = c.level[l].base;
+        f.weights[l] = c.level[l].weights;
+      }
     }
     out.push_back(f);
   }

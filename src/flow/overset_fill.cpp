@@ -94,16 +94,28 @@ void add_scaled(Levels& acc, double w, const Levels& l) {
   }
 }
 
-// The donor's levels at the stencil; a ghost member takes the levels of its nearest interior cell
-// (index clamped), since only interior cells hold time levels.
-Levels fresh_levels(const FlowBlock& fb, const std::array<int, 3>& base, const std::array<double, 8>& wts) {
-  check_stencil(fb, base, fb.q.layout().ghosts);
+// The donor's levels: Q at stencil 0, Q^n and Q^{n-1} at stencil 1 (RunFreshCell); a ghost member takes
+// the levels of its nearest interior cell (index clamped), since only interior cells hold time levels.
+Levels fresh_levels(const FlowBlock& fb, const RunFreshCell& f) {
   const std::array<int, 3> n = fb.cells();
   Levels acc;
-  for (int k = 0; k < 8; ++k) {
-    std::array<int, 3> m{base[0] + (k & 1), base[1] + ((k >> 1) & 1), base[2] + ((k >> 2) & 1)};
-    for (int d = 0; d < 3; ++d) m[d] = std::clamp(m[d], 0, n[d] - 1);
-    add_scaled(acc, wts[std::size_t(k)], levels_at(fb, m));
+  for (int l = 0; l < 2; ++l) {
+    check_stencil(fb, f.base[std::size_t(l)], fb.q.layout().ghosts);
+    for (int k = 0; k < 8; ++k) {
+      const std::array<int, 3>& b = f.base[std::size_t(l)];
+      std::array<int, 3> m{b[0] + (k & 1), b[1] + ((k >> 1) & 1), b[2] + ((k >> 2) & 1)};
+      for (int d = 0; d < 3; ++d) m[d] = std::clamp(m[d], 0, n[d] - 1);
+      const double w = f.weights[std::size_t(l)][std::size_t(k)];
+      const Levels at = levels_at(fb, m);
+      for (int c = 0; c < 5; ++c) {
+        if (l == 0) {
+          acc.q[c] += w * at.q[c];
+        } else {
+          acc.q_n[c] += w * at.q_n[c];
+          acc.q_nm1[c] += w * at.q_nm1[c];
+        }
+      }
+    }
   }
   return acc;
 }
@@ -233,12 +245,12 @@ void initialise_fresh_cells(std::vector<FlowBlock>& blocks, std::span<const RunF
     const int from = dist.owner[f.donor_block];
     if (to != dist.rank && from != dist.rank) continue;
     if (to == from) {
-      local_levels.push_back(fresh_levels(blocks.at(std::size_t(pos[f.donor_block])), f.base, f.weights));
+      local_levels.push_back(fresh_levels(blocks.at(std::size_t(pos[f.donor_block])), f));
       local_to.push_back({std::size_t(pos[f.block]), f.cell});
     } else if (from == dist.rank) {
       parallel::HaloMessage& m = messages[to];
       m.peer = to;
-      const Levels l = fresh_levels(blocks.at(std::size_t(pos[f.donor_block])), f.base, f.weights);
+      const Levels l = fresh_levels(blocks.at(std::size_t(pos[f.donor_block])), f);
       for (const Vec5* v : {&l.q, &l.q_n, &l.q_nm1}) m.send.insert(m.send.end(), v->begin(), v->end());
     } else {
       parallel::HaloMessage& m = messages[from];

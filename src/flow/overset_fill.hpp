@@ -35,14 +35,17 @@ struct RunReceiver {
 };
 
 // A cell uncovered since the previous step (a hole then, not now): every time level (Q, Q^n, Q^{n-1})
-// interpolated from the donor's same level, or from the active face neighbours without a donor.
+// interpolated from the donor's same level, or from the active face neighbours without a donor. The
+// grids may have moved between the levels: each level has its stencil in the donor block, found where
+// the grids were at that level's time — `base`/`weights` [0] for Q (the donor's current state), [1] for
+// Q^n and Q^{n-1}.
 struct RunFreshCell {
   std::uint32_t block = 0;
   std::array<int, 3> cell{0, 0, 0};
   bool has_donor = false;
   std::uint32_t donor_block = 0;
-  std::array<int, 3> base{0, 0, 0};
-  std::array<double, 8> weights{};
+  std::array<std::array<int, 3>, 2> base{};
+  std::array<std::array<double, 8>, 2> weights{};
 };
 
 struct OversetFillPlan {

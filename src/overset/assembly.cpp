@@ -64,6 +64,8 @@ struct Assembler::Impl {
   std::vector<DonorLocator> locators;
   CellNeighbours neighbours;
   Placement at;  // of the current assemble()
+  // The poses of the previous assemble() calls, the latest first (at most 2): the fresh cells' time levels.
+  std::vector<std::vector<RigidTransform>> pose_history;
 
   Assembly result;
   bool have_previous = false;
@@ -260,7 +262,21 @@ void Assembler::Impl::search_donors() {
         f.grid = int(g);
         f.cell = c;
         f.has_donor = bool(found);
-        if (found) f.donor = found->donor;
+        if (found) {
+          f.donor = found->donor;
+          // Q^n and Q^{n-1} were where the grids stood then: the cell's centre at its grid's pose of that
+          // time, in the donor grid's frame of that time (an interpolation at today's poses would be off
+          // by the distance the grids moved: first order in the time step).
+          const std::size_t h = std::size_t(found->donor.grid);
+          for (std::size_t l = 0; l < 2; ++l) {
+            f.level[l] = f.donor;
+            if (l >= pose_history.size()) continue;
+            const std::vector<RigidTransform>& then = pose_history[l];
+            const Vec3 p = inverse(then[h]).apply(then[g].apply(og.metrics0.centroid(i, j, k)));
+            if (const auto at_then = locators[h].locate(p, found->cell))
+              f.level[l] = {int(h), at_then->stencil.base, at_then->stencil.weights};
+          }
+        }
         result.fresh.push_back(f);
       }
       ++times.donor_searches;
@@ -308,6 +324,10 @@ const Assembly& Assembler::assemble(std::span<const RigidTransform> poses) {
     throw std::invalid_argument("overset: assemble() needs one pose per grid (" +
                                 std::to_string(m.grids.size()) + "), got " + std::to_string(poses.size()));
   auto t0 = Clock::now();
+  if (!m.at.pose.empty()) {
+    m.pose_history.insert(m.pose_history.begin(), m.at.pose);
+    if (m.pose_history.size() > 2) m.pose_history.pop_back();
+  }
   m.compute_boxes(poses);
   m.times.boxes += seconds_since(t0);
 

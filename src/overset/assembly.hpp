@@ -72,7 +72,12 @@ struct FreshCell {
   int grid = 0;
   std::array<int, 3> cell{0, 0, 0};
   bool has_donor = false;
-  Donor donor;
+  Donor donor;  // at the current poses
+  // The same donor grid's stencils for the time levels the flow solver keeps, each at the poses the grids
+  // had at that level's time, since the grids moved since: [0] for Q^n (the previous assemble()'s
+  // poses), [1] for Q^{n-1} (the one before). Without those poses (the first assemblies of a process), or
+  // where the cell's centre then lay outside that grid, the current stencil `donor`.
+  std::array<Donor, 2> level;
 };
 
 struct AssemblyStats {

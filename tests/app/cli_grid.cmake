@@ -65,3 +65,16 @@ endif()
 # The grids at their poses at t = 0: a body's pose table places the O-grid, and the holes follow it.
 expect_run(0 ${FREEFLIGHT} grid overset_cylinder_moved.toml)
 expect_run(0 ${PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_grid_pose.py overset_cylinder_moved-results)
+
+# A run of the case with orphans stops before its first step: exit 3, the message names the first
+# orphan and the checkpoint kept, orphans.csv locates every orphan.
+expect_run(3 ${FREEFLIGHT} run overset_grid_orphans.toml --output orphan_run)
+expect_contains("${last_err}" "orphan(s), more than [overset] max_orphans = 0")
+expect_contains("${last_err}" "checkpoint")
+expect_exists(orphan_run/flow.checkpoint "the checkpoint of a run stopped by orphans")
+expect_exists(orphan_run/orphans.csv "the orphan history")
+file(STRINGS ${WORK}/orphan_run/orphans.csv rows)
+list(LENGTH rows n)
+if(n LESS 2)
+  message(FATAL_ERROR "the orphan history of a run stopped by orphans lists none")
+endif()

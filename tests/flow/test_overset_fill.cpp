@@ -240,12 +240,18 @@ TEST(OversetFill, FreshCellsTakeEveryTimeLevel) {
   fresh[0].block = 1;
   fresh[0].cell = {2, 2, 2};
   fresh[0].has_donor = true;
-  stencil_at(box_a, box_b.centre(fresh[0].cell), fresh[0].base, fresh[0].weights);
+  // Q at the cell's centre; Q^n and Q^{n-1} where the grids stood a step earlier (here: 0.07 in -x).
+  const Vec3 then_shift{-0.07, 0.0, 0.0};
+  stencil_at(box_a, box_b.centre(fresh[0].cell), fresh[0].base[0], fresh[0].weights[0]);
+  stencil_at(box_a, box_b.centre(fresh[0].cell) + then_shift, fresh[0].base[1], fresh[0].weights[1]);
   fresh[1].block = 1;
   fresh[1].cell = {3, 3, 3};
   fresh[1].has_donor = true;
-  fresh[1].base = {-1, 2, 2};  // members at i = -1 (ghosts) take i = 0
-  for (int n = 0; n < 8; ++n) fresh[1].weights[std::size_t(n)] = 0.05 + 0.2 * (n & 1) + 0.01 * n;
+  for (int l = 0; l < 2; ++l) {
+    fresh[1].base[std::size_t(l)] = {-1, 2, 2};  // members at i = -1 (ghosts) take i = 0
+    for (int n = 0; n < 8; ++n)
+      fresh[1].weights[std::size_t(l)][std::size_t(n)] = 0.05 + 0.2 * (n & 1) + 0.01 * n;
+  }
   fresh[2].block = 0;
   fresh[2].cell = {3, 3, 3};  // no donor
   initialise_fresh_cells(t.run.blocks, fresh, testing::one_rank(testing::two_box_case()), gam);
@@ -254,11 +260,12 @@ TEST(OversetFill, FreshCellsTakeEveryTimeLevel) {
     const GhostedArray<double>& qa = level == 0 ? a.q : level == 1 ? a.q_n : a.q_nm1;
     const GhostedArray<double>& qb = level == 0 ? b.q : level == 1 ? b.q_n : b.q_nm1;
     const double lv = 0.1 * level;
-    EXPECT_LE(max_abs(get5(qb, 2, 2, 2) - linear(box_b.centre({2, 2, 2}), lv)), 1e-14) << level;
+    const Vec3 x = box_b.centre({2, 2, 2}) + (level == 0 ? Vec3{} : then_shift);
+    EXPECT_LE(max_abs(get5(qb, 2, 2, 2) - linear(x, lv)), 1e-14) << level;
     Vec5 clamped{};
     for (int n = 0; n < 8; ++n) {
       const std::array<int, 3> m{std::max(-1 + (n & 1), 0), 2 + ((n >> 1) & 1), 2 + ((n >> 2) & 1)};
-      clamped = clamped + fresh[1].weights[std::size_t(n)] * get5(qa, m[0], m[1], m[2]);
+      clamped = clamped + fresh[1].weights[0][std::size_t(n)] * get5(qa, m[0], m[1], m[2]);
     }
     EXPECT_LE(max_abs(get5(qb, 3, 3, 3) - clamped), 1e-14) << level;
     Vec5 mean{};

@@ -116,6 +116,31 @@ TEST(Assembly, RotatedAndTranslatedInnerBoxHasCleanDonorsAndNoOrphans) {
   print_times("rotated box in box (2 calls)", a);
 }
 
+// The inner box moves 0.3 in x per call: the background cells it leaves become fresh (holes under its
+// deep field, now field or receivers). Their time levels were in the inner box where it stood then: the
+// stencil of Q^n at the previous call's poses, of Q^{n-1} at the poses before, each reproducing the cell's
+// centre there (a stencil at today's poses would be 0.3 and 0.6 off).
+TEST(Assembly, FreshCellsTakeTheirLevelsWhereTheGridsStoodThen) {
+  Assembler a(box_in_box(), {}, {}, {});
+  std::vector<std::vector<RigidTransform>> poses(3, std::vector<RigidTransform>(2));
+  for (std::size_t n = 0; n < 3; ++n) poses[n][1] = RigidTransform::translation({0.3 * double(n), 0.0, 0.0});
+  a.assemble(poses[0]);
+  a.assemble(poses[1]);
+  const Assembly& r = a.assemble(poses[2]);
+  ASSERT_FALSE(r.fresh.empty());
+  int with_history = 0;
+  for (const FreshCell& f : r.fresh) {
+    if (!f.has_donor || f.donor.grid != 1) continue;
+    ASSERT_EQ(f.grid, 0);  // the background, fixed: its centres are where they are
+    const Vec3 x = a.grids()[0].metrics0.centroid(f.cell[0], f.cell[1], f.cell[2]);
+    EXPECT_NEAR(norm(interpolated_position(a, poses[2], f.donor) - x), 0.0, 1e-10);
+    EXPECT_NEAR(norm(interpolated_position(a, poses[1], f.level[0]) - x), 0.0, 1e-10);
+    EXPECT_NEAR(norm(interpolated_position(a, poses[0], f.level[1]) - x), 0.0, 1e-10);
+    ++with_history;
+  }
+  EXPECT_GT(with_history, 0);
+}
+
 TEST(Assembly, PriorityMakesTheCoarseBackgroundWin) {
   auto grids = box_in_box();
   grids[0].priority = 1;

@@ -106,6 +106,12 @@ TEST(AssemblyBody, FreshCellsAppearWhenTheSphereMoves) {
     const Vec3 x = centre(a, 0, f.cell[0], f.cell[1], f.cell[2]);
     const Vec3 p = interpolated_position(a, poses, f.donor);
     EXPECT_NEAR(norm(p - x), 0.0, 1e-10);
+    // At the previous call the cell's centre lay inside the sphere (it was a hole): no flow was there,
+    // and Q^n's stencil is the current one; two calls hold no pose of a level before Q^n either.
+    for (const Donor& l : f.level) {
+      EXPECT_EQ(l.base, f.donor.base);
+      EXPECT_EQ(l.weights, f.donor.weights);
+    }
   }
   // Every uncovered cell is listed.
   std::size_t uncovered = 0;

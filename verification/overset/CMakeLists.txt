@@ -19,6 +19,7 @@ overset_test(freestream_moving OversetFreeStream.TranslatingRotatingInnerBox ver
 overset_test(ramp OversetRamp.PatchAcrossTheShockCi verification)
 overset_test(cylinder OversetCylinder.SurfacePressureAgainstTheOGridAloneCi verification)
 overset_test(cylinder_pair OversetCylinder.PinnedTranslatingPairCi verification)
+overset_test(restart OversetCylinder.TranslatingRestartIsBitForBit verification)
 overset_test(vortex_single OversetVortex.SingleGridReference verification)
 overset_test(vortex OversetVortex.CoarseBackgroundFinerMovingBoxCi verification)
 overset_test(ramp_fine OversetRamp.PatchAcrossTheShockFine slow)

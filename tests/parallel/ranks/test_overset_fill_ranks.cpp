@@ -90,9 +90,13 @@ std::vector<std::vector<double>> fresh_levels(const parallel::BlockDistribution&
   }
   std::vector<RunFreshCell> fresh(3);
   fresh[0] = {1, {1, 4, 2}, true, 0, {}, {}};
-  testing::stencil_at(testing::box_a, testing::box_b.centre(fresh[0].cell), fresh[0].base, fresh[0].weights);
+  for (std::size_t l = 0; l < 2; ++l)
+    testing::stencil_at(testing::box_a, testing::box_b.centre(fresh[0].cell) + Vec3{-0.05 * double(l), 0, 0},
+                        fresh[0].base[l], fresh[0].weights[l]);
   fresh[1] = {0, {2, 2, 2}, true, 1, {}, {}};
-  testing::stencil_at(testing::box_b, testing::box_a.centre(fresh[1].cell), fresh[1].base, fresh[1].weights);
+  for (std::size_t l = 0; l < 2; ++l)
+    testing::stencil_at(testing::box_b, testing::box_a.centre(fresh[1].cell) + Vec3{0, 0.04 * double(l), 0},
+                        fresh[1].base[l], fresh[1].weights[l]);
   fresh[2] = {0, {4, 4, 4}, false, 0, {}, {}};
   initialise_fresh_cells(r.blocks, fresh, d, gam);
   std::vector<std::vector<double>> out;
