@@ -32,4 +32,12 @@ constexpr RigidTransform inverse(const RigidTransform& x) {
   return {rt, -(rt * x.t)};
 }
 
+// Equal bit for bit (a grid that did not move keeps what was computed at its pose).
+constexpr bool same_bits(const RigidTransform& a, const RigidTransform& b) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (a.R(r, c) != b.R(r, c)) return false;
+  return a.t.x == b.t.x && a.t.y == b.t.y && a.t.z == b.t.z;
+}
+
 }  // namespace freeflight

@@ -17,13 +17,6 @@ const std::vector<std::string> count_columns = {
 const std::vector<std::string> orphan_columns = {"step", "time", "block", "piece", "i",
                                                  "j",    "k",    "x",     "y",     "z"};
 
-bool same(const RigidTransform& a, const RigidTransform& b) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      if (a.R(r, c) != b.R(r, c)) return false;
-  return a.t.x == b.t.x && a.t.y == b.t.y && a.t.z == b.t.z;
-}
-
 io::CsvTable open_history(const std::filesystem::path& file, const std::vector<std::string>& columns,
                           long restart_step, bool restart, const std::string& what) {
   if (!restart) return io::CsvTable(file, columns);
@@ -92,7 +85,8 @@ bool OversetRun::assemble(FlowBlockSet& set, std::span<const RigidTransform> pos
   if (poses.size() != set.pieces.size())
     throw std::invalid_argument(
         fmt::format("{} poses for the overset assembly of {} pieces", poses.size(), set.pieces.size()));
-  if (m_last && std::equal(poses.begin(), poses.end(), m_poses.begin(), m_poses.end(), same)) return false;
+  if (m_last && std::equal(poses.begin(), poses.end(), m_poses.begin(), m_poses.end(), same_bits))
+    return false;
   m_last = &m_assembler.assemble(poses);
   m_poses.assign(poses.begin(), poses.end());
   m_assembled_since_record = true;

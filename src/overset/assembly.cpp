@@ -38,13 +38,6 @@ Box3 transformed_box(const Box3& b, const RigidTransform& T) {
   return r;
 }
 
-bool same_pose(const RigidTransform& a, const RigidTransform& b) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      if (a.R(r, c) != b.R(r, c)) return false;
-  return a.t.x == b.t.x && a.t.y == b.t.y && a.t.z == b.t.z;
-}
-
 void grow(Box3& a, const Box3& b) {
   for (int d = 0; d < 3; ++d) {
     a.lo[d] = std::min(a.lo[d], b.lo[d]);
@@ -86,7 +79,7 @@ struct Assembler::Impl {
   PairSearch& pair(std::size_t g, std::size_t h) {
     PairSearch& ps = pair_search[g * grids.size() + h];
     const std::size_t n = std::size_t(grids[g].block0.cell_count());
-    if (ps.state.size() != n || !same_pose(ps.pose_g, at.pose[g]) || !same_pose(ps.pose_h, at.pose[h])) {
+    if (ps.state.size() != n || !same_bits(ps.pose_g, at.pose[g]) || !same_bits(ps.pose_h, at.pose[h])) {
       ps.pose_g = at.pose[g];
       ps.pose_h = at.pose[h];
       ps.state.assign(n, 0);
