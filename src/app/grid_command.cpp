@@ -16,12 +16,9 @@
 #include "case/case.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "coupling/flow_connectivity.hpp"
-#include "coupling/flow_grids.hpp"
 #include "coupling/frame_motion.hpp"
 #include "coupling/overset_output.hpp"
 #include "coupling/overset_setup.hpp"
-#include "grid/block_split.hpp"
 #include "parallel/mpi_env.hpp"
 
 namespace freeflight::app {
@@ -30,35 +27,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The run's pieces of the deck's blocks, their interfaces and names (as distribute_flow_blocks).
-struct CasePieces {
-  std::vector<grid::StructuredBlock> grids;
-  std::vector<grid::BlockPiece> pieces;
-  std::vector<grid::BlockInterface> interfaces;
-  std::vector<std::string> names;
-};
-
-CasePieces case_pieces(const coupling::FlowConfig& cfg) {
-  CasePieces c;
-  std::vector<grid::BlockInterface> from_files;
-  c.grids = coupling::make_grids(cfg, &from_files);
-  const std::vector<grid::BlockInterface> joins = coupling::connect_blocks(cfg, c.grids, from_files);
-  std::vector<std::array<int, 3>> parent_cells;
-  for (const grid::StructuredBlock& g : c.grids) parent_cells.push_back(g.cells());
-  c.pieces = grid::split_blocks(parent_cells, cfg.connectivity.max_piece_cells);
-  c.interfaces = grid::piece_interfaces(c.pieces, parent_cells, joins);
-  std::vector<int> pieces_of(c.grids.size(), 0), number(c.pieces.size(), 0);
-  for (std::size_t p = 0; p < c.pieces.size(); ++p) number[p] = ++pieces_of[std::size_t(c.pieces[p].parent)];
-  for (std::size_t p = 0; p < c.pieces.size(); ++p) {
-    const std::size_t b = std::size_t(c.pieces[p].parent);
-    c.names.push_back(pieces_of[b] == 1 ? c.grids[b].name()
-                                        : fmt::format("{}/{}", c.grids[b].name(), number[p]));
-  }
-  return c;
-}
-
 // Every piece's pose in C at t = 0: its deck block's body, or fixed in C.
-std::vector<RigidTransform> poses_at_start(const coupling::FlowConfig& cfg, const CasePieces& c) {
+std::vector<RigidTransform> poses_at_start(const coupling::FlowConfig& cfg, const coupling::RunPieces& c) {
   std::vector<RigidTransform> poses(c.pieces.size());
   if (cfg.bodies.empty()) return poses;
   const coupling::FrameState fs = coupling::frame_state(cfg.frame, cfg.bodies, 0.0);
@@ -139,7 +109,7 @@ int grid_command(const GridOptions& o) {
 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const CasePieces pieces = case_pieces(cfg);
+  const coupling::RunPieces pieces = coupling::run_pieces(cfg);
   overset::Assembler assembler =
       coupling::make_overset_assembler(cfg, pieces.grids, pieces.pieces, pieces.interfaces, pieces.names);
   const double setup_seconds = std::chrono::duration<double>(clock::now() - t0).count();

@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
 #include "core/error.hpp"
 #include "coupling/flow_grids.hpp"
 #include "coupling/flow_run.hpp"
+#include "coupling/overset_setup.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "grid/metrics.hpp"
 
@@ -17,8 +20,15 @@ void check_grids(const deck::Case& c) {
   const coupling::FlowConfig& cfg = *c.flow;
   // Every grid at once (vertices only), each grid file read once; then one block's metrics at a time.
   std::vector<grid::StructuredBlock> grids;
+  std::optional<coupling::RunPieces> pieces;
   try {
-    grids = coupling::make_grids(cfg);
+    // An overset case also needs the run's pieces and interfaces (for its superblocks).
+    if (cfg.overset.enabled) {
+      pieces = coupling::run_pieces(cfg);
+      grids = pieces->grids;
+    } else {
+      grids = coupling::make_grids(cfg);
+    }
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", c.deck_file.string(), e.what()));
   }
@@ -27,6 +37,15 @@ void check_grids(const deck::Case& c) {
       grid::validate_geometry(grids[b], grid::compute_metrics(grids[b]));
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: [[block]] {}: {}", c.deck_file.string(), b + 1, e.what()));
+    }
+  }
+  // Every body surface must close and every closing surface be read, before a folder is made: the
+  // assembler is built (and dropped) as the run will build it.
+  if (pieces) {
+    try {
+      coupling::make_overset_assembler(cfg, pieces->grids, pieces->pieces, pieces->interfaces, pieces->names);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", c.deck_file.string(), e.what()));
     }
   }
 }

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "coupling/flow_connectivity.hpp"
+#include "coupling/flow_grids.hpp"
 #include "grid/plot3d.hpp"
 #include "overset/tri_surface.hpp"
 
@@ -61,6 +63,25 @@ std::vector<overset::ClosingSurface> read_closing_surfaces(const FlowConfig& cfg
     out.push_back(std::move(cs));
   }
   return out;
+}
+
+RunPieces run_pieces(const FlowConfig& cfg) {
+  RunPieces c;
+  std::vector<grid::BlockInterface> from_files;
+  c.grids = make_grids(cfg, &from_files);
+  const std::vector<grid::BlockInterface> joins = connect_blocks(cfg, c.grids, from_files);
+  std::vector<std::array<int, 3>> parent_cells;
+  for (const grid::StructuredBlock& g : c.grids) parent_cells.push_back(g.cells());
+  c.pieces = grid::split_blocks(parent_cells, cfg.connectivity.max_piece_cells);
+  c.interfaces = grid::piece_interfaces(c.pieces, parent_cells, joins);
+  std::vector<int> pieces_of(c.grids.size(), 0), number(c.pieces.size(), 0);
+  for (std::size_t p = 0; p < c.pieces.size(); ++p) number[p] = ++pieces_of[std::size_t(c.pieces[p].parent)];
+  for (std::size_t p = 0; p < c.pieces.size(); ++p) {
+    const std::size_t b = std::size_t(c.pieces[p].parent);
+    c.names.push_back(pieces_of[b] == 1 ? c.grids[b].name()
+                                        : fmt::format("{}/{}", c.grids[b].name(), number[p]));
+  }
+  return c;
 }
 
 overset::Assembler make_overset_assembler(const FlowConfig& cfg, std::span<const grid::StructuredBlock> grids,

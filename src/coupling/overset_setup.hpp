@@ -17,6 +17,17 @@
 
 namespace freeflight::coupling {
 
+// The deck's grids (make_grids), the run's pieces of them, the pieces' interfaces and names: what
+// distribute_flow_blocks (flow_run.cpp) makes on every rank, on one process (the `grid` command, the
+// checks before a run).
+struct RunPieces {
+  std::vector<grid::StructuredBlock> grids;
+  std::vector<grid::BlockPiece> pieces;
+  std::vector<grid::BlockInterface> interfaces;
+  std::vector<std::string> names;
+};
+RunPieces run_pieces(const FlowConfig& cfg);
+
 // `grids`: the deck's blocks (make_grids), `pieces` and `piece_interfaces` as in FlowBlockSet, `names`
 // the pieces' names. Each piece's reference geometry gets its true ghost vertices over the interfaces
 // (a local, all-pieces vertex halo) and its metrics. Throws InputError (naming the deck block or the

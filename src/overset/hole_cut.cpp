@@ -65,8 +65,10 @@ std::vector<std::optional<SolidBody>> superblock_bodies(std::span<const OversetG
       // round): that superblock is a domain, not a body, and cuts nothing. A flat wall encloses nothing.
       if (!(volume > 1e-9 * size * size * size)) bodies[s].reset();
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("overset: the body surface of " + first.label +
-                                  "'s superblock cannot be closed: " + e.what());
+      throw std::invalid_argument("overset: the walls of " + first.label + " (and the blocks joined to it) " +
+                                  "form a body surface that is not closed (" + e.what() +
+                                  "), expected a closed surface: set [overset] cap_open_surfaces = true or "
+                                  "close it with an [[overset.closing_surface]]");
     }
   }
   return bodies;
