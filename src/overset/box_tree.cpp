@@ -8,15 +8,6 @@ namespace freeflight::overset {
 
 namespace {
 
-Box3 merged(const Box3& a, const Box3& b) {
-  Box3 r;
-  for (int d = 0; d < 3; ++d) {
-    r.lo[d] = std::min(a.lo[d], b.lo[d]);
-    r.hi[d] = std::max(a.hi[d], b.hi[d]);
-  }
-  return r;
-}
-
 Vec3 centre(const Box3& b) { return 0.5 * (b.lo + b.hi); }
 
 }  // namespace
@@ -48,9 +39,8 @@ BoxTree::BoxTree(std::span<const Box3> boxes, int leaf_size) {
     Box3 box, cbox;  // of the boxes; of their centres
     for (int i = job.lo; i < job.hi; ++i) {
       const int id = m_ids[std::size_t(i)];
-      box = merged(box, boxes[std::size_t(id)]);
-      const Vec3& c = centres[std::size_t(id)];
-      cbox = merged(cbox, Box3{c, c});
+      box.include(boxes[std::size_t(id)]);
+      cbox.include(centres[std::size_t(id)]);
     }
     m_nodes[std::size_t(job.node)].box = box;
     if (job.hi - job.lo <= leaf_size) {
@@ -88,10 +78,11 @@ void BoxTree::refit(std::span<const Box3> boxes) {
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
         m_boxes[std::size_t(i)] = boxes[std::size_t(m_ids[std::size_t(i)])];
-        box = merged(box, m_boxes[std::size_t(i)]);
+        box.include(m_boxes[std::size_t(i)]);
       }
     } else {
-      box = merged(m_nodes[std::size_t(node.first)].box, m_nodes[std::size_t(node.first + 1)].box);
+      box = m_nodes[std::size_t(node.first)].box;
+      box.include(m_nodes[std::size_t(node.first + 1)].box);
     }
     node.box = box;
   }

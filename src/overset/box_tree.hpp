@@ -37,50 +37,45 @@ class BoxTree {
   std::vector<int> m_ids;
   std::vector<Box3> m_boxes;  // the boxes in m_ids order, so that leaves test each box, not only their union
   Box3 m_empty;
-};
 
-// Implementation of the templates: an explicit stack (no recursion in the hot path).
-template <class F>
-void BoxTree::for_each_containing(const Vec3& p, F&& f) const {
-  if (m_nodes.empty()) return;
-  int stack[64];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = m_nodes[std::size_t(stack[--top])];
-    if (!n.box.contains(p)) continue;
-    if (n.count > 0) {
-      for (int i = n.first; i < n.first + n.count; ++i)
-        if (m_boxes[std::size_t(i)].contains(p) && f(m_ids[std::size_t(i)])) return;
-    } else {
-      stack[top++] = n.first;
-      stack[top++] = n.first + 1;
-    }
-  }
-}
+  // The traversal of both queries: f(id) for every box with hit(box), nodes pruned by hit(node box).
+  template <class Hit, class F>
+  void visit(Hit&& hit, F&& f) const;
+};
 
 inline bool overlaps(const Box3& a, const Box3& b) {
   return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
          b.lo.z <= a.hi.z;
 }
 
-template <class F>
-void BoxTree::for_each_overlapping(const Box3& b, F&& f) const {
+// Implementation of the templates: an explicit stack (no recursion in the hot path).
+template <class Hit, class F>
+void BoxTree::visit(Hit&& hit, F&& f) const {
   if (m_nodes.empty()) return;
   int stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& n = m_nodes[std::size_t(stack[--top])];
-    if (!overlaps(n.box, b)) continue;
+    if (!hit(n.box)) continue;
     if (n.count > 0) {
       for (int i = n.first; i < n.first + n.count; ++i)
-        if (overlaps(m_boxes[std::size_t(i)], b) && f(m_ids[std::size_t(i)])) return;
+        if (hit(m_boxes[std::size_t(i)]) && f(m_ids[std::size_t(i)])) return;
     } else {
       stack[top++] = n.first;
       stack[top++] = n.first + 1;
     }
   }
+}
+
+template <class F>
+void BoxTree::for_each_containing(const Vec3& p, F&& f) const {
+  visit([&](const Box3& box) { return box.contains(p); }, f);
+}
+
+template <class F>
+void BoxTree::for_each_overlapping(const Box3& b, F&& f) const {
+  visit([&](const Box3& box) { return overlaps(box, b); }, f);
 }
 
 }  // namespace freeflight::overset

@@ -24,11 +24,7 @@ DonorLocator::DonorLocator(const OversetGrid& grid) : m_grid(&grid) {
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
         Box3 b;
-        for (const Vec3& v : grid::cell_corners(grid.block0, {i, j, k}))
-          for (int d = 0; d < 3; ++d) {
-            b.lo[d] = std::min(b.lo[d], v[d]);
-            b.hi[d] = std::max(b.hi[d], v[d]);
-          }
+        for (const Vec3& v : grid::cell_corners(grid.block0, {i, j, k})) b.include(v);
         const double pad = box_padding * norm(b.hi - b.lo);
         for (int d = 0; d < 3; ++d) {
           b.lo[d] -= pad;

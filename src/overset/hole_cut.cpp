@@ -13,11 +13,7 @@ namespace {
 
 Box3 bounds_of(const TriSurface& s) {
   Box3 b;
-  for (const Vec3& p : s.points)
-    for (int d = 0; d < 3; ++d) {
-      b.lo[d] = std::min(b.lo[d], p[d]);
-      b.hi[d] = std::max(b.hi[d], p[d]);
-    }
+  for (const Vec3& p : s.points) b.include(p);
   return b;
 }
 

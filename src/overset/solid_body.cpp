@@ -154,13 +154,8 @@ SolidBody::SolidBody(TriSurface surface, double on_tolerance) : m_surface(std::m
   std::vector<Box3> boxes(m_surface.triangles.size());
   for (std::size_t t = 0; t < boxes.size(); ++t)
     for (std::uint32_t v : m_surface.triangles[t]) {
-      const Vec3& p = m_surface.points[v];
-      for (int d = 0; d < 3; ++d) {
-        boxes[t].lo[d] = std::min(boxes[t].lo[d], p[d]);
-        boxes[t].hi[d] = std::max(boxes[t].hi[d], p[d]);
-        m_bounds.lo[d] = std::min(m_bounds.lo[d], p[d]);
-        m_bounds.hi[d] = std::max(m_bounds.hi[d], p[d]);
-      }
+      boxes[t].include(m_surface.points[v]);
+      m_bounds.include(m_surface.points[v]);
     }
   if (!boxes.empty()) m_tolerance = on_tolerance * norm(m_bounds.hi - m_bounds.lo);
   m_tree = std::make_shared<const BoxTree>(boxes);

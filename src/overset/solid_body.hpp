@@ -5,6 +5,7 @@
 // decided with exact orientation predicates and a consistent tie rule, so that a ray through an edge or a
 // vertex counts once. Hole cutting treats `on_surface` as inside (blanked).
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,19 @@ struct Box3 {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   bool contains(const Vec3& p) const {
     return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+  }
+  // Grows to hold p (or b).
+  void include(const Vec3& p) {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], p[d]);
+      hi[d] = std::max(hi[d], p[d]);
+    }
+  }
+  void include(const Box3& b) {  // an empty b (the default) changes nothing
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], b.lo[d]);
+      hi[d] = std::max(hi[d], b.hi[d]);
+    }
   }
 };
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "flow/overset_fill.hpp"
-#include "grid/generators.hpp"
 #include "flow_test_grids.hpp"
+#include "grid/generators.hpp"
 #include "multiblock_test_grids.hpp"
 
 namespace freeflight::flow::testing {
