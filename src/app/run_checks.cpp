@@ -39,11 +39,11 @@ void check_grids(const deck::Case& c) {
       throw InputError(fmt::format("{}: [[block]] {}: {}", c.deck_file.string(), b + 1, e.what()));
     }
   }
-  // Every body surface must close and every closing surface be read, before a folder is made: the
-  // assembler is built (and dropped) as the run will build it.
+  // Every body surface must close and every closing surface be read, before a folder is made (the
+  // assembler's own checks, without its donor trees).
   if (pieces) {
     try {
-      coupling::make_overset_assembler(cfg, pieces->grids, pieces->pieces, pieces->interfaces, pieces->names);
+      coupling::check_overset_bodies(cfg, *pieces);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", c.deck_file.string(), e.what()));
     }

@@ -84,20 +84,48 @@ RunPieces run_pieces(const FlowConfig& cfg) {
   return c;
 }
 
+namespace {
+
+// What the Assembler is made of: every piece as an OversetGrid, the closing surfaces, the options.
+struct AssemblerInput {
+  std::vector<overset::OversetGrid> grids;
+  std::vector<overset::ClosingSurface> closing;
+  overset::AssemblyOptions options;
+};
+
+AssemblerInput assembler_input(const FlowConfig& cfg, std::span<const grid::StructuredBlock> grids,
+                               std::span<const grid::BlockPiece> pieces,
+                               std::span<const grid::BlockInterface> piece_interfaces,
+                               std::span<const std::string> names) {
+  AssemblerInput in;
+  in.grids = make_overset_grids(cfg, grids, pieces, piece_interfaces, names);
+  in.closing = read_closing_surfaces(cfg, pieces, superblocks_of(pieces.size(), piece_interfaces));
+  in.options = cfg.overset.assembly;
+  in.options.cap_open_surfaces = cfg.overset.cap_open_surfaces;  // the deck's key lives beside the options
+  return in;
+}
+
+}  // namespace
+
 overset::Assembler make_overset_assembler(const FlowConfig& cfg, std::span<const grid::StructuredBlock> grids,
                                           std::span<const grid::BlockPiece> pieces,
                                           std::span<const grid::BlockInterface> piece_interfaces,
                                           std::span<const std::string> names) {
-  std::vector<overset::OversetGrid> og = make_overset_grids(cfg, grids, pieces, piece_interfaces, names);
-  const std::vector<int> superblock = superblocks_of(pieces.size(), piece_interfaces);
-  std::vector<overset::ClosingSurface> closing = read_closing_surfaces(cfg, pieces, superblock);
-  overset::AssemblyOptions options = cfg.overset.assembly;
-  options.cap_open_surfaces = cfg.overset.cap_open_surfaces;  // the deck's key lives beside the options
+  AssemblerInput in = assembler_input(cfg, grids, pieces, piece_interfaces, names);
   try {
-    return overset::Assembler(std::move(og), {piece_interfaces.begin(), piece_interfaces.end()},
-                              std::move(closing), options);
+    return overset::Assembler(std::move(in.grids), {piece_interfaces.begin(), piece_interfaces.end()},
+                              std::move(in.closing), in.options);
   } catch (const std::invalid_argument& e) {
     // A body surface that cannot be closed is the deck's (or its grids') fault.
+    throw InputError(e.what());
+  }
+}
+
+void check_overset_bodies(const FlowConfig& cfg, const RunPieces& run) {
+  const AssemblerInput in = assembler_input(cfg, run.grids, run.pieces, run.interfaces, run.names);
+  try {
+    overset::check_bodies(in.grids, in.closing, in.options);
+  } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
 }

@@ -53,6 +53,10 @@ std::vector<overset::ClosingSurface> read_closing_surfaces(const FlowConfig& cfg
                                                            std::span<const grid::BlockPiece> pieces,
                                                            std::span<const int> superblock);
 
+// The assembler's checks of the hierarchy and of every body surface (overset::check_bodies), without
+// building the donor trees: for the checks before a run. Throws InputError as make_overset_assembler.
+void check_overset_bodies(const FlowConfig& cfg, const RunPieces& run);
+
 // The superblock of every piece: pieces joined by block-to-block interfaces (union-find), numbered by
 // their first piece.
 std::vector<int> superblocks_of(std::size_t pieces, std::span<const grid::BlockInterface> piece_interfaces);

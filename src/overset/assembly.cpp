@@ -29,20 +29,9 @@ Box3 transformed_box(const Box3& b, const RigidTransform& T) {
   Box3 r;
   for (int n = 0; n < 8; ++n) {
     const Vec3 p{(n & 1) ? b.hi.x : b.lo.x, (n & 2) ? b.hi.y : b.lo.y, (n & 4) ? b.hi.z : b.lo.z};
-    const Vec3 q = T.apply(p);
-    for (int d = 0; d < 3; ++d) {
-      r.lo[d] = std::min(r.lo[d], q[d]);
-      r.hi[d] = std::max(r.hi[d], q[d]);
-    }
+    r.include(T.apply(p));
   }
   return r;
-}
-
-void grow(Box3& a, const Box3& b) {
-  for (int d = 0; d < 3; ++d) {
-    a.lo[d] = std::min(a.lo[d], b.lo[d]);
-    a.hi[d] = std::max(a.hi[d], b.hi[d]);
-  }
 }
 
 }  // namespace
@@ -114,7 +103,7 @@ void Assembler::Impl::compute_boxes(std::span<const RigidTransform> poses) {
   for (std::size_t g = 0; g < grids.size(); ++g) {
     at.to_ref[g] = inverse(at.pose[g]);
     at.grid_box[g] = transformed_box(locators[g].bounds(), at.pose[g]);
-    grow(at.sb_box[std::size_t(grids[g].superblock)], at.grid_box[g]);
+    at.sb_box[std::size_t(grids[g].superblock)].include(at.grid_box[g]);
   }
 }
 
@@ -278,6 +267,29 @@ void Assembler::Impl::search_donors() {
   previous_donor = std::move(donors);
 }
 
+std::vector<std::vector<int>> superblock_members(std::span<const OversetGrid> grids) {
+  int superblocks = 0;
+  for (const OversetGrid& g : grids) {
+    if (g.superblock < 0) throw std::invalid_argument("overset grid " + g.label + ": negative superblock");
+    superblocks = std::max(superblocks, g.superblock + 1);
+  }
+  std::vector<std::vector<int>> sb(static_cast<std::size_t>(superblocks));
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    auto& members = sb[std::size_t(grids[g].superblock)];
+    const OversetGrid& first = grids[std::size_t(members.empty() ? int(g) : members.front())];
+    if (grids[g].body != first.body)
+      throw std::invalid_argument("overset: the grids of one superblock move with different bodies (" +
+                                  first.label + " and " + grids[g].label + ")");
+    members.push_back(int(g));
+  }
+  return sb;
+}
+
+void check_bodies(std::span<const OversetGrid> grids, std::span<const ClosingSurface> closing,
+                  const AssemblyOptions& options) {
+  superblock_bodies(grids, superblock_members(grids), closing, options);
+}
+
 Assembler::Assembler(std::vector<OversetGrid> grids, std::vector<grid::BlockInterface> interfaces,
                      std::vector<ClosingSurface> closing, AssemblyOptions options)
     : m_impl(std::make_unique<Impl>()) {
@@ -285,20 +297,7 @@ Assembler::Assembler(std::vector<OversetGrid> grids, std::vector<grid::BlockInte
   m.grids = std::move(grids);
   m.options = options;
   if (m.options.fringe_layers < 1) throw std::invalid_argument("overset: fringe_layers must be at least 1");
-  int superblocks = 0;
-  for (const OversetGrid& g : m.grids) {
-    if (g.superblock < 0) throw std::invalid_argument("overset grid " + g.label + ": negative superblock");
-    superblocks = std::max(superblocks, g.superblock + 1);
-  }
-  m.sb_grids.assign(std::size_t(superblocks), {});
-  for (std::size_t g = 0; g < m.grids.size(); ++g) {
-    auto& members = m.sb_grids[std::size_t(m.grids[g].superblock)];
-    const OversetGrid& first = m.grids[std::size_t(members.empty() ? int(g) : members.front())];
-    if (m.grids[g].body != first.body)
-      throw std::invalid_argument("overset: the grids of one superblock move with different bodies (" +
-                                  first.label + " and " + m.grids[g].label + ")");
-    members.push_back(int(g));
-  }
+  m.sb_grids = superblock_members(m.grids);
   m.bodies = superblock_bodies(m.grids, m.sb_grids, closing, m.options);
   m.locators.reserve(m.grids.size());
   for (const OversetGrid& g : m.grids) m.locators.emplace_back(g);

@@ -100,6 +100,15 @@ struct Assembly {
   AssemblyStats stats;
 };
 
+// The grids of each superblock, in grid order. Throws std::invalid_argument when a superblock's grids
+// move with different bodies.
+std::vector<std::vector<int>> superblock_members(std::span<const OversetGrid> grids);
+
+// The Assembler constructor's checks of the hierarchy and the body surfaces (every superblock's closes),
+// without the donor trees: for the checks before a run.
+void check_bodies(std::span<const OversetGrid> grids, std::span<const ClosingSurface> closing,
+                  const AssemblyOptions& options);
+
 class Assembler {
  public:
   // Builds each superblock's closed body surface (wall_surface + capping + closing surfaces), the solid
