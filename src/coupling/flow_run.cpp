@@ -913,7 +913,12 @@ FlowResult FlowRunner::run() {
 
 }  // namespace
 
-FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx) { return FlowRunner(cfg, ctx).run(); }
+FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx, const FlowMotionHooks* motion,
+                    const std::filesystem::path& initial_solution) {
+  (void)motion;
+  (void)initial_solution;
+  return FlowRunner(cfg, ctx).run();
+}
 
 namespace {
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +18,10 @@
 #include "coupling/deck_fingerprint.hpp"
 #include "coupling/flow_block_set.hpp"
 #include "coupling/flow_bodies.hpp"
+#include "coupling/frame_motion.hpp"
 #include "coupling/overset_config.hpp"
 #include "coupling/run_context.hpp"
+#include "coupling/run_loop.hpp"
 #include "coupling/store_config.hpp"
 #include "flow/boundary.hpp"
 #include "flow/cfl_controller.hpp"
@@ -188,10 +191,59 @@ std::vector<flow::BoundaryRegion> piece_boundaries(const FlowBlockConfig& bc, co
 // free stream) and the halo plan between them. Collective.
 FlowBlockSet build_flow_blocks(const FlowConfig& cfg);
 
+// What a run whose bodies move by their loads (coupling/free_flight_run.cpp) puts in place of the bodies'
+// pose sources. Flow time t throughout (non-dimensional); loads are reduce_body_loads' (non-dimensional,
+// frame C axes, about each body's reference point in C). Every hook is called on every rank alike, in
+// the order listed; each must leave every rank in the same state (the motion is integrated redundantly
+// on every rank from the reduced loads).
+struct FlowMotionHooks {
+  // Frame C and every body at the start (t = 0), or at a restart at the checkpoint's time, after
+  // `restore` (below) has put the motion state back.
+  std::function<FrameState()> frame_now;
+  // Once before the first step of a fresh run: the loads of the initial state (they are frozen over step 1).
+  std::function<void(const std::vector<flow::WallLoads>&)> initial_loads;
+  // Before step `step` (1-based) from t0 to t1: moves the bodies over the step with the loads of t0
+  // frozen and returns the frame at t1. Called once per attempt (again after `undo` for a redone step).
+  std::function<FrameState(long step, double t0, double t1)> advance;
+  // Sub-iterated motion (may be empty): after Newton sub-iteration m (0-based, not the last) with the
+  // loads of the current iterate at t1, moves the bodies again over the step from its start and
+  // returns the new frame at t1; the grids move there before the next sub-iteration (no re-assembly).
+  std::function<FrameState(int m, const std::vector<flow::WallLoads>&)> sub_iterate;
+  // The step failed or is redone: back to the motion state of the step's start.
+  std::function<void()> undo;
+  // The far field at flow time t (the atmosphere at the store's altitude); may be empty (the free stream).
+  std::function<Vec5(double t)> freestream;
+  // After a good step with its loads at t1: histories (telemetry, motion), captive statistics. Returns
+  // whether the run goes on (go_on), or stops here (stop: ground, end of the flight, a captive phase
+  // that failed to converge); `stop_reason` says why.
+  std::function<StepEnd(long step, double t1, const std::vector<flow::WallLoads>&)> record;
+  // Whether another step is wanted (the flow's [time] steps stay the hard limit).
+  std::function<bool()> more_steps;
+  // Histories: opened once before the first step (`restart`: cut back to `step` and appended), flushed
+  // to the disk before every checkpoint (`sync`). Rank 0 writes; every rank calls.
+  std::function<void(const RunContext& ctx, bool restart, long step)> open_histories;
+  std::function<void()> sync;
+  // The motion state for the checkpoint, and its restoration (restart) before frame_now.
+  std::function<std::vector<double>()> save;
+  std::function<void(const std::vector<double>&)> restore;
+  // Whether field output is due after this step (snapshots every N steps of flight); may be empty.
+  std::function<bool(long step)> output_due;
+  // What the deck's motion adds to the checkpoint's deck entries (a restart with other physics is refused).
+  std::vector<DeckEntry> deck_entries;
+  // A few words for the progress line ("Mach 0.61  alt 6085 m  captive"), and the run's end.
+  std::function<std::string()> progress_note;
+  std::function<std::string()> stop_reason;
+  // Flow time of the run's physical end, for the progress line's end (negative: unknown).
+  std::function<double()> end_time;
+};
+
 // Runs the case; collective: every rank calls it, and the blocks are shared out over the ranks
 // (parallel/block_distribution.hpp). Throws RunError on a non-physical state (after writing the last good
 // checkpoint) and InputError on a bad restart file, on every rank alike.
-FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx);
+// With `motion`, the bodies move by it instead of by their pose sources (a free flight), and
+// `initial_solution` (a flow checkpoint on the same grids) gives the starting Q when not empty.
+FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx, const FlowMotionHooks* motion = nullptr,
+                    const std::filesystem::path& initial_solution = {});
 
 // Checks a restart of `cfg` from `checkpoint` without writing anything: InputError when the checkpoint is
 // unusable or was written by a run of another deck (naming what differs). Collective.
