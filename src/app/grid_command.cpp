@@ -120,7 +120,8 @@ int grid_command(const GridOptions& o) {
   // As for a run: the deck and every grid (its geometry and [grid_quality]) are checked before the results
   // folder is touched.
   const deck::Case c = deck::load_case(o.deck);
-  if (c.type != deck::CaseType::flow || !c.flow)
+  // A flow case's grids, or a free flight's (its flow part).
+  if (!c.flow)
     throw InputError(fmt::format(
         "{}: `freeflight grid` writes a flow case's grids; a trajectory case has none", o.deck.string()));
   const coupling::FlowConfig& cfg = *c.flow;

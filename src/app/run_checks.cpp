@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "coupling/flow_grids.hpp"
 #include "coupling/flow_run.hpp"
+#include "coupling/free_flight.hpp"
 #include "coupling/overset_setup.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "grid/metrics.hpp"
@@ -16,7 +17,7 @@ namespace freeflight::app {
 namespace fs = std::filesystem;
 
 void check_grids(const deck::Case& c) {
-  if (c.type != deck::CaseType::flow) return;
+  if (!c.flow) return;  // a trajectory case has no grids
   const coupling::FlowConfig& cfg = *c.flow;
   // Every grid at once (vertices only), each grid file read once; then one block's metrics at a time.
   std::vector<grid::StructuredBlock> grids;
@@ -51,9 +52,21 @@ void check_grids(const deck::Case& c) {
 }
 
 coupling::RestartCheck check_restart_checkpoint(const deck::Case& c, const fs::path& file) {
-  const bool flow = c.type == deck::CaseType::flow;
-  const std::string expected = flow ? fmt::format("the {}.checkpoint of a flow run", c.flow->output.stem)
-                                    : "the checkpoint.bin of a trajectory run";
+  std::string kind, expected;
+  switch (c.type) {
+    case deck::CaseType::flow:
+      kind = "flow";
+      expected = fmt::format("the {}.checkpoint of a flow run", c.flow->output.stem);
+      break;
+    case deck::CaseType::trajectory:
+      kind = "trajectory";
+      expected = "the checkpoint.bin of a trajectory run";
+      break;
+    case deck::CaseType::free_flight:
+      kind = "free-flight";
+      expected = fmt::format("the {}.checkpoint of a free-flight run", c.flow->output.stem);
+      break;
+  }
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);
   if (!fs::exists(st)) throw InputError(fmt::format("{}: no such checkpoint", file.string()));
@@ -61,12 +74,18 @@ coupling::RestartCheck check_restart_checkpoint(const deck::Case& c, const fs::p
     throw InputError(fmt::format("{}: is {}, expected a checkpoint file ({})", file.string(),
                                  fs::is_directory(st) ? "a folder" : "not a plain file", expected));
   try {
-    return flow ? coupling::check_flow_restart(*c.flow, file)
-                : coupling::check_trajectory_restart(*c.trajectory, file);
+    switch (c.type) {
+      case deck::CaseType::flow:
+        return coupling::check_flow_restart(*c.flow, file);
+      case deck::CaseType::trajectory:
+        return coupling::check_trajectory_restart(*c.trajectory, file);
+      case deck::CaseType::free_flight:
+        return coupling::check_free_flight_restart(*c.free_flight, file);
+    }
   } catch (const InputError& e) {
-    throw InputError(
-        fmt::format("{} (this {} case continues from {})", e.what(), flow ? "flow" : "trajectory", expected));
+    throw InputError(fmt::format("{} (this {} case continues from {})", e.what(), kind, expected));
   }
+  throw InputError(fmt::format("{}: unknown case type", c.deck_file.string()));  // not reached
 }
 
 }  // namespace freeflight::app

@@ -14,6 +14,7 @@
 #include "core/log.hpp"
 #include "core/stop_request.hpp"
 #include "coupling/flow_run.hpp"
+#include "coupling/free_flight.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "parallel/collective_error.hpp"
 #include "parallel/mpi_env.hpp"
@@ -99,6 +100,11 @@ int run_command(const RunOptions& o) {
       case deck::CaseType::trajectory: {
         const coupling::TrajectoryResult r = coupling::run_trajectory(*c.trajectory, ctx);
         end = {r.stop_note, r.interrupted_by, r.already_finished, r.checkpoint};
+        break;
+      }
+      case deck::CaseType::free_flight: {
+        const coupling::FreeFlightResult r = coupling::run_free_flight(*c.free_flight, ctx);
+        end = {r.stop_reason, r.flow.interrupted_by, r.flow.already_finished, r.flow.checkpoint};
         break;
       }
     }

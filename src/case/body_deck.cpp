@@ -199,6 +199,26 @@ motion::ConstantRateMotion read_constant(const Table& m, const FlowUnits& units,
   return c;
 }
 
+// A free-flight body's moment point: its CG, `cg` (grid units, as reference_point), by default the CG of
+// the generated store whose blocks it holds. reference_point itself is refused: the CG is the moment point.
+Vec3 free_flight_cg(const Table& b, const FlowUnits& units, const FlowBodyConfig& body,
+                    const coupling::FlowConfig& cfg) {
+  if (b.has("reference_point"))
+    b.fail("reference_point",
+           fmt::format("found {}, expected no reference_point in a free-flight deck: the moment point is the "
+                       "body's CG (give cg, in grid units)",
+                       b.raw("reference_point")));
+  if (b.has("cg")) return units.point(b, "cg");
+  for (const int k : body.blocks) {
+    const coupling::FlowBlockConfig& bc = cfg.blocks[std::size_t(k)];
+    if (bc.source == coupling::BlockSource::store && bc.store >= 0 && bc.store < int(cfg.stores.size()))
+      return cfg.stores[std::size_t(bc.store)].description.cg * units.grid_scale();
+  }
+  b.fail("cg",
+         "missing: a free-flight body needs its CG, cg = [x, y, z] in grid units (the default, a "
+         "generated store's CG, needs a [[store]]'s blocks)");
+}
+
 [[noreturn]] void refuse_steady(const Table& t, std::string_view key, std::string_view found,
                                 std::string_view what) {
   t.fail(key,
@@ -230,31 +250,29 @@ bool bodies_move(const coupling::FlowConfig& cfg) {
 }
 
 void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
-                            const std::vector<std::string>& block_names, coupling::FlowConfig& cfg) {
+                            const std::vector<std::string>& block_names, coupling::FlowConfig& cfg,
+                            bool free_flight) {
   const bool steady = cfg.time.integrator == flow::Integrator::steady;
   const std::vector<Table> block_tables = root.tables("block");
   std::vector<int> body_of_block(cfg.blocks.size(), -1);
   std::vector<Table> body_tables = root.tables("body");
   std::vector<std::optional<Table>> motion_tables;
   std::vector<FileTime> file_times;
-  for (const Table& b : body_tables) {
-    FlowBodyConfig body;
-    FileTime file_time;
-    body.origin = file_line(b);
-    body.name = b.file_name_part("name");
+  // A body's name, unique, and its blocks, each in one body at most (t: its [[body]] or component).
+  const auto name_and_blocks = [&](const Table& t, FlowBodyConfig& body) {
     for (const FlowBodyConfig& other : cfg.bodies)
       if (other.name == body.name)
-        b.fail("name", fmt::format("found \"{}\", expected a name no other body has (body '{}' at {})",
+        t.fail("name", fmt::format("found \"{}\", expected a name no other body has (body '{}' at {})",
                                    body.name, other.name, other.origin));
     const int index = int(cfg.bodies.size());
-    const std::vector<Table::NameOrNumber> blocks = b.name_or_number_list("blocks", "a block");
+    const std::vector<Table::NameOrNumber> blocks = t.name_or_number_list("blocks", "a block");
     if (blocks.empty())
-      b.fail("blocks", "found [], expected the blocks that move with the body (at least one)");
+      t.fail("blocks", "found [], expected the blocks that move with the body (at least one)");
     for (const Table::NameOrNumber& n : blocks)
-      for (const int k : block_indices(b, n, block_names, cfg)) {
+      for (const int k : block_indices(t, n, block_names, cfg)) {
         if (const int other = body_of_block[std::size_t(k)]; other >= 0) {
           const bool here = other == index;  // named twice in this list
-          b.fail("blocks",
+          t.fail("blocks",
                  fmt::format("block {} '{}' is already in body '{}' ({}), expected each block in one body "
                              "at most",
                              k + 1, block_names[std::size_t(k)],
@@ -264,13 +282,29 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
         body_of_block[std::size_t(k)] = index;
         body.blocks.push_back(k);
       }
-    body.reference_point = units.point_or(b, "reference_point", Vec3{});
+  };
+  for (const Table& b : body_tables) {
+    FlowBodyConfig body;
+    FileTime file_time;
+    body.origin = file_line(b);
+    body.name = b.file_name_part("name");
+    name_and_blocks(b, body);
+    if (free_flight) {
+      body.reference_point = free_flight_cg(b, units, body, cfg);
+    } else {
+      body.reference_point = units.point_or(b, "reference_point", Vec3{});
+    }
     body.reference_area = units.area_or(b, "reference_area", 1.0);
     b.expect(body.reference_area > 0.0, "reference_area", "a positive reference area");
     body.reference_length = units.length_or(b, "reference_length", 1.0);
     b.expect(body.reference_length > 0.0, "reference_length", "a positive reference length");
 
     const std::optional<Table> m = b.optional_table("motion");
+    if (m && free_flight)
+      throw InputError(fmt::format(
+          "{}: {}: found a [body.motion] table, expected none in a free-flight deck: the 6-DOF moves "
+          "the body (give its mass, inertia, cg and release state as keys of [[body]])",
+          m->where(), b.path("motion")));
     if (m) {
       switch (m->choice<PoseKind>("kind")) {
         case PoseKind::fixed:
@@ -288,9 +322,28 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
       if (steady && !std::holds_alternative<motion::FixedPose>(body.motion))
         refuse_steady(*m, "kind", m->raw("kind"), "kind = \"fixed\"");
     }
+    const FlowBodyConfig main = body;
     cfg.bodies.push_back(std::move(body));
     motion_tables.push_back(m);
     file_times.push_back(file_time);
+    if (!free_flight) continue;
+    // A hinged component with grids: a body of its own, "<body>.<component>", whose moment point is the
+    // component's CG.
+    for (const Table& c : b.tables("component")) {
+      if (!c.has("blocks")) continue;
+      FlowBodyConfig cb;
+      cb.origin = file_line(c);
+      cb.name = main.name + "." + c.string("name");
+      name_and_blocks(c, cb);
+      cb.reference_point = units.point(c, "cg");
+      cb.reference_area = units.area_or(c, "reference_area", main.reference_area);
+      c.expect(cb.reference_area > 0.0, "reference_area", "a positive reference area");
+      cb.reference_length = units.length_or(c, "reference_length", main.reference_length);
+      c.expect(cb.reference_length > 0.0, "reference_length", "a positive reference length");
+      cfg.bodies.push_back(std::move(cb));
+      motion_tables.push_back(std::nullopt);
+      file_times.push_back({});
+    }
   }
 
   // A block moves with its body or by its own [block.motion], never both.
@@ -337,7 +390,14 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
     }
   }
 
-  if (const std::optional<Table> f = root.optional_table("frame")) {
+  const std::optional<Table> frame = root.optional_table("frame");
+  if (frame && free_flight)
+    throw InputError(
+        fmt::format("{}: frame: found a [frame] table, expected none in a free-flight deck: "
+                    "[free_flight] mode sets frame C (pinned: it follows the first body's CG; "
+                    "translating: at rest)",
+                    frame->where()));
+  if (const std::optional<Table>& f = frame) {
     if (f->has("velocity") && f->has("follow"))
       f->fail("follow",
               fmt::format("found {} and a velocity, expected one of them: V_C is given (velocity) or "

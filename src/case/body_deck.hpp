@@ -20,8 +20,14 @@ namespace freeflight::deck {
 // their regions, the deck's [[block.boundary]] ones first, in order), cfg.freestream and cfg.time parsed
 // already: a steady run refuses motion, a pose table must cover the run's time span. `block_names[i]` is
 // the deck name of cfg.blocks[i].
+// free_flight: the bodies of a free-flight deck (case/free_flight_deck.hpp), whose motion the 6-DOF
+// computes: their pose sources stay FixedPose ([body.motion] is refused, and so are [frame], which the mode
+// sets, and reference_point: the moment point is the body's `cg`, grid units, by default its generated
+// store's CG); each [[body.component]] with `blocks` becomes a body of its own, "<body>.<component>" (its
+// reference point its cg, its reference area and length by default the body's), after its body.
 void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
-                            const std::vector<std::string>& block_names, coupling::FlowConfig& cfg);
+                            const std::vector<std::string>& block_names, coupling::FlowConfig& cfg,
+                            bool free_flight = false);
 
 // Whether a body's pose source or the frame moves some grid through the air (still air is then a valid
 // free stream).

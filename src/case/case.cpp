@@ -4,8 +4,11 @@
 
 #include "case/deck_table.hpp"
 #include "case/flow_deck.hpp"
+#include "case/free_flight_deck.hpp"
+#include "case/free_flight_summary.hpp"
 #include "case/trajectory_deck.hpp"
 #include "coupling/flow_run.hpp"
+#include "coupling/free_flight.hpp"
 #include "coupling/trajectory_run.hpp"
 
 namespace freeflight::deck {
@@ -35,6 +38,10 @@ Case load_case(const std::filesystem::path& file) {
     case CaseType::trajectory:
       c.trajectory = std::make_shared<const coupling::TrajectoryConfig>(parse_trajectory_case(root));
       break;
+    case CaseType::free_flight:
+      c.free_flight = std::make_shared<const coupling::FreeFlightConfig>(parse_free_flight_case(root));
+      c.flow = std::shared_ptr<const coupling::FlowConfig>(c.free_flight, &c.free_flight->flow);
+      break;
   }
   deck->finish();
   c.input_files = deck->files();
@@ -45,7 +52,14 @@ std::string summarize(const Case& c) {
   std::string s = fmt::format("case \"{}\" ({})", c.name, c.deck_file.string());
   if (!c.description.empty()) s += "\n  " + c.description;
   s += '\n';
-  if (c.flow) s += coupling::summarize(*c.flow);
+  if (c.free_flight) {
+    // The flow part (coupling's summary), then the motion.
+    s += coupling::summarize(*c.free_flight);
+    if (!s.empty() && s.back() != '\n') s += '\n';
+    s += describe_free_flight(*c.free_flight);
+  } else if (c.flow) {
+    s += coupling::summarize(*c.flow);
+  }
   if (c.trajectory) s += coupling::summarize(*c.trajectory);
   while (!s.empty() && s.back() == '\n') s.pop_back();
   return s;

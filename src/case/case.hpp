@@ -12,13 +12,14 @@
 namespace freeflight::coupling {
 struct FlowConfig;
 struct TrajectoryConfig;
+struct FreeFlightConfig;
 }  // namespace freeflight::coupling
 
 namespace freeflight::deck {
 
-enum class CaseType { flow, trajectory };
-inline constexpr EnumName<CaseType> case_type_names[] = {{CaseType::flow, "flow"},
-                                                         {CaseType::trajectory, "trajectory"}};
+enum class CaseType { flow, trajectory, free_flight };
+inline constexpr EnumName<CaseType> case_type_names[] = {
+    {CaseType::flow, "flow"}, {CaseType::trajectory, "trajectory"}, {CaseType::free_flight, "free_flight"}};
 constexpr std::span<const EnumName<CaseType>> enum_names(CaseType) { return case_type_names; }
 
 struct Case {
@@ -28,8 +29,11 @@ struct Case {
   std::string name;
   std::string description;
   CaseType type = CaseType::flow;
-  std::shared_ptr<const coupling::FlowConfig> flow;              // set when type == flow
-  std::shared_ptr<const coupling::TrajectoryConfig> trajectory;  // set when type == trajectory
+  // Set when type == flow, and when type == free_flight: then the free flight's flow part (free_flight->flow,
+  // which the grid commands and checks use as any flow case's).
+  std::shared_ptr<const coupling::FlowConfig> flow;
+  std::shared_ptr<const coupling::TrajectoryConfig> trajectory;   // set when type == trajectory
+  std::shared_ptr<const coupling::FreeFlightConfig> free_flight;  // set when type == free_flight
 };
 
 Case load_case(const std::filesystem::path& file);

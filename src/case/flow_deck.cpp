@@ -221,7 +221,7 @@ flow::BoundaryRegion parse_region(const Table& t, std::string_view key, std::str
   return r;
 }
 
-coupling::FlowConfig parse_flow_case(const Table& root) {
+coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& options) {
   coupling::FlowConfig cfg;
   if (const auto c = root.optional_table("case")) cfg.title = c->string_or("name", "flow");
 
@@ -229,6 +229,11 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   // Dimensional or not (Mach + altitude, or Mach + pressure + temperature, with [reference]): every
   // time, speed, rate and length below is read through `units` into flow units.
   const FlowUnits units = parse_flow_units(root);
+  // A free flight has masses and gravity: its flow needs SI scales.
+  if (options.free_flight && !units.scales.dimensional)
+    fs.fail("altitude",
+            "missing: a free-flight deck must be dimensional: give [freestream] altitude (or pressure and "
+            "temperature) and a [reference] table with length and grid_unit");
   cfg.scales = units.scales;
   cfg.grid_scale = units.grid_scale();
   cfg.freestream.mach = fs.number("mach");
@@ -448,7 +453,13 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   }
 
   const Table t = root.table("time");
-  cfg.time.integrator = t.choice_or("integrator", flow::Integrator::steady);
+  cfg.time.integrator =
+      t.choice_or("integrator", options.free_flight ? flow::Integrator::bdf2 : flow::Integrator::steady);
+  // The coupled step is second order in time (BDF2 with its Newton sub-iterations); a steady run would
+  // freeze the grids the store moves.
+  if (options.free_flight && cfg.time.integrator != flow::Integrator::bdf2)
+    t.fail("integrator", fmt::format("found {}, expected \"bdf2\" (the default) in a free-flight deck",
+                                     t.raw("integrator")));
   cfg.time.steps = t.integer_in("steps", 1, max_steps, fmt::format("1 to {} steps", max_steps));
   flow::StepControls& c = cfg.time.controls;
   const bool steady = cfg.time.integrator == flow::Integrator::steady;
@@ -510,7 +521,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   {
     std::vector<std::string> block_names;
     for (const BlockTables& bt : block_tables) block_names.push_back(bt.name);
-    parse_frame_and_bodies(root, units, block_names, cfg);
+    parse_frame_and_bodies(root, units, block_names, cfg, options.free_flight);
   }
   // A store's background is centred on its CG at its body's pose at t = 0.
   finish_store_backgrounds(store_tables, cfg, block_tables);
@@ -572,6 +583,7 @@ coupling::FlowConfig parse_flow_case(const Table& root) {
   }
 
   cfg.quality = parse_quality_limits(root);
+  if (options.read_rest) options.read_rest(cfg, units);
   // Unknown keys first (a misspelt key may be why a face has no condition), then the grid checks.
   root.deck().finish();
   check_flow_blocks(cfg, block_tables, interface_tables);
