@@ -394,7 +394,7 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
   if (frame && free_flight)
     throw InputError(
         fmt::format("{}: frame: found a [frame] table, expected none in a free-flight deck: "
-                    "[free_flight] mode sets frame C (pinned: it follows the first body's CG; "
+                    "[free_flight] mode sets frame C (pinned: it follows the first body's CG, "
                     "translating: at rest)",
                     frame->where()));
   if (const std::optional<Table>& f = frame) {

@@ -65,9 +65,24 @@ void read_motion(const Table& root, coupling::FlowConfig& flow, const FlowUnits&
     return units.point(t, key) * scales.length;
   };
 
+  if (!root.has("free_flight"))
+    root.fail("free_flight",
+              "missing: a free-flight deck needs a [free_flight] table (mode, atmosphere and "
+              "end_time at least)");
   const Table ff = root.table("free_flight");
+  // No defaults for these three: each changes the answer, and the deck should say which it means.
+  if (!ff.has("mode"))
+    ff.fail("mode",
+            "missing: a free flight needs its mode, \"pinned\" (frame C follows the store) or "
+            "\"translating\" (the store falls through the background)");
   cfg.mode = ff.choice<coupling::FreeFlightMode>("mode");
+  if (!ff.has("atmosphere"))
+    ff.fail("atmosphere",
+            "missing: a free flight needs its atmosphere, \"constant\" (the release state "
+            "throughout, as Beggar) or \"us1976\" (the state at the current altitude)");
   cfg.atmosphere.model = ff.choice<motion::AtmosphereModel>("atmosphere");
+  if (!ff.has("end_time"))
+    ff.fail("end_time", "missing: a free flight needs its time of flight, e.g. end_time = \"2.3 s\"");
   cfg.end_time = finite_quantity(ff, "end_time", Dimension::time);
   ff.expect(cfg.end_time > 0.0, "end_time", "a positive time of flight");
   cfg.motion_update = ff.choice_or("motion_update", coupling::MotionUpdate::per_step);
@@ -134,6 +149,10 @@ void read_motion(const Table& root, coupling::FlowConfig& flow, const FlowUnits&
     m.body.name = b.file_name_part("name");
     store.flow_body = flow_body_named(flow, m.body.name);
     const coupling::FlowBodyConfig& fb = flow.bodies[std::size_t(store.flow_body)];
+    if (!b.has("mass"))
+      b.fail("mass",
+             "missing: a free-flight body needs its mass properties (mass, Ixx, Iyy, Izz, and Ixy, Ixz, "
+             "Iyz when not zero)");
     m.body.main = read_mass_properties(b);
     m.body.cg = fb.reference_point * scales.length;  // the flow's moment point, in metres
     m.body.components = read_components(b, metres);
@@ -163,7 +182,7 @@ void read_motion(const Table& root, coupling::FlowConfig& flow, const FlowUnits&
       const Table& at = g ? *g : stores[s];
       at.fail("kind",
               fmt::format("found kind = \"pinned\" (no fall distance) in a translating free flight "
-                          "([free_flight] mode = {}): the store would fall out of its background; "
+                          "([free_flight] mode = {}): the store would fall out of its background, "
                           "expected kind = \"translating\" with a fall_distance, or mode = \"pinned\"",
                           ff.raw("mode")));
     }
