@@ -236,3 +236,35 @@ TEST(FreeFlightDeck, PressureAndTemperatureGiveTheAltitudeOfTheirPressure) {
   EXPECT_NEAR(us1976_pressure_altitude(motion::us1976(80000.0).pressure), 80000.0, 1e-6);
   EXPECT_THROW(us1976_pressure_altitude(2e5), std::domain_error);
 }
+
+TEST(FreeFlightDeck, SeveralStoresInThePinnedModeFollowTheFirst) {
+  // A second body: a small box of its own, CG given (no preset to take it from).
+  std::string faces;
+  for (const char* f : {"imin", "imax", "jmin", "jmax", "kmin", "kmax"})
+    faces += fmt::format("  [[block.boundary]]\n  kind = \"overset\"\n  face = \"{}\"\n", f);
+  const coupling::FreeFlightConfig cfg = parse_variant({{"[release]", fmt::format(R"([[block]]
+name = "crate"
+generator = "box"
+cells = [4, 4, 4]
+lo = [10.0, -4.0, -1.0]
+hi = [12.0, -2.0, 1.0]
+{}
+[[body]]
+name = "crate"
+blocks = ["crate"]
+cg = [11.0, -3.0, 0.0]
+mass = "2 kg"
+Ixx = 0.01
+Iyy = 0.01
+Izz = 0.01
+
+[release])",
+                                                                                  faces)}});
+  ASSERT_EQ(cfg.stores.size(), 2u);
+  EXPECT_EQ(cfg.stores[1].motion.body.name, "crate");
+  EXPECT_EQ(cfg.flow.bodies[std::size_t(cfg.stores[1].flow_body)].name, "crate");
+  EXPECT_EQ(cfg.flow.frame.follow_body, cfg.stores[0].flow_body);
+  expect_near_vec(cfg.stores[1].motion.body.cg, Vec3{11.0, -3.0, 0.0} * c::inch, ulps);
+  EXPECT_EQ(cfg.stores[1].motion.release_time, cfg.stores[0].motion.release_time);  // one [release]
+  EXPECT_TRUE(cfg.stores[1].motion.body.components.empty());
+}
