@@ -249,9 +249,10 @@ bool bodies_move(const coupling::FlowConfig& cfg) {
   });
 }
 
-void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
-                            const std::vector<std::string>& block_names, coupling::FlowConfig& cfg,
-                            bool free_flight) {
+std::vector<int> parse_frame_and_bodies(const Table& root, const FlowUnits& units,
+                                        const std::vector<std::string>& block_names,
+                                        coupling::FlowConfig& cfg, bool free_flight) {
+  std::vector<int> body_table;  // what it returns
   const bool steady = cfg.time.integrator == flow::Integrator::steady;
   const std::vector<Table> block_tables = root.tables("block");
   std::vector<int> body_of_block(cfg.blocks.size(), -1);
@@ -283,7 +284,8 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
         body.blocks.push_back(k);
       }
   };
-  for (const Table& b : body_tables) {
+  for (std::size_t bt = 0; bt < body_tables.size(); ++bt) {
+    const Table& b = body_tables[bt];
     FlowBodyConfig body;
     FileTime file_time;
     body.origin = file_line(b);
@@ -324,6 +326,7 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
     }
     const FlowBodyConfig main = body;
     cfg.bodies.push_back(std::move(body));
+    body_table.push_back(int(bt));
     motion_tables.push_back(m);
     file_times.push_back(file_time);
     if (!free_flight) continue;
@@ -341,6 +344,7 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
       cb.reference_length = units.length_or(c, "reference_length", main.reference_length);
       c.expect(cb.reference_length > 0.0, "reference_length", "a positive reference length");
       cfg.bodies.push_back(std::move(cb));
+      body_table.push_back(int(bt));
       motion_tables.push_back(std::nullopt);
       file_times.push_back({});
     }
@@ -434,6 +438,7 @@ void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
       }
     }
   }
+  return body_table;
 }
 
 }  // namespace freeflight::deck

@@ -25,9 +25,10 @@ namespace freeflight::deck {
 // sets, and reference_point: the moment point is the body's `cg`, grid units, by default its generated
 // store's CG); each [[body.component]] with `blocks` becomes a body of its own, "<body>.<component>" (its
 // reference point its cg, its reference area and length by default the body's), after its body.
-void parse_frame_and_bodies(const Table& root, const FlowUnits& units,
-                            const std::vector<std::string>& block_names, coupling::FlowConfig& cfg,
-                            bool free_flight = false);
+// Returns, per cfg.bodies entry, the 0-based [[body]] table it comes from (a component's body: its body's).
+std::vector<int> parse_frame_and_bodies(const Table& root, const FlowUnits& units,
+                                        const std::vector<std::string>& block_names,
+                                        coupling::FlowConfig& cfg, bool free_flight = false);
 
 // Whether a body's pose source or the frame moves some grid through the air (still air is then a valid
 // free stream).

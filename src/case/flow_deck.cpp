@@ -518,15 +518,16 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
 
   // Bodies and frame C: after the blocks (their regions get body tags) and [time] (a steady run refuses
   // motion, a pose table must cover the run).
+  std::vector<int> body_table;  // the [[body]] table of each body
   {
     std::vector<std::string> block_names;
     for (const BlockTables& bt : block_tables) block_names.push_back(bt.name);
-    parse_frame_and_bodies(root, units, block_names, cfg, options.free_flight);
+    body_table = parse_frame_and_bodies(root, units, block_names, cfg, options.free_flight);
   }
   // A store's background is centred on its CG at its body's pose at t = 0.
   finish_store_backgrounds(store_tables, cfg, block_tables);
   // Overset settings: after the blocks (priorities, `overset` regions) and the bodies (their groups).
-  parse_overset(root, block_tables, cfg);
+  parse_overset(root, block_tables, body_table, cfg);
 
   // Still air is a valid free stream only when some grid moves through it (the translating frame).
   const bool any_motion =

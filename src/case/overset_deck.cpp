@@ -107,8 +107,8 @@ std::optional<OversetRegion> first_overset_region(const coupling::FlowConfig& cf
 
 // overset_priority of every [[block]] and group of every [[body]]: read (so that they are known keys) and
 // refused without [overset], where they would do nothing.
-void read_hierarchy(const Table& root, const std::vector<BlockTables>& tables, bool enabled,
-                    coupling::OversetConfig& o) {
+void read_hierarchy(const Table& root, const std::vector<BlockTables>& tables,
+                    const std::vector<int>& body_table, bool enabled, coupling::OversetConfig& o) {
   std::vector<int> priority(tables.size(), 0);
   bool any_priority = false;
   for (std::size_t k = 0; k < tables.size(); ++k) {
@@ -144,17 +144,22 @@ void read_hierarchy(const Table& root, const std::vector<BlockTables>& tables, b
     if (it == o.group_names.end()) o.group_names.push_back(name);
     any_group = true;
   }
-  if (any_group) o.body_group = std::move(group);
+  if (!any_group) return;
+  // Per body: its table's group (a free-flight deck's components have bodies of their own).
+  o.body_group.clear();
+  for (const int t : body_table)
+    o.body_group.push_back(t >= 0 && t < int(group.size()) ? group[std::size_t(t)] : -1);
 }
 
 }  // namespace
 
-void parse_overset(const Table& root, const std::vector<BlockTables>& tables, coupling::FlowConfig& cfg) {
+void parse_overset(const Table& root, const std::vector<BlockTables>& tables,
+                   const std::vector<int>& body_table, coupling::FlowConfig& cfg) {
   coupling::OversetConfig& o = cfg.overset;
   o = {};
   const std::optional<Table> ov = root.optional_table("overset");
   o.enabled = ov.has_value();
-  read_hierarchy(root, tables, o.enabled, o);
+  read_hierarchy(root, tables, body_table, o.enabled, o);
   const std::optional<OversetRegion> region = first_overset_region(cfg);
   if (!ov) {
     if (region) refuse_overset_region(*region, cfg, tables);

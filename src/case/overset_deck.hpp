@@ -14,7 +14,9 @@
 namespace freeflight::deck {
 
 // Fills cfg.overset. Needs cfg.blocks (with their regions, in the order of tables[k].boundaries) and
-// cfg.bodies parsed already; tables[k] is where cfg.blocks[k] was written.
-void parse_overset(const Table& root, const std::vector<BlockTables>& tables, coupling::FlowConfig& cfg);
+// cfg.bodies parsed already; tables[k] is where cfg.blocks[k] was written, body_table[b] the [[body]] table
+// cfg.bodies[b] comes from (parse_frame_and_bodies: a free-flight component's body shares its body's group).
+void parse_overset(const Table& root, const std::vector<BlockTables>& tables,
+                   const std::vector<int>& body_table, coupling::FlowConfig& cfg);
 
 }  // namespace freeflight::deck

@@ -222,6 +222,17 @@ TEST(FreeFlightDeck, AGivenCgIsTheMomentPointInGridUnits) {
   expect_near_vec(rotate(m.attitude, m.body.cg) + m.origin, m.body.cg, ulps);
 }
 
+TEST(FreeFlightDeck, AComponentsBodySharesItsBodysOversetGroup) {
+  // The store and its hinged parts form one super dynamic group: the group of the [[body]], for the
+  // bodies of its components too (each flow body indexes body_group, not each [[body]] table).
+  const coupling::FreeFlightConfig cfg = parse_variant(
+      {{"reference_area = \"4.0115 in^2\"", "reference_area = \"4.0115 in^2\"\ngroup = \"store\""}});
+  ASSERT_EQ(cfg.flow.overset.body_group.size(), cfg.flow.bodies.size());
+  for (const int g : cfg.flow.overset.body_group) EXPECT_EQ(g, 0);
+  ASSERT_EQ(cfg.flow.overset.group_names.size(), 1u);
+  EXPECT_EQ(cfg.flow.overset.group_names[0], "store");
+}
+
 TEST(FreeFlightDeck, PressureAndTemperatureGiveTheAltitudeOfTheirPressure) {
   // The US 1976 state at 3000 m, given by its pressure and temperature: the release altitude comes back.
   const motion::AtmosphereState air = motion::us1976(3000.0);
