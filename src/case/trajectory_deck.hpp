@@ -3,7 +3,8 @@
 // with
 // [[body.component]] and their [[body.component.cycle]], [release] with [[release.ejector]], [aero],
 // [atmosphere], [gravity], [freestream], [trajectory], [telemetry]. Everything is converted to SI and
-// validated here; errors name file:line:col and the key.
+// validated here (the tables shared with free-flight decks by case/motion_deck.hpp); errors name
+// file:line:col and the key.
 
 #include "case/deck_table.hpp"
 #include "coupling/trajectory_run.hpp"
