@@ -19,6 +19,7 @@
 #include "core/log.hpp"
 #include "coupling/restart_deck.hpp"
 #include "coupling/run_loop.hpp"
+#include "coupling/store_motion.hpp"
 #include "coupling/trajectory_checkpoint.hpp"
 #include "motion/telemetry_frame.hpp"
 #include "parallel/collective_error.hpp"
@@ -32,29 +33,17 @@ using motion::ExternalLoads;
 using motion::Loads;
 using motion::MultibodyState;
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(const MultibodyState& s) {
-  const Quat& q = s.main.attitude;
-  if (!finite(s.main.position) || !finite(s.main.velocity) || !finite(s.main.omega)) return false;
-  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) return false;
-  for (const motion::ComponentState& c : s.components)
-    if (!std::isfinite(c.angle) || !std::isfinite(c.rate)) return false;
-  return true;
-}
-
 // Everything one body needs during the run.
 struct BodyRun {
   const TrajectoryBody* cfg = nullptr;
-  std::unique_ptr<motion::MultibodyIntegrator> integ;
-  MultibodyState state;
-  bool released = false;
-  std::vector<motion::EjectorState> ejectors;
+  std::unique_ptr<StoreMotion> motion;
   motion::TelemetryFrame telemetry;
   TelemetryWriter writer;
   std::vector<double> hinge_angles;
   std::vector<EjectorTelemetry> ejector_telemetry;
-  Vec3 release_cg;
   double mach = 0.0;  // at the last step that computed it (for the progress line between telemetry rows)
+  const MultibodyState& state() const { return motion->state(); }
+  const motion::MultibodyIntegrator& integ() const { return motion->integrator(); }
 };
 
 // The telemetry's names of a body's ejectors: each one's name when it is a plain word not used by an
@@ -88,8 +77,6 @@ class Runner {
   motion::AeroLoads aero(const BodyRun& b, const motion::RigidBodyState& s) const;
   Loads body_loads(const BodyRun& b, const motion::RigidBodyState& s, double t, bool with_aero,
                    motion::AeroLoads* aero_out = nullptr) const;
-  void advance(BodyRun& b, double t0, double t1);
-  void release(BodyRun& b, double t);
   void sample(BodyRun& b, double t, double* mach_out);
   double mach_of(const BodyRun& b) const;
   void checkpoint(long step, const std::string& stop_reason);
@@ -131,7 +118,7 @@ motion::AeroLoads Runner::aero(const BodyRun& b, const motion::RigidBodyState& s
   in.omega_body = s.omega;
   in.cg_body = b.cfg->body.cg;
   in.air_velocity_inertial = m_cfg.air_velocity;
-  in.air = air_at(b.integ->gravity(), s.position);
+  in.air = air_at(b.integ().gravity(), s.position);
   return motion::aero_loads(b.cfg->aero_table, b.cfg->aero_reference, in);
 }
 
@@ -145,32 +132,20 @@ Loads Runner::body_loads(const BodyRun& b, const motion::RigidBodyState& s, doub
     l.moment = a.moment_inertial;
     if (aero_out) *aero_out = a;
   }
-  if (b.released) {
-    for (std::size_t e = 0; e < b.cfg->ejectors.size(); ++e) {
-      const Loads le = motion::ejector_loads(b.cfg->ejectors[e], b.ejectors[e], s, b.cfg->body.cg,
-                                             t - b.cfg->release_time);
-      l.force += le.force;
-      l.moment += le.moment;
-    }
-  }
+  b.motion->add_ejector_loads(s, t, l);
   return l;
 }
 
 void Runner::setup_body(const TrajectoryBody& tb) {
   BodyRun b;
   b.cfg = &tb;
-  motion::RigidBodyState main;
-  main.attitude = normalized(tb.attitude);
-  main.position = tb.origin + rotate(main.attitude, tb.body.cg);
-  b.release_cg = main.position;
+  const Vec3 cg = tb.origin + rotate(normalized(tb.attitude), tb.body.cg);
   motion::GravityField g{m_cfg.gravity, m_cfg.atmosphere.release_altitude,
-                         m_bodies.empty() ? main.position.y : m_bodies.front().release_cg.y};
-  b.integ = std::make_unique<motion::MultibodyIntegrator>(tb.body, g);
-  b.state = motion::initial_state(tb.body, main, 0.0);
-  b.ejectors.assign(tb.ejectors.size(), motion::EjectorState{});
+                         m_bodies.empty() ? cg.y : m_bodies.front().motion->release_cg().y};
+  b.motion = std::make_unique<StoreMotion>(tb, g);
   motion::TelemetryReference ref;
-  ref.release_position_inertial = main.position;
-  ref.release_altitude = g.altitude(main.position);
+  ref.release_position_inertial = b.motion->release_cg();
+  ref.release_altitude = g.altitude(b.motion->release_cg());
   if (tb.loads == LoadSource::aero_table) {
     ref.area = tb.aero_reference.area;
     ref.length = tb.aero_reference.length;
@@ -180,135 +155,33 @@ void Runner::setup_body(const TrajectoryBody& tb) {
   m_bodies.push_back(std::move(b));
 }
 
-void Runner::release(BodyRun& b, double t) {
-  b.released = true;
-  b.state.main.velocity = b.cfg->velocity;
-  b.state.main.omega = b.cfg->omega;
-  for (std::size_t e = 0; e < b.ejectors.size(); ++e)
-    b.ejectors[e] = motion::start_ejector(b.cfg->ejectors[e], b.state.main, b.cfg->body.cg);
-  (void)t;
-}
-
-// One piece of a step with no release or ejector time break inside it. A stroke level that an ejector
-// reaches inside it (a corner or the end of its force, motion/ejector.hpp) is located by bisection on
-// trial RK4 steps from the piece's start and the piece is split there, so that every RK4 step sees one
-// smooth force and the impulse keeps the integrator's fourth order.
-void Runner::advance(BodyRun& b, double t0, double t1) {
-  const bool held = !b.released;
-  // While held the carriage takes every load: the aerodynamics need not be evaluated.
-  const bool table = b.cfg->loads == LoadSource::aero_table && !held;
-  const bool per_stage = table && b.cfg->aero_update == AeroUpdate::per_stage;
-  const std::vector<motion::Ejector>& ejectors = b.cfg->ejectors;
-  const Vec3& cg = b.cfg->body.cg;
-  const double tr = b.cfg->release_time;
-  std::vector<double> next_level(ejectors.size());
-  double ta = t0;
-  while (ta < t1) {
-    Loads frozen{};
-    if (table && !per_stage) {
-      const motion::AeroLoads a = aero(b, b.state.main);
-      frozen = {a.force_inertial, a.moment_inertial};
-    }
-    const auto step_to = [&](MultibodyState& s, double tb) {
-      b.integ->step(
-          s, ta, tb - ta,
-          [&](double t, const MultibodyState& st, ExternalLoads& out) {
-            out.main = body_loads(b, st.main, t, per_stage);
-            out.main.force += frozen.force;
-            out.main.moment += frozen.moment;
-          },
-          held);
-    };
-    // The next stroke level of each pushing ejector (infinite when none is ahead).
-    bool watch = false;
-    for (std::size_t e = 0; e < ejectors.size(); ++e) {
-      next_level[e] = std::numeric_limits<double>::infinity();
-      if (!b.released || !b.ejectors[e].active) continue;
-      motion::begin_ejector_piece(ejectors[e], b.ejectors[e], b.state.main, cg, 0.5 * (ta + t1) - tr);
-      const double x = motion::ejector_stroke(ejectors[e], b.ejectors[e], b.state.main, cg);
-      for (double level : motion::ejector_stroke_levels(ejectors[e]))
-        if (level > x) {
-          next_level[e] = level;
-          watch = true;
-          break;
-        }
-    }
-    const auto reached = [&](const MultibodyState& s) {
-      for (std::size_t e = 0; e < ejectors.size(); ++e)
-        if (std::isfinite(next_level[e]) &&
-            motion::ejector_stroke(ejectors[e], b.ejectors[e], s.main, cg) >= next_level[e])
-          return true;
-      return false;
-    };
-    double tb = t1;
-    if (!watch) {
-      step_to(b.state, t1);  // no stroke event can lie ahead: no trial step, no state copy
-    } else {
-      MultibodyState end = b.state;
-      step_to(end, t1);
-      if (reached(end)) {
-        // The earliest time a level is reached, to a round-off fraction of the step: the state kept is the
-        // one at or just past it, so the next piece starts in the next segment.
-        double lo = ta;
-        for (int it = 0; it < 100 && tb - lo > 1e-13 * (t1 - t0); ++it) {
-          const double mid = 0.5 * (lo + tb);
-          MultibodyState s = b.state;
-          step_to(s, mid);
-          if (reached(s)) {
-            tb = mid;
-            end = s;
-          } else {
-            lo = mid;
-          }
-        }
-      }
-      b.state = end;
-    }
-    ta = tb;
-    if (b.released)
-      for (std::size_t e = 0; e < ejectors.size(); ++e)
-        motion::update_ejector(ejectors[e], b.ejectors[e], b.state.main, cg, ta - tr);
-  }
-}
-
 void Runner::sample(BodyRun& b, double t, double* mach_out) {
   motion::AeroLoads a;
-  const Loads l = body_loads(b, b.state.main, t, true, &a);
+  const MultibodyState& st = b.state();
+  const Loads l = body_loads(b, st.main, t, true, &a);
   motion::TelemetryInput in;
   in.time = t;
-  in.position_inertial = b.state.main.position;
-  in.velocity_inertial = b.state.main.velocity;
-  in.attitude = b.state.main.attitude;
-  in.omega_body = b.state.main.omega;
+  in.position_inertial = st.main.position;
+  in.velocity_inertial = st.main.velocity;
+  in.attitude = st.main.attitude;
+  in.omega_body = st.main.omega;
   in.force_inertial = l.force;
   in.moment_inertial = l.moment;
   in.air_velocity_inertial = m_cfg.air_velocity;
-  in.air = air_at(b.integ->gravity(), b.state.main.position);
+  in.air = air_at(b.integ().gravity(), st.main.position);
   const motion::TelemetrySample s = b.telemetry.sample(in);
   if (mach_out) *mach_out = s.mach;
-  for (std::size_t j = 0; j < b.hinge_angles.size(); ++j) b.hinge_angles[j] = b.state.components[j].angle;
-  b.ejector_telemetry.resize(b.ejectors.size());
-  for (std::size_t e = 0; e < b.ejectors.size(); ++e) {
-    const motion::Ejector& ej = b.cfg->ejectors[e];
-    motion::EjectorState es = b.ejectors[e];
-    EjectorTelemetry& out = b.ejector_telemetry[e];
-    if (!b.released) {
-      out = {};
-      continue;
-    }
-    // The segment of the state reached (a time table: of the time since release).
-    motion::begin_ejector_piece(ej, es, b.state.main, b.cfg->body.cg, t - b.cfg->release_time);
-    out.force = motion::ejector_force(ej, es, b.state.main, b.cfg->body.cg, t - b.cfg->release_time);
-    out.stroke = motion::ejector_stroke(ej, es, b.state.main, b.cfg->body.cg);
-    out.phase = es.active ? motion::EjectorPhase::pushing : motion::EjectorPhase::ended;
-  }
+  for (std::size_t j = 0; j < b.hinge_angles.size(); ++j) b.hinge_angles[j] = st.components[j].angle;
+  b.ejector_telemetry.resize(b.cfg->ejectors.size());
+  for (std::size_t e = 0; e < b.cfg->ejectors.size(); ++e)
+    b.ejector_telemetry[e] = b.motion->ejector_telemetry(e, t);
   if (parallel::is_root()) b.writer.write(s, b.hinge_angles, b.ejector_telemetry);
 }
 
 // The Mach number the telemetry would show now (speed relative to the air), without writing a row.
 double Runner::mach_of(const BodyRun& b) const {
-  const motion::AtmosphereState air = air_at(b.integ->gravity(), b.state.main.position);
-  return norm(b.state.main.velocity - m_cfg.air_velocity) / air.speed_of_sound;
+  const motion::AtmosphereState air = air_at(b.integ().gravity(), b.state().main.position);
+  return norm(b.state().main.velocity - m_cfg.air_velocity) / air.speed_of_sound;
 }
 
 void Runner::checkpoint(long step, const std::string& stop_reason) {
@@ -318,7 +191,8 @@ void Runner::checkpoint(long step, const std::string& stop_reason) {
   c.step = step;
   c.dt = m_cfg.dt;
   for (const BodyRun& b : m_bodies)
-    c.bodies.push_back({b.cfg->body.name, b.released, b.state, b.ejectors, b.telemetry.last_roll()});
+    c.bodies.push_back(
+        {b.cfg->body.name, b.motion->released(), b.state(), b.motion->ejectors(), b.telemetry.last_roll()});
   // Every rank integrates the same motion; rank 0 alone writes, and a failure to write stops them all.
   // The telemetry reaches the disk first: a checkpoint never stands for rows that could be lost.
   parallel::collectively([&] {
@@ -343,11 +217,10 @@ void Runner::restore() {
     const TrajectoryBodyCheckpoint& cb = c.bodies[i];
     if (cb.name != b.cfg->body.name)
       throw mismatch(fmt::format("it has body \"{}\", not \"{}\"", cb.name, b.cfg->body.name));
-    if (cb.state.components.size() != b.state.components.size() || cb.ejectors.size() != b.ejectors.size())
+    if (cb.state.components.size() != b.state().components.size() ||
+        cb.ejectors.size() != b.motion->ejectors().size())
       throw mismatch(fmt::format("body \"{}\" has other components or ejectors", cb.name));
-    b.released = cb.released;
-    b.state = cb.state;
-    b.ejectors = cb.ejectors;
+    b.motion->set(cb.released, cb.state, cb.ejectors);
     b.telemetry.resume(cb.last_roll);
   }
   m_step = c.step;
@@ -367,9 +240,10 @@ std::string Runner::finished_reason() {
   if (m_step >= total_steps())
     return fmt::format("it reached its end time ({} s) at step {}", m_cfg.end_time, m_step);
   for (BodyRun& b : m_bodies) {
-    if (m_cfg.stop_at_ground && b.integ->gravity().altitude(b.state.main.position) <= 0.0)
+    if (m_cfg.stop_at_ground && b.integ().gravity().altitude(b.state().main.position) <= 0.0)
       return fmt::format("body \"{}\" reached the ground at step {}", b.cfg->body.name, m_step);
-    if (m_cfg.stop_below_mach >= 0.0 && b.released && aero(b, b.state.main).mach < m_cfg.stop_below_mach)
+    if (m_cfg.stop_below_mach >= 0.0 && b.motion->released() &&
+        aero(b, b.state().main).mach < m_cfg.stop_below_mach)
       return fmt::format("body \"{}\" fell below Mach {} at step {}", b.cfg->body.name, m_cfg.stop_below_mach,
                          m_step);
   }
@@ -460,7 +334,7 @@ void Runner::open_telemetry() {
         if (parallel::is_root()) b.writer = TelemetryWriter(file, m_cfg.units, hinges, ejectors);
         // Released at t = 0: the first row is the released store (its release rates, the ejectors
         // pushing), the state the first step starts from.
-        if (b.cfg->release_time <= 0.0) release(b, 0.0);
+        if (b.cfg->release_time <= 0.0) b.motion->release();
         sample(b, 0.0, nullptr);
         if (parallel::is_root()) b.writer.flush();  // the header and first row at once (tail -f)
       }
@@ -476,14 +350,13 @@ void Runner::take_step() {
   const long total = total_steps();
   const double t = static_cast<double>(m_step) * dt;
   const double t1 = static_cast<double>(m_step + 1) * dt;
-  std::vector<BodyRun> good;
-  for (const BodyRun& b : m_bodies) {
-    BodyRun g;
-    g.released = b.released;
-    g.state = b.state;
-    g.ejectors = b.ejectors;
-    good.push_back(std::move(g));
-  }
+  struct Saved {
+    bool released;
+    MultibodyState state;
+    std::vector<motion::EjectorState> ejectors;
+  };
+  std::vector<Saved> good;
+  for (const BodyRun& b : m_bodies) good.push_back({b.motion->released(), b.state(), b.motion->ejectors()});
   const long step_before = m_step;
   std::vector<double> altitude_before;
   m_mach = 0.0;
@@ -491,25 +364,24 @@ void Runner::take_step() {
   m_failure.clear();
   try {
     for (BodyRun& b : m_bodies) {
-      altitude_before.push_back(b.integ->gravity().altitude(b.state.main.position));
-      // Split the step at release and at the ejectors' time breaks, where the loads jump or have a
-      // corner.
-      std::vector<double> cuts;
-      const double tr = b.cfg->release_time;
-      if (!b.released && tr > t && tr < t1) cuts.push_back(tr);
-      for (const motion::Ejector& e : b.cfg->ejectors)
-        for (const double break_time : motion::ejector_time_breaks(e))
-          if (tr + break_time > t && tr + break_time < t1) cuts.push_back(tr + break_time);
-      std::sort(cuts.begin(), cuts.end());
-      cuts.push_back(t1);
-      double ta = t;
-      for (const double tb : cuts) {
-        if (!b.released && tr <= ta) release(b, ta);
-        advance(b, ta, tb);
-        ta = tb;
-      }
-      if (!b.released && tr <= t1) release(b, t1);
-      if (!finite(b.state))
+      altitude_before.push_back(b.integ().gravity().altitude(b.state().main.position));
+      const bool table = b.cfg->loads == LoadSource::aero_table;
+      const bool per_stage = table && b.cfg->aero_update == AeroUpdate::per_stage;
+      StageLoads stage;
+      PieceLoads piece;
+      if (per_stage)
+        stage = [&](double, const motion::RigidBodyState& st, Loads& out) {
+          const motion::AeroLoads a = aero(b, st);
+          out.force = a.force_inertial;
+          out.moment = a.moment_inertial;
+        };
+      else if (table)
+        piece = [&](const MultibodyState& st, motion::ExternalLoads& out) {
+          const motion::AeroLoads a = aero(b, st.main);
+          out.main = {a.force_inertial, a.moment_inertial};
+        };
+      b.motion->step(t, t1, stage, piece);
+      if (!b.motion->finite())
         throw RunError(
             fmt::format("body \"{}\": the motion is no longer finite (NaN or infinity) in the step from "
                         "t = {} s to {} s (step {})",
@@ -523,13 +395,13 @@ void Runner::take_step() {
       if (write) {
         sample(b, t1, &m);
       } else if (m_cfg.stop_below_mach >= 0.0) {
-        const motion::AeroLoads a = aero(b, b.state.main);
+        const motion::AeroLoads a = aero(b, b.state().main);
         m = a.mach;
       } else if (i == 0) {
         m = mach_of(b);  // for the progress line between telemetry rows
       }
       b.mach = m;
-      const double alt = b.integ->gravity().altitude(b.state.main.position);
+      const double alt = b.integ().gravity().altitude(b.state().main.position);
       if (i == 0) {
         m_mach = m;
         m_altitude = alt;
@@ -543,11 +415,8 @@ void Runner::take_step() {
     throw;
   } catch (const RunError& e) {
     // Back to the last good state (the start of this step), kept as the checkpoint it names.
-    for (std::size_t i = 0; i < m_bodies.size(); ++i) {
-      m_bodies[i].released = good[i].released;
-      m_bodies[i].state = good[i].state;
-      m_bodies[i].ejectors = good[i].ejectors;
-    }
+    for (std::size_t i = 0; i < m_bodies.size(); ++i)
+      m_bodies[i].motion->set(good[i].released, good[i].state, good[i].ejectors);
     m_step = step_before;
     m_failure = fmt::format("{}; the last good state (step {}, t = {} s) is kept in {}", e.what(), m_step, t,
                             trajectory_checkpoint_file(m_ctx.output_dir).string());
@@ -562,7 +431,7 @@ void Runner::check_stops(const BodyRun& b, double a0, double alt, double m, doub
     result.stop_reason = "ground";
     // The impact inside the step, by linear interpolation of the CG altitude.
     result.impact_time = a0 > alt ? t + m_cfg.dt * a0 / (a0 - alt) : t1;
-    result.impact_speed = norm(b.state.main.velocity);
+    result.impact_speed = norm(b.state().main.velocity);
     result.stop_note = fmt::format(
         "stopped at the ground: body \"{}\" hit it at t = {:.6g} s (step {}) at {:.4g} m/s, Mach "
         "{:.4g}",
@@ -571,7 +440,8 @@ void Runner::check_stops(const BodyRun& b, double a0, double alt, double m, doub
       result.stop_note +=
           "; the release altitude is 0 m: set [atmosphere] altitude to the height of the release";
   }
-  if (m_cfg.stop_below_mach >= 0.0 && b.released && m < m_cfg.stop_below_mach && result.stop_reason.empty()) {
+  if (m_cfg.stop_below_mach >= 0.0 && b.motion->released() && m < m_cfg.stop_below_mach &&
+      result.stop_reason.empty()) {
     result.stop_reason = fmt::format("Mach below {}", m_cfg.stop_below_mach);
     result.stop_note =
         fmt::format("stopped: body \"{}\" fell below Mach {} (Mach {:.4g}) at t = {} s (step {})",
