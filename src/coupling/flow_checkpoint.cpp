@@ -46,11 +46,9 @@ bool is_rotation(const Mat3& m, double tol) {
   return dot(m.column(0), cross(m.column(1), m.column(2))) > 0.0;
 }
 
-void write_frame_and_bodies(ByteWriter& w, const FlowRunState& run) {
-  write_vec3(w, run.frame_offset);
-  write_vec3(w, run.frame_velocity);
-  w.value<std::uint64_t>(run.bodies.size());
-  for (const motion::BodyKinematics& b : run.bodies) {
+void write_bodies(ByteWriter& w, const std::vector<motion::BodyKinematics>& bodies) {
+  w.value<std::uint64_t>(bodies.size());
+  for (const motion::BodyKinematics& b : bodies) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) w.value<double>(b.pose.R(i, j));
     write_vec3(w, b.pose.t);
@@ -59,12 +57,15 @@ void write_frame_and_bodies(ByteWriter& w, const FlowRunState& run) {
   }
 }
 
-void read_frame_and_bodies(ByteReader& r, FlowRunState& run) {
-  run.frame_offset = read_vec3(r);
-  run.frame_velocity = read_vec3(r);
-  if (!finite(run.frame_offset) || !finite(run.frame_velocity))
-    r.corrupt("its frame offset or velocity is not finite");
-  // Bodies are read one by one (no reservation): a count beyond the bytes left ends as "truncated".
+void write_frame_and_bodies(ByteWriter& w, const FlowRunState& run) {
+  write_vec3(w, run.frame_offset);
+  write_vec3(w, run.frame_velocity);
+  write_bodies(w, run.bodies);
+}
+
+// Bodies are read one by one (no reservation): a count beyond the bytes left ends as "truncated".
+std::vector<motion::BodyKinematics> read_bodies(ByteReader& r, const char* which) {
+  std::vector<motion::BodyKinematics> bodies;
   const std::uint64_t n = r.count(max_bodies, "the body count");
   for (std::uint64_t b = 0; b < n; ++b) {
     motion::BodyKinematics k;
@@ -73,11 +74,35 @@ void read_frame_and_bodies(ByteReader& r, FlowRunState& run) {
     k.pose.t = read_vec3(r);
     k.velocity = read_vec3(r);
     k.omega = read_vec3(r);
-    if (!is_rotation(k.pose.R, 1e-6)) r.corrupt(fmt::format("body {}'s attitude is not a rotation", b + 1));
+    if (!is_rotation(k.pose.R, 1e-6))
+      r.corrupt(fmt::format("{}body {}'s attitude is not a rotation", which, b + 1));
     if (!finite(k.pose.t) || !finite(k.velocity) || !finite(k.omega))
-      r.corrupt(fmt::format("body {}'s position or velocity is not finite", b + 1));
-    run.bodies.push_back(k);
+      r.corrupt(fmt::format("{}body {}'s position or velocity is not finite", which, b + 1));
+    bodies.push_back(k);
   }
+  return bodies;
+}
+
+void read_frame_and_bodies(ByteReader& r, FlowRunState& run) {
+  run.frame_offset = read_vec3(r);
+  run.frame_velocity = read_vec3(r);
+  if (!finite(run.frame_offset) || !finite(run.frame_velocity))
+    r.corrupt("its frame offset or velocity is not finite");
+  run.bodies = read_bodies(r, "");
+}
+
+// Version 4: the bodies' poses of the step before (the fresh cells' earlier stencils) and the motion's
+// own state (a free flight's 6-DOF), both empty in a run with pose sources.
+void write_motion(ByteWriter& w, const FlowRunState& run) {
+  write_bodies(w, run.previous_bodies);
+  w.doubles(run.motion_state);
+}
+
+void read_motion(ByteReader& r, FlowRunState& run) {
+  run.previous_bodies = read_bodies(r, "the previous step's ");
+  run.motion_state = r.doubles();
+  for (const double v : run.motion_state)
+    if (!std::isfinite(v)) r.corrupt("its motion state is not finite");
 }
 
 void write_run_state(ByteWriter& w, CheckpointMeta meta, const FlowRunState& run, std::size_t blocks) {
@@ -89,6 +114,7 @@ void write_run_state(ByteWriter& w, CheckpointMeta meta, const FlowRunState& run
   w.value<double>(run.state.cfl);
   for (double v : run.first_l2) w.value<double>(v);
   write_frame_and_bodies(w, run);
+  write_motion(w, run);
   w.value<std::uint64_t>(run.history.size());
   for (const ResidualRow& r : run.history) {
     w.value<std::int64_t>(r.step);
@@ -146,6 +172,7 @@ FlowCheckpoint read_flow_checkpoint(const std::filesystem::path& file,
     r.corrupt(fmt::format("its previous time step {} or CFL {} is out of range", st.dt_previous, st.cfl));
   for (double& v : cp.run.first_l2) v = r.value<double>();
   if (opened.version >= 3) read_frame_and_bodies(r, cp.run);
+  if (opened.version >= 4) read_motion(r, cp.run);
   // One residual row per step done, steps 1..n in order.
   const std::uint64_t nh = r.count(std::uint64_t(cp.meta.step), "the residual history length");
   cp.run.history.reserve(nh);

@@ -13,9 +13,12 @@
 //   | first_l2 5 x f64
 //   | frame_offset 3 x f64 | frame_velocity 3 x f64 | bodies: n, then per body R 9 x f64 (row-major),
 //     t 3 x f64, velocity 3 x f64, omega 3 x f64                               (version 3 on)
+//   | previous bodies: as bodies, the poses of the step before | motion state: a count and its doubles
+//                                                                              (version 4 on)
 //   | history: n, then n x (step i64, time f64, l2 5 x f64)
 //   | blocks: n, then per block Q^n and Q^{n-1} (each a count and its doubles)
-// Version 2 files (no frame or bodies) still read: frame C at rest at the origin, no bodies.
+// Version 2 files (no frame or bodies) still read: frame C at rest at the origin, no bodies; version 3
+// files have no previous poses and no motion state.
 // To add a field: bump flow_checkpoint_version, write the field where it belongs, and read it only
 // `if (version >= N)` (older files get the default).
 
@@ -34,7 +37,7 @@
 
 namespace freeflight::coupling {
 
-inline constexpr std::uint32_t flow_checkpoint_version = 3;
+inline constexpr std::uint32_t flow_checkpoint_version = 4;
 
 struct ResidualRow {
   long step = 0;
@@ -51,6 +54,11 @@ struct FlowRunState {
   // Per body (FlowConfig::bodies order): its pose in C (body -> C) and the inertial velocity of its
   // origin and angular velocity, C axes, non-dimensional (as flow::GridPose takes them).
   std::vector<motion::BodyKinematics> bodies;
+  // The same at the step before (empty before the first step): a restart of an overset free flight
+  // re-assembles at them, as the fresh cells' Q^{n-1} stencils were found there.
+  std::vector<motion::BodyKinematics> previous_bodies;
+  // The state of the motion that drives the bodies (FlowMotionHooks::save), empty with pose sources.
+  std::vector<double> motion_state;
   std::vector<ResidualRow> history;
 };
 

@@ -307,13 +307,19 @@ namespace {
 // and the body loads are marked "Slot:".
 class FlowRunner {
  public:
-  FlowRunner(const FlowConfig& cfg, const RunContext& ctx);
+  FlowRunner(const FlowConfig& cfg, const RunContext& ctx, const FlowMotionHooks* motion,
+             const std::filesystem::path& initial_solution);
   FlowResult run();
 
  private:
   void report_balance();
   // Restores the checkpoint being restarted from; true when that run is already finished (nothing done).
   bool restart();
+  // Q^n and Q^{n-1} of every piece from a flow checkpoint on the same grids (a converged captive
+  // solution); the run itself starts at step 0, t = 0.
+  void start_from(const std::filesystem::path& file);
+  // Sub-iterated motion: the step's phases with the motion moved again after each Newton sub-iteration.
+  flow::StepOutcome step_with_motion(std::span<const flow::GridPose> poses);
   RunDriver driver();
   RunSchedule schedule() const;
   // The hooks.
@@ -342,7 +348,7 @@ class FlowRunner {
   const RunContext& m_ctx;
   const clock::time_point m_start = clock::now();
   const double m_gamma;
-  const Vec5 m_w_inf;
+  Vec5 m_w_inf;  // the far field: the free stream, or the atmosphere at the store's altitude (m_motion)
   flow::Numerics m_num;
   const bool m_root = parallel::is_root();
   std::vector<std::uint64_t> m_hashes;
@@ -383,24 +389,39 @@ class FlowRunner {
   // Overset (coupling/overset_run.hpp): assembled before every step whose poses changed.
   std::unique_ptr<OversetRun> m_overset;
   std::optional<OrphanExcess> m_orphan_excess;  // this step's assembly left too many orphans
+  // A free flight's motion (coupling/free_flight_run.cpp), in place of the bodies' pose sources; null
+  // otherwise.
+  const FlowMotionHooks* m_motion = nullptr;
+  std::filesystem::path m_initial_solution;
+  std::string m_motion_failure;  // this step's motion failed (every rank alike): the message
+  bool m_motion_stop = false;    // the motion ended the run (ground, end of the flight)
 };
 
-FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
+FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx, const FlowMotionHooks* motion,
+                       const std::filesystem::path& initial_solution)
     : m_cfg(cfg),
       m_ctx(ctx),
       m_gamma(cfg.freestream.gamma),
       m_w_inf(freestream_state(cfg.freestream)),
-      m_num(cfg.numerics) {
+      m_num(cfg.numerics),
+      m_motion(motion),
+      m_initial_solution(initial_solution) {
   m_num.flux.gamma = m_gamma;
   std::optional<overset::Assembler> assembler;
   m_set = distribute_flow_blocks(cfg, m_hashes, &assembler);
   if (assembler) m_overset = std::make_unique<OversetRun>(std::move(*assembler), cfg.overset.max_orphans);
   m_frame_velocity = legacy_frame_velocities(m_set);
-  m_framed = !cfg.bodies.empty() || cfg.frame.follow_body >= 0 || norm(cfg.frame.velocity) > 0.0;
+  m_framed = m_motion || !cfg.bodies.empty() || cfg.frame.follow_body >= 0 || norm(cfg.frame.velocity) > 0.0;
   if (m_framed) {
     m_block_body = body_of_blocks(cfg.bodies, cfg.blocks.size());
     // The grids start at the bodies' poses of t = 0 (ghost vertices were joined at the reference pose).
-    flow::set_grid_poses(m_set.local, frame_at(0.0), m_res.times);
+    if (m_motion) {
+      m_frame = m_motion->frame_now();
+      flow::set_grid_poses(m_set.local, grid_poses(m_set, m_block_body, m_frame), m_res.times);
+      keep_frame(m_frame);
+    } else {
+      flow::set_grid_poses(m_set.local, frame_at(0.0), m_res.times);
+    }
   }
   if (m_overset) assemble_overset(0.0, false);
   // The coefficients' dynamic pressure: the air relative to each body's reference point at t = 0, else
@@ -419,6 +440,8 @@ FlowRunner::FlowRunner(const FlowConfig& cfg, const RunContext& ctx)
     m_load_formats.push_back(f);
   }
   m_meta.deck = flow_deck_entries(cfg, m_hashes);
+  if (m_motion)
+    m_meta.deck.insert(m_meta.deck.end(), m_motion->deck_entries.begin(), m_motion->deck_entries.end());
   m_meta.fingerprint = physics_fingerprint(m_meta.deck);
   m_ckpt = ctx.output_dir / (cfg.output.stem + ".checkpoint");
   m_auto_cfl = cfg.time.integrator == flow::Integrator::steady && cfg.time.cfl_control.enabled;
@@ -491,6 +514,15 @@ bool FlowRunner::restart() {
     return true;
   }
   m_restart = {m_ctx.restart_from, st.steps_done};
+  if (m_motion) {
+    if (m_run.motion_state.empty())
+      throw InputError(
+          fmt::format("{}: holds no free-flight motion state (a flow run's checkpoint): give it as "
+                      "[free_flight] initial_solution instead",
+                      m_ctx.restart_from.string()));
+    parallel::collectively([&] { m_motion->restore(m_run.motion_state); });
+    if (m_motion->freestream) m_w_inf = m_motion->freestream(st.time);
+  }
   if (m_framed && m_run.bodies.size() == m_cfg.bodies.size()) {
     // Frame C and the bodies' poses as the checkpoint holds them (a free flight's come from its 6-DOF,
     // not from a closed form).
@@ -515,10 +547,17 @@ bool FlowRunner::restart() {
   if (m_overset) {
     // The assembly history of the straight run: the poses of the step before (the fresh cells' Q^{n-1}
     // stencils are found at them), then those of the checkpoint's step.
-    if (st.steps_done >= 1)
+    if (st.steps_done >= 1 && m_motion) {
+      // A free flight's earlier poses come from its 6-DOF: the checkpoint holds them.
+      std::vector<RigidTransform> body_poses;
+      for (const motion::BodyKinematics& k : m_run.previous_bodies) body_poses.push_back(k.pose);
+      if (body_poses.size() == m_cfg.bodies.size())
+        m_overset->assemble(m_set, piece_poses(m_set, m_block_body, body_poses), m_gamma, false);
+    } else if (st.steps_done >= 1) {
       m_overset->assemble(m_set,
                           overset_poses(m_run.history.size() >= 2 ? m_run.history.end()[-2].time : 0.0),
                           m_gamma, false);
+    }
     assemble_overset(st.time, false);
   }
   log::info("restarting from {} at step {} (t = {})", m_ctx.restart_from.string(), st.steps_done, st.time);
@@ -563,8 +602,15 @@ RunDriver FlowRunner::driver() {
                               : LoadsHistory::resume(f, m_load_formats[b], m_run.state.steps_done));
       }
     });
+    if (m_motion) {
+      m_motion->open_histories(m_ctx, !m_ctx.restart_from.empty(), m_run.state.steps_done);
+      // A fresh run: the initial state's loads, frozen over the first step.
+      if (m_ctx.restart_from.empty()) m_motion->initial_loads(body_loads());
+    }
   };
-  d.more_steps = [this] { return m_run.state.steps_done < m_cfg.time.steps; };
+  d.more_steps = [this] {
+    return m_run.state.steps_done < m_cfg.time.steps && (!m_motion || m_motion->more_steps());
+  };
   // Slot: before_step sets frame C (V_C, X_C) and every block's flow::GridPose of the step.
   d.step = [this](long s) { step(s); };
   d.reduce = [this](const StepRequests& r) { return reduce(r); };
@@ -594,11 +640,24 @@ void FlowRunner::step(long step) {
   m_outcome = {};
   m_step_error = nullptr;
   m_orphan_excess.reset();
+  m_motion_failure.clear();
   // The one call of the flow step (the gridpose helper's begin_step takes the step's poses through it).
   try {
     const double t_new = m_cfg.time.integrator == flow::Integrator::steady ? st.time : st.time + m_ctl.dt;
     std::vector<flow::GridPose> poses;  // none: each block's legacy motion at the step's end
-    if (m_framed) poses = frame_at(t_new);
+    if (m_motion) {
+      // The bodies moved over the step by the loads of its start (a motion failure is every rank's).
+      try {
+        m_frame = m_motion->advance(step, st.time, t_new);
+      } catch (const RunError& e) {
+        m_motion_failure = e.what();
+        return;
+      }
+      poses = grid_poses(m_set, m_block_body, m_frame);
+      if (m_motion->freestream) m_w_inf = m_motion->freestream(t_new);
+    } else if (m_framed) {
+      poses = frame_at(t_new);
+    }
     if (m_overset) {
       // The assembly at the step's poses, and the uncovered cells' levels, before the flow solve.
       assemble_overset(t_new, true);
@@ -613,8 +672,12 @@ void FlowRunner::step(long step) {
         return;
       }
     }
-    m_outcome = flow::advance_step(m_set.local, m_set.halos, m_num, m_cfg.time.integrator, m_ctl, m_w_inf, st,
-                                   m_res.times, poses, overset_fill());
+    if (m_motion && m_motion->sub_iterate && m_ctl.newton > 1 &&
+        m_cfg.time.integrator != flow::Integrator::steady)
+      m_outcome = step_with_motion(poses);
+    else
+      m_outcome = flow::advance_step(m_set.local, m_set.halos, m_num, m_cfg.time.integrator, m_ctl, m_w_inf,
+                                     st, m_res.times, poses, overset_fill());
   } catch (...) {
     m_step_error = std::current_exception();
   }
@@ -628,6 +691,13 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
   StepAgreement a;
   a.stop_signal = m_global.stop_signal;
   a.checkpoint_due = m_global.checkpoint_due;
+  if (!m_motion_failure.empty()) {  // every rank integrates the same motion: every rank failed alike
+    m_run = m_before;
+    if (m_motion->freestream) m_w_inf = m_motion->freestream(m_run.state.time);
+    m_motion->undo();
+    a.verdict = StepVerdict::failed;
+    return a;
+  }
   if (m_orphan_excess) {  // every rank assembled alike: every rank has the same excess
     // The failed step's orphans reach orphans.csv, so that the user sees where they are.
     parallel::collectively([&] {
@@ -638,6 +708,7 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
       m_overset->flush();
     });
     m_run = m_before;
+    if (m_motion) m_motion->undo();
     a.verdict = StepVerdict::failed;
     return a;
   }
@@ -649,6 +720,7 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
   const std::optional<double> retry =
       m_auto_cfl ? flow::cfl_after_failed_step(m_cfl_rules, st.cfl) : std::nullopt;
   if (!retry) {
+    if (m_motion) m_motion->undo();
     a.verdict = StepVerdict::failed;
     return a;
   }
@@ -666,6 +738,9 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
 void FlowRunner::fail() const {
   const parallel::BlockDistribution& dist = m_set.distribution;
   const flow::StepState& st = m_run.state;
+  if (!m_motion_failure.empty())
+    throw RunError(fmt::format("step {}: {}; the checkpoint of step {} is kept in {}", m_step,
+                               m_motion_failure, st.steps_done, m_ckpt.string()));
   if (m_orphan_excess)
     throw RunError(
         fmt::format("step {}: the overset assembly left {} orphan(s), more than [overset] max_orphans = {}; "
@@ -708,7 +783,10 @@ StepEnd FlowRunner::record() {
                                        history.empty() ? 0.0 : total(history.back().l2));
   history.push_back({m_step, st.time, l2});
   // Every step's row reaches the file at once (tail -f); a failure to write stops every rank.
-  if (m_framed) keep_frame(m_frame);  // the step's frame into the run state (checkpoints)
+  if (m_framed) {
+    m_run.previous_bodies = m_run.bodies;  // the poses the step started from
+    keep_frame(m_frame);                   // the step's frame into the run state (checkpoints)
+  }
   const std::vector<flow::WallLoads> loads = body_loads();
   if (!loads.empty()) {
     m_res.load_times.push_back(st.time);
@@ -729,6 +807,15 @@ StepEnd FlowRunner::record() {
   });
   const double t0 = total(m_run.first_l2);
   m_res.residual_drop = total(l2) / (t0 > 0.0 ? t0 : 1.0);
+  if (m_motion) {
+    // The motion's histories and stop conditions; every rank holds the same loads and motion.
+    const StepEnd e = m_motion->record(m_step, st.time, loads);
+    if (e == StepEnd::stop) {
+      m_motion_stop = true;
+      return StepEnd::stop;
+    }
+    return st.steps_done >= m_cfg.time.steps || e == StepEnd::last ? StepEnd::last : StepEnd::go_on;
+  }
   // Every rank holds the same norms, so every rank takes the same decision.
   m_converged =
       m_cfg.time.residual_orders > 0.0 && m_res.residual_drop <= std::pow(10.0, -m_cfg.time.residual_orders);
@@ -745,6 +832,7 @@ void FlowRunner::progress() const {
   if (m_cfg.time.residual_orders > 0.0) pi.residual_target = std::pow(10.0, -m_cfg.time.residual_orders);
   pi.note = fmt::format("L2 {:.3e}", total(m_global.l2)) +
             (m_auto_cfl ? fmt::format(", CFL {:.3g}", m_ctl.cfl) : "");
+  if (m_motion && m_motion->progress_note) pi.note = m_motion->progress_note() + "  " + pi.note;
   if (m_root) m_ctx.progress(pi);
 }
 
@@ -790,6 +878,11 @@ GoodCheckpoint FlowRunner::checkpoint(CheckpointLevel level, const std::string& 
     m_csv.sync();
     for (LoadsHistory& h : m_loads) h.sync();
   });
+  if (m_motion) {
+    m_motion->sync();
+    // After a failed step the motion is back at the step's start already (undo), like m_run.
+    m_run.motion_state = m_motion->save();
+  }
   m_meta.stop_reason = stop_reason;
   write_checkpoint(m_ckpt, m_set, m_run, m_meta, level == CheckpointLevel::last_good);
   return {m_ckpt, m_run.state.steps_done};
@@ -797,6 +890,12 @@ GoodCheckpoint FlowRunner::checkpoint(CheckpointLevel level, const std::string& 
 
 std::string FlowRunner::finish() {
   const long steps = m_run.state.steps_done;
+  if (m_motion) {
+    m_res.stop_reason = m_motion->stop_reason();
+    if (m_res.stop_reason.empty())
+      m_res.stop_reason = fmt::format("step limit reached after {} steps", steps);
+    return m_motion_stop ? "stopped" : "steps";
+  }
   const double orders = m_res.residual_drop > 0.0 ? -std::log10(m_res.residual_drop) : 0.0;
   if (m_converged) {
     m_res.stop_reason = fmt::format("converged: the residual dropped {:.2f} orders (target {}) in {} steps",
@@ -904,9 +1003,57 @@ std::vector<flow::WallLoads> FlowRunner::body_loads() {
   return loads;
 }
 
+void FlowRunner::start_from(const std::filesystem::path& file) {
+  const parallel::BlockDistribution& dist = m_set.distribution;
+  std::vector<flow::FlowBlock>& blocks = m_set.local;
+  parallel::collectively([&] {
+    FlowCheckpoint cp =
+        read_flow_checkpoint(file, [&](std::size_t b) { return b < dist.blocks() && dist.owns(b); });
+    if (cp.q.size() != dist.blocks())
+      throw InputError(
+          fmt::format("{}: holds {} block piece(s), the case has {}: not a solution on these grids",
+                      file.string(), cp.q.size(), dist.blocks()));
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const std::size_t b = dist.local[i];
+      if (cp.q[b].size() != blocks[i].q.storage().size() ||
+          cp.q_prev[b].size() != blocks[i].q.storage().size())
+        throw InputError(
+            fmt::format("{}: block piece {} has another size than in the case: not a solution on "
+                        "these grids",
+                        file.string(), b + 1));
+      blocks[i].q.storage() = std::move(cp.q[b]);
+      blocks[i].q_n.storage() = std::move(cp.q_prev[b]);
+    }
+    // BDF2 goes on from the solution's two levels, with its last time step.
+    m_run.state.have_previous = cp.run.state.have_previous;
+    m_run.state.dt_previous = cp.run.state.dt_previous;
+  });
+  log::info("starting from the solution in {} (step {} of its run)", file.string(), m_run.state.steps_done);
+}
+
+flow::StepOutcome FlowRunner::step_with_motion(std::span<const flow::GridPose> poses) {
+  flow::StepState& st = m_run.state;
+  const flow::StepPlan plan =
+      flow::begin_step(m_set.local, poses, m_cfg.time.integrator, m_ctl, st, m_res.times);
+  flow::StepOutcome out;
+  for (int m = 0; m < m_ctl.newton; ++m) {
+    if (!flow::newton_sub_iteration(m_set.local, m_set.halos, m_num, plan, m_w_inf, m, out, m_res.times,
+                                    overset_fill()))
+      return out;
+    if (m + 1 == m_ctl.newton) break;
+    // The loads of this iterate move the bodies again over the step; the grids follow (the overset
+    // stencils of the step's assembly are kept: the poses move by the correction only).
+    m_frame = m_motion->sub_iterate(m, body_loads());
+    flow::set_grid_poses(m_set.local, grid_poses(m_set, m_block_body, m_frame), m_res.times);
+  }
+  flow::end_step(plan, st);
+  return out;
+}
+
 FlowResult FlowRunner::run() {
   report_balance();
   if (!m_ctx.restart_from.empty() && restart()) return m_res;
+  if (m_ctx.restart_from.empty() && !m_initial_solution.empty()) start_from(m_initial_solution);
   conclude(run_loop(schedule(), driver()));
   return m_res;
 }
@@ -915,9 +1062,7 @@ FlowResult FlowRunner::run() {
 
 FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx, const FlowMotionHooks* motion,
                     const std::filesystem::path& initial_solution) {
-  (void)motion;
-  (void)initial_solution;
-  return FlowRunner(cfg, ctx).run();
+  return FlowRunner(cfg, ctx, motion, initial_solution).run();
 }
 
 namespace {

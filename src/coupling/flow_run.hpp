@@ -226,8 +226,6 @@ struct FlowMotionHooks {
   // The motion state for the checkpoint, and its restoration (restart) before frame_now.
   std::function<std::vector<double>()> save;
   std::function<void(const std::vector<double>&)> restore;
-  // Whether field output is due after this step (snapshots every N steps of flight); may be empty.
-  std::function<bool(long step)> output_due;
   // What the deck's motion adds to the checkpoint's deck entries (a restart with other physics is refused).
   std::vector<DeckEntry> deck_entries;
   // A few words for the progress line ("Mach 0.61  alt 6085 m  captive"), and the run's end.
