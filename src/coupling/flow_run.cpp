@@ -603,9 +603,9 @@ RunDriver FlowRunner::driver() {
       }
     });
     if (m_motion) {
-      m_motion->open_histories(m_ctx, !m_ctx.restart_from.empty(), m_run.state.steps_done);
-      // A fresh run: the initial state's loads, frozen over the first step.
+      // A fresh run: the initial state's loads, frozen over the first step (and in its first rows).
       if (m_ctx.restart_from.empty()) m_motion->initial_loads(body_loads());
+      m_motion->open_histories(m_ctx, !m_ctx.restart_from.empty(), m_run.state.steps_done);
     }
   };
   d.more_steps = [this] {
@@ -998,7 +998,9 @@ std::vector<flow::WallLoads> FlowRunner::body_loads() {
   for (std::size_t b = 0; b < m_cfg.bodies.size(); ++b)
     points.push_back(m_frame.reference_point(m_cfg.bodies, b));
   std::vector<flow::WallLoads> loads =
-      reduce_body_loads(m_set, m_cfg.bodies.size(), 1.0 / m_gamma, points, flow::WallPressure::wall_flux);
+      // About the far field's pressure (1 / gamma but in a free flight through the 1976 atmosphere): a
+      // closed body's loads do not depend on it, an open one's (a fin on its root) do.
+      reduce_body_loads(m_set, m_cfg.bodies.size(), m_w_inf[4], points, flow::WallPressure::wall_flux);
   m_res.loads_seconds += std::chrono::duration<double>(clock::now() - t0).count();
   return loads;
 }

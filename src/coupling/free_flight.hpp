@@ -106,6 +106,15 @@ struct FreeFlightResult {
   double coupling_seconds = 0.0;  // wall time of loads, motion, poses and assembly
 };
 
+// The kinematics of a store's main body (component -1) or of one of its components in I, non-dimensional
+// (as FrameState::inertial holds them): the pose maps the body's grid (its reference coordinates, non-
+// dimensional) into I; a component's is the main body's pose times its hinge transform (thesis eq. 36: the
+// store's translation enters once), its angular velocity the main body's plus the hinge rate about the
+// hinge axis.
+motion::BodyKinematics store_body_kinematics(const motion::MultibodyDefinition& def,
+                                             const motion::MultibodyState& s, int component,
+                                             const ReferenceScales& scales);
+
 // Runs the case (collective). Throws RunError (checkpoint kept) and InputError as run_flow does.
 FreeFlightResult run_free_flight(const FreeFlightConfig& cfg, const RunContext& ctx);
 
