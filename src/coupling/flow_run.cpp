@@ -275,7 +275,8 @@ std::string finished_reason(const FlowConfig& cfg, const FlowRunState& run) {
 
 }  // namespace
 
-RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint) {
+RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint,
+                                const std::vector<DeckEntry>& extra_entries) {
   RestartCheck rc;
   parallel::collectively([&] {
     const FlowCheckpoint cp = read_flow_checkpoint(checkpoint, [](std::size_t) { return false; });
@@ -287,8 +288,9 @@ RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::pa
       cells.push_back(g.cells());
     }
     // The deck entries first: a changed max_piece_cells is named as such, not as a count of pieces.
-    rc.allowed_changes =
-        check_restart_deck(checkpoint.string(), cp.meta.deck, flow_deck_entries(cfg, hashes), cp.meta.step);
+    std::vector<DeckEntry> entries = flow_deck_entries(cfg, hashes);
+    entries.insert(entries.end(), extra_entries.begin(), extra_entries.end());
+    rc.allowed_changes = check_restart_deck(checkpoint.string(), cp.meta.deck, entries, cp.meta.step);
     const std::size_t pieces = grid::split_blocks(cells, cfg.connectivity.max_piece_cells).size();
     if (cp.q.size() != pieces)
       throw InputError(fmt::format("{}: holds {} block piece(s), the case has {}", checkpoint.string(),
@@ -521,6 +523,16 @@ bool FlowRunner::restart() {
                       "[free_flight] initial_solution instead",
                       m_ctx.restart_from.string()));
     parallel::collectively([&] { m_motion->restore(m_run.motion_state); });
+    if (!m_motion->more_steps()) {
+      // The flight it continues had ended (its end time, the ground): nothing to do, no file.
+      m_res.already_finished = true;
+      m_res.steps = st.steps_done;
+      m_res.time = st.time;
+      m_res.checkpoint = m_ctx.restart_from;
+      m_res.stop_reason = fmt::format("already finished: {}; nothing to do", m_motion->stop_reason());
+      log::info("{}: {}", m_ctx.restart_from.string(), m_res.stop_reason);
+      return true;
+    }
     if (m_motion->freestream) m_w_inf = m_motion->freestream(st.time);
   }
   if (m_framed && m_run.bodies.size() == m_cfg.bodies.size()) {

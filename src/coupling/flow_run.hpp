@@ -245,7 +245,9 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx, const FlowMoti
 
 // Checks a restart of `cfg` from `checkpoint` without writing anything: InputError when the checkpoint is
 // unusable or was written by a run of another deck (naming what differs). Collective.
-RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint);
+// `extra_entries`: what a driving motion adds to the deck's entries (FlowMotionHooks::deck_entries).
+RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint,
+                                const std::vector<DeckEntry>& extra_entries = {});
 
 // The lines of the summary about frame C and the bodies (empty without them).
 std::string describe_frame_and_bodies(const FlowConfig& cfg);

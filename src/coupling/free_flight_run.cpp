@@ -203,7 +203,10 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
 
   FlowMotionHooks& h = m_hooks;
   h.frame_now = [this] { return frame_now(); };
-  h.initial_loads = [this](const std::vector<flow::WallLoads>& l) { set_loads(l); };
+  h.initial_loads = [this](const std::vector<flow::WallLoads>& l) {
+    m_step_start_loads = l;
+    set_loads(l);
+  };
   h.advance = [this](long step, double t0, double t1) { return advance(step, t0, t1, true); };
   if (m_cfg.motion_update == MotionUpdate::per_sub_iteration)
     h.sub_iterate = [this](int m, const std::vector<flow::WallLoads>& l) { return sub_iterate(m, l); };
@@ -215,14 +218,23 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
   };
   h.more_steps = [this] {
     if (m_stop) return false;
-    if (!m_captive && flight_time(m_t1) >= m_cfg.end_time * (1.0 - 1e-9) && m_flight_steps > 0) {
+    if (m_captive) return true;
+    if (flight_time(m_t1) >= m_cfg.end_time * (1.0 - 1e-9) && m_flight_steps > 0) {
       if (m_stop_reason.empty())
         m_stop_reason = fmt::format("end of the flight: t = {:.6g} s of flight after {} steps",
                                     flight_time(m_t1), m_flight_steps);
       return false;
     }
+    for (const StoreRun& s : m_stores)
+      if (m_cfg.stop_at_ground && altitude_of(s) <= 0.0) {
+        if (m_stop_reason.empty())
+          m_stop_reason = fmt::format("store \"{}\" is at the ground (t = {:.6g} s of flight)",
+                                      s.cfg->motion.body.name, flight_time(m_t1));
+        return false;
+      }
     return true;
   };
+
   h.open_histories = [this](const RunContext& c, bool restart, long step) {
     open_histories(c, restart, step);
   };
@@ -790,9 +802,11 @@ FreeFlightResult run_free_flight(const FreeFlightConfig& cfg, const RunContext& 
 }
 
 RestartCheck check_free_flight_restart(const FreeFlightConfig& cfg, const std::filesystem::path& checkpoint) {
-  // The flow's own checks (deck entries of the grids and numerics, piece counts); the motion's entries
-  // are compared when the run restores its state.
-  return check_flow_restart(cfg.flow, checkpoint);
+  // The flow's checks (grids, numerics, piece counts) with the motion's deck entries.
+  RunContext ctx;
+  ctx.restart_from = checkpoint;
+  const FreeFlightRunner runner(cfg, ctx);
+  return check_flow_restart(runner.flow(), checkpoint, runner.hooks().deck_entries);
 }
 
 std::string summarize(const FreeFlightConfig& cfg) {

@@ -195,6 +195,16 @@ TEST(FreeFlight, RestartContinuesBitForBit) {
             test::slurp(coupling::motion_history_file(whole, "ball")));
   EXPECT_EQ(test::slurp(coupling::telemetry_file(part, "ball")),
             test::slurp(coupling::telemetry_file(whole, "ball")));
+  // The restart of a finished flight does nothing and writes nothing.
+  const std::string before = test::slurp(coupling::motion_history_file(part, "ball"));
+  const coupling::FreeFlightResult again = fly(c, part, r.flow.checkpoint);
+  EXPECT_TRUE(again.flow.already_finished);
+  EXPECT_EQ(test::slurp(coupling::motion_history_file(part, "ball")), before);
+  // A deck with another mass is refused at the check, before anything is written.
+  FreeFlightConfig heavier = c;
+  heavier.stores[0].motion.body.main.mass *= 2.0;
+  EXPECT_THROW(coupling::check_free_flight_restart(heavier, r.flow.checkpoint), InputError);
+  EXPECT_NO_THROW(coupling::check_free_flight_restart(c, r.flow.checkpoint));
 }
 
 // The captive phase holds the store until its loads settle, then the flight starts; one that does not
