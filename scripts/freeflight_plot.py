@@ -21,6 +21,23 @@ column per equation's L2 residual norm), and writes PNG files into RUN_DIR/plots
     convergence.png        residual norms vs step, each equation's normalised by its first value, and the
                            total (when residuals.csv is present)
 
+A free-flight folder (it holds motion_<body>.csv, coupling/free_flight.hpp: the motion in the CFD frame)
+adds, against flight time from the end of the captive phase:
+
+    cfd_trajectory.png     CG x, y (up), z in the CFD inertial frame I, and altitude
+    cfd_velocity.png       CG velocity vx, vy, vz in I
+    cfd_attitude.png       roll φ, pitch θ, yaw ψ about the CFD axes
+    cfd_rates.png          p, q, r in the CFD body axes
+    cfd_loads.png          the flow loads Fx..Mz (I axes, about the CG)
+    fins.png               hinge angles, rates and hinge moments (when a body has hinged components)
+    mach_history.png       Mach vs flight time, with the time it turns supersonic
+    mach_cut_<step>.png    Mach (relative to frame C) on the plane z = z_CG through the store's axis, cell by
+                           cell from the field snapshot <stem>_<step>.vtm (holes left out): the last
+                           snapshot's, and with --at T1,T2,... the snapshot nearest each flight time
+                           (mach_cut_<step>_<body>.png, one per store, when there are several)
+
+    /usr/bin/python3 scripts/freeflight_plot.py RUN_DIR [--at T1,T2,...] [--quiet]
+
 Several bodies are drawn on the same axes, one colour each. Exit status: 0 on success; 2 when RUN_DIR is not
 a folder or holds neither telemetry nor residuals (nothing to plot); 1 on any other failure.
 """
@@ -34,6 +51,7 @@ import sys
 
 import matplotlib
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # freeflight_snapshot.py lies beside it
 matplotlib.use("Agg")  # files only: no display needed
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend choice)
 import numpy as np  # noqa: E402
@@ -114,6 +132,12 @@ class Table:
     def col(self, name):
         return self.data[:, self.columns.index(name)]
 
+    def subset(self, rows):
+        """A copy holding only `rows` (a boolean mask or indices)."""
+        t = Table.__new__(Table)
+        t.path, t.columns, t.data = self.path, self.columns, self.data[rows]
+        return t
+
     def find(self, base):
         """The column `base_<unit>` (or plain `base`) and its printable unit, or (None, None)."""
         if base in self.columns:
@@ -151,12 +175,12 @@ def finish(fig, axes, path, written, legend=True):
     written.append(path)
 
 
-def time_axis(tables):
+def time_axis(tables, time_base="time"):
     for _, t in tables:
-        name, unit = t.find("time")
+        name, unit = t.find(time_base)
         if name:
-            return with_unit("time", unit)
-    return "time [s]"
+            return with_unit(time_base.replace("_", " "), unit)
+    return f"{time_base.replace('_', ' ')} [s]"
 
 
 def clip_short_peaks(ax, series):
@@ -178,9 +202,11 @@ def clip_short_peaks(ax, series):
             transform=ax.transAxes, va="top", fontsize=8, color="0.3")
 
 
-def plot_time_series(tables, quantities, title, path, written, clip_peaks=False, end_time=None):
+def plot_time_series(tables, quantities, title, path, written, clip_peaks=False, end_time=None,
+                     time_base="time"):
     """One subplot per (label, [column bases]) entry; each base drawn for each body. clip_peaks: see
-    clip_short_peaks; end_time: draw only rows up to that time."""
+    clip_short_peaks; end_time: draw only rows up to that time; time_base: the time column's base name
+    (`flight_time` for a free flight's motion history)."""
     present = [(label, bases) for label, bases in quantities
                if any(t.find(b)[0] for _, t in tables for b in bases)]
     if not present:
@@ -190,7 +216,7 @@ def plot_time_series(tables, quantities, title, path, written, clip_peaks=False,
         unit = ""
         drawn = []
         for i_body, (body, t) in enumerate(tables):
-            tname, _ = t.find("time")
+            tname, _ = t.find(time_base)
             if tname is None:
                 continue
             rows = t.col(tname) <= end_time if end_time is not None else slice(None)
@@ -213,7 +239,7 @@ def plot_time_series(tables, quantities, title, path, written, clip_peaks=False,
         readable_axis(ax, "y", unit)
         if clip_peaks:
             clip_short_peaks(ax, drawn)
-    axes[-1].set_xlabel(time_axis(tables))
+    axes[-1].set_xlabel(time_axis(tables, time_base))
     finish(fig, axes, path, written)
 
 
@@ -356,11 +382,287 @@ def plot_convergence(res, out_dir, written):
     return True
 
 
+# ---- Free flight (a results folder with motion_<body>.csv: coupling/free_flight.hpp) -------------------
+
+# Printable units to SI: the motion history is SI or imperial (TelemetryUnits), like the telemetry.
+TO_SI = {"m": 1.0, "ft": 0.3048, "m/s": 1.0, "ft/s": 0.3048, "N": 1.0, "lbf": 4.4482216152605,
+         "N·m": 1.0, "ft·lbf": 1.3558179483314004, "Pa": 1.0, "lbf/ft²": 47.880258980335840, "deg": 1.0,
+         "deg/s": 1.0, "s": 1.0, "": 1.0}
+
+
+def motion_body_name(path):
+    return re.sub(r"^motion_(.*)\.csv$", r"\1", os.path.basename(path))
+
+
+def read_motion_tables(run_dir):
+    """[(body, Table)] of every motion_<body>.csv with rows, sorted by body."""
+    tables = []
+    for f in sorted(f for f in os.listdir(run_dir) if re.match(r"^motion_.+\.csv$", f)):
+        t = Table(os.path.join(run_dir, f))
+        if len(t) == 0:
+            print(f"freeflight plot: {f} has no rows yet; skipped", file=sys.stderr)
+            continue
+        tables.append((motion_body_name(f), t))
+    return tables
+
+
+def flight_rows(t):
+    """The rows of the flight (flight time >= 0: after the captive phase), or all when there are none."""
+    name, _ = t.find("flight_time")
+    if name is None:
+        return t
+    keep = t.col(name) >= 0.0
+    return t.subset(keep) if np.any(keep) else t
+
+
+def plot_free_flight(motion, out_dir, written):
+    """The motion history pages: the CFD frame's view of the flight (thesis Tables 10 and 13)."""
+    tables = [(body, flight_rows(t)) for body, t in motion]
+    series = dict(time_base="flight_time")
+    plot_time_series(tables, [("CG x", ["x"]), ("CG y (up)", ["y"]), ("CG z", ["z"]), ("altitude", ["altitude"])],
+                     "Trajectory: CG in the CFD inertial frame I, and altitude",
+                     os.path.join(out_dir, "cfd_trajectory.png"), written, **series)
+    plot_time_series(tables, [("CG velocity", ["vx", "vy", "vz"])], "CG velocity in the CFD inertial frame I",
+                     os.path.join(out_dir, "cfd_velocity.png"), written, **series)
+    plot_time_series(tables, [("roll φ", ["phi"]), ("pitch θ", ["theta"]), ("yaw ψ", ["psi"])],
+                     "Attitude about the CFD axes (φ about x, θ about z, ψ about y)",
+                     os.path.join(out_dir, "cfd_attitude.png"), written, **series)
+    plot_time_series(tables, [("p (body x)", ["p"]), ("q (body y)", ["q"]), ("r (body z)", ["r"])],
+                     "Angular rates, CFD body axes", os.path.join(out_dir, "cfd_rates.png"), written, **series)
+    plot_time_series(tables, [("force", ["Fx", "Fy", "Fz"]), ("moment about the CG", ["Mx", "My", "Mz"])],
+                     "Flow loads, CFD inertial axes (no gravity, no ejectors)",
+                     os.path.join(out_dir, "cfd_loads.png"), written, **series)
+    plot_fins(tables, out_dir, written)
+    plot_mach_history(tables, out_dir, written)
+
+
+def hinge_names(t):
+    return [m.group(1) for c in t.columns for m in [re.match(r"^hinge_(.+)_deg$", c)] if m]
+
+
+def plot_fins(tables, out_dir, written):
+    """Per body with hinged components: hinge angles, rates and the flow's moments about the hinges."""
+    rows = []
+    for body, t in tables:
+        names = hinge_names(t)
+        if not names:
+            continue
+        rows.append((f"{body}: hinge angle", body, t, [f"hinge_{n}" for n in names]))
+        if any(t.find(f"hinge_{n}_rate")[0] for n in names):
+            rows.append((f"{body}: hinge rate", body, t, [f"hinge_{n}_rate" for n in names]))
+        if any(t.find(f"hinge_{n}_moment")[0] for n in names):
+            rows.append((f"{body}: hinge moment", body, t, [f"hinge_{n}_moment" for n in names]))
+    if not rows:
+        return
+    fig, axes = new_figure(len(rows), "Fins: hinge angles, rates and the flow's moments about the hinges")
+    for ax, (label, body, t, bases) in zip(axes, rows):
+        tname, _ = t.find("flight_time")
+        unit = ""
+        for i, base in enumerate(bases):
+            # `hinge_<name>` finds hinge_<name>_deg, not the rate or moment columns: exact names first.
+            name, unit = (base + "_deg", "deg") if t.has(base + "_deg") else t.find(base)
+            if name is None:
+                continue
+            fin = re.sub(r"^hinge_(.*?)(_rate|_moment)?$", r"\1", base)
+            ax.plot(t.col(tname), t.col(name), color=f"C{i % 10}", label=fin)
+        ax.set_ylabel(with_unit(label, unit))
+        readable_axis(ax, "y", unit)
+    axes[-1].set_xlabel(time_axis(tables, "flight_time"))
+    finish(fig, axes, os.path.join(out_dir, "fins.png"), written)
+
+
+def supersonic_time(time, mach):
+    """The first time the Mach number reaches 1 (linear between rows), or None."""
+    above = np.nonzero(mach >= 1.0)[0]
+    if above.size == 0:
+        return None
+    i = above[0]
+    if i == 0 or mach[i] == mach[i - 1]:
+        return time[i]
+    return time[i - 1] + (1.0 - mach[i - 1]) * (time[i] - time[i - 1]) / (mach[i] - mach[i - 1])
+
+
+def plot_mach_history(tables, out_dir, written):
+    drawn = [(body, t) for body, t in tables if t.has("mach")]
+    if not drawn:
+        return
+    fig, ax = plt.subplots(figsize=(10, 5))
+    notes = []
+    for i, (body, t) in enumerate(drawn):
+        time = t.col(t.find("flight_time")[0])
+        mach = t.col("mach")
+        ax.plot(time, mach, color=f"C{i % 10}", label=body)
+        crossing = supersonic_time(time, mach)
+        if crossing is not None:
+            ax.axvline(crossing, color=f"C{i % 10}", linestyle=":")
+            notes.append(f"{body} supersonic at {crossing:.4g} s")
+    ax.set_xlabel(time_axis(drawn, "flight_time"))
+    ax.set_ylabel("Mach number (relative to the air)")
+    readable_axis(ax, "y", "")
+    title = "Mach history"
+    if notes:
+        title += ": " + "; ".join(notes)
+    ax.set_title(title)
+    finish(fig, [ax], os.path.join(out_dir, "mach_history.png"), written, legend=len(drawn) > 1)
+
+
+def reference_length(run_dir, motion, telemetry):
+    """L_ref in metres: the grids' unit (the flow is non-dimensional: x* = x / L_ref). From the run log's
+    `scales:` line, else from the histories: L_ref = a_inf * (L_ref / a_inf), the time unit from a loads
+    history's time and time_s columns, a_inf from the first telemetry row (|u, v, w| / mach at release,
+    where the atmosphere is the deck's). None when neither is there."""
+    log = os.path.join(run_dir, "run.log")
+    if os.path.isfile(log):
+        with open(log, errors="replace") as f:
+            m = re.search(r"scales:.*?L_ref ([-+0-9.eE]+) m\b", f.read())
+        if m:
+            return float(m.group(1))
+    time_unit = None
+    for f in sorted(os.listdir(run_dir)):
+        if re.match(r"^loads_.+\.csv$", f):
+            t = Table(os.path.join(run_dir, f))
+            if t.has("time") and t.has("time_s") and len(t):
+                ok = t.col("time") > 0
+                if np.any(ok):
+                    time_unit = float(t.col("time_s")[ok][-1] / t.col("time")[ok][-1])
+                    break
+    for _, t in telemetry:
+        names = [t.find(b) for b in ("u", "v", "w")]
+        if time_unit is None or not t.has("mach") or any(n is None for n, _ in names):
+            continue
+        ok = np.nonzero(t.col("mach") > 0)[0]
+        if ok.size:
+            speed = np.sqrt(sum(t.col(n)[ok[0]] ** 2 for n, _ in names)) * TO_SI.get(names[0][1], 1.0)
+            return float(speed / t.col("mach")[ok[0]] * time_unit)
+    return None
+
+
+class CutPlace:
+    """Where a snapshot's store is: its motion row (the step's, else the nearest), the CG in frame C in
+    grid units (None without L_ref) and the flight time."""
+
+    def __init__(self, t, step, l_ref):
+        steps = t.col("step")
+        self.row = int(np.argmin(np.abs(steps - step)))
+        self.flight_time = t.col(t.find("flight_time")[0])[self.row]
+        self.cg = None
+        if l_ref:
+            cg = []
+            for axis, frame in (("x", "XC"), ("y", "YC"), ("z", "ZC")):
+                name, unit = t.find(axis)
+                origin, _ = t.find(frame)
+                if name is None:
+                    return
+                offset = t.col(origin)[self.row] if origin else 0.0
+                cg.append((t.col(name)[self.row] - offset) * TO_SI.get(unit, 1.0) / l_ref)
+            self.cg = cg
+
+
+CUT_FIELDS = [("mach_relative", "Mach relative to frame C"), ("mach", "Mach (inertial)")]
+
+
+def plot_mach_cut(vtm, step, place, body, path, written):
+    """The Mach number on the plane z = z_CG (frame C) through the store's axis, cell by cell; blanked cells
+    (iblank 0) left out. Two views when there are several blocks: the whole cut and the store's grids."""
+    import matplotlib.collections as mcoll  # noqa: E402  (only the cut pictures need it)
+    import matplotlib.colors as mcolors  # noqa: E402
+    import matplotlib.ticker as mticker  # noqa: E402
+    import freeflight_snapshot as snap  # noqa: E402  (beside this script)
+
+    blocks = snap.read_vtm(vtm)
+    field, label = next(((f, l) for f, l in CUT_FIELDS if blocks and f in blocks[0].fields), (None, None))
+    if field is None:
+        print(f"freeflight plot: {os.path.basename(vtm)} has no Mach field; no cut drawn", file=sys.stderr)
+        return
+    z0 = place.cg[2] if place.cg else 0.0
+    cuts = []
+    for b in blocks:
+        polys, values = snap.cut_block(b, z0, field)
+        if len(values):
+            cuts.append((float(np.median(snap.polygon_areas(polys))), b.name, polys, values))
+    if not cuts:
+        print(f"freeflight plot: the plane z = {z0:.6g} misses every block of {os.path.basename(vtm)}",
+              file=sys.stderr)
+        return
+    cuts.sort(key=lambda c: -c[0])  # coarse blocks first, so the finer store grids are drawn over them
+    allv = np.concatenate([c[3] for c in cuts])
+    lo, hi = float(allv.min()), float(allv.max())
+    if hi - lo < 1e-6:
+        lo, hi = lo - 0.05, hi + 0.05
+    levels = mticker.MaxNLocator(nbins=20).tick_values(lo, hi)
+    cmap = plt.get_cmap("turbo")
+    norm = mcolors.BoundaryNorm(levels, cmap.N)
+    views = [("whole cut", None)]
+    if len(cuts) > 1:  # the store's grids: every block but the coarsest (the background)
+        pts = np.concatenate([c[2].reshape(-1, 2) for c in cuts[1:]])
+        lo_xy, hi_xy = pts.min(axis=0), pts.max(axis=0)
+        pad = 0.25 * (hi_xy - lo_xy).max()
+        views.append(("near the store", (lo_xy - pad, hi_xy + pad)))
+    fig, axes = plt.subplots(len(views), 1, figsize=(10, 5.2 * len(views)), squeeze=False)
+    for ax, (name, window) in zip(axes[:, 0], views):
+        for _, _, polys, values in cuts:
+            pc = mcoll.PolyCollection(polys, array=values, cmap=cmap, norm=norm, edgecolors="none",
+                                      antialiased=False)
+            ax.add_collection(pc)
+        ax.autoscale_view()
+        if window is not None:
+            ax.set_xlim(window[0][0], window[1][0])
+            ax.set_ylim(window[0][1], window[1][1])
+        if place.cg:
+            ax.plot(place.cg[0], place.cg[1], "k+", markersize=12, mew=1.5, label=f"{body} CG")
+            ax.legend(loc="upper right", fontsize=9)
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xlabel("x (grid units, frame C)")
+        ax.set_ylabel("y (grid units, frame C)")
+        ax.set_title(name, fontsize=10)
+        fig.colorbar(pc, ax=ax, label=label, shrink=0.85)
+    plane = (f"z = {z0:.5g} (grid units, frame C) through {body}'s CG" if place.cg
+             else "z = 0 (grid units; the reference length was not found, so not the CG's plane)")
+    fig.suptitle(f"{label} on the plane {plane}\nstep {step}, flight time {place.flight_time:.4g} s; "
+                 "holes (iblank 0) left out", fontsize=12)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    written.append(path)
+
+
+def plot_mach_cuts(run_dir, motion, telemetry, at_times, out_dir, written):
+    """Mach cuts of the last snapshot and of the snapshot nearest each of `at_times` (flight time, s), one
+    per store through its own CG: mach_cut_<step>.png, or mach_cut_<step>_<body>.png when there are
+    several stores."""
+    import freeflight_snapshot as snap  # noqa: E402  (beside this script)
+
+    shots = snap.snapshots(run_dir)
+    if not shots:
+        if at_times:
+            print(f"freeflight plot: {run_dir} holds no field snapshots (<stem>_<step>.vtm); no Mach cut",
+                  file=sys.stderr)
+        return
+    # The stores: the main bodies (a component's flow body would be named <body>.<component>).
+    stores = [(b, t) for b, t in motion if "." not in b and t.has("step")]
+    l_ref = reference_length(run_dir, motion, telemetry)
+    for body, t in stores:
+        places = {step: CutPlace(t, step, l_ref) for step in shots}
+        chosen = [max(shots)]
+        for when in at_times:
+            chosen.append(min(shots, key=lambda s: abs(places[s].flight_time - when)))
+        for step in sorted(set(chosen)):
+            name = f"mach_cut_{step:06d}.png" if len(stores) == 1 else f"mach_cut_{step:06d}_{body}.png"
+            plot_mach_cut(shots[step], step, places[step], body, os.path.join(out_dir, name), written)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description="Plot a freeflight run's telemetry and convergence.")
     parser.add_argument("run_dir", help="the run's results folder (holds telemetry_*.csv)")
+    parser.add_argument("--at", default="", help="free flight: comma-separated flight times (s) of Mach cut "
+                        "pictures besides the last snapshot's (the nearest snapshot each)")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args(argv)
+    try:
+        at_times = [float(v) for v in args.at.split(",") if v.strip()]
+    except ValueError:
+        print(f"freeflight plot: --at {args.at}: expected flight times in s, comma-separated", file=sys.stderr)
+        return EXIT_BAD_INPUT
 
     run_dir = args.run_dir
     if not os.path.isdir(run_dir):
@@ -376,10 +678,12 @@ def main(argv):
         tables.append((body_name(f), t))
     residuals_path = os.path.join(run_dir, "residuals.csv")
     residuals = Table(residuals_path) if os.path.isfile(residuals_path) else None
+    motion = read_motion_tables(run_dir)  # a free flight's
 
-    if not tables and (residuals is None or len(residuals) == 0):
-        print(f"freeflight plot: {run_dir} holds no telemetry (telemetry_<body>.csv) and no residuals.csv; "
-              "nothing to plot (is it the output folder of a `freeflight run`?)", file=sys.stderr)
+    if not tables and not motion and (residuals is None or len(residuals) == 0):
+        print(f"freeflight plot: {run_dir} holds no telemetry (telemetry_<body>.csv), no motion history "
+              "(motion_<body>.csv) and no residuals.csv; nothing to plot (is it the output folder of a "
+              "`freeflight run`?)", file=sys.stderr)
         return EXIT_BAD_INPUT
 
     out_dir = os.path.join(run_dir, "plots")
@@ -405,9 +709,12 @@ def main(argv):
                          os.path.join(out_dir, "loads.png"), written, clip_peaks=True)
         plot_separation(tables, out_dir, written)
         plot_hinges(tables, out_dir, written)
-    else:
+    elif not motion:
         print(f"freeflight plot: no telemetry_<body>.csv in {run_dir}; plotting convergence only",
               file=sys.stderr)
+    if motion:
+        plot_free_flight(motion, out_dir, written)
+        plot_mach_cuts(run_dir, motion, tables, at_times, out_dir, written)
     if residuals is not None:
         plot_convergence(residuals, out_dir, written)
 

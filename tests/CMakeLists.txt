@@ -126,3 +126,13 @@ add_test(NAME cli.store_grids
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_store_grids_work -DPYTHON=/usr/bin/python3
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_store_grids.cmake)
 set_tests_properties(cli.store_grids PROPERTIES LABELS "cli")
+
+# `freeflight plot` on free-flight results and `freeflight compare`: two synthetic results folders (CSV
+# histories written by the test, a field snapshot by freeflight's own VTK writer), the pages, the Mach cut
+# and the compare tables against their known answers, the folder rules and the exit codes.
+add_executable(write_test_snapshot app/snapshot/write_test_snapshot.cpp)
+target_link_libraries(write_test_snapshot PRIVATE freeflight::io)
+add_test(NAME cli.free_flight_plots
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/test_free_flight_plots.py $<TARGET_FILE:freeflight>
+                 $<TARGET_FILE:write_test_snapshot> ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/free_flight_plots_work)
+set_tests_properties(cli.free_flight_plots PROPERTIES LABELS "cli" TIMEOUT 300)

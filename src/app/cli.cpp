@@ -64,11 +64,31 @@ int dispatch(int argc, char** argv) {
                      "folder (listed in its freeflight-run.txt), no others");
   grid_cmd->add_flag("-q,--quiet", grid.quiet, "print only errors");
 
-  std::filesystem::path plot_dir;
-  bool plot_quiet = false;
-  CLI::App* plot_cmd = app.add_subcommand("plot", "draw PNG plots of a run's telemetry and residuals");
-  plot_cmd->add_option("run_dir", plot_dir, "a results folder written by freeflight run")->required();
-  plot_cmd->add_flag("-q,--quiet", plot_quiet, "print only errors");
+  PlotOptions plot;
+  CLI::App* plot_cmd = app.add_subcommand("plot",
+                                          "draw PNG plots of a run's telemetry and residuals; of a free "
+                                          "flight also its motion, loads, fins, Mach "
+                                          "history and Mach cuts through the store");
+  plot_cmd->add_option("run_dir", plot.run_dir, "a results folder written by freeflight run")->required();
+  plot_cmd
+      ->add_option(
+          "--at", plot.at,
+          "free flight: flight times (s) of Mach cut pictures besides the last snapshot's (the nearest "
+          "snapshot each), comma-separated")
+      ->delimiter(',');
+  plot_cmd->add_flag("-q,--quiet", plot.quiet, "print only errors");
+
+  CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare",
+      "tabulate and plot the differences of two free-flight runs (B interpolated onto A's flight times): CG "
+      "displacement, velocities, attitude, rates, hinge angles");
+  compare_cmd->add_option("run_a", compare.run_a, "the reference free-flight results folder")->required();
+  compare_cmd->add_option("run_b", compare.run_b, "the free-flight results folder compared with it")
+      ->required();
+  compare_cmd->add_option("-o,--output", compare.output,
+                          "where the tables and plots go (default: <run_b>/compare-<name of run_a>)");
+  compare_cmd->add_flag("-q,--quiet", compare.quiet, "print only errors");
 
   try {
     app.parse(argc, argv);
@@ -77,7 +97,7 @@ int dispatch(int argc, char** argv) {
     return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
   }
 
-  if (quiet || run.quiet || check_quiet || plot_quiet || grid.quiet)
+  if (quiet || run.quiet || check_quiet || plot.quiet || grid.quiet || compare.quiet)
     log::settings().level = log::Level::quiet;
   run.quiet = run.quiet || quiet;
   if (*run_cmd) {
@@ -89,7 +109,12 @@ int dispatch(int argc, char** argv) {
     grid.quiet = grid.quiet || quiet;
     return grid_command(grid);
   }
-  return plot_command(plot_dir, plot_quiet || quiet);
+  if (*compare_cmd) {
+    compare.quiet = compare.quiet || quiet;
+    return compare_command(compare);
+  }
+  plot.quiet = plot.quiet || quiet;
+  return plot_command(plot);
 }
 
 }  // namespace

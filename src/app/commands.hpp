@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace freeflight::app {
 
@@ -28,6 +29,24 @@ int run_command(const RunOptions& o);
 // max_orphans (the files are written all the same).
 int grid_command(const GridOptions& o);
 int check_command(const std::filesystem::path& deck, bool quiet);
-int plot_command(const std::filesystem::path& run_dir, bool quiet);
+
+// `freeflight plot`: PNG pages of a results folder (scripts/freeflight_plot.py) into <run_dir>/plots.
+struct PlotOptions {
+  std::filesystem::path run_dir;
+  std::vector<double> at;  // flight times (s) of extra Mach-cut pictures of a free flight
+  bool quiet = false;
+};
+int plot_command(const PlotOptions& o);
+
+// `freeflight compare`: two free-flight runs' motion histories tabulated and plotted against each other
+// (scripts/freeflight_compare.py), B interpolated onto A's times. Exit 2 when a folder is not a free-flight
+// results folder, when they share no body or no flight time, or when the output folder holds a compare_*
+// file that freeflight did not write.
+struct CompareOptions {
+  std::filesystem::path run_a, run_b;
+  std::filesystem::path output;  // empty: <run_b>/compare-<name of run_a>
+  bool quiet = false;
+};
+int compare_command(const CompareOptions& o);
 
 }  // namespace freeflight::app

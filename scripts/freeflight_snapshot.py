@@ -1,0 +1,175 @@
+"""Reads freeflight's VTK XML field snapshots without the VTK Python module, and cuts them with a plane.
+
+A snapshot is <stem>_<step>.vtm, a vtkMultiBlockDataSet listing one StructuredGrid .vts per block
+(src/io/vtk_writer.cpp, docs/output-files.md): the XML header, then an appended section encoded "raw",
+each array a UInt64 byte count followed by its values in the file's byte order. Points are the block's
+vertices, i fastest; cell data (the flow fields and the Int32 iblank) are per cell, i fastest.
+
+cut_block() intersects every cell of a block with the plane z = z0 and returns the cut polygons (in x, y)
+with their cells' values: a picture of the field on the plane, cell by cell, as the solver holds it (no
+interpolation that would smooth a shock or fill a hole).
+
+Used by scripts/freeflight_plot.py (the Mach cut pictures of a free flight).
+"""
+
+import os
+import re
+
+import numpy as np
+
+NUMPY_TYPES = {"Float64": "f8", "Float32": "f4", "Int32": "i4", "Int64": "i8", "UInt8": "u1",
+               "UInt32": "u4", "UInt64": "u8"}
+SNAPSHOT_NAME = re.compile(r"^(.+)_(\d{6})\.vtm$")
+
+
+class Block:
+    """One block of a snapshot: name, points (nk+1, nj+1, ni+1, 3), cell fields {name: (nk, nj, ni[, c])}
+    and the snapshot's TimeValue (non-dimensional time, or None)."""
+
+    def __init__(self, name, points, fields, time):
+        self.name = name
+        self.points = points
+        self.fields = fields
+        self.time = time
+
+    @property
+    def cells(self):
+        return tuple(n - 1 for n in self.points.shape[2::-1])  # (ni, nj, nk)
+
+
+def _attributes(text):
+    return dict(re.findall(r'(\w+)="([^"]*)"', text))
+
+
+def read_vts(path, name=None):
+    """The block in `path`. Raises ValueError for a file that is not one freeflight's writer made (no raw
+    appended section, an array running past the end of the file, a size that does not fit the extent)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    marker = b'<AppendedData encoding="raw">'
+    at = data.find(marker)
+    if at < 0:
+        raise ValueError(f"{path}: no raw appended data section (not a freeflight .vts)")
+    underscore = data.find(b"_", at + len(marker))
+    if underscore < 0:
+        raise ValueError(f"{path}: the appended data section has no '_' start mark")
+    base = underscore + 1
+    head = data[:at].decode("utf-8", errors="replace")
+    top = _attributes(re.search(r"<VTKFile([^>]*)>", head).group(1))
+    order = "<" if top.get("byte_order", "LittleEndian") == "LittleEndian" else ">"
+    header = NUMPY_TYPES[top.get("header_type", "UInt32")]
+    extent = [int(v) for v in re.search(r'WholeExtent="([^"]*)"', head).group(1).split()]
+    ni, nj, nk = extent[1] - extent[0], extent[3] - extent[2], extent[5] - extent[4]
+
+    time = None
+    m = re.search(r'<DataArray[^>]*Name="TimeValue"[^>]*>([^<]*)</DataArray>', head)
+    if m:
+        time = float(m.group(1))
+
+    def appended(attrs):
+        offset = base + int(attrs["offset"])
+        size_type = np.dtype(order + header)
+        if offset + size_type.itemsize > len(data):
+            raise ValueError(f"{path}: array {attrs.get('Name')} starts past the end of the file")
+        nbytes = int(np.frombuffer(data, size_type, 1, offset)[0])
+        value_type = np.dtype(order + NUMPY_TYPES[attrs["type"]])
+        if offset + size_type.itemsize + nbytes > len(data):
+            raise ValueError(f"{path}: array {attrs.get('Name')} runs past the end of the file")
+        return np.frombuffer(data, value_type, nbytes // value_type.itemsize, offset + size_type.itemsize)
+
+    fields, points = {}, None
+    cell_part = re.search(r"<CellData>(.*?)</CellData>", head, re.S)
+    for tag in re.findall(r"<DataArray([^>]*)/>", cell_part.group(1) if cell_part else ""):
+        attrs = _attributes(tag)
+        comps = int(attrs.get("NumberOfComponents", "1"))
+        values = appended(attrs)
+        if values.size != ni * nj * nk * comps:
+            raise ValueError(f"{path}: field {attrs['Name']} has {values.size} values for {ni} x {nj} x {nk} "
+                             f"cells of {comps} components")
+        shape = (nk, nj, ni) if comps == 1 else (nk, nj, ni, comps)
+        fields[attrs["Name"]] = values.reshape(shape)
+    point_part = re.search(r"<Points>(.*?)</Points>", head, re.S)
+    if point_part:
+        attrs = _attributes(re.search(r"<DataArray([^>]*)/>", point_part.group(1)).group(1))
+        values = appended(attrs)
+        if values.size != (ni + 1) * (nj + 1) * (nk + 1) * 3:
+            raise ValueError(f"{path}: {values.size} point coordinates for {ni + 1} x {nj + 1} x {nk + 1} vertices")
+        points = values.reshape(nk + 1, nj + 1, ni + 1, 3)
+    if points is None:
+        raise ValueError(f"{path}: no points")
+    return Block(name or os.path.splitext(os.path.basename(path))[0], points, fields, time)
+
+
+def read_vtm(path):
+    """The blocks of the multiblock snapshot `path`, in its order."""
+    with open(path, encoding="utf-8", errors="replace") as f:
+        text = f.read()
+    blocks = []
+    for tag in re.findall(r"<DataSet([^>]*)/>", text):
+        attrs = _attributes(tag)
+        blocks.append(read_vts(os.path.join(os.path.dirname(path), attrs["file"]), attrs.get("name")))
+    return blocks
+
+
+def snapshots(run_dir):
+    """{step: path} of the run's field snapshots (<stem>_<step>.vtm), of its flow stem (`flow` when there
+    are several stems: a grid or assembly output beside the flow's)."""
+    by_stem = {}
+    for f in os.listdir(run_dir):
+        m = SNAPSHOT_NAME.match(f)
+        if m:
+            by_stem.setdefault(m.group(1), {})[int(m.group(2))] = os.path.join(run_dir, f)
+    if not by_stem:
+        return {}
+    stem = "flow" if "flow" in by_stem else sorted(by_stem)[0]
+    return by_stem[stem]
+
+
+# The 12 edges of a cell as pairs of its 8 corners, a corner numbered di + 2 dj + 4 dk.
+CELL_EDGES = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)]
+
+
+def cut_block(block, z0, field, skip_blanked=True):
+    """The cells of `block` that the plane z = z0 cuts: (polygons (n, 12, 2) in x, y, each padded by
+    repeating its last corner; values (n,) of `field`). A cell with iblank 0 (a hole) is left out when
+    skip_blanked. The plane is nudged by 1e-7 of the block's z extent off any vertex lying on it, so that a
+    plane along grid faces (a symmetry plane) cuts the cells on one side instead of touching both."""
+    p = block.points
+    z = p[..., 2]
+    span = float(z.max() - z.min()) or 1.0
+    if np.any(np.abs(z - z0) < 1e-9 * span):
+        z0 = z0 + 1e-7 * span
+    corners = [p[dk:dk + p.shape[0] - 1, dj:dj + p.shape[1] - 1, di:di + p.shape[2] - 1]
+               for dk in (0, 1) for dj in (0, 1) for di in (0, 1)]
+    # corners[n] with n = 4 dk + 2 dj + di: the order CELL_EDGES numbers them in.
+    c = np.stack(corners, axis=3).reshape(-1, 8, 3)  # cells i fastest, as the cell fields
+    dz = c[:, :, 2] - z0
+    cut = (dz.min(axis=1) < 0.0) & (dz.max(axis=1) > 0.0)
+    values = np.asarray(block.fields[field]).reshape(-1)
+    if skip_blanked and "iblank" in block.fields:
+        cut &= np.asarray(block.fields["iblank"]).reshape(-1) != 0
+    c, dz, values = c[cut], dz[cut], values[cut]
+    a, b = np.array(CELL_EDGES).T
+    za, zb = dz[:, a], dz[:, b]
+    crosses = (za < 0.0) != (zb < 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(crosses, za / (za - zb), np.nan)
+    pts = c[:, a, :2] + t[..., None] * (c[:, b, :2] - c[:, a, :2])  # (n, 12, 2), NaN where no crossing
+    # A plane section of a convex cell is a convex polygon: its corners in the order of their angle about
+    # their mean. (A cell twisted enough to be non-convex is drawn as the convex hull of its cut.)
+    centre = np.nanmean(pts, axis=1)
+    angle = np.arctan2(pts[..., 1] - centre[:, None, 1], pts[..., 0] - centre[:, None, 0])
+    angle = np.where(crosses, angle, np.inf)
+    order = np.argsort(angle, axis=1)
+    pts = np.take_along_axis(pts, order[..., None], axis=1)
+    count = crosses.sum(axis=1)
+    # Pad with the last real corner: a repeated corner adds nothing to the polygon's area.
+    last = np.take_along_axis(pts, (count - 1)[:, None, None].repeat(2, axis=2), axis=1)
+    pts = np.where((np.arange(12)[None, :] < count[:, None])[..., None], pts, last)
+    return pts, values
+
+
+def polygon_areas(polygons):
+    """The areas of padded polygons (n, m, 2) by the shoelace formula."""
+    x, y = polygons[..., 0], polygons[..., 1]
+    return 0.5 * np.abs(np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1))
