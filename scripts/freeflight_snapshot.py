@@ -139,16 +139,20 @@ def cut_block(block, z0, field, skip_blanked=True):
     span = float(z.max() - z.min()) or 1.0
     if np.any(np.abs(z - z0) < 1e-9 * span):
         z0 = z0 + 1e-7 * span
-    corners = [p[dk:dk + p.shape[0] - 1, dj:dj + p.shape[1] - 1, di:di + p.shape[2] - 1]
-               for dk in (0, 1) for dj in (0, 1) for di in (0, 1)]
-    # corners[n] with n = 4 dk + 2 dj + di: the order CELL_EDGES numbers them in.
-    c = np.stack(corners, axis=3).reshape(-1, 8, 3)  # cells i fastest, as the cell fields
-    dz = c[:, :, 2] - z0
-    cut = (dz.min(axis=1) < 0.0) & (dz.max(axis=1) > 0.0)
-    values = np.asarray(block.fields[field]).reshape(-1)
+    nk, nj, ni = (n - 1 for n in p.shape[:3])
+    offsets = [(dk, dj, di) for dk in (0, 1) for dj in (0, 1) for di in (0, 1)]  # corner 4 dk + 2 dj + di
+    # Which cells the plane cuts, from the corners' z alone (views, no copy of the grid's points): only
+    # those cells' corners are gathered, a few rows of a large background instead of all of it.
+    zc = [z[dk:dk + nk, dj:dj + nj, di:di + ni] for dk, dj, di in offsets]
+    cut = (np.minimum.reduce(zc) < z0) & (np.maximum.reduce(zc) > z0)
     if skip_blanked and "iblank" in block.fields:
-        cut &= np.asarray(block.fields["iblank"]).reshape(-1) != 0
-    c, dz, values = c[cut], dz[cut], values[cut]
+        cut &= np.asarray(block.fields["iblank"]) != 0
+    k, j, i = np.nonzero(cut)  # C order: i fastest, as the cell fields
+    values = np.asarray(block.fields[field])[k, j, i]
+    if k.size == 0:
+        return np.zeros((0, 12, 2)), values
+    c = np.stack([p[k + dk, j + dj, i + di] for dk, dj, di in offsets], axis=1)  # (n, 8, 3)
+    dz = c[:, :, 2] - z0
     a, b = np.array(CELL_EDGES).T
     za, zb = dz[:, a], dz[:, b]
     crosses = (za < 0.0) != (zb < 0.0)
@@ -156,7 +160,7 @@ def cut_block(block, z0, field, skip_blanked=True):
         t = np.where(crosses, za / (za - zb), np.nan)
     pts = c[:, a, :2] + t[..., None] * (c[:, b, :2] - c[:, a, :2])  # (n, 12, 2), NaN where no crossing
     # A plane section of a convex cell is a convex polygon: its corners in the order of their angle about
-    # their mean. (A cell twisted enough to be non-convex is drawn as the convex hull of its cut.)
+    # their mean. (The section of a cell twisted out of convexity is drawn as the star this order makes.)
     centre = np.nanmean(pts, axis=1)
     angle = np.arctan2(pts[..., 1] - centre[:, None, 1], pts[..., 0] - centre[:, None, 0])
     angle = np.where(crosses, angle, np.inf)

@@ -234,6 +234,9 @@ check(not any(f.startswith("mach_cut") for f in os.listdir(os.path.join(B, "plot
 run("plot", A, "--at", "soon", expect=2)
 
 # ---- freeflight compare --------------------------------------------------------------------------------
+p = run("compare", "--help", expect=0)
+check("--output" in p.stdout and "run_b" in p.stdout, "compare --help")
+run("compare", A, expect=2)  # RUN_B missing: a usage error
 p = run("compare", A, B, expect=0)
 check("CG displacement x" in p.stdout and "% of A" in p.stdout, "the table printed")
 out = os.path.join(B, "compare-pinned-results")
