@@ -578,13 +578,21 @@ def plot_mach_cut(vtm, step, place, body, path, written):
     cuts = []
     for b in blocks:
         polys, values = snap.cut_block(b, z0, field)
-        if len(values):
-            cuts.append((float(np.median(snap.polygon_areas(polys))), b.name, polys, values))
+        holes = np.zeros((0, 12, 2))
+        if "iblank" in b.fields:
+            every, iblank = snap.cut_block(b, z0, "iblank", skip_blanked=False)
+            holes = every[iblank == 0]
+        if len(values) or len(holes):
+            areas = snap.polygon_areas(polys if len(values) else holes)
+            cuts.append((float(np.median(areas)), b.name, polys, values, holes))
     if not cuts:
         print(f"freeflight plot: the plane z = {z0:.6g} misses every block of {os.path.basename(vtm)}",
               file=sys.stderr)
         return
-    cuts.sort(key=lambda c: -c[0])  # coarse blocks first, so the finer store grids are drawn over them
+    # Coarse blocks first, so that the finer store grids are drawn over them; a block's holes are drawn
+    # blank over the coarser blocks beneath, which may hold active cells there (a background overlapped
+    # but not cut by the interface grid): what lies inside a body stays blank.
+    cuts.sort(key=lambda c: -c[0])
     allv = np.concatenate([c[3] for c in cuts])
     lo, hi = float(allv.min()), float(allv.max())
     if hi - lo < 1e-6:
@@ -593,17 +601,24 @@ def plot_mach_cut(vtm, step, place, body, path, written):
     cmap = plt.get_cmap("turbo")
     norm = mcolors.BoundaryNorm(levels, cmap.N)
     views = [("whole cut", None)]
-    if len(cuts) > 1:  # the store's grids: every block but the coarsest (the background)
-        pts = np.concatenate([c[2].reshape(-1, 2) for c in cuts[1:]])
+    if len(cuts) > 1:
+        # The store's grids: the finest blocks (median cut cell within 10 times the finest block's), never
+        # the coarsest (the background); the interface grids between are left outside the window.
+        finest = min(c[0] for c in cuts)
+        near = [c for c in cuts[1:] if c[0] <= 10.0 * finest and len(c[3])] or cuts[1:]
+        pts = np.concatenate([np.concatenate([c[2], c[4]]).reshape(-1, 2) for c in near])
         lo_xy, hi_xy = pts.min(axis=0), pts.max(axis=0)
         pad = 0.25 * (hi_xy - lo_xy).max()
         views.append(("near the store", (lo_xy - pad, hi_xy + pad)))
     fig, axes = plt.subplots(len(views), 1, figsize=(10, 5.2 * len(views)), squeeze=False)
     for ax, (name, window) in zip(axes[:, 0], views):
-        for _, _, polys, values in cuts:
+        for _, _, polys, values, holes in cuts:
             pc = mcoll.PolyCollection(polys, array=values, cmap=cmap, norm=norm, edgecolors="none",
                                       antialiased=False)
             ax.add_collection(pc)
+            if len(holes):
+                ax.add_collection(mcoll.PolyCollection(holes, facecolors="white", edgecolors="none",
+                                                       antialiased=False))
         ax.autoscale_view()
         if window is not None:
             ax.set_xlim(window[0][0], window[1][0])

@@ -194,6 +194,8 @@ polys, values = snap.cut_block(blocks[0], 0.25, "mach_relative")
 # Background: 16 x 12 cells of 0.25 on the plane, less the 4 x 2 holes (iblank 0) around the store.
 close(float(snap.polygon_areas(polys).sum()), 48.0 - 8 * 0.25, 1e-12, "background cut area (holes left out)")
 check(len(values) == 16 * 12 - 8, f"background cut cells: {len(values)}")
+every, iblank = snap.cut_block(blocks[0], 0.25, "iblank", skip_blanked=False)  # the holes, drawn blank
+check(len(iblank) == 16 * 12 and sum(iblank == 0) == 8, f"background holes on the plane: {sum(iblank == 0)}")
 mid_x = 0.5 * (polys[..., 0].min(axis=1) + polys[..., 0].max(axis=1))
 check(max(abs(v - (0.6 + 0.05 * x)) for v, x in zip(values, mid_x)) < 1e-12, "cut values are the cells' own")
 # The store block has vertices on z = 0.25: the plane is nudged to cut the cells above, not touch both.
