@@ -539,7 +539,7 @@ def reference_length(run_dir, motion, telemetry):
 
 class CutPlace:
     """Where a snapshot's store is: its motion row (the step's, else the nearest), the CG in frame C in
-    grid units (None without L_ref) and the flight time."""
+    flow units, x / L_ref, as the snapshot's points (None without L_ref) and the flight time."""
 
     def __init__(self, t, step, l_ref):
         steps = t.col("step")
@@ -627,12 +627,12 @@ def plot_mach_cut(vtm, step, place, body, path, written):
             ax.plot(place.cg[0], place.cg[1], "k+", markersize=12, mew=1.5, label=f"{body} CG")
             ax.legend(loc="upper right", fontsize=9)
         ax.set_aspect("equal", adjustable="box")
-        ax.set_xlabel("x (grid units, frame C)")
-        ax.set_ylabel("y (grid units, frame C)")
+        ax.set_xlabel("x / L_ref (frame C)")
+        ax.set_ylabel("y / L_ref (frame C)")
         ax.set_title(name, fontsize=10)
         fig.colorbar(pc, ax=ax, label=label, shrink=0.85)
-    plane = (f"z = {z0:.5g} (grid units, frame C) through {body}'s CG" if place.cg
-             else "z = 0 (grid units; the reference length was not found, so not the CG's plane)")
+    plane = (f"z = {z0:.5g} (flow units x / L_ref, frame C) through {body}'s CG" if place.cg
+             else "z = 0 (flow units; the reference length was not found, so not the CG's plane)")
     fig.suptitle(f"{label} on the plane {plane}\nstep {step}, flight time {place.flight_time:.4g} s; "
                  "holes (iblank 0) left out", fontsize=12)
     fig.tight_layout()
