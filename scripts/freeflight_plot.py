@@ -563,7 +563,8 @@ CUT_FIELDS = [("mach_relative", "Mach relative to frame C"), ("mach", "Mach (ine
 
 def plot_mach_cut(vtm, step, place, body, path, written):
     """The Mach number on the plane z = z_CG (frame C) through the store's axis, cell by cell; blanked cells
-    (iblank 0) left out. Two views when there are several blocks: the whole cut and the store's grids."""
+    (iblank 0) left out, the bodies' sections (from the wall surface .vtp beside the snapshot) grey. Two
+    views when there are several blocks: the whole cut and the store's grids."""
     import matplotlib.collections as mcoll  # noqa: E402  (only the cut pictures need it)
     import matplotlib.colors as mcolors  # noqa: E402
     import matplotlib.ticker as mticker  # noqa: E402
@@ -578,21 +579,19 @@ def plot_mach_cut(vtm, step, place, body, path, written):
     cuts = []
     for b in blocks:
         polys, values = snap.cut_block(b, z0, field)
-        holes = np.zeros((0, 12, 2))
-        if "iblank" in b.fields:
-            every, iblank = snap.cut_block(b, z0, "iblank", skip_blanked=False)
-            holes = every[iblank == 0]
-        if len(values) or len(holes):
-            areas = snap.polygon_areas(polys if len(values) else holes)
-            cuts.append((float(np.median(areas)), b.name, polys, values, holes))
+        if len(values):
+            cuts.append((float(np.median(snap.polygon_areas(polys))), b.name, polys, values))
     if not cuts:
         print(f"freeflight plot: the plane z = {z0:.6g} misses every block of {os.path.basename(vtm)}",
               file=sys.stderr)
         return
-    # Coarse blocks first, so that the finer store grids are drawn over them; a block's holes are drawn
-    # blank over the coarser blocks beneath, which may hold active cells there (a background overlapped
-    # but not cut by the interface grid): what lies inside a body stays blank.
+    # Coarse blocks first, so that the finer store grids are drawn over them.
     cuts.sort(key=lambda c: -c[0])
+    # The bodies' sections, from the wall surface written with the snapshot, drawn over the cells: a
+    # coarse background cell overlapped but not blanked by the store grids (its centre outside the body)
+    # would otherwise show through the body.
+    surface = snap.surface_file(vtm)
+    outlines = snap.cut_surface(*snap.read_vtp(surface), z0) if surface and os.path.isfile(surface) else []
     allv = np.concatenate([c[3] for c in cuts])
     lo, hi = float(allv.min()), float(allv.max())
     if hi - lo < 1e-6:
@@ -606,25 +605,27 @@ def plot_mach_cut(vtm, step, place, body, path, written):
         # the coarsest (the background); the interface grids between are left outside the window.
         finest = min(c[0] for c in cuts)
         near = [c for c in cuts[1:] if c[0] <= 10.0 * finest and len(c[3])] or cuts[1:]
-        pts = np.concatenate([np.concatenate([c[2], c[4]]).reshape(-1, 2) for c in near])
+        pts = np.concatenate([c[2].reshape(-1, 2) for c in near])
         lo_xy, hi_xy = pts.min(axis=0), pts.max(axis=0)
         pad = 0.25 * (hi_xy - lo_xy).max()
         views.append(("near the store", (lo_xy - pad, hi_xy + pad)))
     fig, axes = plt.subplots(len(views), 1, figsize=(10, 5.2 * len(views)), squeeze=False)
     for ax, (name, window) in zip(axes[:, 0], views):
-        for _, _, polys, values, holes in cuts:
+        for _, _, polys, values in cuts:
             pc = mcoll.PolyCollection(polys, array=values, cmap=cmap, norm=norm, edgecolors="none",
                                       antialiased=False)
             ax.add_collection(pc)
-            if len(holes):
-                ax.add_collection(mcoll.PolyCollection(holes, facecolors="white", edgecolors="none",
-                                                       antialiased=False))
+        for closed, xy in outlines:
+            if closed:
+                ax.fill(xy[:, 0], xy[:, 1], facecolor="0.8", edgecolor="black", linewidth=0.8, zorder=5)
+            else:
+                ax.plot(xy[:, 0], xy[:, 1], color="black", linewidth=0.8, zorder=5)
         ax.autoscale_view()
         if window is not None:
             ax.set_xlim(window[0][0], window[1][0])
             ax.set_ylim(window[0][1], window[1][1])
         if place.cg:
-            ax.plot(place.cg[0], place.cg[1], "k+", markersize=12, mew=1.5, label=f"{body} CG")
+            ax.plot(place.cg[0], place.cg[1], "k+", markersize=12, mew=1.5, label=f"{body} CG", zorder=6)
             ax.legend(loc="upper right", fontsize=9)
         ax.set_aspect("equal", adjustable="box")
         ax.set_xlabel("x / L_ref (frame C)")
@@ -633,8 +634,9 @@ def plot_mach_cut(vtm, step, place, body, path, written):
         fig.colorbar(pc, ax=ax, label=label, shrink=0.85)
     plane = (f"z = {z0:.5g} (flow units x / L_ref, frame C) through {body}'s CG" if place.cg
              else "z = 0 (flow units; the reference length was not found, so not the CG's plane)")
+    bodies = "; bodies grey" if outlines else ""
     fig.suptitle(f"{label} on the plane {plane}\nstep {step}, flight time {place.flight_time:.4g} s; "
-                 "holes (iblank 0) left out", fontsize=12)
+                 f"holes (iblank 0) left out{bodies}", fontsize=12)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -7,13 +7,15 @@ vertices, i fastest; cell data (the flow fields and the Int32 iblank) are per ce
 
 cut_block() intersects every cell of a block with the plane z = z0 and returns the cut polygons (in x, y)
 with their cells' values: a picture of the field on the plane, cell by cell, as the solver holds it (no
-interpolation that would smooth a shock or fill a hole).
+interpolation that would smooth a shock or fill a hole). cut_surface() cuts the wall surface written with
+the snapshot (<stem>_surface_<step>.vtp, PolyData quads) into the outlines of the bodies on the plane.
 
 Used by scripts/freeflight_plot.py (the Mach cut pictures of a free flight).
 """
 
 import os
 import re
+from collections import deque
 
 import numpy as np
 
@@ -41,63 +43,82 @@ def _attributes(text):
     return dict(re.findall(r'(\w+)="([^"]*)"', text))
 
 
+class _VtkXml:
+    """A VTK XML file of freeflight's writer: its header text and its appended raw arrays."""
+
+    def __init__(self, path):
+        self.path = path
+        with open(path, "rb") as f:
+            self.data = f.read()
+        marker = b'<AppendedData encoding="raw">'
+        at = self.data.find(marker)
+        if at < 0:
+            raise ValueError(f"{path}: no raw appended data section (not written by freeflight)")
+        underscore = self.data.find(b"_", at + len(marker))
+        if underscore < 0:
+            raise ValueError(f"{path}: the appended data section has no '_' start mark")
+        self.base = underscore + 1
+        self.head = self.data[:at].decode("utf-8", errors="replace")
+        top = _attributes(re.search(r"<VTKFile([^>]*)>", self.head).group(1))
+        self.order = "<" if top.get("byte_order", "LittleEndian") == "LittleEndian" else ">"
+        self.size_type = np.dtype(self.order + NUMPY_TYPES[top.get("header_type", "UInt32")])
+        m = re.search(r'<DataArray[^>]*Name="TimeValue"[^>]*>([^<]*)</DataArray>', self.head)
+        self.time = float(m.group(1)) if m else None
+
+    def arrays(self, section):
+        """{name: values} of the appended arrays in <section>...</section> of the header."""
+        part = re.search(rf"<{section}>(.*?)</{section}>", self.head, re.S)
+        out = {}
+        for tag in re.findall(r"<DataArray([^>]*)/>", part.group(1) if part else ""):
+            attrs = _attributes(tag)
+            out[attrs["Name"]] = (self.appended(attrs), int(attrs.get("NumberOfComponents", "1")))
+        return out
+
+    def appended(self, attrs):
+        offset = self.base + int(attrs["offset"])
+        if offset + self.size_type.itemsize > len(self.data):
+            raise ValueError(f"{self.path}: array {attrs.get('Name')} starts past the end of the file")
+        nbytes = int(np.frombuffer(self.data, self.size_type, 1, offset)[0])
+        value_type = np.dtype(self.order + NUMPY_TYPES[attrs["type"]])
+        if offset + self.size_type.itemsize + nbytes > len(self.data):
+            raise ValueError(f"{self.path}: array {attrs.get('Name')} runs past the end of the file")
+        return np.frombuffer(self.data, value_type, nbytes // value_type.itemsize, offset + self.size_type.itemsize)
+
+
 def read_vts(path, name=None):
     """The block in `path`. Raises ValueError for a file that is not one freeflight's writer made (no raw
     appended section, an array running past the end of the file, a size that does not fit the extent)."""
-    with open(path, "rb") as f:
-        data = f.read()
-    marker = b'<AppendedData encoding="raw">'
-    at = data.find(marker)
-    if at < 0:
-        raise ValueError(f"{path}: no raw appended data section (not a freeflight .vts)")
-    underscore = data.find(b"_", at + len(marker))
-    if underscore < 0:
-        raise ValueError(f"{path}: the appended data section has no '_' start mark")
-    base = underscore + 1
-    head = data[:at].decode("utf-8", errors="replace")
-    top = _attributes(re.search(r"<VTKFile([^>]*)>", head).group(1))
-    order = "<" if top.get("byte_order", "LittleEndian") == "LittleEndian" else ">"
-    header = NUMPY_TYPES[top.get("header_type", "UInt32")]
-    extent = [int(v) for v in re.search(r'WholeExtent="([^"]*)"', head).group(1).split()]
+    f = _VtkXml(path)
+    extent = [int(v) for v in re.search(r'WholeExtent="([^"]*)"', f.head).group(1).split()]
     ni, nj, nk = extent[1] - extent[0], extent[3] - extent[2], extent[5] - extent[4]
-
-    time = None
-    m = re.search(r'<DataArray[^>]*Name="TimeValue"[^>]*>([^<]*)</DataArray>', head)
-    if m:
-        time = float(m.group(1))
-
-    def appended(attrs):
-        offset = base + int(attrs["offset"])
-        size_type = np.dtype(order + header)
-        if offset + size_type.itemsize > len(data):
-            raise ValueError(f"{path}: array {attrs.get('Name')} starts past the end of the file")
-        nbytes = int(np.frombuffer(data, size_type, 1, offset)[0])
-        value_type = np.dtype(order + NUMPY_TYPES[attrs["type"]])
-        if offset + size_type.itemsize + nbytes > len(data):
-            raise ValueError(f"{path}: array {attrs.get('Name')} runs past the end of the file")
-        return np.frombuffer(data, value_type, nbytes // value_type.itemsize, offset + size_type.itemsize)
-
-    fields, points = {}, None
-    cell_part = re.search(r"<CellData>(.*?)</CellData>", head, re.S)
-    for tag in re.findall(r"<DataArray([^>]*)/>", cell_part.group(1) if cell_part else ""):
-        attrs = _attributes(tag)
-        comps = int(attrs.get("NumberOfComponents", "1"))
-        values = appended(attrs)
+    fields = {}
+    for field, (values, comps) in f.arrays("CellData").items():
         if values.size != ni * nj * nk * comps:
-            raise ValueError(f"{path}: field {attrs['Name']} has {values.size} values for {ni} x {nj} x {nk} "
-                             f"cells of {comps} components")
-        shape = (nk, nj, ni) if comps == 1 else (nk, nj, ni, comps)
-        fields[attrs["Name"]] = values.reshape(shape)
-    point_part = re.search(r"<Points>(.*?)</Points>", head, re.S)
-    if point_part:
-        attrs = _attributes(re.search(r"<DataArray([^>]*)/>", point_part.group(1)).group(1))
-        values = appended(attrs)
-        if values.size != (ni + 1) * (nj + 1) * (nk + 1) * 3:
-            raise ValueError(f"{path}: {values.size} point coordinates for {ni + 1} x {nj + 1} x {nk + 1} vertices")
-        points = values.reshape(nk + 1, nj + 1, ni + 1, 3)
+            raise ValueError(f"{path}: field {field} has {values.size} values for {ni} x {nj} x {nk} cells of "
+                             f"{comps} components")
+        fields[field] = values.reshape((nk, nj, ni) if comps == 1 else (nk, nj, ni, comps))
+    points = f.arrays("Points").get("Points")
     if points is None:
         raise ValueError(f"{path}: no points")
-    return Block(name or os.path.splitext(os.path.basename(path))[0], points, fields, time)
+    if points[0].size != (ni + 1) * (nj + 1) * (nk + 1) * 3:
+        raise ValueError(f"{path}: {points[0].size} point coordinates for {ni + 1} x {nj + 1} x {nk + 1} vertices")
+    return Block(name or os.path.splitext(os.path.basename(path))[0], points[0].reshape(nk + 1, nj + 1, ni + 1, 3),
+                 fields, f.time)
+
+
+def read_vtp(path):
+    """The quads of a wall surface <stem>_surface_<step>.vtp (coupling/flow_surface_output.hpp): (points
+    (n, 3), quads (m, 4) of point indices). Raises ValueError for polygons that are not quads."""
+    f = _VtkXml(path)
+    points = f.arrays("Points")["Points"][0].reshape(-1, 3)
+    polys = f.arrays("Polys")
+    connectivity, offsets = polys["connectivity"][0], polys["offsets"][0]
+    if connectivity.size != 4 * offsets.size or np.any(offsets != 4 * np.arange(1, offsets.size + 1)):
+        raise ValueError(f"{path}: polygons other than quads")
+    quads = connectivity.reshape(-1, 4)
+    if quads.size and (quads.min() < 0 or quads.max() >= len(points)):
+        raise ValueError(f"{path}: a quad refers to a point that is not there")
+    return points, quads
 
 
 def read_vtm(path):
@@ -177,3 +198,67 @@ def polygon_areas(polygons):
     """The areas of padded polygons (n, m, 2) by the shoelace formula."""
     x, y = polygons[..., 0], polygons[..., 1]
     return 0.5 * np.abs(np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1))
+
+
+def cut_surface(points, quads, z0):
+    """The section of a wall surface (read_vtp) by the plane z = z0: [(closed, xy (k, 2))], its segments
+    joined into chains; a closed chain is the outline of a solid's section (a body), an open one where the
+    surface is open (a fin's root, which lies inside the body). The plane is nudged off vertices as in
+    cut_block."""
+    if len(quads) == 0:
+        return []
+    z = points[:, 2]
+    span = float(z.max() - z.min()) or 1.0
+    if np.any(np.abs(z - z0) < 1e-9 * span):
+        z0 = z0 + 1e-7 * span
+    below = z[quads] < z0
+    segments = []
+    for quad in quads[below.any(axis=1) & ~below.all(axis=1)]:
+        pts = []
+        for e in range(4):
+            a, b = points[quad[e]], points[quad[(e + 1) % 4]]
+            if (a[2] < z0) == (b[2] < z0):
+                continue
+            # An edge two quads share is crossed from its lexicographically smaller end in both, so that
+            # both give the same bits and their segments join exactly.
+            if tuple(b) < tuple(a):
+                a, b = b, a
+            t = (z0 - a[2]) / (b[2] - a[2])
+            pts.append((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+        # Two crossings; four at a saddle, where either pairing is a section of the bilinear quad.
+        for n in range(0, len(pts) - 1, 2):
+            if pts[n] != pts[n + 1]:
+                segments.append((pts[n], pts[n + 1]))
+    ends = {}
+    for n, (p, q) in enumerate(segments):
+        ends.setdefault(p, []).append(n)
+        ends.setdefault(q, []).append(n)
+    used = [False] * len(segments)
+    chains = []
+    for first in range(len(segments)):
+        if used[first]:
+            continue
+        used[first] = True
+        chain = deque(segments[first])
+        for forward in (True, False):
+            while True:
+                tip = chain[-1] if forward else chain[0]
+                nxt = next((m for m in ends[tip] if not used[m]), None)
+                if nxt is None:
+                    break
+                used[nxt] = True
+                p, q = segments[nxt]
+                other = q if p == tip else p
+                if forward:
+                    chain.append(other)
+                else:
+                    chain.appendleft(other)
+        closed = len(chain) > 3 and chain[0] == chain[-1]
+        chains.append((closed, np.array(chain)))
+    return chains
+
+
+def surface_file(vtm):
+    """The wall surface written with a snapshot: <stem>_surface_<step>.vtp beside <stem>_<step>.vtm."""
+    m = SNAPSHOT_NAME.match(os.path.basename(vtm))
+    return os.path.join(os.path.dirname(vtm), f"{m.group(1)}_surface_{m.group(2)}.vtp") if m else None

@@ -164,7 +164,8 @@ with open(os.path.join(A, "run.log"), "w") as f:
 step_of = {t: r[0] for r, t in zip(rows_a[5:], times_a)}
 for t in (0.5, 2.0):
     step = int(step_of[t])
-    subprocess.run([WRITER, os.path.join(A, f"flow_{step:06d}.vtm"), repr((0.1 + t) / 0.006327)], check=True)
+    subprocess.run([WRITER, os.path.join(A, f"flow_{step:06d}.vtm"), repr((0.1 + t) / 0.006327),
+                    os.path.join(A, f"flow_surface_{step:06d}.vtp")], check=True)
 write_marker(A)
 
 # ---- Run B: imperial, t = 0 .. 1.9 every 0.02 s ------------------------------------------------------
@@ -204,6 +205,18 @@ close(float(snap.polygon_areas(polys).sum()), 6.0, 1e-9, "store cut area, plane 
 check(len(values) == 12 * 8, f"store cut cells (fringes kept): {len(values)}")
 polys, values = snap.cut_block(blocks[1], 5.0, "mach_relative")
 check(len(values) == 0, "a plane outside the block cuts nothing")
+# The wall surface: the closed box's section a closed 1 x 0.5 rectangle, the open fin plate's a segment.
+surface = snap.surface_file(shots[206])
+check(os.path.basename(surface) == "flow_surface_000206.vtp", f"the snapshot's surface: {surface}")
+chains = snap.cut_surface(*snap.read_vtp(surface), 0.25)
+closed = [xy for c, xy in chains if c]
+opened = [xy for c, xy in chains if not c]
+check(len(closed) == 1 and len(opened) == 1, f"surface sections: {len(closed)} closed, {len(opened)} open")
+if closed:
+    close(float(snap.polygon_areas(closed[0][None])[0]), 0.5, 1e-12, "the body's section")
+if opened:
+    check(len(opened[0]) == 2 and abs(abs(opened[0][1][0] - opened[0][0][0]) - 0.4) < 1e-12, "the fin's segment")
+check(snap.cut_surface(*snap.read_vtp(surface), 2.0) == [], "a plane above the surface cuts nothing")
 
 # L_ref without a run log: a_inf (|u, v, w| / mach of the first telemetry row) times the time unit
 # (time_s / time of a loads history): 300 / 0.75 * 0.005 = 2 m.
