@@ -496,6 +496,9 @@ def plot_mach_history(tables, out_dir, written):
         if crossing is not None:
             ax.axvline(crossing, color=f"C{i % 10}", linestyle=":")
             notes.append(f"{body} supersonic at {crossing:.4g} s")
+    lo, hi = ax.get_ylim()
+    if lo < 1.0 < hi:
+        ax.axhline(1.0, color="0.5", linewidth=0.8, linestyle="--")
     ax.set_xlabel(time_axis(drawn, "flight_time"))
     ax.set_ylabel("Mach number (relative to the air)")
     readable_axis(ax, "y", "")
