@@ -65,10 +65,10 @@ int dispatch(int argc, char** argv) {
   grid_cmd->add_flag("-q,--quiet", grid.quiet, "print only errors");
 
   PlotOptions plot;
-  CLI::App* plot_cmd = app.add_subcommand("plot",
-                                          "draw PNG plots of a run's telemetry and residuals; of a free "
-                                          "flight also its motion, loads, fins, Mach "
-                                          "history and Mach cuts through the store");
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot",
+      "draw PNG plots of a run's telemetry and residuals; of a free flight also its motion, loads, fins, "
+      "Mach history and Mach cuts through the store");
   plot_cmd->add_option("run_dir", plot.run_dir, "a results folder written by freeflight run")->required();
   plot_cmd
       ->add_option(
