@@ -5,8 +5,8 @@
 
 For every body with a motion_<body>.csv in both folders (coupling/free_flight.hpp: the motion in the CFD
 frame, SI or imperial), B is interpolated linearly onto A's flight times over the time both cover, from
-release (A's first free row: phase 2, else its first row of flight time >= 0) to the last common time,
-and each quantity tabulated as the thesis's Tables 9-14 do:
+release (A's last row before its first free one (phase 2): the end of the captive phase, at flight time 0)
+to the last common time, and each quantity tabulated as the thesis's Tables 9-14 do:
 
     CG displacement x, y, z (from the release CG) and its magnitude; velocity vx, vy, vz; attitude phi,
     theta, psi (unwrapped); rates p, q, r; every hinge angle the two runs share
@@ -86,14 +86,13 @@ class Series:
 
 
 def release_row(t):
-    """A's release: its first free row (phase 2), else its first row of flight time >= 0, else its first."""
-    time = t.col(t.find("flight_time")[0])
+    """The release in a run's flight rows (freeflight_plot.flight_rows): the row before its first free one
+    (phase 2), the last at the carriage pose, else its first row."""
     if t.has("phase"):
         free = np.nonzero(t.col("phase") == 2)[0]
         if free.size:
-            return int(free[0])
-    started = np.nonzero(time >= 0.0)[0]
-    return int(started[0]) if started.size else 0
+            return max(int(free[0]) - 1, 0)
+    return 0
 
 
 class Row:
@@ -254,7 +253,7 @@ def main(argv):
 
     results = []
     for body in shared:
-        rows, span = compare_body(body, run_a.bodies[body], run_b.bodies[body])
+        rows, span = compare_body(body, ffp.flight_rows(run_a.bodies[body]), ffp.flight_rows(run_b.bodies[body]))
         if rows is None:
             print(f"freeflight compare: {body}: the runs share no flight time (A from release at {span[0]:.6g} s, "
                   f"the common span ends at {span[1]:.6g} s); skipped", file=sys.stderr)

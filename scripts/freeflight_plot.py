@@ -407,12 +407,16 @@ def read_motion_tables(run_dir):
 
 
 def flight_rows(t):
-    """The rows of the flight (flight time >= 0: after the captive phase), or all when there are none."""
+    """The rows of the flight: from the last row at flight time <= 0 (the end of the captive phase, whose
+    rows all stand at flight time 0 (coupling/free_flight_run.cpp): the state at release) on, each later
+    than the one before (a row repeated by a restart's overlap dropped)."""
     name, _ = t.find("flight_time")
-    if name is None:
+    if name is None or len(t) == 0:
         return t
-    keep = t.col(name) >= 0.0
-    return t.subset(keep) if np.any(keep) else t
+    started = np.nonzero(t.col(name) <= 0.0)[0]
+    t = t.subset(slice(started[-1] if started.size else 0, None))
+    time = t.col(name)
+    return t.subset(np.concatenate([[True], time[1:] > np.maximum.accumulate(time)[:-1]]))
 
 
 def plot_free_flight(motion, out_dir, written):

@@ -83,12 +83,13 @@ def write_csv(path, columns, rows):
             f.write(",".join(f"{v:.17g}" for v in r) + "\n")
 
 
-def write_motion(path, times, motion, imperial, step0=1, captive=()):
-    """Rows at the captive times (phase 0, held at the t = 0 pose) then at `times` (phase 2). The frame C
-    follows the CG in x and y; its z sits 0.5 m below the CG's (the cut plane: z = 0.25 grid units)."""
+def write_motion(path, times, motion, imperial, step0=1, captive=0):
+    """`captive` rows at flight time 0 (phase 0, held at the t = 0 pose, as free_flight_run.cpp writes
+    them) then rows at `times` (phase 2). The frame C follows the CG in x and y; its z sits 0.5 m below
+    the CG's (the cut plane: z = 0.25 flow units)."""
     k = FT if imperial else 1.0
     rows = []
-    for n, (t, phase) in enumerate([(t, 0) for t in captive] + [(t, 2) for t in times]):
+    for n, (t, phase) in enumerate([(0.0, 0)] * captive + [(t, 2) for t in times]):
         m = motion(max(t, 0.0))
         pos = [m["x"] / k, m["y"] / k, m["z"] / k]
         rows.append([step0 + n, 0.1 + t, t] + pos + [m["vx"] / k, m["vy"] / k, m["vz"] / k, m["phi"], m["theta"],
@@ -152,11 +153,11 @@ B = os.path.join(WORK, "translating-results")
 for d in (A, B):
     os.makedirs(d)
 
-# ---- Run A: SI, captive rows first, snapshots at steps 56 (t = 0.5) and 206 (t = 2) ------------------
-times_a = grid(0.0, 2.0, 0.01)
-rows_a = write_motion(os.path.join(A, "motion_store.csv"), times_a, motion_a, False,
-                      captive=[-0.05, -0.04, -0.03, -0.02, -0.01])
-write_motion(os.path.join(A, "motion_decoy.csv"), times_a, motion_a, False)  # a body only A has
+# ---- Run A: SI, captive rows first, snapshots at steps 55 (t = 0.5) and 205 (t = 2) ------------------
+# A's flight rows start one step after release (0.01 s); the release state is the last captive row.
+times_a = grid(0.0, 2.0, 0.01)[1:]
+rows_a = write_motion(os.path.join(A, "motion_store.csv"), times_a, motion_a, False, captive=5)
+write_motion(os.path.join(A, "motion_decoy.csv"), times_a, motion_a, False, captive=5)  # a body only A has
 write_telemetry(os.path.join(A, "telemetry_store.csv"), times_a)
 with open(os.path.join(A, "run.log"), "w") as f:
     f.write("scales: rho_inf 0.653 kg/m^3, a_inf 316.1 m/s, p_inf 46560 Pa, T_inf 248.7 K, L_ref 2 m, q_inf "
@@ -176,14 +177,14 @@ write_marker(B)
 
 # ---- The snapshot reader and the cut ------------------------------------------------------------------
 shots = snap.snapshots(A)
-check(sorted(shots) == [56, 206], f"snapshots found: {sorted(shots)}")
-blocks = snap.read_vtm(shots[206])
+check(sorted(shots) == [55, 205], f"snapshots found: {sorted(shots)}")
+blocks = snap.read_vtm(shots[205])
 check([b.name for b in blocks] == ["background", "store.body"], f"block names {[b.name for b in blocks]}")
 check(blocks[0].cells == (16, 12, 8) and blocks[1].cells == (12, 8, 8), "block sizes")
 check(set(blocks[0].fields) >= {"density", "velocity", "mach_relative", "mach", "iblank"}, "fields read")
 close(blocks[0].time, 2.1 / 0.006327, 1e-15, "TimeValue")  # written with 17 digits: read back exactly
 # The plane z = 0.25 of run A's last step: CG z 0.5 m above frame C's, over L_ref = 2 m.
-place = plot.CutPlace(plot.flight_rows(plot.Table(os.path.join(A, "motion_store.csv"))), 206,
+place = plot.CutPlace(plot.flight_rows(plot.Table(os.path.join(A, "motion_store.csv"))), 205,
                       plot.reference_length(A, [], []))
 check(place.cg is not None, "the CG in frame C (L_ref from the run log)")
 if place.cg:
@@ -206,8 +207,8 @@ check(len(values) == 12 * 8, f"store cut cells (fringes kept): {len(values)}")
 polys, values = snap.cut_block(blocks[1], 5.0, "mach_relative")
 check(len(values) == 0, "a plane outside the block cuts nothing")
 # The wall surface: the closed box's section a closed 1 x 0.5 rectangle, the open fin plate's a segment.
-surface = snap.surface_file(shots[206])
-check(os.path.basename(surface) == "flow_surface_000206.vtp", f"the snapshot's surface: {surface}")
+surface = snap.surface_file(shots[205])
+check(os.path.basename(surface) == "flow_surface_000205.vtp", f"the snapshot's surface: {surface}")
 chains = snap.cut_surface(*snap.read_vtp(surface), 0.25)
 closed = [xy for c, xy in chains if c]
 opened = [xy for c, xy in chains if not c]
@@ -226,6 +227,10 @@ write_csv(os.path.join(F, "loads_store.csv"), ["step", "time", "time_s"], [[1, 1
 write_telemetry(os.path.join(F, "telemetry_store.csv"), [0.0, 0.1], mach_at_release=0.75)
 l_ref = plot.reference_length(F, [], [("store", plot.Table(os.path.join(F, "telemetry_store.csv")))])
 check(l_ref is not None and abs(l_ref - 2.0) < 1e-12, f"L_ref from the histories: {l_ref}")
+# The flight rows: the last captive row (the state at release, flight time 0) and the 200 flown.
+tab = plot.flight_rows(plot.Table(os.path.join(A, "motion_store.csv")))
+check(len(tab) == 201 and tab.col("phase")[0] == 0 and tab.col("flight_time_s")[0] == 0.0
+      and tab.col("step")[0] == 5, f"flight rows: {len(tab)}, from step {tab.col('step')[0]}")
 # Run A's Mach goes 0.9 + 0.1 t: supersonic at t = 1 s.
 tab = plot.flight_rows(plot.Table(os.path.join(A, "motion_store.csv")))
 crossing = plot.supersonic_time(tab.col("flight_time_s"), tab.col("mach"))
@@ -235,13 +240,13 @@ check(crossing is not None and abs(crossing - 1.0) < 1e-9, f"supersonic at {cros
 run("plot", A, "--at", "0.45", "--quiet", expect=0)
 # Two stores (store, decoy): a Mach cut through each one's CG, at the last snapshot and the one nearest 0.45 s.
 pages = ["cfd_trajectory", "cfd_velocity", "cfd_attitude", "cfd_rates", "cfd_loads", "fins", "mach_history",
-         "mach_cut_000206_store", "mach_cut_000056_store", "mach_cut_000206_decoy", "mach_cut_000056_decoy",
+         "mach_cut_000205_store", "mach_cut_000055_store", "mach_cut_000205_decoy", "mach_cut_000055_decoy",
          "coefficients", "attitude", "loads"]
 for page in pages:
     path = os.path.join(A, "plots", page + ".png")
     check(os.path.isfile(path) and os.path.getsize(path) > 10000, f"plot page {page}.png")
 entries = marker_entries(A)
-check("folder plots" in entries and "file plots/mach_cut_000206_store.png" in entries, "the pages in A's marker")
+check("folder plots" in entries and "file plots/mach_cut_000205_store.png" in entries, "the pages in A's marker")
 run("plot", B, expect=0)  # imperial, no snapshot, no telemetry
 for page in ["cfd_trajectory", "cfd_attitude", "cfd_rates", "cfd_loads", "fins", "mach_history"]:
     check(os.path.isfile(os.path.join(B, "plots", page + ".png")), f"imperial run: {page}.png")
