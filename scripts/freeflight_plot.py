@@ -31,8 +31,9 @@ adds, against flight time from the end of the captive phase:
     cfd_loads.png          the flow loads Fx..Mz (I axes, about the CG)
     fins.png               hinge angles, rates and hinge moments (when a body has hinged components)
     mach_history.png       Mach vs flight time, with the time it turns supersonic
-    mach_cut_<step>.png    Mach (relative to frame C) on the plane z = z_CG through the store's axis, cell by
-                           cell from the field snapshot <stem>_<step>.vtm (holes left out): the last
+    mach_cut_<step>.png    Mach relative to the store (|V - v_CG| / a) on the plane z = z_CG through the
+                           store's axis, cell by cell from the field snapshot <stem>_<step>.vtm (holes left
+                           out, bodies grey from <stem>_surface_<step>.vtp): the last
                            snapshot's, and with --at T1,T2,... the snapshot nearest each flight time
                            (mach_cut_<step>_<body>.png, one per store, when there are several)
 
@@ -513,18 +514,18 @@ def plot_mach_history(tables, out_dir, written):
     finish(fig, [ax], os.path.join(out_dir, "mach_history.png"), written, legend=len(drawn) > 1)
 
 
-def reference_length(run_dir, motion, telemetry):
-    """L_ref in metres: the grids' unit (the flow is non-dimensional: x* = x / L_ref). From the run log's
-    `scales:` line, else from the histories: L_ref = a_inf * (L_ref / a_inf), the time unit from a loads
-    history's time and time_s columns, a_inf from the first telemetry row (|u, v, w| / mach at release,
-    where the atmosphere is the deck's). None when neither is there."""
+def flow_scales(run_dir, telemetry):
+    """(L_ref in m, a_inf in m/s): the flow's units of length (x* = x / L_ref: the snapshots' points) and
+    speed (u* = u / a_inf), each None when not found. From the run log's `scales:` line, else from the
+    histories: a_inf from the first telemetry row (|u, v, w| / mach at release, where the atmosphere is the
+    deck's) and L_ref = a_inf * (L_ref / a_inf), the time unit from a loads history's time and time_s."""
     log = os.path.join(run_dir, "run.log")
     if os.path.isfile(log):
         with open(log, errors="replace") as f:
-            m = re.search(r"scales:.*?L_ref ([-+0-9.eE]+) m\b", f.read())
+            m = re.search(r"scales:.*?a_inf ([-+0-9.eE]+) m/s.*?L_ref ([-+0-9.eE]+) m\b", f.read())
         if m:
-            return float(m.group(1))
-    time_unit = None
+            return float(m.group(2)), float(m.group(1))
+    time_unit = a_inf = None
     for f in sorted(os.listdir(run_dir)):
         if re.match(r"^loads_.+\.csv$", f):
             t = Table(os.path.join(run_dir, f))
@@ -535,24 +536,34 @@ def reference_length(run_dir, motion, telemetry):
                     break
     for _, t in telemetry:
         names = [t.find(b) for b in ("u", "v", "w")]
-        if time_unit is None or not t.has("mach") or any(n is None for n, _ in names):
+        if not t.has("mach") or any(n is None for n, _ in names):
             continue
         ok = np.nonzero(t.col("mach") > 0)[0]
         if ok.size:
             speed = np.sqrt(sum(t.col(n)[ok[0]] ** 2 for n, _ in names)) * TO_SI.get(names[0][1], 1.0)
-            return float(speed / t.col("mach")[ok[0]] * time_unit)
-    return None
+            a_inf = float(speed / t.col("mach")[ok[0]])
+            break
+    return (a_inf * time_unit if a_inf and time_unit else None), a_inf
+
+
+def reference_length(run_dir, motion, telemetry):
+    """L_ref in metres (flow_scales), or None."""
+    return flow_scales(run_dir, telemetry)[0]
 
 
 class CutPlace:
     """Where a snapshot's store is: its motion row (the step's, else the nearest), the CG in frame C in
-    flow units, x / L_ref, as the snapshot's points (None without L_ref) and the flight time."""
+    flow units, x / L_ref, as the snapshot's points (None without L_ref), the CG's velocity in I in units
+    of a_inf, as the snapshot's velocities (None without a_inf), and the flight time."""
 
-    def __init__(self, t, step, l_ref):
+    def __init__(self, t, step, l_ref, a_inf=None):
         steps = t.col("step")
         self.row = int(np.argmin(np.abs(steps - step)))
         self.flight_time = t.col(t.find("flight_time")[0])[self.row]
-        self.cg = None
+        self.cg = self.v_cg = None
+        speeds = [t.find(b) for b in ("vx", "vy", "vz")]
+        if a_inf and all(n for n, _ in speeds):
+            self.v_cg = [t.col(n)[self.row] * TO_SI.get(u, 1.0) / a_inf for n, u in speeds]
         if l_ref:
             cg = []
             for axis, frame in (("x", "XC"), ("y", "YC"), ("z", "ZC")):
@@ -579,6 +590,11 @@ def plot_mach_cut(vtm, step, place, body, path, written):
 
     blocks = snap.read_vtm(vtm)
     field, label = next(((f, l) for f, l in CUT_FIELDS if blocks and f in blocks[0].fields), (None, None))
+    if place.v_cg is not None and all("velocity" in b.fields and "mach" in b.fields for b in blocks):
+        # Relative to the store: in the translating mode frame C is I, and its relative Mach the inertial.
+        for b in blocks:
+            b.fields["mach_store"] = snap.mach_relative_to(b, place.v_cg)
+        field, label = "mach_store", f"Mach relative to {body} (|V − v_CG| / a)"
     if field is None:
         print(f"freeflight plot: {os.path.basename(vtm)} has no Mach field; no cut drawn", file=sys.stderr)
         return
@@ -600,7 +616,7 @@ def plot_mach_cut(vtm, step, place, body, path, written):
     surface = snap.surface_file(vtm)
     outlines = snap.cut_surface(*snap.read_vtp(surface), z0) if surface and os.path.isfile(surface) else []
     allv = np.concatenate([c[3] for c in cuts])
-    lo, hi = float(allv.min()), float(allv.max())
+    lo, hi = float(np.nanmin(allv)), float(np.nanmax(allv))
     if hi - lo < 1e-6:
         lo, hi = lo - 0.05, hi + 0.05
     levels = mticker.MaxNLocator(nbins=20).tick_values(lo, hi)
@@ -664,9 +680,9 @@ def plot_mach_cuts(run_dir, motion, telemetry, at_times, out_dir, written):
         return
     # The stores: the main bodies (a component's flow body would be named <body>.<component>).
     stores = [(b, t) for b, t in motion if "." not in b and t.has("step")]
-    l_ref = reference_length(run_dir, motion, telemetry)
+    l_ref, a_inf = flow_scales(run_dir, telemetry)
     for body, t in stores:
-        places = {step: CutPlace(t, step, l_ref) for step in shots}
+        places = {step: CutPlace(t, step, l_ref, a_inf) for step in shots}
         chosen = [max(shots)]
         for when in at_times:
             chosen.append(min(shots, key=lambda s: abs(places[s].flight_time - when)))

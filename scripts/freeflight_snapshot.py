@@ -146,6 +146,21 @@ def snapshots(run_dir):
     return by_stem[stem]
 
 
+def mach_relative_to(block, velocity):
+    """|V - velocity| / a per cell, `velocity` in the snapshot's units (a_inf): the Mach number relative to
+    a moving body (the store's CG), the same picture in the translating and the pinned mode. The local
+    speed of sound from the snapshot's own Mach fields, a = |V| / mach, or |V - V_C| / mach_relative where
+    that speed is the larger (no gas constant needed); NaN where both speeds are 0."""
+    v = np.asarray(block.fields["velocity"])
+    speed = np.linalg.norm(v, axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a = speed / np.asarray(block.fields["mach"])
+        if "velocity_relative" in block.fields and "mach_relative" in block.fields:
+            speed_c = np.linalg.norm(np.asarray(block.fields["velocity_relative"]), axis=-1)
+            a = np.where(speed_c > speed, speed_c / np.asarray(block.fields["mach_relative"]), a)
+        return np.linalg.norm(v - np.asarray(velocity, dtype=float), axis=-1) / a
+
+
 # The 12 edges of a cell as pairs of its 8 corners, a corner numbered di + 2 dj + 4 dk.
 CELL_EDGES = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)]
 

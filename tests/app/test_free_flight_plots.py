@@ -184,14 +184,24 @@ check(blocks[0].cells == (16, 12, 8) and blocks[1].cells == (12, 8, 8), "block s
 check(set(blocks[0].fields) >= {"density", "velocity", "mach_relative", "mach", "iblank"}, "fields read")
 close(blocks[0].time, 2.1 / 0.006327, 1e-15, "TimeValue")  # written with 17 digits: read back exactly
 # The plane z = 0.25 of run A's last step: CG z 0.5 m above frame C's, over L_ref = 2 m.
-place = plot.CutPlace(plot.flight_rows(plot.Table(os.path.join(A, "motion_store.csv"))), 205,
-                      plot.reference_length(A, [], []))
+l_ref, a_inf = plot.flow_scales(A, [])
+check((l_ref, a_inf) == (2.0, 316.1), f"scales from the run log: {l_ref}, {a_inf}")
+place = plot.CutPlace(plot.flight_rows(plot.Table(os.path.join(A, "motion_store.csv"))), 205, l_ref, a_inf)
 check(place.cg is not None, "the CG in frame C (L_ref from the run log)")
 if place.cg:
     # Positions pass through (x - X_C) / L_ref: exact here but for the rounding of z - 0.5 (1e-15 of 19).
     for got, want, axis in zip(place.cg, (0.0, 0.0, 0.25), "xyz"):
         check(abs(got - want) < 1e-12, f"CG {axis} in C: {got}")
     close(place.flight_time, 2.0, 1e-15, "the snapshot's flight time")
+    m = motion_a(2.0)
+    for got, want, axis in zip(place.v_cg, (m["vx"] / 316.1, m["vy"] / 316.1, m["vz"] / 316.1), "xyz"):
+        close(got, want, 1e-15, f"CG velocity {axis} in units of a_inf")
+# Mach relative to a moving body: the snapshot's velocity is (M + 0.1, 0, 0) with Mach M + 0.1 (a = 1), so
+# relative to (0.1, 0, 0) it is M, the mach_relative field; a vertical velocity adds in quadrature.
+rel = snap.mach_relative_to(blocks[0], (0.1, 0.0, 0.0))
+check(abs(rel - blocks[0].fields["mach_relative"]).max() < 1e-14, "Mach relative to a body moving along x")
+rel = snap.mach_relative_to(blocks[1], (1.0, 0.3, 0.4))
+check(abs(rel - 0.5).max() < 1e-14, "Mach relative to a body moving at (1, 0.3, 0.4)")  # |(0, -0.3, -0.4)|
 polys, values = snap.cut_block(blocks[0], 0.25, "mach_relative")
 # Background: 16 x 12 cells of 0.25 on the plane, less the 4 x 2 holes (iblank 0) around the store.
 close(float(snap.polygon_areas(polys).sum()), 48.0 - 8 * 0.25, 1e-12, "background cut area (holes left out)")
