@@ -226,8 +226,6 @@ struct FlowMotionHooks {
   // The motion state for the checkpoint, and its restoration (restart) before frame_now.
   std::function<std::vector<double>()> save;
   std::function<void(const std::vector<double>&)> restore;
-  // Whether field output is due after this step (snapshots every N steps of flight); may be empty.
-  std::function<bool(long step)> output_due;
   // What the deck's motion adds to the checkpoint's deck entries (a restart with other physics is refused).
   std::vector<DeckEntry> deck_entries;
   // A few words for the progress line ("Mach 0.61  alt 6085 m  captive"), and the run's end.
@@ -247,7 +245,9 @@ FlowResult run_flow(const FlowConfig& cfg, const RunContext& ctx, const FlowMoti
 
 // Checks a restart of `cfg` from `checkpoint` without writing anything: InputError when the checkpoint is
 // unusable or was written by a run of another deck (naming what differs). Collective.
-RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint);
+// `extra_entries`: what a driving motion adds to the deck's entries (FlowMotionHooks::deck_entries).
+RestartCheck check_flow_restart(const FlowConfig& cfg, const std::filesystem::path& checkpoint,
+                                const std::vector<DeckEntry>& extra_entries = {});
 
 // The lines of the summary about frame C and the bodies (empty without them).
 std::string describe_frame_and_bodies(const FlowConfig& cfg);
