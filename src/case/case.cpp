@@ -5,7 +5,6 @@
 #include "case/deck_table.hpp"
 #include "case/flow_deck.hpp"
 #include "case/free_flight_deck.hpp"
-#include "case/free_flight_summary.hpp"
 #include "case/trajectory_deck.hpp"
 #include "coupling/flow_run.hpp"
 #include "coupling/free_flight.hpp"
@@ -53,10 +52,7 @@ std::string summarize(const Case& c) {
   if (!c.description.empty()) s += "\n  " + c.description;
   s += '\n';
   if (c.free_flight) {
-    // The flow part (coupling's summary), then the motion.
-    s += coupling::summarize(*c.free_flight);
-    if (!s.empty() && s.back() != '\n') s += '\n';
-    s += describe_free_flight(*c.free_flight);
+    s += coupling::summarize(*c.free_flight);  // the flow part and the motion
   } else if (c.flow) {
     s += coupling::summarize(*c.flow);
   }

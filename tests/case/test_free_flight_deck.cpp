@@ -181,11 +181,10 @@ TEST(FreeFlightDeck, TheDataDeckReadsToItsNumbersInSi) {
   EXPECT_EQ(cfg.units, coupling::TelemetryUnits::imperial);
   EXPECT_EQ(cfg.telemetry_every, 5);
 
-  // `freeflight check` shows the motion after the flow.
+  // `freeflight check` shows the motion after the flow (coupling's summary of the free flight).
   const std::string s = summarize(cs);
-  EXPECT_NE(s.find("free flight: pinned mode (frame C follows body 'store')"), std::string::npos) << s;
-  EXPECT_NE(s.find("component 'ballast': 0.226796 kg, free hinge, no grids (mass only)"), std::string::npos)
-      << s;
+  EXPECT_NE(s.find("free flight: pinned mode"), std::string::npos) << s;
+  EXPECT_NE(s.find("body 2 'store.fin1'"), std::string::npos) << s;
 }
 
 TEST(FreeFlightDeck, TranslatingModeLeavesFrameCAtRestAndTakesDefaults) {
