@@ -450,6 +450,9 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
     cfg.numerics.flux.entropy_fix = n->number_or("entropy_fix", 0.1);
     n->expect(cfg.numerics.flux.entropy_fix >= 0.0 && cfg.numerics.flux.entropy_fix < 1.0, "entropy_fix",
               "a fraction 0 <= fix < 1 of the sound speed");
+    cfg.numerics.update_limit = n->number_or("update_limit", cfg.numerics.update_limit);
+    n->expect(cfg.numerics.update_limit >= 0.0 && cfg.numerics.update_limit < 1.0, "update_limit",
+              "a fraction 0 <= f < 1 of a cell's density and pressure one update may take away (0: off)");
   }
 
   const Table t = root.table("time");
@@ -484,6 +487,12 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
   c.inner = int(t.integer_in_or("inner_iterations", 1, 1000, 4, "1 to 1000 Gauss-Seidel sweeps"));
   c.inner_tolerance = t.number_or("inner_tolerance", 0.0);
   t.expect(c.inner_tolerance >= 0.0 && c.inner_tolerance < 1.0, "inner_tolerance", "a fraction 0 <= tol < 1");
+  // Dual time stepping's pseudo-time CFL (flow/time_stepper.hpp StepControls::pseudo_cfl): unsteady runs.
+  c.pseudo_cfl = t.number_or("pseudo_cfl", 0.0);
+  t.expect(c.pseudo_cfl >= 0.0 && std::isfinite(c.pseudo_cfl), "pseudo_cfl",
+           "a pseudo-time CFL number > 0, or 0 (no pseudo-time term)");
+  if (steady && t.has("pseudo_cfl"))
+    t.fail("pseudo_cfl", "no pseudo_cfl in a steady run: its local time steps are set by cfl already");
   cfg.time.residual_orders = t.number_or("residual_orders", 0.0);
   t.expect(cfg.time.residual_orders >= 0.0 && cfg.time.residual_orders < 17.0, "residual_orders",
            "0 (never stop early) or the orders of magnitude of residual drop to stop at");
@@ -512,6 +521,11 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
       e.inner_tolerance = s.number("inner_tolerance");
       s.expect(*e.inner_tolerance >= 0 && *e.inner_tolerance < 1, "inner_tolerance",
                "a fraction 0 <= tol < 1");
+    }
+    if (s.has("pseudo_cfl")) {
+      e.pseudo_cfl = s.number("pseudo_cfl");
+      s.expect(*e.pseudo_cfl >= 0 && std::isfinite(*e.pseudo_cfl), "pseudo_cfl",
+               "a pseudo-time CFL number > 0, or 0 (no pseudo-time term)");
     }
     cfg.time.schedule.push_back(e);
   }

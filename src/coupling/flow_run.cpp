@@ -229,9 +229,16 @@ GlobalStep reduce_step(const FlowBlockSet& set, const flow::StepOutcome& o, int 
 
 // Phase times and cell counts summed over the ranks (CPU seconds, so us per cell compares with 1 rank).
 flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
-  std::vector<double> v = {
-      t.motion,   t.bcs,    t.residual, t.jacobians, t.sweeps, t.update, double(t.cell_iterations),
-      t.exchange, t.overset};
+  std::vector<double> v = {t.motion,
+                           t.bcs,
+                           t.residual,
+                           t.jacobians,
+                           t.sweeps,
+                           t.update,
+                           double(t.cell_iterations),
+                           t.exchange,
+                           t.overset,
+                           double(t.limited_updates)};
   parallel::sum(v);
   flow::PhaseTimes s = t;
   s.motion = v[0];
@@ -243,6 +250,7 @@ flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   s.cell_iterations = long(v[6]);
   s.exchange = v[7];
   s.overset = v[8];
+  s.limited_updates = long(v[9]);
   return s;
 }
 
@@ -956,6 +964,9 @@ void FlowRunner::conclude(const RunEnd& end) {
   log::info("{} steps, {} Newton sub-iterations, {:.3f} us per cell per sub-iteration, residual drop {:.3e}",
             m_res.steps, t.sub_iterations, m_res.us_per_cell_iteration, m_res.residual_drop);
   if (m_overset) log::info("{}", m_overset->summary(t.overset));
+  if (m_cfg.numerics.update_limit > 0.0)
+    log::info("update limit {}: {} cell update(s) scaled down in {} sub-iterations",
+              m_cfg.numerics.update_limit, t.limited_updates, t.sub_iterations);
 }
 
 void FlowRunner::assemble_overset(double t, bool fresh) {

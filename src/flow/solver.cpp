@@ -242,7 +242,7 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, int i, int j, int k) {
 
 }  // namespace
 
-void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
+void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl) {
   const auto n = fb.cells();
   for (int d = 0; d < 3; ++d) {
     const auto e = unit(d);
@@ -265,7 +265,22 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
-        Block5 dgl = (c0 * fb.metrics.volume(i, j, k) / fb.dt(i, j, k)) * Block5::identity();
+        double vdt = c0 * fb.metrics.volume(i, j, k) / fb.dt(i, j, k);
+        if (pseudo_cfl > 0.0) {
+          // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
+          const Vec5 w = get5(fb.w, i, j, k);
+          double lam = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            const auto e = unit(d);
+            const auto& s = fb.metrics.face_area[d];
+            const auto& g = fb.gflux[d];
+            const Face lo{get3(s, i, j, k), g(i, j, k)};
+            const Face hi{get3(s, i + e[0], j + e[1], k + e[2]), g(i + e[0], j + e[1], k + e[2])};
+            lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
+          }
+          vdt += lam / pseudo_cfl;
+        }
+        Block5 dgl = vdt * Block5::identity();
         for (int d = 0; d < 3; ++d) {
           const auto e = unit(d);
           const ArrayLayout& fl = fb.face_flux[d].layout();
@@ -278,14 +293,42 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0) {
       }
 }
 
-BadCell apply_update(FlowBlock& fb, double gamma) {
+namespace {
+// The largest alpha in {1, 1/2, ..., 2^-10}, else 0, for which q + alpha dq keeps density and pressure above
+// `keep` times those of q (a state that is not physical itself is left to the caller's check).
+double update_fraction(const Vec5& q, const Vec5& dq, double gamma, double keep) {
+  const double rho = q[0];
+  const double p = (gamma - 1.0) * (q[4] - 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / rho);
+  if (!(rho > 0.0) || !(p > 0.0)) return 1.0;
+  double alpha = 1.0;
+  for (int halvings = 0; halvings <= 10; ++halvings, alpha *= 0.5) {
+    const Vec5 t = q + alpha * dq;
+    if (!(t[0] >= keep * rho)) continue;
+    const double pt = (gamma - 1.0) * (t[4] - 0.5 * (t[1] * t[1] + t[2] * t[2] + t[3] * t[3]) / t[0]);
+    if (pt >= keep * p) return alpha;
+  }
+  return 0.0;
+}
+}  // namespace
+
+BadCell apply_update(FlowBlock& fb, double gamma, double update_limit, long* limited) {
   const auto n = fb.cells();
+  const double keep = 1.0 - update_limit;
   BadCell bad;
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
         if (!active(fb, i, j, k)) continue;
-        Vec5 q = get5(fb.q, i, j, k) + get5(fb.dq, i, j, k);
+        const Vec5 q0 = get5(fb.q, i, j, k);
+        Vec5 dq = get5(fb.dq, i, j, k);
+        if (update_limit > 0.0) {
+          const double alpha = update_fraction(q0, dq, gamma, keep);
+          if (alpha < 1.0) {
+            dq = alpha * dq;
+            if (limited) ++*limited;
+          }
+        }
+        Vec5 q = q0 + dq;
         put5(fb.q, i, j, k, q);
         if (bad.found) continue;
         for (int c = 0; c < 5; ++c)

@@ -29,6 +29,12 @@ struct Numerics {
   Limiter limiter = Limiter::van_albada;
   FluxParams flux;  // gamma, entropy fix
   Smoother smoother = Smoother::lexicographic;
+  // Update limiting: the largest fraction of a cell's density or pressure one Newton update may take away
+  // (0 < f < 1), the update scaled down in that cell until it does not; 0: every update whole. A
+  // sub-iteration's update is a Newton step, not the answer: where a cell's linear solve overshoots (an
+  // impulsive start, a strong expansion around a flat base) the scaled step keeps the state physical and
+  // the next sub-iterations go on converging to the same answer.
+  double update_limit = 0.0;
 };
 
 enum class Integrator { steady, backward_euler, bdf2 };
@@ -66,7 +72,9 @@ void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady);
 // Face Jacobians A+-, then the inverses of the diagonal blocks c0 V/dt I + sum A+ - sum A-, with the
 // linearised dependence of symmetry and extrapolation ghosts on their interior cell (boundary.hpp
 // ghost_jacobian) folded in.
-void assemble_implicit(FlowBlock& fb, double gamma, double c0);
+// `pseudo_cfl` > 0 (an unsteady step's dual time stepping, StepControls::pseudo_cfl) adds V / dtau to each
+// diagonal block, dtau = pseudo_cfl V / (sum of the faces' spectral radii), as a steady step's local time.
+void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl = 0.0);
 
 // Q += dQ on interior active cells. Returns the first bad cell (non-finite, rho <= 0 or p <= 0) in
 // lexicographic order, or found = false.
@@ -76,7 +84,10 @@ struct BadCell {
   int equation = 0;  // the conserved equation (0 mass, 1-3 momentum, 4 energy) or 5 for pressure
   double value = 0.0;
 };
-BadCell apply_update(FlowBlock& fb, double gamma);
+// With `update_limit` f > 0 a cell's dQ is first scaled by the largest alpha in {1, 1/2, 1/4, ...}
+// (down to 2^-10, else 0) that keeps its density and pressure above (1 - f) times their values
+// (Numerics::update_limit); `limited` (if given) counts the cells scaled.
+BadCell apply_update(FlowBlock& fb, double gamma, double update_limit = 0.0, long* limited = nullptr);
 
 // Sums over interior active cells of (res / V)^2 per equation, summed plane by plane in a fixed order, and
 // the number of cells counted.

@@ -150,7 +150,8 @@ void form_rhs(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma
 void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma,
                                  PhaseTimes& times) {
   Stopwatch sw(times.jacobians);
-  for (FlowBlock& fb : blocks) assemble_implicit(fb, gamma, step.unsteady ? step.tc.c0 : 1.0);
+  for (FlowBlock& fb : blocks)
+    assemble_implicit(fb, gamma, step.unsteady ? step.tc.c0 : 1.0, step.unsteady ? step.ctl.pseudo_cfl : 0.0);
 }
 
 int solve_newton(std::vector<FlowBlock>& blocks, BlockHalos& halos, Smoother smoother, int max_sweeps,
@@ -187,10 +188,11 @@ int solve_newton(std::vector<FlowBlock>& blocks, BlockHalos& halos, Smoother smo
   return sweeps;
 }
 
-void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& out, PhaseTimes& times) {
+void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& out, PhaseTimes& times,
+                   double update_limit) {
   Stopwatch sw(times.update);
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const BadCell bad = apply_update(blocks[b], gamma);
+    const BadCell bad = apply_update(blocks[b], gamma, update_limit, &times.limited_updates);
     if (bad.found && !out.failed) {
       out.failed = true;
       out.block = int(b);
@@ -215,7 +217,7 @@ bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, con
   assemble_implicit_operators(blocks, step, gamma, times);
   out.sweeps_last =
       solve_newton(blocks, halos, num.smoother, step.ctl.inner, step.ctl.inner_tolerance, times);
-  apply_updates(blocks, gamma, out, times);
+  apply_updates(blocks, gamma, out, times, num.update_limit);
   ++times.sub_iterations;
   return !out.failed;
 }

@@ -79,7 +79,10 @@ void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan&
 int solve_newton(std::vector<FlowBlock>& blocks, BlockHalos& halos, Smoother smoother, int max_sweeps,
                  double tolerance, PhaseTimes& times);
 // Q += dQ in every block; the first bad cell in block order goes into `out` (if none is there yet).
-void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& out, PhaseTimes& times);
+// With `update_limit` > 0 each cell's update is scaled as apply_update (solver.hpp) says; the cells scaled
+// are counted in times.limited_updates.
+void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& out, PhaseTimes& times,
+                   double update_limit = 0.0);
 
 // One Newton sub-iteration m of the step: primitives to update. At m == 0 the residual norms go into
 // `out`. Returns false when an update was bad (out.failed). `overset`: as in fill_ghosts.

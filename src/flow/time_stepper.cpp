@@ -50,6 +50,7 @@ StepControls controls_at(const StepControls& base, const std::vector<ScheduleEnt
     if (e.newton) c.newton = *e.newton;
     if (e.inner) c.inner = *e.inner;
     if (e.inner_tolerance) c.inner_tolerance = *e.inner_tolerance;
+    if (e.pseudo_cfl) c.pseudo_cfl = *e.pseudo_cfl;
   }
   return c;
 }

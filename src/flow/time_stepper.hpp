@@ -24,6 +24,12 @@ struct StepControls {
   int newton = 1;                // Newton sub-iterations per step
   int inner = 10;                // symmetric Gauss-Seidel sweeps per Newton sub-iteration, at most
   double inner_tolerance = 0.0;  // stop sweeping once a sweep changes dQ by less than this fraction
+  // Dual time stepping (unsteady runs): a pseudo-time term V / dtau, dtau the local time step at this CFL,
+  // added to the implicit operator's diagonal, so that each Newton sub-iteration is a damped step in
+  // pseudo time; the sub-iterations converge to the same BDF answer (the right-hand side is unchanged),
+  // but a sub-iteration can no longer jump far from a poor start (an impulsive start's expansion behind a
+  // flat base). 0: off, the plain Newton sub-iterations.
+  double pseudo_cfl = 0.0;
 };
 
 // At the start of step `at_step` (1-based, as Beggar counts), the given controls replace the current ones.
@@ -31,6 +37,7 @@ struct ScheduleEntry {
   long at_step = 1;
   std::optional<double> dt, cfl, inner_tolerance;
   std::optional<int> newton, inner;
+  std::optional<double> pseudo_cfl;
 };
 
 // The controls in force at 1-based step `step`: `base` with every entry at_step <= step applied in order.
@@ -43,6 +50,7 @@ struct PhaseTimes {
   double overset = 0;
   long sub_iterations = 0;   // Newton sub-iterations done (all steps)
   long cell_iterations = 0;  // cells x sub-iterations
+  long limited_updates = 0;  // cell updates scaled by the update limit (Numerics::update_limit)
 };
 
 struct StepOutcome {

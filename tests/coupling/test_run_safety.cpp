@@ -184,10 +184,10 @@ TEST(RunSafety, FlowRestartFromAnotherDeckOnTheSameGridIsRefusedNamingWhatDiffer
   EXPECT_NE(rc.allowed_changes[1].find("time.steps: 3 in the checkpoint, 6 in the deck"), std::string::npos);
   // A changed dt from step 1 on changes steps already done: refused; a schedule after step 3 is not.
   FlowConfig later = small_flow(6);
-  later.time.schedule.push_back({5, 0.02, {}, {}, {}, {}});
+  later.time.schedule.push_back({5, 0.02, {}, {}, {}, {}, {}});
   EXPECT_NO_THROW(check_flow_restart(later, b.restart_from));
   FlowConfig earlier = small_flow(6);
-  earlier.time.schedule.push_back({2, 0.02, {}, {}, {}, {}});
+  earlier.time.schedule.push_back({2, 0.02, {}, {}, {}, {}, {}});
   EXPECT_THROW(check_flow_restart(earlier, b.restart_from), InputError);
 }
 
