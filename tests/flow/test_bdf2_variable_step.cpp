@@ -69,15 +69,16 @@ BlockHalos row_halos(int n) {
 // to 0.25, h up to 0.375, 2h to the end. Returns the density row. (With fixed coefficients a halving
 // h -> h/2 shifts the solution by about +h/4 dQ/dt and a doubling h/2 -> h by -h/4 dQ/dt; for a wave
 // that only translates these two would cancel, the last doubling h -> 2h keeps the error O(h).)
-std::vector<double> run_schedule(double h, bool change_steps) {
+std::vector<double> run_schedule(double h, bool change_steps, double pseudo_cfl = 0.0, int newton = 4) {
   std::vector<FlowBlock> blocks = wave_row(32);
   Numerics num;
   num.limiter = Limiter::first_order;
   num.flux.gamma = gam;
   const Vec5 w_inf{1.0, 0.5, 0.0, 0.0, 1.0 / gam};
   StepControls ctl;
-  ctl.newton = 4;  // converged sub-iterations: the iteration error stays far below the time error
+  ctl.newton = newton;  // converged sub-iterations: the iteration error stays far below the time error
   ctl.inner = 10;
+  ctl.pseudo_cfl = pseudo_cfl;
   StepState st;
   PhaseTimes times;
   BlockHalos halos = row_halos(32);
@@ -121,6 +122,45 @@ TEST(Bdf2VariableStep, SecondOrderAcrossHalvingAndDoublingTheStep) {
   EXPECT_GT(p23, 1.8);
   EXPECT_LT(p23, 2.3);
   EXPECT_GT(p12, 1.7);
+}
+
+// Dual time stepping changes the path of the sub-iterations, not their answer: converged (80 sub-
+// iterations; measured 2.7e-16 between 40 and 80 without the term, 7.6e-9 with it at a pseudo-time CFL
+// of 2, whose damping slows the contraction), steps with the term land on the plain BDF2 solution
+// (measured 1.3e-15), while 2 sub-iterations leave a visible iteration error (8e-2: the term acts).
+TEST(DualTimeStepping, ConvergedSubIterationsGiveTheBdfAnswer) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const std::vector<double> plain = run_schedule(1.0 / 16, false, 0.0, 80);
+  const std::vector<double> dual = run_schedule(1.0 / 16, false, 2.0, 80);
+  const std::vector<double> rough = run_schedule(1.0 / 16, false, 2.0, 2);
+  omp_set_num_threads(threads);
+  EXPECT_LT(l2_difference(plain, dual), 1e-12);
+  EXPECT_GT(l2_difference(plain, rough), 1e-3);
+}
+
+// Update limiting scales a cell's update until its density and pressure keep (1 - f) of their values;
+// updates that keep them are whole, and 0 turns it off.
+TEST(UpdateLimit, ScalesOnlyTheUpdatesThatTakeTooMuch) {
+  std::vector<FlowBlock> blocks = wave_row(4);
+  FlowBlock& fb = blocks[0];
+  for (int i = 0; i < 4; ++i)
+    for (int c = 0; c < 5; ++c) fb.dq(i, 0, 0, c) = 0.0;
+  const Vec5 q0 = get5(fb.q, 0, 0, 0), q1 = get5(fb.q, 1, 0, 0);
+  fb.dq(0, 0, 0, 0) = -0.9 * q0[0];  // takes 90 % of the density: halved once to 45 % under f = 0.5
+  fb.dq(1, 0, 0, 0) = -0.1 * q1[0];  // 10 % of the density (and its share of pressure): whole
+  long limited = 0;
+  const BadCell bad = apply_update(fb, gam, 0.5, &limited);
+  EXPECT_FALSE(bad.found);
+  EXPECT_EQ(limited, 1);
+  EXPECT_DOUBLE_EQ(fb.q(0, 0, 0, 0), q0[0] + 0.5 * (-0.9 * q0[0]));
+  EXPECT_DOUBLE_EQ(fb.q(1, 0, 0, 0), q1[0] - 0.1 * q1[0]);
+  // Off: the same update empties the cell and is reported.
+  std::vector<FlowBlock> again = wave_row(4);
+  for (int i = 0; i < 4; ++i)
+    for (int c = 0; c < 5; ++c) again[0].dq(i, 0, 0, c) = 0.0;
+  again[0].dq(0, 0, 0, 0) = -1.1 * q0[0];
+  EXPECT_TRUE(apply_update(again[0], gam).found);
 }
 
 }  // namespace
