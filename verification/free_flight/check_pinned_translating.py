@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""CI: the pinned and the translating mode on the CI grids (revolution_pinned.toml,
+revolution_translating.toml) give the same flight, and the body of revolution at zero incidence keeps
+zero side force, yaw and roll in both. Usage: check_pinned_translating.py FREEFLIGHT WORK_DIR"""
+import sys
+
+import numpy as np
+
+from ffcheck import Checker, free_rows, motion, rel_history_diff
+
+c = Checker("pinned_translating", sys.argv)
+runs = {}
+for mode in ("pinned", "translating"):
+    out, wall = c.run(f"revolution_{mode}.toml", f"revolution_{mode}")
+    runs[mode] = motion(out)
+    m = runs[mode]
+    free = free_rows(m)
+    c.check(len(free) > 0 and abs(m["flight_time_s"][-1] - 0.04) < 1e-9,
+            f"{mode}: flew to 0.04 s ({len(free)} steps of flight after {int(np.sum(m['phase'] == 0))} "
+            f"captive steps; {wall:.1f} s wall)")
+
+# Flight histories on the pinned run's flight times (the captive phases may end a step apart).
+p, t = runs["pinned"], runs["translating"]
+fp, ft = free_rows(p), free_rows(t)
+tp = p["flight_time_s"][fp]
+
+
+def flight(m, rows, col):
+    return np.interp(tp, m["flight_time_s"][rows], m[col][rows])
+
+
+def displaced(m, rows, col):
+    return flight(m, rows, col) - m[col][rows][0]
+
+
+# Bounds. The near-body grids are the same; the backgrounds differ in where their cells are and the
+# pinned one sees the translation as grid speed: the histories differ by the discretisation's
+# dependence on that (DESIGN.md "The pinned mode, precisely"), which on these grids and this short
+# flight is far below the gravity and ejector motion. Measured and set with margin in
+# docs/verification-free-flight.md ("CI pinned vs translating").
+MOTION_TOL = 1e-3  # of each history's largest value (displacement, velocity, pitch angle and rate)
+LOAD_TOL = 2e-2  # the flow's loads themselves (drag, lift, pitching moment)
+for col, tol, kind in (("x_m", MOTION_TOL, "displacement"), ("y_m", MOTION_TOL, "displacement"),
+                       ("vx_m_s", MOTION_TOL, "velocity"), ("vy_m_s", MOTION_TOL, "velocity"),
+                       ("theta_deg", MOTION_TOL, "angle"), ("r_deg_s", MOTION_TOL, "rate"),
+                       ("Fx_N", LOAD_TOL, "load"), ("Fy_N", LOAD_TOL, "load"), ("Mz_N_m", LOAD_TOL, "load")):
+    f = displaced if kind == "displacement" else flight
+    a, b = f(p, fp, col), f(t, ft, col)
+    d = rel_history_diff(a, b)
+    c.check(d <= tol, f"pinned vs translating {col}: largest difference {d:.3e} of the largest value "
+                      f"{np.max(np.abs(a)):.6g} (bound {tol:g}); at the end {a[-1]:.6g} vs {b[-1]:.6g}")
+
+# Symmetry: nothing in the case leaves the x-y plane (zero incidence, gravity along -y, ejectors in the
+# plane), so z, vz, roll, yaw, p, q, Fz, Mx, My must stay at what the solver's asymmetries leave: the
+# lexicographic Gauss-Seidel sweeps are not mirror-symmetric in k, so the unconverged part of each step's
+# implicit system (2 Newton x 4 sweeps) carries an asymmetry at the level of the Newton residual, seen
+# below 1e-6 of the drag in the sizing runs. Bound: 1e-5 of the in-plane scale of the same kind.
+SYM_TOL = 1e-5
+for mode, m in runs.items():
+    rows = free_rows(m)
+
+    def scale(*cols):
+        return max(np.max(np.abs(m[k][rows] - (m[k][rows][0] if k.endswith("_m") else 0))) for k in cols)
+
+    for col, ref in (("z_m", ("x_m", "y_m")), ("vz_m_s", ("vx_m_s", "vy_m_s")),
+                     ("phi_deg", ("theta_deg",)), ("psi_deg", ("theta_deg",)), ("p_deg_s", ("r_deg_s",)),
+                     ("q_deg_s", ("r_deg_s",)), ("Fz_N", ("Fx_N", "Fy_N")), ("Mx_N_m", ("Mz_N_m",)),
+                     ("My_N_m", ("Mz_N_m",))):
+        v = m[col][rows] - (m[col][rows][0] if col.endswith("_m") else 0)
+        s = scale(*ref)
+        worst = np.max(np.abs(v)) / s if s > 0 else np.max(np.abs(v))
+        c.check(worst <= SYM_TOL, f"{mode} symmetry {col}: largest {np.max(np.abs(v)):.3e}, {worst:.2e} of "
+                                  f"the in-plane {'/'.join(ref)} scale {s:.6g} (bound {SYM_TOL:g})")
+c.finish()
