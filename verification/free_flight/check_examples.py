@@ -49,7 +49,9 @@ for deck in decks:
 pin_t, tr_t = telemetry(outs[0], body), telemetry(outs[1], body)
 pin_m, tr_m = motion(outs[0], body), motion(outs[1], body)
 for m, name in ((pin_m, "pinned"), (tr_m, "translating")):
-    c.check(abs(m["flight_time_s"][-1] - flight) < 1e-6, f"{name}: flew {m['flight_time_s'][-1]:.4f} s of {flight}")
+    # The run ends at the first step at or past end_time (a step is under 2 ms).
+    c.check(flight - 1e-9 <= m["flight_time_s"][-1] < flight + 2e-3,
+            f"{name}: flew {m['flight_time_s'][-1]:.4f} s of {flight}")
 
 # Ours: the last row of each (the same flight time). The thesis's rates: its roll rate is the largest,
 # the pitch rate the next (its columns are labelled differently in Tables 10 and 13), so they are taken by

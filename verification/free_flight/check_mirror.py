@@ -17,21 +17,38 @@ c.check(len(plus["step"]) == len(minus["step"]) and np.array_equal(plus["phase"]
 n = min(len(plus["step"]), len(minus["step"]))
 rows = free_rows(plus)
 rows = rows[rows < n]
-# Bound: the mirror is exact but for the sweeps' order (lexicographic Gauss-Seidel, i fastest then j then
-# k: not mirror-symmetric in k) acting on each step's unconverged implicit residual, as in the symmetry
-# check of check_pinned_translating.py; 1e-5 of each history's largest value.
-TOL = 1e-5
+# The mirror is exact but for the solver's own asymmetry: the lexicographic Gauss-Seidel sweeps (i fastest,
+# then j, then k) are not mirror-symmetric in k, and each step's implicit system is solved to 2 Newton x 4
+# sweeps, so its unconverged part differs between the two runs, as in the symmetry check of
+# check_pinned_translating.py. Differences are measured against the in-plane scale of their kind (the
+# lateral ones being small themselves): the largest displacement, velocity, pitch angle, pitch rate, drag or
+# pitching moment. Measured (docs/verification-free-flight.md): the kinematics within 6.4e-6 (yaw), the
+# loads within 1.3e-3 (the pitching moment: 0.11 N m of 85) and 3.3e-4 (My). Bounds: 2e-5 and 5e-3.
+TOL = {"kinematics": 2e-5, "loads": 5e-3}
+IN_PLANE = {"x_m": ("x_m", "y_m"), "y_m": ("x_m", "y_m"), "z_m": ("x_m", "y_m"),
+            "vx_m_s": ("vx_m_s", "vy_m_s"), "vy_m_s": ("vx_m_s", "vy_m_s"), "vz_m_s": ("vx_m_s", "vy_m_s"),
+            "phi_deg": ("theta_deg",), "theta_deg": ("theta_deg",), "psi_deg": ("theta_deg",),
+            "p_deg_s": ("r_deg_s",), "q_deg_s": ("r_deg_s",), "r_deg_s": ("r_deg_s",),
+            "Fx_N": ("Fx_N", "Fy_N"), "Fy_N": ("Fx_N", "Fy_N"), "Fz_N": ("Fx_N", "Fy_N"),
+            "Mx_N_m": ("Mz_N_m",), "My_N_m": ("Mz_N_m",), "Mz_N_m": ("Mz_N_m",)}
+
+
+def history(m, col):
+    v = m[col][rows]
+    return v - v[0] if col.endswith("_m") else v
+
+
 for col, sign in (("x_m", 1), ("y_m", 1), ("z_m", -1), ("vx_m_s", 1), ("vy_m_s", 1), ("vz_m_s", -1),
                   ("phi_deg", -1), ("theta_deg", 1), ("psi_deg", -1), ("p_deg_s", -1), ("q_deg_s", -1),
                   ("r_deg_s", 1), ("Fx_N", 1), ("Fy_N", 1), ("Fz_N", -1), ("Mx_N_m", -1), ("My_N_m", -1),
                   ("Mz_N_m", 1)):
-    a, b = plus[col][rows], sign * minus[col][rows]
-    if col.endswith("_m"):
-        a, b = a - a[0], b - b[0]
-    scale = np.max(np.abs(a))
-    d = np.max(np.abs(a - b)) / scale if scale > 0 else np.max(np.abs(a - b))
-    c.check(d <= TOL, f"{col} ({'-' if sign < 0 else '+'}mirrored): largest difference {d:.2e} of the "
-                      f"history's largest value {scale:.6g} (bound {TOL:g})")
+    a, b = history(plus, col), sign * history(minus, col)
+    scale = max(np.max(np.abs(history(plus, k))) for k in IN_PLANE[col])
+    d = np.max(np.abs(a - b)) / scale
+    tol = TOL["loads" if col[0] in "FM" else "kinematics"]
+    c.check(d <= tol, f"{col} ({'-' if sign < 0 else '+'}mirrored): largest difference "
+                      f"{np.max(np.abs(a - b)):.3e}, {d:.2e} of the in-plane scale {scale:.6g} (bound {tol:g}); "
+                      f"at the end {a[-1]:.6g} and {b[-1]:.6g}")
 # The sideslip did make a lateral motion to mirror.
 c.check(abs(plus["Fz_N"][rows]).max() > 1.0, f"a side force to mirror: {abs(plus['Fz_N'][rows]).max():.4g} N")
 c.finish()

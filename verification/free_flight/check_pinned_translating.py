@@ -15,8 +15,9 @@ for mode in ("pinned", "translating"):
     runs[mode] = motion(out)
     m = runs[mode]
     free = free_rows(m)
-    c.check(len(free) > 0 and abs(m["flight_time_s"][-1] - 0.04) < 1e-9,
-            f"{mode}: flew to 0.04 s ({len(free)} steps of flight after {int(np.sum(m['phase'] == 0))} "
+    # The run ends at the first step at or past end_time (0.042 s, 60 steps of 0.7 ms).
+    c.check(len(free) > 0 and 0.042 - 1e-9 <= m["flight_time_s"][-1] < 0.042 + 0.0007,
+            f"{mode}: flew to {m['flight_time_s'][-1]:.6g} s ({len(free)} steps of flight after {int(np.sum(m['phase'] == 0))} "
             f"captive steps; {wall:.1f} s wall)")
 
 # Flight histories on the pinned run's flight times (the captive phases may end a step apart).
@@ -33,17 +34,19 @@ def displaced(m, rows, col):
     return flight(m, rows, col) - m[col][rows][0]
 
 
-# Bounds. The near-body grids are the same; the backgrounds differ in where their cells are and the
-# pinned one sees the translation as grid speed: the histories differ by the discretisation's
-# dependence on that (DESIGN.md "The pinned mode, precisely"), which on these grids and this short
-# flight is far below the gravity and ejector motion. Measured and set with margin in
-# docs/verification-free-flight.md ("CI pinned vs translating").
+# Bounds. The near-body grids are the same; the backgrounds differ in where their cells are (22^3 cells
+# of 100 in in the core here) and the pinned one sees the translation as grid speed, the translating one
+# as the store's grids crossing the background's cells. Measured (docs/verification-free-flight.md, "CI:
+# pinned vs translating"): the motion histories within 1.1e-4 of their largest values, the drag within
+# 3.8e-4, the lift and pitching moment (which grow from 0 with the fall's incidence) within 4.7e-2 and
+# 2.7e-2: the translating run's lift oscillates by a few newtons about the pinned one's as the store
+# crosses the background's cells (the thesis's §4.2.2.1 saw the same), 0.6 % and 0.5 % apart at the end.
+# Bounds: about ten times the motion's and twice the lift's.
 MOTION_TOL = 1e-3  # of each history's largest value (displacement, velocity, pitch angle and rate)
-LOAD_TOL = 2e-2  # the flow's loads themselves (drag, lift, pitching moment)
 for col, tol, kind in (("x_m", MOTION_TOL, "displacement"), ("y_m", MOTION_TOL, "displacement"),
                        ("vx_m_s", MOTION_TOL, "velocity"), ("vy_m_s", MOTION_TOL, "velocity"),
                        ("theta_deg", MOTION_TOL, "angle"), ("r_deg_s", MOTION_TOL, "rate"),
-                       ("Fx_N", LOAD_TOL, "load"), ("Fy_N", LOAD_TOL, "load"), ("Mz_N_m", LOAD_TOL, "load")):
+                       ("Fx_N", 5e-3, "load"), ("Fy_N", 0.1, "load"), ("Mz_N_m", 0.1, "load")):
     f = displaced if kind == "displacement" else flight
     a, b = f(p, fp, col), f(t, ft, col)
     d = rel_history_diff(a, b)
@@ -51,11 +54,13 @@ for col, tol, kind in (("x_m", MOTION_TOL, "displacement"), ("y_m", MOTION_TOL, 
                       f"{np.max(np.abs(a)):.6g} (bound {tol:g}); at the end {a[-1]:.6g} vs {b[-1]:.6g}")
 
 # Symmetry: nothing in the case leaves the x-y plane (zero incidence, gravity along -y, ejectors in the
-# plane), so z, vz, roll, yaw, p, q, Fz, Mx, My must stay at what the solver's asymmetries leave: the
-# lexicographic Gauss-Seidel sweeps are not mirror-symmetric in k, so the unconverged part of each step's
-# implicit system (2 Newton x 4 sweeps) carries an asymmetry at the level of the Newton residual, seen
-# below 1e-6 of the drag in the sizing runs. Bound: 1e-5 of the in-plane scale of the same kind.
-SYM_TOL = 1e-5
+# plane, grids mirror-symmetric in z), so z, vz, roll, yaw, p, q, Fz, Mx, My must stay at what the solver's
+# asymmetries leave: the lexicographic Gauss-Seidel sweeps are not mirror-symmetric in k, so the
+# unconverged part of each step's implicit system (2 Newton x 4 sweeps) is not either. Measured: the
+# kinematics within 2.9e-6 of their in-plane scale (yaw; roll 2e-9), the side force within 5.2e-5 of the
+# drag, Mx 2e-7 and My 1.8e-4 of the pitching moment, largest just after release and decaying. Bounds:
+# 2e-5 for the kinematics, 1e-3 for the loads (about five times).
+SYM_TOL = {"kinematics": 2e-5, "loads": 1e-3}
 for mode, m in runs.items():
     rows = free_rows(m)
 
@@ -69,6 +74,7 @@ for mode, m in runs.items():
         v = m[col][rows] - (m[col][rows][0] if col.endswith("_m") else 0)
         s = scale(*ref)
         worst = np.max(np.abs(v)) / s if s > 0 else np.max(np.abs(v))
-        c.check(worst <= SYM_TOL, f"{mode} symmetry {col}: largest {np.max(np.abs(v)):.3e}, {worst:.2e} of "
-                                  f"the in-plane {'/'.join(ref)} scale {s:.6g} (bound {SYM_TOL:g})")
+        tol = SYM_TOL["loads" if col[0] in "FM" else "kinematics"]
+        c.check(worst <= tol, f"{mode} symmetry {col}: largest {np.max(np.abs(v)):.3e}, {worst:.2e} of "
+                              f"the in-plane {'/'.join(ref)} scale {s:.6g} (bound {tol:g})")
 c.finish()
