@@ -53,10 +53,13 @@ for m, name in ((pin_m, "pinned"), (tr_m, "translating")):
     c.check(flight - 1e-9 <= m["flight_time_s"][-1] < flight + 2e-3,
             f"{name}: flew {m['flight_time_s'][-1]:.4f} s of {flight}")
 
-# Ours: the last row of each (the same flight time). The thesis's rates: its roll rate is the largest,
-# the pitch rate the next (its columns are labelled differently in Tables 10 and 13), so they are taken by
-# size: roll <- the largest in magnitude, then pitch (our r, about the CFD z) and yaw (our q).
-thesis_rates = sorted(thesis["rates"], key=lambda v: -abs(v[0]))
+# Ours: the last row of each (the same flight time, within a step). The thesis's rate columns are labelled
+# inconsistently (its roll rate is under phi-dot in Table 10 and under psi-dot in Table 13): its roll rate
+# is taken as the largest in magnitude, and our pitch and yaw rates are each held to the smaller of the
+# thesis's two other differences (the stricter reading).
+by_size = sorted(thesis["rates"], key=lambda v: -abs(v[0]))
+small = min(by_size[1:], key=lambda v: percent_diff(*v))
+thesis_rates = [by_size[0], small, small]
 rows = [("x", "x_ft", pin_t, tr_t, thesis["x"]), ("y", "y_ft", pin_t, tr_t, thesis["y"]),
         ("z", "z_ft", pin_t, tr_t, thesis["z"]), ("yaw", "yaw_deg", pin_t, tr_t, thesis["yaw"]),
         ("pitch", "pitch_deg", pin_t, tr_t, thesis["pitch"]), ("roll", "roll_deg", pin_t, tr_t, thesis["roll"]),
@@ -70,7 +73,7 @@ for label, col, p, t, th in rows:
     a, b = t[col][-1], p[col][-1]
     ours, theirs = percent_diff(a, b), percent_diff(*th)
     c.note(f"| {label} ({col}) | {a:.6g} | {b:.6g} | {ours:.3g} | {theirs:.3g} | {aim:g} |")
-    c.check(ours < theirs, f"{label}: {ours:.3g} % below the thesis's {theirs:.3g} %")
+    c.check(ours < theirs, f"{label}: {ours:.3g} % (the thesis's: {theirs:.3g} %; aim {aim:g} %)")
 c.note("")
 c.note(f"wall time: pinned {walls[0]:.0f} s, translating {walls[1]:.0f} s "
        f"(pinned {100 * (1 - walls[0] / walls[1]):.0f} % lower; thesis 17 %, issue: at least 50 %)")
