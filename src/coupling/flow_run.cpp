@@ -863,7 +863,12 @@ void FlowRunner::write_fields(long step) {
   const std::string& stem = m_cfg.output.stem;
   const double time = m_run.state.time;
   const Vec3 v_inf = flow::velocity_of(m_w_inf);
-  // ghost primitives for output and probes
+  // Ghost primitives for output and probes. With overset grids the evaluation refills the receivers, and
+  // a fill is not idempotent where donor stencils hold receivers: the state the run goes on from (and
+  // the checkpoint that follows) must not depend on whether this step wrote fields, so Q is put back.
+  std::vector<std::vector<double>> kept;
+  if (m_overset)
+    for (const flow::FlowBlock& fb : m_set.local) kept.push_back(fb.q.storage());
   flow::evaluate_residual(m_set.local, m_set.halos, m_num, m_w_inf, overset_fill());
   if (m_cfg.output.vtk)
     write_flow_vtk(dir, stem, step, m_set, m_gamma, m_frame_velocity, time, m_ctx.record_output);
@@ -888,6 +893,7 @@ void FlowRunner::write_fields(long step) {
     parallel::collectively([&] { m_ctx.record_output(file); });
     write_probe(file, pc.start, pc.end, pc.count, m_set, m_gamma, m_frame_velocity);
   }
+  for (std::size_t b = 0; b < kept.size(); ++b) m_set.local[b].q.storage() = std::move(kept[b]);
   m_res.output_seconds += std::chrono::duration<double>(clock::now() - t0).count();
 }
 

@@ -267,10 +267,16 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
   h.deck_entries.push_back({"free_flight.mode", std::string(name_of(m_cfg.mode))});
   h.deck_entries.push_back({"free_flight.motion_update", std::string(name_of(m_cfg.motion_update))});
   h.deck_entries.push_back({"free_flight.apply_loads", m_cfg.apply_loads ? "true" : "false"});
+  // The captive phase's settings are stop conditions: a restart may change them (more steps, other limits).
+  const CaptiveConfig& cap = m_cfg.captive;
   h.deck_entries.push_back(
       {"free_flight.captive",
-       m_cfg.captive.enabled ? fmt::format("window {} max {}", m_cfg.captive.window, m_cfg.captive.max_steps)
-                             : std::string("off")});
+       cap.enabled
+           ? fmt::format("window {}, at most {} steps, limits ({}, {}, {}) N ({}, {}, {}) N m", cap.window,
+                         cap.max_steps, cap.force_limit.x, cap.force_limit.y, cap.force_limit.z,
+                         cap.moment_limit.x, cap.moment_limit.y, cap.moment_limit.z)
+           : std::string("off"),
+       EntryRole::stop});
 }
 
 // Frame C and every flow body from the stores' states (DESIGN.md "The pinned mode, precisely"): a body's
