@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "coupling/flow_run.hpp"
+#include "coupling/free_flight.hpp"
 #include "coupling/trajectory_run.hpp"
 #include "parallel/collective_error.hpp"
 #include "parallel/mpi_env.hpp"
@@ -298,6 +299,36 @@ TEST(MpiFlow, OversetCylinderRunsToTheEnd) {
   const FlowResult r = run_flow(overset_cylinder(), ctx);
   EXPECT_EQ(r.steps, 8);
   EXPECT_GE(r.distribution.blocks(), 4u);
+}
+
+// The overset cylinder as a free flight: the O-grid a store of 5 kg that the flow's loads and gravity
+// move (pinned: frame C follows its CG, the background takes V_C), its loads reduced over the ranks and
+// its motion integrated alike on every rank. Histories, fields and checkpoints equal across rank counts.
+TEST(MpiFreeFlight, OversetCylinderFliesToTheEnd) {
+  FreeFlightConfig c;
+  c.flow = overset_cylinder();
+  c.flow.bodies[0].motion = motion::FixedPose{};
+  c.flow.frame.follow_body = 0;
+  c.flow.scales.dimensional = true;
+  c.flow.scales.length = 1.0;
+  c.flow.scales.density = 1.2;
+  c.flow.scales.speed_of_sound = 340.0;
+  c.flow.scales.temperature = 288.0;
+  FreeFlightStore s;
+  s.flow_body = 0;
+  s.motion.body.name = "cylinder";
+  s.motion.body.main.mass = 5.0;
+  s.motion.body.main.inertia = motion::inertia_tensor(0.6, 0.6, 0.6, 0.0, 0.0, 0.0);
+  c.stores = {s};
+  c.mode = FreeFlightMode::pinned;
+  c.atmosphere.release_altitude = 1000.0;
+  const Vec5 w = freestream_state(c.flow.freestream);
+  c.air_velocity = Vec3{w[1], w[2], w[3]} * c.flow.scales.speed_of_sound;
+  c.end_time = 100.0;  // the [time] steps end it
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("free_flight");
+  const FreeFlightResult r = run_free_flight(c, ctx);
+  EXPECT_EQ(r.flow.steps, 8);
 }
 
 TEST(MpiFlow, SplitRampRunsToTheEnd) {
