@@ -18,7 +18,13 @@ FrameState frame_state(const FrameConfig& frame, const std::vector<FlowBodyConfi
     fs.velocity = frame.velocity;
     fs.offset = t * frame.velocity;
   }
+  set_poses_in_c(fs);
+  return fs;
+}
+
+void set_poses_in_c(FrameState& fs) {
   const RigidTransform to_c = RigidTransform::translation(-fs.offset);
+  fs.in_c.clear();
   for (const motion::BodyKinematics& k : fs.inertial) {
     motion::BodyKinematics c;
     c.pose = to_c * k.pose;
@@ -26,7 +32,6 @@ FrameState frame_state(const FrameConfig& frame, const std::vector<FlowBodyConfi
     c.omega = k.omega;
     fs.in_c.push_back(c);
   }
-  return fs;
 }
 
 std::vector<int> body_of_blocks(const std::vector<FlowBodyConfig>& bodies, std::size_t deck_blocks) {

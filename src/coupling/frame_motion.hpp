@@ -28,6 +28,10 @@ struct FrameState {
   }
 };
 
+// Fills fs.in_c from fs.inertial, fs.offset and fs.velocity: a body's pose in C is translation(-X_C) times
+// its pose in I, its velocity within C its inertial one less V_C.
+void set_poses_in_c(FrameState& fs);
+
 // The frame and every body at time t. Throws std::domain_error when a pose table does not cover t.
 FrameState frame_state(const FrameConfig& frame, const std::vector<FlowBodyConfig>& bodies, double t);
 

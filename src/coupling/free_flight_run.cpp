@@ -298,14 +298,7 @@ FrameState FreeFlightRunner::frame_now() const {
     fs.offset = (s.motion->state().main.position - s.motion->release_cg()) / L;
     fs.velocity = s.motion->state().main.velocity / a;
   }
-  const RigidTransform to_c = RigidTransform::translation(-fs.offset);
-  for (const motion::BodyKinematics& k : fs.inertial) {
-    motion::BodyKinematics c;
-    c.pose = to_c * k.pose;
-    c.velocity = k.velocity - fs.velocity;
-    c.omega = k.omega;
-    fs.in_c.push_back(c);
-  }
+  set_poses_in_c(fs);
   return fs;
 }
 
@@ -527,17 +520,8 @@ void FreeFlightRunner::write_telemetry(StoreRun& s, double tau) {
   const MultibodyState& st = s.motion->state();
   motion::Loads l = s.frozen.main;  // the flow's, then the ejectors' (as a trajectory run reports)
   s.motion->add_ejector_loads(st.main, tau, l);
-  motion::TelemetryInput in;
-  in.time = tau;
-  in.position_inertial = st.main.position;
-  in.velocity_inertial = st.main.velocity;
-  in.attitude = st.main.attitude;
-  in.omega_body = st.main.omega;
-  in.force_inertial = l.force;
-  in.moment_inertial = l.moment;
-  in.air_velocity_inertial = m_cfg.air_velocity;
-  in.air = air_at(s);
-  const motion::TelemetrySample sample = s.telemetry.sample(in);
+  const motion::TelemetrySample sample =
+      s.telemetry.sample(s.motion->telemetry_input(tau, l, m_cfg.air_velocity, air_at(s)));
   std::vector<double> angles;
   for (const motion::ComponentState& c : st.components) angles.push_back(c.angle);
   std::vector<EjectorTelemetry> ej;

@@ -59,6 +59,22 @@ EjectorTelemetry StoreMotion::ejector_telemetry(std::size_t e, double t) const {
   return out;
 }
 
+motion::TelemetryInput StoreMotion::telemetry_input(double t, const motion::Loads& l,
+                                                    const Vec3& air_velocity,
+                                                    const motion::AtmosphereState& air) const {
+  motion::TelemetryInput in;
+  in.time = t;
+  in.position_inertial = m_state.main.position;
+  in.velocity_inertial = m_state.main.velocity;
+  in.attitude = m_state.main.attitude;
+  in.omega_body = m_state.main.omega;
+  in.force_inertial = l.force;
+  in.moment_inertial = l.moment;
+  in.air_velocity_inertial = air_velocity;
+  in.air = air;
+  return in;
+}
+
 bool StoreMotion::finite() const {
   const motion::MultibodyState& s = m_state;
   const Quat& q = s.main.attitude;

@@ -12,6 +12,7 @@
 #include "coupling/trajectory_run.hpp"
 #include "motion/ejector.hpp"
 #include "motion/multibody.hpp"
+#include "motion/telemetry_frame.hpp"
 
 namespace freeflight::coupling {
 
@@ -51,6 +52,11 @@ class StoreMotion {
   void add_ejector_loads(const motion::RigidBodyState& s, double t, motion::Loads& l) const;
   // One ejector's telemetry at the current state and time t.
   EjectorTelemetry ejector_telemetry(std::size_t e, double t) const;
+
+  // The telemetry's input at the current state and time t (s), with the external loads `l` (inertial axes,
+  // about the CG), the free stream and the air at the store's altitude.
+  motion::TelemetryInput telemetry_input(double t, const motion::Loads& l, const Vec3& air_velocity,
+                                         const motion::AtmosphereState& air) const;
 
   // Whether the state is finite.
   bool finite() const;

@@ -159,17 +159,8 @@ void Runner::sample(BodyRun& b, double t, double* mach_out) {
   motion::AeroLoads a;
   const MultibodyState& st = b.state();
   const Loads l = body_loads(b, st.main, t, true, &a);
-  motion::TelemetryInput in;
-  in.time = t;
-  in.position_inertial = st.main.position;
-  in.velocity_inertial = st.main.velocity;
-  in.attitude = st.main.attitude;
-  in.omega_body = st.main.omega;
-  in.force_inertial = l.force;
-  in.moment_inertial = l.moment;
-  in.air_velocity_inertial = m_cfg.air_velocity;
-  in.air = air_at(b.integ().gravity(), st.main.position);
-  const motion::TelemetrySample s = b.telemetry.sample(in);
+  const motion::TelemetrySample s = b.telemetry.sample(
+      b.motion->telemetry_input(t, l, m_cfg.air_velocity, air_at(b.integ().gravity(), st.main.position)));
   if (mach_out) *mach_out = s.mach;
   for (std::size_t j = 0; j < b.hinge_angles.size(); ++j) b.hinge_angles[j] = st.components[j].angle;
   b.ejector_telemetry.resize(b.cfg->ejectors.size());

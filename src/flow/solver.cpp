@@ -148,6 +148,24 @@ void sum_face_fluxes(FlowBlock& fb) {
       }
 }
 
+namespace {
+// The sum over the three index directions of the mean spectral radius of a cell's two faces: a local time
+// step is CFL V / this.
+double spectral_radius_sum(const FlowBlock& fb, int i, int j, int k, double gamma) {
+  const Vec5 w = get5(fb.w, i, j, k);
+  double lam = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const auto e = unit(d);
+    const auto& s = fb.metrics.face_area[d];
+    const auto& g = fb.gflux[d];
+    const Face lo{get3(s, i, j, k), g(i, j, k)};
+    const Face hi{get3(s, i + e[0], j + e[1], k + e[2]), g(i + e[0], j + e[1], k + e[2])};
+    lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
+  }
+  return lam;
+}
+}  // namespace
+
 void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global) {
   const auto n = fb.cells();
 #pragma omp parallel for schedule(static)
@@ -158,17 +176,7 @@ void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_globa
           fb.dt(i, j, k) = dt_global;
           continue;
         }
-        const Vec5 w = get5(fb.w, i, j, k);
-        double lam = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          const auto e = unit(d);
-          const auto& s = fb.metrics.face_area[d];
-          const auto& g = fb.gflux[d];
-          const Face lo{get3(s, i, j, k), g(i, j, k)};
-          const Face hi{get3(s, i + e[0], j + e[1], k + e[2]), g(i + e[0], j + e[1], k + e[2])};
-          lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
-        }
-        fb.dt(i, j, k) = cfl * fb.metrics.volume(i, j, k) / lam;
+        fb.dt(i, j, k) = cfl * fb.metrics.volume(i, j, k) / spectral_radius_sum(fb, i, j, k, gamma);
       }
 }
 
@@ -268,17 +276,7 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
         double vdt = c0 * fb.metrics.volume(i, j, k) / fb.dt(i, j, k);
         if (pseudo_cfl > 0.0) {
           // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
-          const Vec5 w = get5(fb.w, i, j, k);
-          double lam = 0.0;
-          for (int d = 0; d < 3; ++d) {
-            const auto e = unit(d);
-            const auto& s = fb.metrics.face_area[d];
-            const auto& g = fb.gflux[d];
-            const Face lo{get3(s, i, j, k), g(i, j, k)};
-            const Face hi{get3(s, i + e[0], j + e[1], k + e[2]), g(i + e[0], j + e[1], k + e[2])};
-            lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
-          }
-          vdt += lam / pseudo_cfl;
+          vdt += spectral_radius_sum(fb, i, j, k, gamma) / pseudo_cfl;
         }
         Block5 dgl = vdt * Block5::identity();
         for (int d = 0; d < 3; ++d) {
