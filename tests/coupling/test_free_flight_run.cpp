@@ -180,6 +180,33 @@ TEST(FreeFlight, FrozenLoadsMoveTheStore) {
   EXPECT_GT(column(h, 3, "Fx_N"), 1.0);
 }
 
+// The motion re-integrated after every Newton sub-iteration with the loads averaged over the step (a
+// trapezoid in place of the lagged loads). On this very light store (2 kg under kilonewtons of drag: its
+// speed changes by 50 m/s in 20 ms) the lag matters: the velocity reached at t = 19 ms is compared with a
+// run at a quarter of the step (measured: errors 6.04 and 2.54 m/s lagged at dt and dt/2, order 1.25;
+// 1.93 and 0.54 m/s corrected, order 1.84).
+TEST(FreeFlight, SubIteratedMotionRemovesTheLoadsLag) {
+  const auto vx_at_end = [](double dt, coupling::MotionUpdate update, const std::string& name) {
+    FreeFlightConfig c = sphere_flight(coupling::FreeFlightMode::pinned);
+    c.flow.time.controls.newton = 3;
+    c.flow.time.controls.dt = dt;
+    c.motion_update = update;
+    const auto dir = test::scratch_dir("ff_", name);
+    fly(c, dir);
+    const io::CsvData h = history(dir);
+    return column(h, h.rows.size() - 1, "vx_m_s");
+  };
+  const double ref = vx_at_end(0.5, coupling::MotionUpdate::per_sub_iteration, "pc_ref");
+  const double lag2 = vx_at_end(2.0, coupling::MotionUpdate::per_step, "lag2");
+  const double lag1 = vx_at_end(1.0, coupling::MotionUpdate::per_step, "lag1");
+  const double pc2 = vx_at_end(2.0, coupling::MotionUpdate::per_sub_iteration, "pc2");
+  const double pc1 = vx_at_end(1.0, coupling::MotionUpdate::per_sub_iteration, "pc1");
+  std::printf("vx at the end: reference %.6f; lagged %.6f %.6f; corrected %.6f %.6f\n", ref, lag2, lag1, pc2,
+              pc1);
+  EXPECT_LT(std::abs(pc2 - ref), std::abs(lag2 - ref));
+  EXPECT_LT(std::abs(pc1 - ref), std::abs(lag1 - ref));
+}
+
 // A run stopped after 3 steps and restarted continues the same history, bit for bit.
 TEST(FreeFlight, RestartContinuesBitForBit) {
   FreeFlightConfig c = sphere_flight(coupling::FreeFlightMode::pinned);
