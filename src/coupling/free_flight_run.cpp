@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <tuple>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/euler.hpp"
@@ -110,11 +112,16 @@ class FreeFlightRunner {
   double flight_time(double t) const { return (t - m_captive_end) * m_time_unit; }
   FrameState frame_now() const;
   void set_loads(const std::vector<flow::WallLoads>& loads);
-  FrameState advance(long step, double t0, double t1, bool keep_start);
+  FrameState advance(double t0, double t1, bool keep_start);
   FrameState sub_iterate(int m, const std::vector<flow::WallLoads>& loads);
   void undo();
   Vec5 freestream(double t) const;
   motion::AtmosphereState air_at(const StoreRun& s) const;
+  // The store's altitude and Mach number (relative to the air) at its current state, for the histories.
+  void update_air_data(StoreRun& s) const;
+  // Frame C's X_C and V_C (non-dimensional) for the stores' states: the first store's CG displacement and
+  // velocity in the pinned mode, at rest in the translating one.
+  std::pair<Vec3, Vec3> frame_offset_velocity() const;
   StepEnd record(long step, double t1, const std::vector<flow::WallLoads>& loads);
   bool captive_converged(std::string& report) const;
   void end_captive(double t);
@@ -183,12 +190,7 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
     s.frozen = s.motion->integrator().zero_loads();
     s.hinge_moment.assign(fs.motion.body.components.size(), Vec3{});
     for (const motion::HingedComponent& c : fs.motion.body.components) s.hinge_names.push_back(c.name);
-    for (std::size_t e = 0; e < fs.motion.ejectors.size(); ++e) {
-      const std::string& n = fs.motion.ejectors[e].name;
-      const bool taken =
-          std::find(s.ejector_names.begin(), s.ejector_names.end(), n) != s.ejector_names.end();
-      s.ejector_names.push_back(n.empty() || taken ? std::to_string(e + 1) : n);
-    }
+    s.ejector_names = ejector_column_names(fs.motion.ejectors);
     m_body_of[std::size_t(fs.flow_body)] = {int(i), -1};
     for (std::size_t c = 0; c < fs.component_flow_body.size(); ++c)
       if (fs.component_flow_body[c] >= 0)
@@ -207,7 +209,7 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
     m_step_start_loads = l;
     set_loads(l);
   };
-  h.advance = [this](long step, double t0, double t1) { return advance(step, t0, t1, true); };
+  h.advance = [this](long, double t0, double t1) { return advance(t0, t1, true); };
   if (m_cfg.motion_update == MotionUpdate::per_sub_iteration)
     h.sub_iterate = [this](int m, const std::vector<flow::WallLoads>& l) { return sub_iterate(m, l); };
   h.undo = [this] { undo(); };
@@ -282,8 +284,14 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
 // Frame C and every flow body from the stores' states (DESIGN.md "The pinned mode, precisely"): a body's
 // pose in I maps its grid (non-dimensional) into I; a component's is its store's times its hinge transform
 // (the store's translation enters once); frame C follows the first store's CG in the pinned mode.
+std::pair<Vec3, Vec3> FreeFlightRunner::frame_offset_velocity() const {
+  if (m_cfg.mode != FreeFlightMode::pinned) return {};
+  const StoreRun& s = m_stores.front();
+  return {(s.motion->state().main.position - s.motion->release_cg()) / m_scales.length,
+          s.motion->state().main.velocity / m_scales.speed_of_sound};
+}
+
 FrameState FreeFlightRunner::frame_now() const {
-  const double L = m_scales.length, a = m_scales.speed_of_sound;
   FrameState fs;
   fs.time = 0.0;
   fs.inertial.assign(m_flow.bodies.size(), motion::BodyKinematics{});
@@ -293,11 +301,7 @@ FrameState FreeFlightRunner::frame_now() const {
     const StoreRun& s = m_stores[std::size_t(si)];
     fs.inertial[b] = store_body_kinematics(s.cfg->motion.body, s.motion->state(), ci, m_scales);
   }
-  if (m_cfg.mode == FreeFlightMode::pinned) {
-    const StoreRun& s = m_stores.front();
-    fs.offset = (s.motion->state().main.position - s.motion->release_cg()) / L;
-    fs.velocity = s.motion->state().main.velocity / a;
-  }
+  std::tie(fs.offset, fs.velocity) = frame_offset_velocity();
   set_poses_in_c(fs);
   return fs;
 }
@@ -332,8 +336,7 @@ void FreeFlightRunner::set_loads(const std::vector<flow::WallLoads>& loads) {
   }
 }
 
-FrameState FreeFlightRunner::advance(long step, double t0, double t1, bool keep_start) {
-  (void)step;
+FrameState FreeFlightRunner::advance(double t0, double t1, bool keep_start) {
   const auto c0 = clock::now();
   if (keep_start) {
     m_saved.clear();
@@ -377,7 +380,7 @@ FrameState FreeFlightRunner::sub_iterate(int, const std::vector<flow::WallLoads>
   for (std::size_t i = 0; i < m_stores.size(); ++i)
     m_stores[i].motion->set(m_saved[i].released, m_saved[i].state, m_saved[i].ejectors);
   set_loads(mean);
-  FrameState fs = advance(0, m_t0, m_t1, false);
+  FrameState fs = advance(m_t0, m_t1, false);
   set_loads(m_step_start_loads);  // the step's own frozen loads stay those of its start
   return fs;
 }
@@ -400,6 +403,11 @@ motion::AtmosphereState FreeFlightRunner::air_at(const StoreRun& s) const {
 
 // The far field at the first store's altitude (DESIGN.md: the 1976 atmosphere non-dimensionalized by the
 // release values; the air's velocity relative to I stays the release free stream).
+void FreeFlightRunner::update_air_data(StoreRun& s) const {
+  s.altitude = altitude_of(s);
+  s.mach = norm(s.motion->state().main.velocity - m_cfg.air_velocity) / air_at(s).speed_of_sound;
+}
+
 Vec5 FreeFlightRunner::freestream(double) const {
   Vec5 w = freestream_state(m_flow.freestream);
   const motion::AtmosphereState now = air_at(m_stores.front());
@@ -459,11 +467,7 @@ StepEnd FreeFlightRunner::record(long step, double t1, const std::vector<flow::W
   } else {
     ++m_flight_steps;
   }
-  for (StoreRun& s : m_stores) {
-    s.altitude = altitude_of(s);
-    const motion::AtmosphereState air = air_at(s);
-    s.mach = norm(s.motion->state().main.velocity - m_cfg.air_velocity) / air.speed_of_sound;
-  }
+  for (StoreRun& s : m_stores) update_air_data(s);
   parallel::collectively([&] {
     for (StoreRun& s : m_stores) {
       write_history(s, step, t1);
@@ -537,43 +541,24 @@ void FreeFlightRunner::write_history(StoreRun& s, long step, double t) {
   const Mat3 r = to_matrix(normalized(st.main.attitude));
   const Vec3 e = cfd_euler(r) / constants::deg;
   const Vec3 w = st.main.omega / constants::deg;
-  const FrameState fs = frame_now();
-  const Vec3 xc = fs.offset * m_scales.length, vc = fs.velocity * m_scales.speed_of_sound;
+  const auto [offset, velocity] = frame_offset_velocity();
+  const Vec3 xc = offset * m_scales.length, vc = velocity * m_scales.speed_of_sound;
   const FlightPhase phase = m_captive              ? FlightPhase::captive
                             : s.motion->released() ? FlightPhase::free
                                                    : FlightPhase::held;
   std::vector<double> row = {double(step), t * m_time_unit, m_captive ? 0.0 : flight_time(t)};
-  const Vec3& p = st.main.position;
-  const Vec3& v = st.main.velocity;
-  const Vec3& f = s.frozen.main.force;
-  const Vec3& m = s.frozen.main.moment;
-  row.insert(row.end(), {p.x * u.length,
-                         p.y * u.length,
-                         p.z * u.length,
-                         v.x * u.velocity,
-                         v.y * u.velocity,
-                         v.z * u.velocity,
-                         e.x,
-                         e.y,
-                         e.z,
-                         w.x,
-                         w.y,
-                         w.z,
-                         xc.x * u.length,
-                         xc.y * u.length,
-                         xc.z * u.length,
-                         vc.x * u.velocity,
-                         vc.y * u.velocity,
-                         vc.z * u.velocity,
-                         f.x * u.force,
-                         f.y * u.force,
-                         f.z * u.force,
-                         m.x * u.moment,
-                         m.y * u.moment,
-                         m.z * u.moment,
-                         s.mach,
-                         s.altitude * u.length,
-                         double(int(phase))});
+  const auto put = [&row](const Vec3& x, double scale) {
+    row.insert(row.end(), {x.x * scale, x.y * scale, x.z * scale});
+  };
+  put(st.main.position, u.length);
+  put(st.main.velocity, u.velocity);
+  put(e, 1.0);
+  put(w, 1.0);
+  put(xc, u.length);
+  put(vc, u.velocity);
+  put(s.frozen.main.force, u.force);
+  put(s.frozen.main.moment, u.moment);
+  row.insert(row.end(), {s.mach, s.altitude * u.length, double(int(phase))});
   for (std::size_t c = 0; c < st.components.size(); ++c) {
     const motion::HingedComponent& hc = s.cfg->motion.body.components[c];
     const Vec3 axis = r * hc.hinge_axis;
@@ -612,10 +597,7 @@ void FreeFlightRunner::open_histories(const RunContext& ctx, bool restart, long 
           if (parallel::is_root()) open_telemetry(s, false);
           write_telemetry(s, 0.0);
         }
-        for (StoreRun& t : m_stores) {
-          t.altitude = altitude_of(t);
-          t.mach = norm(t.motion->state().main.velocity - m_cfg.air_velocity) / air_at(t).speed_of_sound;
-        }
+        update_air_data(s);
         write_history(s, 0, 0.0);
         if (parallel::is_root()) {
           s.history.flush();

@@ -132,6 +132,17 @@ std::vector<double> telemetry_row(const motion::TelemetrySample& s, TelemetryUni
   return row;
 }
 
+std::vector<std::string> ejector_column_names(const std::vector<motion::Ejector>& ejectors) {
+  std::vector<std::string> names;
+  for (std::size_t e = 0; e < ejectors.size(); ++e) {
+    const std::string& n = ejectors[e].name;
+    bool plain = !n.empty() && std::find(names.begin(), names.end(), n) == names.end();
+    for (unsigned char c : n) plain = plain && (std::isalnum(c) || c == '_' || c == '-' || c == '.');
+    names.push_back(plain ? n : std::to_string(e + 1));
+  }
+  return names;
+}
+
 TelemetryWriter::TelemetryWriter(const std::filesystem::path& file, TelemetryUnits units,
                                  std::vector<std::string> hinge_names,
                                  const std::vector<std::string>& ejector_names)

@@ -37,6 +37,10 @@ constexpr std::span<const EnumName<TelemetryUnits>> enum_names(TelemetryUnits) {
 // The file of body `body_name` in `dir`: dir/telemetry_<body_name>.csv.
 std::filesystem::path telemetry_file(const std::filesystem::path& dir, const std::string& body_name);
 
+// The telemetry's names of a store's ejectors: each one's name when it is a plain word not used by an
+// earlier ejector, else its 1-based number.
+std::vector<std::string> ejector_column_names(const std::vector<motion::Ejector>& ejectors);
+
 // One ejector's columns: SI values (N, m).
 struct EjectorTelemetry {
   double force = 0.0;

@@ -46,19 +46,6 @@ struct BodyRun {
   const motion::MultibodyIntegrator& integ() const { return motion->integrator(); }
 };
 
-// The telemetry's names of a body's ejectors: each one's name when it is a plain word not used by an
-// earlier ejector, else its 1-based number.
-std::vector<std::string> ejector_column_names(const TrajectoryBody& b) {
-  std::vector<std::string> names;
-  for (std::size_t e = 0; e < b.ejectors.size(); ++e) {
-    const std::string& n = b.ejectors[e].name;
-    bool plain = !n.empty() && std::find(names.begin(), names.end(), n) == names.end();
-    for (unsigned char c : n) plain = plain && (std::isalnum(c) || c == '_' || c == '-' || c == '.');
-    names.push_back(plain ? n : std::to_string(e + 1));
-  }
-  return names;
-}
-
 class Runner {
  public:
   Runner(const TrajectoryConfig& cfg, const RunContext& ctx) : m_cfg(cfg), m_ctx(ctx) {}
@@ -302,7 +289,7 @@ void Runner::open_telemetry() {
     for (BodyRun& b : m_bodies) {
       std::vector<std::string> hinges;
       for (const motion::HingedComponent& c : b.cfg->body.components) hinges.push_back(c.name);
-      const std::vector<std::string> ejectors = ejector_column_names(*b.cfg);
+      const std::vector<std::string> ejectors = ejector_column_names(b.cfg->ejectors);
       const std::filesystem::path file = telemetry_file(m_ctx.output_dir, b.cfg->body.name);
       if (&b == &m_bodies.front())
         for (const std::filesystem::path& f :
