@@ -6,3 +6,6 @@ target_link_libraries(bench_flow PRIVATE freeflight::flow freeflight::grid bench
 # Steps to converge the steady ramp with each Gauss-Seidel ordering (a counter, not a Google Benchmark).
 add_executable(ramp_steps ramp_steps.cpp)
 target_link_libraries(ramp_steps PRIVATE freeflight::flow freeflight::grid OpenMP::OpenMP_CXX)
+# Instructions per cell per phase, counted by callgrind (bench/flow/instructions-per-cell runs it).
+add_executable(phase_instructions phase_instructions.cpp)
+target_link_libraries(phase_instructions PRIVATE freeflight::flow freeflight::grid OpenMP::OpenMP_CXX)

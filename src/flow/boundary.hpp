@@ -56,6 +56,8 @@ struct BoundaryRegion {
   // The body whose loads this region's faces count in (coupling's body index, 0-based); -1: in none.
   // Only wall regions carry loads (flow/surface_loads.hpp).
   int body = -1;
+
+  friend bool operator==(const BoundaryRegion&, const BoundaryRegion&) = default;
 };
 
 // Everything the conditions need from the block, as plain views (no grid types in kernels).

@@ -10,6 +10,7 @@
 #include "core/ghosted_array.hpp"
 #include "flow/block5f.hpp"
 #include "flow/boundary.hpp"
+#include "flow/ghost_rules.hpp"
 #include "flow/grid_motion.hpp"
 #include "flow/halo_plan.hpp"
 #include "grid/metrics.hpp"
@@ -24,6 +25,8 @@ struct FlowBlock {
   GridMotion motion;               // legacy recipe: begin_step without poses evaluates it (pose_of)
   GridPose pose;                   // the pose and screw velocity the grid and gflux are at (block_pose.hpp)
   std::vector<BoundaryRegion> boundaries;
+  GhostRules ghost_rules;  // the condition behind each boundary face, from `boundaries` (kept up to date
+                           // by assemble_implicit)
 
   std::array<GhostedArray<double>, 3> gflux;  // x_t . S per face, 1 comp (discrete GCL, grid_motion.hpp)
   GhostedArray<double> grid_velocity;         // x_t at cell centroids, 3 comps (output only)

@@ -16,30 +16,56 @@ namespace freeflight::flow {
 // stall at 1e-2 by limit cycles); shocks (differences O(0.1-1)) are limited as usual.
 inline constexpr double van_albada_epsilon = 1e-4;
 
+// The limited slope of one component from its backward and forward differences, the limiter fixed at
+// compile time (the kernels are instantiated per limiter: no switch per face).
+template <Limiter L>
+inline double limited_slope(double dm, double dp) {
+  if constexpr (L == Limiter::van_albada) {
+    // The smooth form (as in CFL3D): differentiable everywhere, which lets steady residuals converge to
+    // machine zero where a clipped limiter chatters; near an extremum it returns a small slope of the
+    // sign of the sum.
+    return (dm * (dp * dp + van_albada_epsilon) + dp * (dm * dm + van_albada_epsilon)) /
+           (dm * dm + dp * dp + 2.0 * van_albada_epsilon);
+  } else if constexpr (L == Limiter::minmod) {
+    const double m = std::abs(dm) < std::abs(dp) ? dm : dp;
+    return dm * dp <= 0.0 ? 0.0 : m;
+  } else {
+    return 0.0;
+  }
+}
+
+// The state at the face on the high side of cell `c`, from cells m (= c - 1), c, p (= c + 1); for the
+// state on the low side of a cell pass its neighbours in reverse order.
+template <Limiter L>
+inline Vec5 reconstruct(const Vec5& m, const Vec5& c, const Vec5& p) {
+  Vec5 r = c;
+  if constexpr (L != Limiter::first_order)
+    for (int q = 0; q < 5; ++q) r[q] = c[q] + 0.5 * limited_slope<L>(c[q] - m[q], p[q] - c[q]);
+  return r;
+}
+
+// The same with the limiter chosen at run time (tests, callers outside the hot loops).
 inline double limited_slope(double dm, double dp, Limiter lim) {
   switch (lim) {
     case Limiter::van_albada:
-      // The smooth form (as in CFL3D): differentiable everywhere, which lets steady residuals converge to
-      // machine zero where a clipped limiter chatters; near an extremum it returns a small slope of the
-      // sign of the sum.
-      return (dm * (dp * dp + van_albada_epsilon) + dp * (dm * dm + van_albada_epsilon)) /
-             (dm * dm + dp * dp + 2.0 * van_albada_epsilon);
+      return limited_slope<Limiter::van_albada>(dm, dp);
     case Limiter::minmod:
-      if (dm * dp <= 0.0) return 0.0;
-      return std::abs(dm) < std::abs(dp) ? dm : dp;
+      return limited_slope<Limiter::minmod>(dm, dp);
     case Limiter::first_order:
       return 0.0;
   }
   return 0.0;
 }
-
-// The state at the face on the high side of cell `c`, from cells m (= c - 1), c, p (= c + 1); for the
-// state on the low side of a cell pass its neighbours in reverse order.
 inline Vec5 reconstruct(const Vec5& m, const Vec5& c, const Vec5& p, Limiter lim) {
-  Vec5 r = c;
-  if (lim == Limiter::first_order) return r;
-  for (int q = 0; q < 5; ++q) r[q] = c[q] + 0.5 * limited_slope(c[q] - m[q], p[q] - c[q], lim);
-  return r;
+  switch (lim) {
+    case Limiter::van_albada:
+      return reconstruct<Limiter::van_albada>(m, c, p);
+    case Limiter::minmod:
+      return reconstruct<Limiter::minmod>(m, c, p);
+    case Limiter::first_order:
+      return c;
+  }
+  return c;
 }
 
 }  // namespace freeflight::flow

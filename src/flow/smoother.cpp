@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "grid/structured_block.hpp"
@@ -17,53 +18,110 @@ namespace {
 
 constexpr std::array<int, 3> unit(int d) { return {d == 0 ? 1 : 0, d == 1 ? 1 : 0, d == 2 ? 1 : 0}; }
 
-inline bool active(const FlowBlock& fb, int i, int j, int k) {
-  return fb.grid.iblank()(i, j, k) == grid::iblank_active;
-}
+// The implicit operator and the vectors of one block's sweep as plain arrays (a kernel's view: no
+// FlowBlock inside the loops). Cell arrays (rhs, dQ, iblank, the inverted diagonal) share one layout;
+// direction d's face blocks have the face layout of d.
+struct SweepViews {
+  const double* rhs = nullptr;
+  double* dq = nullptr;
+  const int* iblank = nullptr;
+  const Block5f* diag = nullptr;
+  std::array<const Block5f*, 3> jp{}, jm{};  // A+(W_L), A-(W_R) per face of direction d
+  ArrayLayout cells;                         // of rhs, dQ, iblank, diag
+  std::array<ArrayLayout, 3> faces;          // of direction d's blocks
+  std::array<std::int64_t, 3> step{};        // cell offset of the neighbour along d
+  std::int64_t cs = 0;                       // component stride of rhs, dQ
 
-// One Gauss-Seidel update of cell (i, j, k) from the latest neighbour values; returns |change|^2.
-inline double relax_cell(FlowBlock& fb, int i, int j, int k) {
-  Vec5 r = get5(fb.rhs, i, j, k);
+  explicit SweepViews(FlowBlock& fb)
+      : rhs(fb.rhs.storage().data()),
+        dq(fb.dq.storage().data()),
+        iblank(fb.grid.iblank().storage().data()),
+        diag(fb.diag.data()),
+        cells(fb.dq.layout()),
+        cs(fb.dq.layout().stride_comp()) {
+    const ArrayLayout& il = fb.grid.iblank().layout();
+    if (il.n != cells.n || il.ghosts != cells.ghosts || fb.rhs.layout().n != cells.n)
+      throw std::logic_error("symmetric_sweep: the block's cell arrays do not share one layout");
+    for (int d = 0; d < 3; ++d) {
+      jp[d] = fb.jac_plus[d].data();
+      jm[d] = fb.jac_minus[d].data();
+      faces[d] = fb.face_flux[d].layout();
+    }
+    step = {1, cells.stride_j(), cells.stride_k()};
+  }
+  std::array<int, 3> n() const { return cells.n; }
+  bool active(int i, int j, int k) const { return iblank[cells.offset(i, j, k)] == grid::iblank_active; }
+};
+
+inline Vec5 load5(const double* p, std::int64_t cs) { return {p[0], p[cs], p[2 * cs], p[3 * cs], p[4 * cs]}; }
+
+// Where one i-line's entries start: the cell arrays' offset of cell (0, j, k), and per direction d the
+// face blocks' offsets of the cell's low face (0, j, k) and high face (0, j, k) + e_d; along the line
+// every one of them advances by 1 per cell (i is contiguous in every layout).
+struct LineOffsets {
+  std::int64_t cell = 0;
+  std::array<std::int64_t, 3> lo{}, hi{};
+};
+inline LineOffsets line_offsets(const SweepViews& v, int j, int k) {
+  LineOffsets o;
+  o.cell = v.cells.offset(0, j, k);
   for (int d = 0; d < 3; ++d) {
     const auto e = unit(d);
-    const ArrayLayout& fl = fb.face_flux[d].layout();
-    r = r + mul(fb.jac_plus[d][fl.offset(i, j, k)], get5(fb.dq, i - e[0], j - e[1], k - e[2]));
-    r = r - mul(fb.jac_minus[d][fl.offset(i + e[0], j + e[1], k + e[2])],
-                get5(fb.dq, i + e[0], j + e[1], k + e[2]));
+    o.lo[d] = v.faces[d].offset(0, j, k);
+    o.hi[d] = v.faces[d].offset(e[0], j + e[1], k + e[2]);
   }
-  const Vec5 x = mul(fb.diag[fb.q.layout().offset(i, j, k)], r);
+  return o;
+}
+
+// One Gauss-Seidel update of cell i of the line from the latest neighbour values; returns |change|^2.
+inline double relax_cell(const SweepViews& v, const LineOffsets& lo, int i) {
+  const std::int64_t oc = lo.cell + i;
+  Vec5 r = load5(v.rhs + oc, v.cs);
+  for (int d = 0; d < 3; ++d) {
+    r = r + mul(v.jp[d][lo.lo[d] + i], load5(v.dq + oc - v.step[d], v.cs));
+    r = r - mul(v.jm[d][lo.hi[d] + i], load5(v.dq + oc + v.step[d], v.cs));
+  }
+  const Vec5 x = mul(v.diag[oc], r);
   double ch = 0.0;
+  double* out = v.dq + oc;
   for (int c = 0; c < 5; ++c) {
-    const double dlt = x[c] - fb.dq(i, j, k, c);
+    const double dlt = x[c] - out[c * v.cs];
     ch += dlt * dlt;
-    fb.dq(i, j, k, c) = x[c];
+    out[c * v.cs] = x[c];
   }
   return ch;
+}
+inline double relax_cell(const SweepViews& v, int i, int j, int k) {
+  return relax_cell(v, line_offsets(v, j, k), i);
 }
 
 // The i-line (j, k) relaxed with i ascending (forward) or descending (backward); the sum of its
 // changes in that order. Every ordering sums a sweep's change line by line through these, so the
 // totals agree bit for bit where the dQ do.
-inline double relax_line_forward(FlowBlock& fb, int ni, int j, int k) {
+inline double relax_line_forward(const SweepViews& v, int ni, int j, int k) {
+  const LineOffsets lo = line_offsets(v, j, k);
+  const int* ib = v.iblank + lo.cell;
   double s = 0.0;
   for (int i = 0; i < ni; ++i)
-    if (active(fb, i, j, k)) s += relax_cell(fb, i, j, k);
+    if (ib[i] == grid::iblank_active) s += relax_cell(v, lo, i);
   return s;
 }
-inline double relax_line_backward(FlowBlock& fb, int ni, int j, int k) {
+inline double relax_line_backward(const SweepViews& v, int ni, int j, int k) {
+  const LineOffsets lo = line_offsets(v, j, k);
+  const int* ib = v.iblank + lo.cell;
   double s = 0.0;
   for (int i = ni - 1; i >= 0; --i)
-    if (active(fb, i, j, k)) s += relax_cell(fb, i, j, k);
+    if (ib[i] == grid::iblank_active) s += relax_cell(v, lo, i);
   return s;
 }
 
-double lexicographic_sweep(FlowBlock& fb) {
-  const auto n = fb.cells();
+double lexicographic_sweep(const SweepViews& v) {
+  const auto n = v.n();
   double change = 0.0;
   for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j) change += relax_line_forward(fb, n[0], j, k);
+    for (int j = 0; j < n[1]; ++j) change += relax_line_forward(v, n[0], j, k);
   for (int k = n[2] - 1; k >= 0; --k)
-    for (int j = n[1] - 1; j >= 0; --j) change += relax_line_backward(fb, n[0], j, k);
+    for (int j = n[1] - 1; j >= 0; --j) change += relax_line_backward(v, n[0], j, k);
   return change;
 }
 
@@ -136,8 +194,8 @@ inline void finish_row(RowProgress& mine, int rows) {
 
 // Lines along i keep their partial sums per line (the lexicographic grouping as it is); lines along j
 // or k split the i-lines among threads, so each cell's change is kept and summed per i-line after.
-double pipelined_wavefront(FlowBlock& fb, const WavefrontPlan& plan) {
-  const auto n = fb.cells();
+double pipelined_wavefront(const SweepViews& v, const WavefrontPlan& plan) {
+  const auto n = v.n();
   const int nl = n[plan.line], nr = n[plan.row], ns = n[plan.slab];
   const bool i_lines = plan.line == 0;
   const std::size_t cells = std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]);
@@ -161,12 +219,12 @@ double pipelined_wavefront(FlowBlock& fb, const WavefrontPlan& plan) {
     if (i_lines) {
       const auto c = cell_at(0, r, b);
       part[c[1] + n[1] * c[2]] =
-          forward ? relax_line_forward(fb, nl, c[1], c[2]) : relax_line_backward(fb, nl, c[1], c[2]);
+          forward ? relax_line_forward(v, nl, c[1], c[2]) : relax_line_backward(v, nl, c[1], c[2]);
       return;
     }
     for (int u = 0; u < nl; ++u) {
       const auto c = cell_at(forward ? u : nl - 1 - u, r, b);
-      part[flat(c)] = active(fb, c[0], c[1], c[2]) ? relax_cell(fb, c[0], c[1], c[2]) : 0.0;
+      part[flat(c)] = v.active(c[0], c[1], c[2]) ? relax_cell(v, c[0], c[1], c[2]) : 0.0;
     }
   };
 #pragma omp parallel num_threads(workers)
@@ -220,8 +278,8 @@ double wavefront_cost(const std::array<int, 3>& n, const WavefrontPlan& plan, in
 }
 
 // Red-black: one colour's cells over all i-lines in parallel, each line's change in `part`.
-void relax_colour(FlowBlock& fb, int colour, double* part) {
-  const auto n = fb.cells();
+void relax_colour(const SweepViews& v, int colour, double* part) {
+  const auto n = v.n();
   const int lines = n[1] * n[2];
 #pragma omp for schedule(static)
   for (int line = 0; line < lines; ++line) {
@@ -229,13 +287,13 @@ void relax_colour(FlowBlock& fb, int colour, double* part) {
     const int k = line / n[1];
     double s = 0.0;
     for (int i = (colour + j + k) & 1; i < n[0]; i += 2)
-      if (active(fb, i, j, k)) s += relax_cell(fb, i, j, k);
+      if (v.active(i, j, k)) s += relax_cell(v, i, j, k);
     part[line] = s;
   }
 }
 
-double red_black_sweep(FlowBlock& fb) {
-  const auto n = fb.cells();
+double red_black_sweep(const SweepViews& v) {
+  const auto n = v.n();
   const std::size_t lines = std::size_t(n[1]) * std::size_t(n[2]);
   SweepScratch& s = scratch(2 * lines);
   double* red_forward = s.forward.data();
@@ -245,9 +303,9 @@ double red_black_sweep(FlowBlock& fb) {
   // backward black pass would recompute the forward one from the same values: it is left out.
 #pragma omp parallel
   {
-    relax_colour(fb, 0, red_forward);
-    relax_colour(fb, 1, black);
-    relax_colour(fb, 0, red_backward);
+    relax_colour(v, 0, red_forward);
+    relax_colour(v, 1, black);
+    relax_colour(v, 0, red_backward);
   }
   double change = 0.0;
   for (double* part : {red_forward, black, red_backward})
@@ -274,8 +332,9 @@ WavefrontPlan wavefront_plan(std::array<int, 3> cells, int threads) {
 }
 
 double wavefront_sweep(FlowBlock& fb, const WavefrontPlan& plan) {
-  if (plan.line < 0) return lexicographic_sweep(fb);
-  return pipelined_wavefront(fb, plan);
+  const SweepViews v(fb);
+  if (plan.line < 0) return lexicographic_sweep(v);
+  return pipelined_wavefront(v, plan);
 }
 
 void zero_dq(FlowBlock& fb) {
@@ -286,11 +345,11 @@ void zero_dq(FlowBlock& fb) {
 double symmetric_sweep(FlowBlock& fb, Smoother smoother) {
   switch (smoother) {
     case Smoother::lexicographic:
-      return lexicographic_sweep(fb);
+      return lexicographic_sweep(SweepViews(fb));
     case Smoother::wavefront:
       return wavefront_sweep(fb, wavefront_plan(fb.cells(), omp_get_max_threads()));
     case Smoother::red_black:
-      return red_black_sweep(fb);
+      return red_black_sweep(SweepViews(fb));
   }
   return 0.0;
 }

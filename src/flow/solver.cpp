@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/for_each.hpp"
+#include "flow/flux_kernel.hpp"
 #include "flow/gas.hpp"
-#include "flow/muscl.hpp"
-#include "flow/roe.hpp"
 #include "flow/steger_warming.hpp"
 #include "grid/structured_block.hpp"
 
@@ -15,25 +15,54 @@ namespace {
 
 constexpr std::array<int, 3> unit(int d) { return {d == 0 ? 1 : 0, d == 1 ? 1 : 0, d == 2 ? 1 : 0}; }
 
-inline Vec3 get3(const GhostedArray<double>& a, int i, int j, int k) {
-  return {a(i, j, k, 0), a(i, j, k, 1), a(i, j, k, 2)};
+inline Vec5 load5(const ArrayView<const double>& a, std::int64_t o) {
+  const std::int64_t cs = a.layout.stride_comp();
+  const double* p = a.data + o;
+  return {p[0], p[cs], p[2 * cs], p[3 * cs], p[4 * cs]};
 }
-
-inline bool physical(const Vec5& w) { return w[p_rho] > 0.0 && w[p_p] > 0.0; }
-
-// One numerical flux by the chosen scheme (the switch is on a loop-invariant value: predictable).
-inline Vec5 numerical_flux(const Vec5& wl, const Vec5& wr, const Face& f, const Numerics& num) {
-  switch (num.scheme) {
-    case Scheme::roe:
-      return roe_flux(wl, wr, f, num.flux);
-    case Scheme::steger_warming:
-      return steger_warming_flux(wl, wr, f, num.flux);
-  }
-  return {};
+inline void store5(const ArrayView<double>& a, std::int64_t o, const Vec5& v) {
+  const std::int64_t cs = a.layout.stride_comp();
+  double* p = a.data + o;
+  for (int c = 0; c < 5; ++c) p[c * cs] = v[c];
+}
+inline Vec3 load3(const ArrayView<const double>& a, std::int64_t o) {
+  const std::int64_t cs = a.layout.stride_comp();
+  return {a.data[o], a.data[o + cs], a.data[o + 2 * cs]};
 }
 
 inline bool active(const FlowBlock& fb, int i, int j, int k) {
   return fb.grid.iblank()(i, j, k) == grid::iblank_active;
+}
+
+// The faces of one cell, as plain views: direction d's face_area and gflux (face layouts).
+struct CellFaceViews {
+  std::array<ArrayView<const double>, 3> area, gflux;
+};
+CellFaceViews face_views(const FlowBlock& fb) {
+  CellFaceViews v;
+  for (int d = 0; d < 3; ++d) {
+    v.area[d] = fb.metrics.face_area[d].view();
+    v.gflux[d] = fb.gflux[d].view();
+  }
+  return v;
+}
+// Direction d's face at offset o of its layout.
+inline Face face_at(const CellFaceViews& v, int d, std::int64_t o) {
+  return {load3(v.area[d], o), v.gflux[d].data[o]};
+}
+
+// The sum over the three index directions of the mean spectral radius of a cell's two faces: a local time
+// step is CFL V / this.
+inline double spectral_radius_sum(const CellFaceViews& v, const Vec5& w, int i, int j, int k, double gamma) {
+  double lam = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const auto e = unit(d);
+    const ArrayLayout& fl = v.area[d].layout;
+    const Face lo = face_at(v, d, fl.offset(i, j, k));
+    const Face hi = face_at(v, d, fl.offset(i + e[0], j + e[1], k + e[2]));
+    lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
+  }
+  return lam;
 }
 
 }  // namespace
@@ -47,11 +76,12 @@ TimeCoefficients time_coefficients(Integrator integ, bool have_previous_level, d
 }
 
 void compute_primitives(FlowBlock& fb, double gamma) {
-  const auto n = fb.cells();
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) put5(fb.w, i, j, k, to_primitive(get5(fb.q, i, j, k), gamma));
+  const ArrayView<const double> q = std::as_const(fb.q).view();
+  const ArrayView<double> w = fb.w.view();
+  exec::for_each(fb.q.layout().interior(), [=](int i, int j, int k) {
+    const std::int64_t o = q.layout.offset(i, j, k);
+    store5(w, o, to_primitive(load5(q, o), gamma));
+  });
 }
 
 void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma) {
@@ -72,32 +102,15 @@ void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma) {
 namespace {
 
 // The numerical fluxes of direction d's faces whose index along d lies in [lo, hi) (all of them across).
-void face_fluxes(FlowBlock& fb, const Numerics& num, int d, int lo, int hi) {
+void face_fluxes_in(FlowBlock& fb, const Numerics& num, int d, int lo, int hi) {
   const auto n = fb.cells();
   const auto e = unit(d);
-  GhostedArray<double>& ff = fb.face_flux[d];
-  const auto& s = fb.metrics.face_area[d];
-  const auto& g = fb.gflux[d];
-  std::array<int, 3> from{0, 0, 0}, to{n[0] + e[0], n[1] + e[1], n[2] + e[2]};
-  from[d] = lo;
-  to[d] = hi;
-#pragma omp parallel for schedule(static)
-  for (int k = from[2]; k < to[2]; ++k)
-    for (int j = from[1]; j < to[1]; ++j)
-      for (int i = from[0]; i < to[0]; ++i) {
-        const Vec5 wll = get5(fb.w, i - 2 * e[0], j - 2 * e[1], k - 2 * e[2]);
-        const Vec5 wl = get5(fb.w, i - e[0], j - e[1], k - e[2]);
-        const Vec5 wr = get5(fb.w, i, j, k);
-        const Vec5 wrr = get5(fb.w, i + e[0], j + e[1], k + e[2]);
-        Vec5 left = reconstruct(wll, wl, wr, num.limiter);
-        Vec5 right = reconstruct(wrr, wr, wl, num.limiter);
-        if (!physical(left) || !physical(right)) {  // first order where MUSCL would leave physics
-          left = wl;
-          right = wr;
-        }
-        const Face f{get3(s, i, j, k), g(i, j, k)};
-        put5(ff, i, j, k, numerical_flux(left, right, f, num));
-      }
+  IndexBox faces{{0, 0, 0}, {n[0] + e[0], n[1] + e[1], n[2] + e[2]}};
+  faces.lo[d] = lo;
+  faces.hi[d] = hi;
+  const FaceFluxViews v{std::as_const(fb.w).view(), std::as_const(fb.metrics.face_area[d]).view(),
+                        std::as_const(fb.gflux[d]).view(), fb.face_flux[d].view(), d};
+  face_fluxes(v, num.scheme, num.limiter, num.flux, faces);
 }
 
 }  // namespace
@@ -110,14 +123,14 @@ void compute_face_fluxes(FlowBlock& fb, const Numerics& num, FaceBand band) {
     const int hi_start = std::max(lo_end, n[d] - 1);
     switch (band) {
       case FaceBand::all:
-        face_fluxes(fb, num, d, 0, n[d] + 1);
+        face_fluxes_in(fb, num, d, 0, n[d] + 1);
         break;
       case FaceBand::interior:
-        if (hi_start > lo_end) face_fluxes(fb, num, d, lo_end, hi_start);
+        if (hi_start > lo_end) face_fluxes_in(fb, num, d, lo_end, hi_start);
         break;
       case FaceBand::near_ghosts:
-        face_fluxes(fb, num, d, 0, lo_end);
-        face_fluxes(fb, num, d, hi_start, n[d] + 1);
+        face_fluxes_in(fb, num, d, 0, lo_end);
+        face_fluxes_in(fb, num, d, hi_start, n[d] + 1);
         break;
     }
   }
@@ -129,76 +142,62 @@ void compute_residual(FlowBlock& fb, const Numerics& num) {
 }
 
 void sum_face_fluxes(FlowBlock& fb) {
-  const auto n = fb.cells();
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        if (!active(fb, i, j, k)) {
-          put5(fb.res, i, j, k, Vec5{});
-          continue;
-        }
-        Vec5 r{};
-        for (int d = 0; d < 3; ++d) {
-          const auto e = unit(d);
-          const GhostedArray<double>& ff = fb.face_flux[d];
-          r = r + (get5(ff, i + e[0], j + e[1], k + e[2]) - get5(ff, i, j, k));
-        }
-        put5(fb.res, i, j, k, r);
-      }
+  const ArrayView<const int> iblank = std::as_const(fb.grid.iblank()).view();
+  std::array<ArrayView<const double>, 3> ff;
+  for (int d = 0; d < 3; ++d) ff[d] = std::as_const(fb.face_flux[d]).view();
+  const ArrayView<double> res = fb.res.view();
+  exec::for_each(fb.res.layout().interior(), [=](int i, int j, int k) {
+    const std::int64_t o = res.layout.offset(i, j, k);
+    if (iblank.data[o] != grid::iblank_active) {
+      store5(res, o, Vec5{});
+      return;
+    }
+    Vec5 r{};
+    for (int d = 0; d < 3; ++d) {
+      const auto e = unit(d);
+      const ArrayLayout& fl = ff[d].layout;
+      r = r + (load5(ff[d], fl.offset(i + e[0], j + e[1], k + e[2])) - load5(ff[d], fl.offset(i, j, k)));
+    }
+    store5(res, o, r);
+  });
 }
-
-namespace {
-// The sum over the three index directions of the mean spectral radius of a cell's two faces: a local time
-// step is CFL V / this.
-double spectral_radius_sum(const FlowBlock& fb, int i, int j, int k, double gamma) {
-  const Vec5 w = get5(fb.w, i, j, k);
-  double lam = 0.0;
-  for (int d = 0; d < 3; ++d) {
-    const auto e = unit(d);
-    const auto& s = fb.metrics.face_area[d];
-    const auto& g = fb.gflux[d];
-    const Face lo{get3(s, i, j, k), g(i, j, k)};
-    const Face hi{get3(s, i + e[0], j + e[1], k + e[2]), g(i + e[0], j + e[1], k + e[2])};
-    lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
-  }
-  return lam;
-}
-}  // namespace
 
 void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global) {
-  const auto n = fb.cells();
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        if (cfl <= 0.0) {
-          fb.dt(i, j, k) = dt_global;
-          continue;
-        }
-        fb.dt(i, j, k) = cfl * fb.metrics.volume(i, j, k) / spectral_radius_sum(fb, i, j, k, gamma);
-      }
+  const ArrayView<double> dt = fb.dt.view();
+  if (cfl <= 0.0) {
+    exec::for_each(fb.dt.layout().interior(),
+                   [=](int i, int j, int k) { dt.data[dt.layout.offset(i, j, k)] = dt_global; });
+    return;
+  }
+  const CellFaceViews fv = face_views(fb);
+  const ArrayView<const double> w = std::as_const(fb.w).view();
+  const ArrayView<const double> vol = std::as_const(fb.metrics.volume).view();
+  exec::for_each(fb.dt.layout().interior(), [=](int i, int j, int k) {
+    const std::int64_t o = dt.layout.offset(i, j, k);
+    dt.data[o] = cfl * vol.data[o] / spectral_radius_sum(fv, load5(w, o), i, j, k, gamma);
+  });
 }
 
 void compute_rhs(FlowBlock& fb, const TimeCoefficients& tc, bool unsteady) {
-  const auto n = fb.cells();
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        const Vec5 r = get5(fb.res, i, j, k);
-        Vec5 out{};
-        if (unsteady && active(fb, i, j, k)) {
-          const double vdt = fb.metrics.volume(i, j, k) / fb.dt(i, j, k);
-          for (int c = 0; c < 5; ++c)
-            out[c] = -(
-                vdt * (tc.c0 * fb.q(i, j, k, c) - tc.c1 * fb.q_n(i, j, k, c) + tc.c2 * fb.q_nm1(i, j, k, c)) +
-                r[c]);
-        } else {
-          out = -1.0 * r;
-        }
-        put5(fb.rhs, i, j, k, out);
-      }
+  const ArrayView<const int> iblank = std::as_const(fb.grid.iblank()).view();
+  const ArrayView<const double> res = std::as_const(fb.res).view(), q = std::as_const(fb.q).view(),
+                                qn = std::as_const(fb.q_n).view(), qnm1 = std::as_const(fb.q_nm1).view(),
+                                vol = std::as_const(fb.metrics.volume).view(),
+                                dt = std::as_const(fb.dt).view();
+  const ArrayView<double> rhs = fb.rhs.view();
+  exec::for_each(fb.rhs.layout().interior(), [=](int i, int j, int k) {
+    const std::int64_t o = rhs.layout.offset(i, j, k);
+    const Vec5 r = load5(res, o);
+    Vec5 out{};
+    if (unsteady && iblank.data[o] == grid::iblank_active) {
+      const double vdt = vol.data[o] / dt.data[o];
+      const Vec5 qc = load5(q, o), q1 = load5(qn, o), q2 = load5(qnm1, o);
+      for (int c = 0; c < 5; ++c) out[c] = -(vdt * (tc.c0 * qc[c] - tc.c1 * q1[c] + tc.c2 * q2[c]) + r[c]);
+    } else {
+      out = -1.0 * r;
+    }
+    store5(rhs, o, out);
+  });
 }
 
 namespace {
@@ -208,7 +207,7 @@ namespace {
 // face's A-(W_ghost) dQ_ghost with a plus sign; with dQ_ghost = (dQg/dQi) dQ_i both move onto the
 // diagonal. Without them the ghosts are held fixed in the solve, which on a grid one cell thick between
 // two symmetry planes leaves the span faces' full |A| on the diagonal and caps the effective CFL.
-Block5 ghost_diagonal_terms(const FlowBlock& fb, int i, int j, int k) {
+Block5 ghost_diagonal_terms(const FlowBlock& fb, const CellFaceViews& fv, int i, int j, int k) {
   const auto n = fb.cells();
   const std::array<int, 3> c{i, j, k};
   Block5 out{};
@@ -217,28 +216,20 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, int i, int j, int k) {
     const int d = side_dir(side);
     const bool high = side_is_high(side);
     if (c[d] != (high ? n[d] - 1 : 0)) continue;
-    // The condition that fills this face's ghosts: the last region covering it. A face of a
-    // block-to-block interface has none: its ghost dQ is the neighbour's, exchanged between sweeps.
-    const BoundaryRegion* bc = nullptr;
-    for (const BoundaryRegion& r : fb.boundaries) {
-      if (r.side != side) continue;
-      std::array<int, 3> p = c;
-      p[d] = r.cells.lo[d];  // the range along the side's own direction is ignored
-      if (r.cells.contains(p[0], p[1], p[2])) bc = &r;
-    }
-    if (bc == nullptr) continue;
+    // The condition that fills this face's ghosts (none at a block-to-block interface: its ghost dQ is
+    // the neighbour's, exchanged between sweeps).
+    const std::optional<BcKind> kind = fb.ghost_rules.at(side, c);
     // A tangent wall's reflected ghost is held fixed: made implicit, the wall face's operator becomes
     // A+(W) + R A-(W), which has no acoustic damping of the wall pressure (in 1-D acoustics it is
     // [[0, rho a^2], [0, a]] on (p, u_n)), while the fixed ghost keeps |A| there. Measured slower on the
     // ramp (CI frames 385 -> 427 steps to 12 orders, peer deck 628 -> 721 to 4 orders). A symmetry plane is
     // made implicit: with dQ_ghost = G dQ the plane acts exactly like an interior face to the mirror image.
-    if (bc->kind == BcKind::tangent_wall) continue;
+    if (!kind || *kind == BcKind::tangent_wall) continue;
     std::array<int, 3> f = c;
     f[d] = high ? n[d] : 0;
-    const OutwardFace face = outward_face(std::as_const(fb.metrics.face_area[d]).view(),
-                                          std::as_const(fb.gflux[d]).view(), f, high);
+    const OutwardFace face = outward_face(fv.area[d], fv.gflux[d], f, high);
     Block5 dg;
-    if (!ghost_jacobian(bc->kind, face, dg)) continue;
+    if (!ghost_jacobian(*kind, face, dg)) continue;
     const std::int64_t o = fb.face_flux[d].layout().offset(f[0], f[1], f[2]);
     if (high)
       out = out + to_double(fb.jac_minus[d][o]) * dg;
@@ -252,43 +243,51 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, int i, int j, int k) {
 
 void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl) {
   const auto n = fb.cells();
+  fb.ghost_rules.update(fb.boundaries, n);
+  const CellFaceViews fv = face_views(fb);
+  const ArrayView<const double> w = std::as_const(fb.w).view();
+  // Every face's blocks: A+ of its left state, A- of its right one (ghost cells at the block's faces).
   for (int d = 0; d < 3; ++d) {
     const auto e = unit(d);
-    const ArrayLayout& fl = fb.face_flux[d].layout();
-    const auto& s = fb.metrics.face_area[d];
-    const auto& g = fb.gflux[d];
-    const int nk = n[2] + e[2], nj = n[1] + e[1], ni = n[0] + e[0];
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j)
-        for (int i = 0; i < ni; ++i) {
-          const Face f{get3(s, i, j, k), g(i, j, k)};
-          const std::int64_t o = fl.offset(i, j, k);
-          fb.jac_plus[d][o] = to_single(sw_jacobian(get5(fb.w, i - e[0], j - e[1], k - e[2]), f, gamma, +1));
-          fb.jac_minus[d][o] = to_single(sw_jacobian(get5(fb.w, i, j, k), f, gamma, -1));
-        }
+    const ArrayLayout& fl = fv.area[d].layout;
+    Block5f* jp = fb.jac_plus[d].data();
+    Block5f* jm = fb.jac_minus[d].data();
+    const std::int64_t step = d == 0 ? 1 : (d == 1 ? w.layout.stride_j() : w.layout.stride_k());
+    exec::for_each(fl.interior(), [=](int i, int j, int k) {
+      const std::int64_t o = fl.offset(i, j, k), oc = w.layout.offset(i, j, k);
+      const Face f = face_at(fv, d, o);
+      jp[o] = to_single(sw_jacobian(load5(w, oc - step), f, gamma, +1));
+      jm[o] = to_single(sw_jacobian(load5(w, oc), f, gamma, -1));
+    });
+    (void)e;
   }
-  const ArrayLayout& cl = fb.q.layout();
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        double vdt = c0 * fb.metrics.volume(i, j, k) / fb.dt(i, j, k);
-        if (pseudo_cfl > 0.0) {
-          // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
-          vdt += spectral_radius_sum(fb, i, j, k, gamma) / pseudo_cfl;
-        }
-        Block5 dgl = vdt * Block5::identity();
-        for (int d = 0; d < 3; ++d) {
-          const auto e = unit(d);
-          const ArrayLayout& fl = fb.face_flux[d].layout();
-          dgl = dgl + to_double(fb.jac_plus[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -
-                to_double(fb.jac_minus[d][fl.offset(i, j, k)]);
-        }
-        if (i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1)
-          dgl = dgl + ghost_diagonal_terms(fb, i, j, k);
-        fb.diag[cl.offset(i, j, k)] = to_single(inverse(dgl));
-      }
+  // The diagonal blocks c0 V/dt I + sum_d (A+(S_hi) - A-(S_lo)) [+ V/dtau I] [+ the ghosts' dependence],
+  // inverted.
+  const ArrayView<const double> vol = std::as_const(fb.metrics.volume).view(),
+                                dt = std::as_const(fb.dt).view();
+  Block5f* diag = fb.diag.data();
+  std::array<const Block5f*, 3> jp{}, jm{};
+  for (int d = 0; d < 3; ++d) {
+    jp[d] = fb.jac_plus[d].data();
+    jm[d] = fb.jac_minus[d].data();
+  }
+  const FlowBlock& cfb = fb;
+  exec::for_each(fb.q.layout().interior(), [=, &cfb](int i, int j, int k) {
+    const std::int64_t oc = w.layout.offset(i, j, k);
+    double vdt = c0 * vol.data[oc] / dt.data[oc];
+    // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
+    if (pseudo_cfl > 0.0) vdt += spectral_radius_sum(fv, load5(w, oc), i, j, k, gamma) / pseudo_cfl;
+    Block5 dgl = vdt * Block5::identity();
+    for (int d = 0; d < 3; ++d) {
+      const auto e = unit(d);
+      const ArrayLayout& fl = fv.area[d].layout;
+      dgl = dgl + to_double(jp[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -
+            to_double(jm[d][fl.offset(i, j, k)]);
+    }
+    if (i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1)
+      dgl = dgl + ghost_diagonal_terms(cfb, fv, i, j, k);
+    diag[oc] = to_single(inverse(dgl));
+  });
 }
 
 namespace {
@@ -309,56 +308,99 @@ double update_fraction(const Vec5& q, const Vec5& dq, double gamma, double keep)
 }
 }  // namespace
 
+namespace {
+
+// What one i-line of apply_update found: its first bad cell, the cells it scaled.
+struct LineUpdate {
+  BadCell bad;
+  long limited = 0;
+};
+
+// Per-line results of a kernel, kept between calls so that a step allocates only when a block is larger
+// than any before (called from outside parallel regions).
+template <class T>
+std::vector<T>& line_scratch(std::size_t lines) {
+  thread_local std::vector<T> v;
+  if (v.size() < lines) v.resize(lines);
+  return v;
+}
+
+}  // namespace
+
 BadCell apply_update(FlowBlock& fb, double gamma, double update_limit, long* limited) {
   const auto n = fb.cells();
   const double keep = 1.0 - update_limit;
-  BadCell bad;
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        if (!active(fb, i, j, k)) continue;
-        const Vec5 q0 = get5(fb.q, i, j, k);
-        Vec5 dq = get5(fb.dq, i, j, k);
-        if (update_limit > 0.0) {
-          const double alpha = update_fraction(q0, dq, gamma, keep);
-          if (alpha < 1.0) {
-            dq = alpha * dq;
-            if (limited) ++*limited;
-          }
+  const ArrayView<const int> iblank = std::as_const(fb.grid.iblank()).view();
+  const ArrayView<double> qv = fb.q.view();
+  const ArrayView<const double> dqv = std::as_const(fb.dq).view();
+  const std::size_t lines = std::size_t(n[1]) * std::size_t(n[2]);
+  LineUpdate* out = line_scratch<LineUpdate>(lines).data();
+  // Lines in parallel, each cell by the same operations; the first bad cell in lexicographic order is
+  // then the first line's that has one.
+  exec::for_each_line(qv.layout.interior(), [=](int j, int k) {
+    LineUpdate lu;
+    for (int i = 0; i < n[0]; ++i) {
+      const std::int64_t o = qv.layout.offset(i, j, k);
+      if (iblank.data[o] != grid::iblank_active) continue;
+      const Vec5 q0 = load5(ArrayView<const double>{qv.data, qv.layout}, o);
+      Vec5 dq = load5(dqv, o);
+      if (update_limit > 0.0) {
+        const double alpha = update_fraction(q0, dq, gamma, keep);
+        if (alpha < 1.0) {
+          dq = alpha * dq;
+          ++lu.limited;
         }
-        Vec5 q = q0 + dq;
-        put5(fb.q, i, j, k, q);
-        if (bad.found) continue;
-        for (int c = 0; c < 5; ++c)
-          if (!std::isfinite(q[c])) {
-            bad = {true, {i, j, k}, c, q[c]};
-            break;
-          }
-        if (bad.found) continue;
-        if (q[0] <= 0.0) {
-          bad = {true, {i, j, k}, 0, q[0]};
-          continue;
-        }
-        const double p = to_primitive(q, gamma)[p_p];
-        if (!(p > 0.0)) bad = {true, {i, j, k}, 5, p};
       }
+      const Vec5 q = q0 + dq;
+      store5(qv, o, q);
+      if (lu.bad.found) continue;
+      for (int c = 0; c < 5; ++c)
+        if (!std::isfinite(q[c])) {
+          lu.bad = {true, {i, j, k}, c, q[c]};
+          break;
+        }
+      if (lu.bad.found) continue;
+      if (q[0] <= 0.0) {
+        lu.bad = {true, {i, j, k}, 0, q[0]};
+        continue;
+      }
+      const double p = to_primitive(q, gamma)[p_p];
+      if (!(p > 0.0)) lu.bad = {true, {i, j, k}, 5, p};
+    }
+    out[std::size_t(j) + std::size_t(n[1]) * std::size_t(k)] = lu;
+  });
+  BadCell bad;
+  for (std::size_t l = 0; l < lines; ++l) {
+    if (limited) *limited += out[l].limited;
+    if (!bad.found && out[l].bad.found) bad = out[l].bad;
+  }
   return bad;
 }
 
 ResidualSums residual_sums(const FlowBlock& fb) {
   const auto n = fb.cells();
+  const ArrayView<const int> iblank = fb.grid.iblank().view();
+  const ArrayView<const double> res = fb.res.view(), vol = fb.metrics.volume.view();
+  const std::size_t lines = std::size_t(n[1]) * std::size_t(n[2]);
+  ResidualSums* part = line_scratch<ResidualSums>(lines).data();
+  // Per i-line sums in parallel, then the lines added in a fixed order: the same on any thread count.
+  exec::for_each_line(res.layout.interior(), [=](int j, int k) {
+    ResidualSums s;
+    for (int i = 0; i < n[0]; ++i) {
+      const std::int64_t o = res.layout.offset(i, j, k);
+      if (iblank.data[o] != grid::iblank_active) continue;
+      const double inv = 1.0 / vol.data[o];
+      const Vec5 r = load5(res, o);
+      for (int c = 0; c < 5; ++c) s.sum_sq[c] += (r[c] * inv) * (r[c] * inv);
+      ++s.cells;
+    }
+    part[std::size_t(j) + std::size_t(n[1]) * std::size_t(k)] = s;
+  });
   ResidualSums out;
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        if (!active(fb, i, j, k)) continue;
-        const double inv = 1.0 / fb.metrics.volume(i, j, k);
-        for (int c = 0; c < 5; ++c) {
-          const double r = fb.res(i, j, k, c) * inv;
-          out.sum_sq[c] += r * r;
-        }
-        ++out.cells;
-      }
+  for (std::size_t l = 0; l < lines; ++l) {
+    for (int c = 0; c < 5; ++c) out.sum_sq[c] += part[l].sum_sq[c];
+    out.cells += part[l].cells;
+  }
   return out;
 }
 

@@ -17,14 +17,26 @@ struct SplitEigen {
   double u;  // relative normal velocity
 };
 
-inline SplitEigen split_eigen(const Vec5& w, const Face& f, double gamma) {
+// What the split of one state needs at any face: velocity, total enthalpy, sound speed (computed once per
+// cell when several faces use the same state).
+struct SplitState {
+  Vec3 V;
+  double H = 0.0, a = 0.0;
+};
+inline SplitState split_state(const Vec5& w, double gamma) {
+  return {velocity_of(w), total_enthalpy(w, gamma), sound_speed(w, gamma)};
+}
+
+inline SplitEigen split_eigen(const SplitState& st, const Face& f, double gamma) {
   const double area = norm(f.S);
   const double inv_area = area > 0.0 ? 1.0 / area : 0.0;  // a collapsed face (polar axis): all zero
   const Vec3 n = f.S * inv_area;
-  const double a = sound_speed(w, gamma);
-  Eigen e(velocity_of(w), total_enthalpy(w, gamma), a, n, gamma);
+  Eigen e(st.V, st.H, st.a, n, gamma);
   const double u = e.un - f.g * inv_area;
   return {e, area, u};
+}
+inline SplitEigen split_eigen(const Vec5& w, const Face& f, double gamma) {
+  return split_eigen(split_state(w, gamma), f, gamma);
 }
 
 inline double plus_part(double l) { return 0.5 * (l + std::abs(l)); }
@@ -44,11 +56,15 @@ inline Vec5 steger_warming_flux(const Vec5& wl, const Vec5& wr, const Face& f, c
 }
 
 // A+ at the state w (sign = +1) or A- (sign = -1), times the face area.
-inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) {
-  const SplitEigen s = split_eigen(w, f, gamma);
+inline Block5 sw_jacobian(const SplitState& st, const Face& f, double gamma, int sign) {
+  const SplitEigen s = split_eigen(st, f, gamma);
   const double a = s.e.a;
   if (sign > 0) return s.e.matrix(plus_part(s.u), plus_part(s.u + a), plus_part(s.u - a), s.area);
   return s.e.matrix(minus_part(s.u), minus_part(s.u + a), minus_part(s.u - a), s.area);
+}
+
+inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) {
+  return sw_jacobian(split_state(w, gamma), f, gamma, sign);
 }
 
 // Spectral radius (|U| + a) A of the face, for local time steps.
