@@ -56,6 +56,13 @@ verify: build
 bench: build
 	@scripts/run-bench $(RELEASE)
 
+# Reruns the regression tier's cases and stores their final fields as its new references, in
+# tests/regression/reference/ (tests/regression/README.md): only after a change that is meant to change
+# answers, with the reason in the commit message.
+.PHONY: regression-refs
+regression-refs: build
+	@scripts/regenerate-regression-refs $(RELEASE)
+
 format:
 	@find src tests bench verification fuzz -name '*.cpp' -o -name '*.hpp' | xargs clang-format -i
 

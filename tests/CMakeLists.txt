@@ -47,6 +47,8 @@ add_test(NAME coupling.surface_vtp_reader
                  ${CMAKE_CURRENT_BINARY_DIR}/surface_vtp_work)
 set_tests_properties(coupling.surface_vtp_reader PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 freeflight_tests(app)
+# The regression tier: real runs against stored reference fields, within tolerances (regression/README.md).
+add_subdirectory(regression)
 
 # Each bad deck under tests/case/bad/ must be refused by `freeflight check` with its expected message.
 file(GLOB bad_decks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/case/bad/*.toml)
