@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     const Latest run = latest_solution(o.run);
     const fs::path ref = reference_solution(o.reference);
-    std::printf("regression_compare: %s against %s (rtol %g, atol %g of each variable's largest |value|)\n",
+    std::printf("regression_compare: %s against %s (rtol %g, atol %g of each variable's scale)\n",
                 run.file.string().c_str(), ref.string().c_str(), o.tol.rtol, o.tol.atol);
     const SolutionFile a = read_solution_file(run.file);
     const SolutionFile b = read_solution_file(ref);
