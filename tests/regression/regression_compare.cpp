@@ -102,13 +102,14 @@ struct Latest {
   std::string stem, step;
 };
 Latest latest_solution(const fs::path& dir) {
-  const std::regex name(R"((.+)_(\d{6})\.(q|f))");
+  const std::regex name(R"((.+)_(\d{6,})\.(q|f))");  // the step at least 6 digits wide, as written
   std::optional<Latest> best;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     std::smatch m;
     const std::string s = e.path().filename().string();
     if (!std::regex_match(s, m, name)) continue;
-    if (!best || m[2].str() > best->step) best = Latest{e.path(), m[1].str(), m[2].str()};
+    if (!best || std::stoll(m[2].str()) > std::stoll(best->step))
+      best = Latest{e.path(), m[1].str(), m[2].str()};
   }
   if (!best) throw InputError(fmt::format("{}: no <stem>_<step>.q or .f solution file", dir.string()));
   return *best;
