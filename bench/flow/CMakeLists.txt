@@ -6,3 +6,7 @@ target_link_libraries(bench_flow PRIVATE freeflight::flow freeflight::grid bench
 # Steps to converge the steady ramp with each Gauss-Seidel ordering (a counter, not a Google Benchmark).
 add_executable(ramp_steps ramp_steps.cpp)
 target_link_libraries(ramp_steps PRIVATE freeflight::flow freeflight::grid OpenMP::OpenMP_CXX)
+# Newton sub-iterations' convergence and wall time with the implicit operator built every sub-iteration or
+# once a step (flow/operator_reuse.hpp), the isentropic vortex with BDF2 (a counter, not a Google Benchmark).
+add_executable(newton_reuse newton_reuse.cpp)
+target_link_libraries(newton_reuse PRIVATE freeflight::flow freeflight::grid OpenMP::OpenMP_CXX)

@@ -3,13 +3,20 @@
 // the convergence side of the smoother comparison (README "Threads"). Not a Google Benchmark: it
 // counts steps; the wall time it prints is one run's.
 //   ramp_steps [ni nj nk] [orders] [threads]
+// With "reuse" after the threads: the same ramp (lexicographic sweeps) with the implicit operator rebuilt
+// every 1, 2, 3, 5 sub-iterations and with the stall rule (flow/operator_reuse.hpp), each run `repeats`
+// times in turn (side by side: the machine's load is shared alike), the wall time as min / median / max.
+//   ramp_steps ni nj nk orders threads reuse [repeats]
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "flow/gas.hpp"
 #include "flow/time_stepper.hpp"
@@ -30,9 +37,13 @@ struct Outcome {
   long steps = 0;
   double orders = 0.0;
   double seconds = 0.0;
+  bool failed = false;
+  long sub_iterations = 0, builds = 0, reuses = 0;
+  double jacobian_seconds = 0.0;
 };
 
-Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother) {
+Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother,
+            const flow::OperatorReusePolicy& reuse_policy = {}, bool quiet = false) {
   grid::RampParams rp;
   rp.cells = cells;
   std::vector<flow::FlowBlock> blocks(1);
@@ -52,7 +63,10 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother) {
   flow::StepControls base;
   base.cfl = 10.0;
   base.inner = 4;
-  const std::vector<flow::ScheduleEntry> schedule = {{20, {}, 40.0, {}, {}, {}}, {60, {}, 200.0, {}, {}, {}}};
+  base.reuse = reuse_policy;
+  flow::OperatorReuse reuse;
+  const std::vector<flow::ScheduleEntry> schedule = {{20, {}, 40.0, {}, {}, {}, {}},
+                                                     {60, {}, 200.0, {}, {}, {}, {}}};
   flow::StepState state;
   flow::PhaseTimes times;
   flow::BlockHalos halos;  // one block, no interfaces
@@ -62,9 +76,11 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother) {
   for (long step = 1; step <= 5000; ++step) {
     const flow::StepOutcome o =
         flow::advance_step(blocks, halos, num, flow::Integrator::steady,
-                           flow::controls_at(base, schedule, step), w_inf, state, times);
+                           flow::controls_at(base, schedule, step), w_inf, state, times, {}, nullptr, &reuse);
     if (o.failed) {
-      std::printf("  %s failed at step %ld\n", std::string(name_of(smoother)).c_str(), step);
+      if (!quiet) std::printf("  %s failed at step %ld\n", std::string(name_of(smoother)).c_str(), step);
+      out.failed = true;
+      out.steps = step;
       break;
     }
     if (step == 1) first = total(o.l2);
@@ -73,7 +89,63 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother) {
     if (out.orders >= orders) break;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.sub_iterations = times.sub_iterations;
+  out.builds = times.operator_builds;
+  out.reuses = times.operator_reuses;
+  out.jacobian_seconds = times.jacobians;
   return out;
+}
+
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+// The reuse comparison: every variant once per round, `repeats` rounds.
+void compare_reuse(std::array<int, 3> cells, double orders, int repeats) {
+  struct Variant {
+    const char* name;
+    flow::OperatorReusePolicy policy;
+  };
+  auto policy = [](int every, double stall) {
+    flow::OperatorReusePolicy p;
+    p.rebuild_every = every;
+    p.rebuild_on_stall = stall;
+    return p;
+  };
+  const std::vector<Variant> variants = {{"every 1", policy(1, 0.0)},
+                                         {"every 2", policy(2, 0.0)},
+                                         {"every 3", policy(3, 0.0)},
+                                         {"every 5", policy(5, 0.0)},
+                                         {"every 5, stall 1", policy(5, 1.0)},
+                                         {"every 20, stall 1", policy(20, 1.0)},
+                                         {"every 100, stall 0.98", policy(100, 0.98)}};
+  std::vector<Outcome> first(variants.size());
+  std::vector<std::vector<double>> seconds(variants.size());
+  std::printf("load before: %s\n", load_average().c_str());
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      const Outcome o = run(cells, orders, flow::Smoother::lexicographic, variants[v].policy, true);
+      if (r == 0) first[v] = o;
+      seconds[v].push_back(o.seconds);
+    }
+  std::printf("load after:  %s\n", load_average().c_str());
+  std::printf("  %-22s %6s %8s %7s %7s %28s %9s\n", "operator rebuilt", "steps", "sub-its", "builds",
+              "reuses", "wall s min / median / max", "jac s");
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    std::vector<double>& t = seconds[v];
+    std::sort(t.begin(), t.end());
+    const Outcome& o = first[v];
+    if (o.failed) {
+      std::printf("  %-22s failed at step %ld (a non-physical update)\n", variants[v].name, o.steps);
+      continue;
+    }
+    std::printf("  %-22s %6ld %8ld %7ld %7ld %10.2f / %6.2f / %6.2f %9.2f\n", variants[v].name, o.steps,
+                o.sub_iterations, o.builds, o.reuses, t.front(), t[t.size() / 2], t.back(),
+                o.jacobian_seconds);
+  }
 }
 
 }  // namespace
@@ -88,6 +160,10 @@ int main(int argc, char** argv) {
   const int threads = argc >= 6 ? std::atoi(argv[5]) : 1;
   omp_set_num_threads(threads);
   std::printf("ramp %d x %d x %d, %g orders, %d threads\n", cells[0], cells[1], cells[2], orders, threads);
+  if (argc >= 7 && std::string(argv[6]) == "reuse") {
+    compare_reuse(cells, orders, argc >= 8 ? std::max(1, std::atoi(argv[7])) : 3);
+    return 0;
+  }
   for (const auto& s : flow::smoother_names) {
     const auto o = run(cells, orders, s.value);
     std::printf("  %-14s %5ld steps (%.2f orders)  %.2f s\n", std::string(s.name).c_str(), o.steps, o.orders,

@@ -453,6 +453,17 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
     cfg.numerics.update_limit = n->number_or("update_limit", cfg.numerics.update_limit);
     n->expect(cfg.numerics.update_limit >= 0.0 && cfg.numerics.update_limit < 1.0, "update_limit",
               "a fraction 0 <= f < 1 of a cell's density and pressure one update may take away (0: off)");
+    // Implicit operator reuse (flow/operator_reuse.hpp): kept with the step controls, which carry it into
+    // every step; [time] below sets the other controls one by one and leaves it as it is.
+    flow::OperatorReusePolicy& reuse = cfg.time.controls.reuse;
+    reuse.rebuild_every = int(n->integer_in_or("operator_rebuild_every", 1, 1000000, 1,
+                                               "1 (every sub-iteration builds) to 1000000 sub-iterations"));
+    reuse.rebuild_on_stall = n->number_or("operator_rebuild_on_stall", 0.0);
+    n->expect(reuse.rebuild_on_stall >= 0.0 && reuse.rebuild_on_stall <= 10.0, "operator_rebuild_on_stall",
+              "a ratio 0 <= r <= 10 of one residual norm to the last (0: no stall rule)");
+    if (n->has("operator_rebuild_on_stall") && reuse.rebuild_every == 1)
+      n->fail("operator_rebuild_on_stall",
+              "no stall rule without operator_rebuild_every > 1: every sub-iteration builds already");
   }
 
   const Table t = root.table("time");

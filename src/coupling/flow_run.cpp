@@ -238,7 +238,9 @@ flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
                            double(t.cell_iterations),
                            t.exchange,
                            t.overset,
-                           double(t.limited_updates)};
+                           double(t.limited_updates),
+                           double(t.operator_builds),
+                           double(t.operator_reuses)};
   parallel::sum(v);
   flow::PhaseTimes s = t;
   s.motion = v[0];
@@ -251,6 +253,8 @@ flow::PhaseTimes sum_over_ranks(const flow::PhaseTimes& t) {
   s.exchange = v[7];
   s.overset = v[8];
   s.limited_updates = long(v[9]);
+  s.operator_builds = long(v[10]);
+  s.operator_reuses = long(v[11]);
   return s;
 }
 
@@ -360,6 +364,9 @@ class FlowRunner {
   const double m_gamma;
   Vec5 m_w_inf;  // the far field: the free stream, or the atmosphere at the store's altitude (m_motion)
   flow::Numerics m_num;
+  // Which blocks' implicit operators may serve the next sub-iteration (flow/operator_reuse.hpp). Not in
+  // the checkpoints: a restarted run builds at its first sub-iteration.
+  flow::OperatorReuse m_reuse;
   const bool m_root = parallel::is_root();
   std::vector<std::uint64_t> m_hashes;
   FlowBlockSet m_set;
@@ -697,7 +704,7 @@ void FlowRunner::step(long step) {
       m_outcome = step_with_motion(poses);
     else
       m_outcome = flow::advance_step(m_set.local, m_set.halos, m_num, m_cfg.time.integrator, m_ctl, m_w_inf,
-                                     st, m_res.times, poses, overset_fill());
+                                     st, m_res.times, poses, overset_fill(), &m_reuse);
   } catch (...) {
     m_step_error = std::current_exception();
   }
@@ -973,6 +980,12 @@ void FlowRunner::conclude(const RunEnd& end) {
   if (m_cfg.numerics.update_limit > 0.0)
     log::info("update limit {}: {} cell update(s) scaled down in {} sub-iterations",
               m_cfg.numerics.update_limit, t.limited_updates, t.sub_iterations);
+  if (m_cfg.time.controls.reuse.reuses())
+    log::info(
+        "implicit operators (operator_rebuild_every {}, operator_rebuild_on_stall {}): {} block "
+        "operator(s) built, {} reused",
+        m_cfg.time.controls.reuse.rebuild_every, m_cfg.time.controls.reuse.rebuild_on_stall,
+        t.operator_builds, t.operator_reuses);
 }
 
 void FlowRunner::assemble_overset(double t, bool fresh) {
@@ -1069,7 +1082,7 @@ flow::StepOutcome FlowRunner::step_with_motion(std::span<const flow::GridPose> p
   flow::StepOutcome out;
   for (int m = 0; m < m_ctl.newton; ++m) {
     if (!flow::newton_sub_iteration(m_set.local, m_set.halos, m_num, plan, m_w_inf, m, out, m_res.times,
-                                    overset_fill()))
+                                    overset_fill(), &m_reuse))
       return out;
     if (m + 1 == m_ctl.newton) break;
     // The loads of this iterate move the bodies again over the step; the grids follow (the overset

@@ -152,6 +152,33 @@ void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan&
   Stopwatch sw(times.jacobians);
   for (FlowBlock& fb : blocks)
     assemble_implicit(fb, gamma, step.unsteady ? step.tc.c0 : 1.0, step.unsteady ? step.ctl.pseudo_cfl : 0.0);
+  times.operator_builds += long(blocks.size());
+}
+
+void assemble_or_reuse_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m,
+                                 OperatorReuse& reuse, PhaseTimes& times) {
+  Stopwatch sw(times.jacobians);
+  const OperatorReusePolicy& policy = step.ctl.reuse;
+  const double c0 = step.unsteady ? step.tc.c0 : 1.0;
+  const double pseudo_cfl = step.unsteady ? step.ctl.pseudo_cfl : 0.0;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    FlowBlock& fb = blocks[b];
+    OperatorInputs in;
+    in.unsteady = step.unsteady;
+    if (step.unsteady) {
+      in.c0 = c0;
+      in.dt = step.ctl.dt;
+      in.pseudo_cfl = pseudo_cfl;
+    }
+    in.blanking = blanking_signature(fb);
+    const double norm2 = policy.rebuild_on_stall > 0.0 ? rhs_norm_squared(fb) : 0.0;
+    if (reuse.decide(b, blocks.size(), policy, m, in, norm2) == BuildReason::reuse) {
+      ++times.operator_reuses;
+      continue;
+    }
+    assemble_implicit(fb, gamma, c0, pseudo_cfl);
+    ++times.operator_builds;
+  }
 }
 
 int solve_newton(std::vector<FlowBlock>& blocks, BlockHalos& halos, Smoother smoother, int max_sweeps,
@@ -204,7 +231,7 @@ void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& ou
 
 bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                           const StepPlan& step, const Vec5& freestream, int m, StepOutcome& out,
-                          PhaseTimes& times, OversetFill* overset) {
+                          PhaseTimes& times, OversetFill* overset, OperatorReuse* reuse) {
   const double gamma = num.flux.gamma;
   update_primitives(blocks, gamma, times);
   fill_ghosts_and_residuals(blocks, halos, freestream, num, times, overset);
@@ -214,11 +241,16 @@ bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, con
     out.l2 = l2_of(out.block_sums);
   }
   form_rhs(blocks, step, gamma, m, times);
-  assemble_implicit_operators(blocks, step, gamma, times);
+  if (reuse != nullptr && step.ctl.reuse.reuses())
+    assemble_or_reuse_operators(blocks, step, gamma, m, *reuse, times);
+  else
+    assemble_implicit_operators(blocks, step, gamma, times);
   out.sweeps_last =
       solve_newton(blocks, halos, num.smoother, step.ctl.inner, step.ctl.inner_tolerance, times);
   apply_updates(blocks, gamma, out, times, num.update_limit);
   ++times.sub_iterations;
+  // The step is redone from Q^n (or the run stops): no operator of the failed state may serve it.
+  if (out.failed && reuse != nullptr) reuse->invalidate();
   return !out.failed;
 }
 

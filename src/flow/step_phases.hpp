@@ -11,7 +11,8 @@
 //                                    from their donors, the physical conditions and the halos again
 //     compute_residuals              R of every block (these two overlapped: fill_ghosts_and_residuals)
 //     form_rhs                       local time steps and -G
-//     assemble_implicit_operators    face Jacobians and diagonal inverses
+//     assemble_implicit_operators    face Jacobians and diagonal inverses (with an OperatorReuse: only
+//                                    the blocks whose operator may not be reused, operator_reuse.hpp)
 //     solve_newton                   symmetric sweeps of every block, dQ exchanged between sweeps
 //     apply_updates                  Q += dQ, the first bad cell
 //     [set_grid_poses]               the caller's new poses, when motion is sub-iterated
@@ -73,6 +74,11 @@ void fill_ghosts_and_residuals(std::vector<FlowBlock>& blocks, BlockHalos& halos
 void form_rhs(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m, PhaseTimes& times);
 void assemble_implicit_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma,
                                  PhaseTimes& times);
+// The operators of sub-iteration m as step.ctl.reuse and `reuse`'s memory decide, block by block
+// (operator_reuse.hpp): the blocks that must build do, the others keep theirs. Needs form_rhs done (the
+// stall rule's norm is that of -G). Counts builds and reuses in `times`.
+void assemble_or_reuse_operators(std::vector<FlowBlock>& blocks, const StepPlan& step, double gamma, int m,
+                                 OperatorReuse& reuse, PhaseTimes& times);
 // Collective when `halos` has peers. Up to `max_sweeps` symmetric sweeps from dQ = 0; a block stops
 // sweeping once a sweep changes its dQ by less than `tolerance` times its first sweep's (tolerance <= 0:
 // never), and the solve ends when every block (of every rank) has stopped. Returns the sweeps run.
@@ -85,10 +91,12 @@ void apply_updates(std::vector<FlowBlock>& blocks, double gamma, StepOutcome& ou
                    double update_limit = 0.0);
 
 // One Newton sub-iteration m of the step: primitives to update. At m == 0 the residual norms go into
-// `out`. Returns false when an update was bad (out.failed). `overset`: as in fill_ghosts.
+// `out`. Returns false when an update was bad (out.failed). `overset`: as in fill_ghosts. `reuse`: the
+// run's operator memory (assemble_or_reuse_operators; a bad update invalidates it, so that a redone step
+// builds afresh); null, or step.ctl.reuse.rebuild_every == 1: every block builds (the reference path).
 bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                           const StepPlan& step, const Vec5& freestream, int m, StepOutcome& out,
-                          PhaseTimes& times, OversetFill* overset = nullptr);
+                          PhaseTimes& times, OversetFill* overset = nullptr, OperatorReuse* reuse = nullptr);
 
 // The step is done: its time, count and levels into `state`.
 void end_step(const StepPlan& step, StepState& state);

@@ -66,12 +66,14 @@ std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHal
 
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                          Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
-                         PhaseTimes& times, std::span<const GridPose> poses, OversetFill* overset) {
+                         PhaseTimes& times, std::span<const GridPose> poses, OversetFill* overset,
+                         OperatorReuse* reuse) {
   check_one_gamma(num, freestream);
   const StepPlan step = begin_step(blocks, poses, integ, ctl, state, times);
   StepOutcome out;
   for (int m = 0; m < ctl.newton; ++m)
-    if (!newton_sub_iteration(blocks, halos, num, step, freestream, m, out, times, overset)) return out;
+    if (!newton_sub_iteration(blocks, halos, num, step, freestream, m, out, times, overset, reuse))
+      return out;
   end_step(step, state);
   return out;
 }

@@ -12,6 +12,7 @@
 #include "flow/flow_block.hpp"
 #include "flow/grid_motion.hpp"
 #include "flow/halo_plan.hpp"
+#include "flow/operator_reuse.hpp"
 #include "flow/solver.hpp"
 
 namespace freeflight::flow {
@@ -30,6 +31,9 @@ struct StepControls {
   // but a sub-iteration can no longer jump far from a poor start (an impulsive start's expansion behind a
   // flat base). 0: off, the plain Newton sub-iterations.
   double pseudo_cfl = 0.0;
+  // How long an implicit operator may serve (flow/operator_reuse.hpp; deck [numerics]). It acts only with
+  // an OperatorReuse memory (advance_step's `reuse`); without one every sub-iteration builds.
+  OperatorReusePolicy reuse;
 };
 
 // At the start of step `at_step` (1-based, as Beggar counts), the given controls replace the current ones.
@@ -51,6 +55,8 @@ struct PhaseTimes {
   long sub_iterations = 0;   // Newton sub-iterations done (all steps)
   long cell_iterations = 0;  // cells x sub-iterations
   long limited_updates = 0;  // cell updates scaled by the update limit (Numerics::update_limit)
+  long operator_builds = 0;  // block operators assembled (blocks x sub-iterations that built)
+  long operator_reuses = 0;  // block operators reused from an earlier sub-iteration (operator_reuse.hpp)
 };
 
 struct StepOutcome {
@@ -78,10 +84,12 @@ struct StepState {
 // collective when it has peers. block_sums, block and the first bad cell are per local block, in local order.
 // `overset`: the overset fill of these blocks, non-null on every rank or on none (step_phases.hpp
 // fill_ghosts); without it the step is the plain one, bit for bit.
+// `reuse`: the memory of the blocks' implicit operators (one object for the run, these blocks, every
+// step), which lets ctl.reuse skip assemblies (operator_reuse.hpp); null: every sub-iteration builds.
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                          Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
                          PhaseTimes& times, std::span<const GridPose> poses = {},
-                         OversetFill* overset = nullptr);
+                         OversetFill* overset = nullptr, OperatorReuse* reuse = nullptr);
 
 // The L2 norm per equation of R/V over all cells of these blocks' sums, added in the order given.
 std::array<double, 5> l2_of(const std::vector<ResidualSums>& sums);

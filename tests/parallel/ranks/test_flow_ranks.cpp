@@ -54,7 +54,8 @@ std::array<double, 5> global_l2(const parallel::BlockDistribution& d, const Step
   return l2_of(sums);
 }
 
-Result run(const testing::CutCase& c, const parallel::BlockDistribution& d, Integrator integ, int steps) {
+Result run(const testing::CutCase& c, const parallel::BlockDistribution& d, Integrator integ, int steps,
+           const OperatorReusePolicy& reuse_policy) {
   const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
   testing::LocalRun r = testing::set_up(c, d, w_inf, gam);
   Numerics num;
@@ -68,11 +69,14 @@ Result run(const testing::CutCase& c, const parallel::BlockDistribution& d, Inte
     ctl.newton = 2;
     ctl.inner_tolerance = 0.2;  // blocks stop sweeping at different counts: the ranks must still agree
   }
+  ctl.reuse = reuse_policy;
+  OperatorReuse reuse;  // each block decides from its own data: the same on any rank
   StepState st;
   PhaseTimes times;
   Result out;
   for (int s = 0; s < steps; ++s) {
-    const StepOutcome o = advance_step(r.blocks, r.halos, num, integ, ctl, w_inf, st, times);
+    const StepOutcome o =
+        advance_step(r.blocks, r.halos, num, integ, ctl, w_inf, st, times, {}, nullptr, &reuse);
     EXPECT_FALSE(o.failed);
     out.l2 = global_l2(d, o);
   }
@@ -83,14 +87,14 @@ Result run(const testing::CutCase& c, const parallel::BlockDistribution& d, Inte
   return out;
 }
 
-void expect_ranks_agree_with_one(Integrator integ, int steps) {
+void expect_ranks_agree_with_one(Integrator integ, int steps, const OperatorReusePolicy& reuse = {}) {
   omp_set_num_threads(1);
   const testing::CutCase c = six_block_ramp();
   const parallel::BlockDistribution all = testing::one_rank(c);  // this rank alone steps every block
   const parallel::BlockDistribution mine =
       parallel::distribute_blocks(testing::cell_counts(c), parallel::size(), parallel::rank());
-  const Result ref = run(c, all, integ, steps);
-  const Result got = run(c, mine, integ, steps);
+  const Result ref = run(c, all, integ, steps, reuse);
+  const Result got = run(c, mine, integ, steps, reuse);
   double mismatches = 0.0;
   for (std::size_t i = 0; i < mine.local.size(); ++i)
     if (got.q[i] != ref.q[mine.local[i]] || got.volume[i] != ref.volume[mine.local[i]]) mismatches += 1.0;
@@ -106,6 +110,23 @@ TEST(FlowRanks, SixBlockRampSteadyIsBitForBitOnAnyRankCount) {
 
 TEST(FlowRanks, SixBlockRampBdf2IsBitForBitOnAnyRankCount) {
   expect_ranks_agree_with_one(Integrator::bdf2, 6);
+}
+
+// Operator reuse (flow/operator_reuse.hpp) with both its rules: every 3 sub-iterations, or earlier when a
+// block's residual stalls (r = 0.9 makes the blocks rebuild at different sub-iterations).
+OperatorReusePolicy reuse_policy() {
+  OperatorReusePolicy p;
+  p.rebuild_every = 3;
+  p.rebuild_on_stall = 0.9;
+  return p;
+}
+
+TEST(FlowRanks, SixBlockRampSteadyWithOperatorReuseIsBitForBitOnAnyRankCount) {
+  expect_ranks_agree_with_one(Integrator::steady, 30, reuse_policy());
+}
+
+TEST(FlowRanks, SixBlockRampBdf2WithOperatorReuseIsBitForBitOnAnyRankCount) {
+  expect_ranks_agree_with_one(Integrator::bdf2, 6, reuse_policy());
 }
 
 }  // namespace
