@@ -1,8 +1,9 @@
 // Operator reuse in Newton sub-iterations (flow/operator_reuse.hpp): the isentropic vortex (Yee et al.,
 // verification/vortex) convected through a periodic box with BDF2, M Newton sub-iterations a step, the
 // implicit operator built at every sub-iteration against once per step (and once every two steps), on a
-// fixed box and on a box turning about its axis (the poses change every step: a reused operator has the
-// last build's face normals). Per variant: how far the sub-iterations drive the Newton residual,
+// fixed box and on a box turning about its axis, slowly and fast (the poses change every step: a reused
+// operator has the last build's face normals). Per variant: how far the sub-iterations drive the Newton
+// residual,
 // ||G(Q^m)|| / ||G(Q^0)|| at each m (geometric mean over the steps after the first two), and the wall time
 // of the run, min / median / max over `repeats` rounds run side by side. Not a Google Benchmark.
 //   newton_reuse [n] [steps] [newton] [repeats] [threads]
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -44,6 +46,7 @@ Vec5 vortex(const Vec3& x, double u) {
 struct Outcome {
   std::vector<double> drop;  // per m: the geometric mean of ||G^m|| / ||G^0||
   double seconds = 0.0;
+  double cpu_seconds = 0.0;  // the process's CPU time: less sensitive than the wall to a shared machine
   long builds = 0, reuses = 0;
   bool failed = false;
 };
@@ -92,6 +95,7 @@ Outcome run(int n, int steps, int newton, int rebuild_every, double omega) {
   std::vector<double> log_drop(std::size_t(newton), 0.0);
   int counted = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   for (int s = 0; s < steps && !out.failed; ++s) {
     const flow::StepPlan plan = flow::begin_step(blocks, {}, flow::Integrator::bdf2, ctl, st, times);
     flow::StepOutcome o;
@@ -109,6 +113,7 @@ Outcome run(int n, int steps, int newton, int rebuild_every, double omega) {
     ++counted;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   for (double l : log_drop) out.drop.push_back(std::pow(10.0, l / std::max(1, counted)));
   out.builds = times.operator_builds;
   out.reuses = times.operator_reuses;
@@ -143,35 +148,45 @@ int main(int argc, char** argv) {
     int every;
     double omega;
   };
-  const Variant variants[] = {
-      {"fixed, every sub-it", 1, 0.0},           {"fixed, once a step", newton, 0.0},
-      {"fixed, every 2 steps", 2 * newton, 0.0}, {"turning, every sub-it", 1, 0.05},
-      {"turning, once a step", newton, 0.05},    {"turning, every 2 steps", 2 * newton, 0.05}};
+  const Variant variants[] = {{"fixed, every sub-it", 1, 0.0},
+                              {"fixed, once a step", newton, 0.0},
+                              {"fixed, every 2 steps", 2 * newton, 0.0},
+                              {"turning, every sub-it", 1, 0.05},
+                              {"turning, once a step", newton, 0.05},
+                              {"turning, every 2 steps", 2 * newton, 0.05},
+                              {"spinning, every sub-it", 1, 0.5},
+                              {"spinning, once a step", newton, 0.5},
+                              {"spinning, every 2 steps", 2 * newton, 0.5}};
   const std::size_t nv = std::size(variants);
   std::printf(
       "vortex %d x %d x 1, BDF2 dt 0.5, %d steps, %d Newton sub-iterations of 6 sweeps; turning: "
-      "omega 0.05 (0.72 deg a step)\n",
+      "omega 0.05 (1.4 deg a step), spinning: omega 0.5 (14 deg a step)\n",
       n, n, steps, newton);
   std::printf("load before: %s\n", load_average().c_str());
   std::vector<Outcome> first(nv);
-  std::vector<std::vector<double>> seconds(nv);
+  std::vector<std::vector<double>> wall(nv), cpu(nv);
   for (int r = 0; r < repeats; ++r)
     for (std::size_t v = 0; v < nv; ++v) {
       const Outcome o = run(n, steps, newton, variants[v].every, variants[v].omega);
       if (r == 0) first[v] = o;
-      seconds[v].push_back(o.seconds);
+      wall[v].push_back(o.seconds);
+      cpu[v].push_back(o.cpu_seconds);
     }
   std::printf("load after:  %s\n", load_average().c_str());
-  std::printf("  %-24s %7s %7s  %-36s %s\n", "operator built", "builds", "reuses",
-              "||G^m|| / ||G^0||, m = 1..", "wall s min / median / max");
+  std::printf("  %-24s %7s %7s  %-26s %-22s %s\n", "operator built", "builds", "reuses",
+              "||G^m|| / ||G^0||, m = 1..", "wall s min/median/max", "CPU s min/median/max");
+  auto three = [](std::vector<double> t) {
+    std::sort(t.begin(), t.end());
+    char b[64];
+    std::snprintf(b, sizeof b, "%.2f / %.2f / %.2f", t.front(), t[t.size() / 2], t.back());
+    return std::string(b);
+  };
   for (std::size_t v = 0; v < nv; ++v) {
     const Outcome& o = first[v];
-    std::vector<double>& t = seconds[v];
-    std::sort(t.begin(), t.end());
     std::string drops;
     for (std::size_t m = 1; m < o.drop.size(); ++m) drops += fmt_drop(o.drop[m]);
-    std::printf("  %-24s %7ld %7ld  %-36s %.2f / %.2f / %.2f%s\n", variants[v].name, o.builds, o.reuses,
-                drops.c_str(), t.front(), t[t.size() / 2], t.back(), o.failed ? "  (failed)" : "");
+    std::printf("  %-24s %7ld %7ld  %-26s %-22s %s%s\n", variants[v].name, o.builds, o.reuses, drops.c_str(),
+                three(wall[v]).c_str(), three(cpu[v]).c_str(), o.failed ? "  (failed)" : "");
   }
   return 0;
 }

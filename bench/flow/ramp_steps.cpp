@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -37,6 +38,7 @@ struct Outcome {
   long steps = 0;
   double orders = 0.0;
   double seconds = 0.0;
+  double cpu_seconds = 0.0;  // the process's CPU time: less sensitive than the wall to a shared machine
   bool failed = false;
   long sub_iterations = 0, builds = 0, reuses = 0;
   double jacobian_seconds = 0.0;
@@ -71,6 +73,7 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother,
   flow::PhaseTimes times;
   flow::BlockHalos halos;  // one block, no interfaces
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   double first = 0.0;
   Outcome out;
   for (long step = 1; step <= 5000; ++step) {
@@ -89,6 +92,7 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother,
     if (out.orders >= orders) break;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.cpu_seconds = double(std::clock() - c0) / CLOCKS_PER_SEC;
   out.sub_iterations = times.sub_iterations;
   out.builds = times.operator_builds;
   out.reuses = times.operator_reuses;
@@ -123,27 +127,32 @@ void compare_reuse(std::array<int, 3> cells, double orders, int repeats) {
                                          {"every 20, stall 1", policy(20, 1.0)},
                                          {"every 100, stall 0.98", policy(100, 0.98)}};
   std::vector<Outcome> first(variants.size());
-  std::vector<std::vector<double>> seconds(variants.size());
+  std::vector<std::vector<double>> wall(variants.size()), cpu(variants.size());
   std::printf("load before: %s\n", load_average().c_str());
   for (int r = 0; r < repeats; ++r)
     for (std::size_t v = 0; v < variants.size(); ++v) {
       const Outcome o = run(cells, orders, flow::Smoother::lexicographic, variants[v].policy, true);
       if (r == 0) first[v] = o;
-      seconds[v].push_back(o.seconds);
+      wall[v].push_back(o.seconds);
+      cpu[v].push_back(o.cpu_seconds);
     }
   std::printf("load after:  %s\n", load_average().c_str());
-  std::printf("  %-22s %6s %8s %7s %7s %28s %9s\n", "operator rebuilt", "steps", "sub-its", "builds",
-              "reuses", "wall s min / median / max", "jac s");
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    std::vector<double>& t = seconds[v];
+  std::printf("  %-22s %6s %8s %7s %7s  %-26s %-26s %s\n", "operator rebuilt", "steps", "sub-its", "builds",
+              "reuses", "wall s min / median / max", "CPU s min / median / max", "jacobians s");
+  auto three = [](std::vector<double> t) {
     std::sort(t.begin(), t.end());
+    char b[64];
+    std::snprintf(b, sizeof b, "%.2f / %.2f / %.2f", t.front(), t[t.size() / 2], t.back());
+    return std::string(b);
+  };
+  for (std::size_t v = 0; v < variants.size(); ++v) {
     const Outcome& o = first[v];
     if (o.failed) {
       std::printf("  %-22s failed at step %ld (a non-physical update)\n", variants[v].name, o.steps);
       continue;
     }
-    std::printf("  %-22s %6ld %8ld %7ld %7ld %10.2f / %6.2f / %6.2f %9.2f\n", variants[v].name, o.steps,
-                o.sub_iterations, o.builds, o.reuses, t.front(), t[t.size() / 2], t.back(),
+    std::printf("  %-22s %6ld %8ld %7ld %7ld  %-26s %-26s %.2f\n", variants[v].name, o.steps,
+                o.sub_iterations, o.builds, o.reuses, three(wall[v]).c_str(), three(cpu[v]).c_str(),
                 o.jacobian_seconds);
   }
 }
