@@ -741,8 +741,11 @@ StepAgreement FlowRunner::reduce(const StepRequests& requests) {
   }
   if (!m_global.failed) return a;
   // Every rank goes back to the step's start. Under the automatic CFL control the step is redone from
-  // its saved state (q_n) with the CFL cut, while the cut stays above the floor.
+  // its saved state (q_n) with the CFL cut, while the cut stays above the floor. Every rank's blocks
+  // rebuild their operators, as one rank stepping every block would (its failed sub-iteration
+  // invalidated them all): the redo does not depend on which rank's block failed.
   m_run = m_before;
+  m_reuse.invalidate();
   flow::StepState& st = m_run.state;
   const std::optional<double> retry =
       m_auto_cfl ? flow::cfl_after_failed_step(m_cfl_rules, st.cfl) : std::nullopt;
