@@ -189,6 +189,31 @@ TEST(MpiFlow, TheCflControlRedoesTheSameStepsOnEveryRank) {
   EXPECT_EQ(r.steps, 12);
 }
 
+// Operator reuse (flow/operator_reuse.hpp) on both cases above: the blocks decide from their own data, and
+// a step that failed on one rank rebuilds every rank's operators before its redo.
+flow::OperatorReusePolicy reuse_policy(int every, double stall) {
+  flow::OperatorReusePolicy p;
+  p.rebuild_every = every;
+  p.rebuild_on_stall = stall;
+  return p;
+}
+
+TEST(MpiFlow, WithOperatorReuseTheCflControlRedoesTheSameStepsOnEveryRank) {
+  FlowConfig cfg = two_blocks_at_cfl_1e4();
+  cfg.time.controls.reuse = reuse_policy(5, 1.0);
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("cfl_redo_reuse");
+  EXPECT_EQ(run_flow(cfg, ctx).steps, 12);
+}
+
+TEST(MpiFlow, WithOperatorReuseThreeMovingBlocksRunToTheEnd) {
+  FlowConfig cfg = three_blocks();
+  cfg.time.controls.reuse = reuse_policy(3, 0.9);
+  RunContext ctx;
+  ctx.output_dir = fresh_dir("flow_reuse");
+  EXPECT_EQ(run_flow(cfg, ctx).steps, 12);
+}
+
 TEST(MpiFlow, AFileOnlyRankZeroWritesFailsOnEveryRank) {
   RunContext ctx;
   ctx.output_dir = out_root() / "no_such_folder";  // residuals.csv cannot be made
