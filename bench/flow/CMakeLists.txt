@@ -9,3 +9,7 @@ target_link_libraries(ramp_steps PRIVATE freeflight::flow freeflight::grid OpenM
 # Instructions per cell per phase, counted by callgrind (bench/flow/instructions-per-cell runs it).
 add_executable(phase_instructions phase_instructions.cpp)
 target_link_libraries(phase_instructions PRIVATE freeflight::flow freeflight::grid OpenMP::OpenMP_CXX)
+# Newton sub-iterations' convergence and wall time with the implicit operator built every sub-iteration or
+# once a step (flow/operator_reuse.hpp), the isentropic vortex with BDF2 (a counter, not a Google Benchmark).
+add_executable(newton_reuse newton_reuse.cpp)
+target_link_libraries(newton_reuse PRIVATE freeflight::flow freeflight::grid OpenMP::OpenMP_CXX)
