@@ -65,6 +65,12 @@ add_test(NAME cli.behaviour
                  -DRUN_DECK=${CMAKE_CURRENT_SOURCE_DIR}/app/data/tiny_flow.toml
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_behaviour.cmake)
 set_tests_properties(cli.behaviour PROPERTIES LABELS "cli")
+# MPI starts only where it is needed: serial commands never call MPI_Init, flow runs and mpirun's ranks do.
+add_test(NAME cli.mpi_start
+         COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/app/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_mpi_start_work
+                 -DMPIEXEC=${MPIEXEC_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_mpi_start.cmake)
+set_tests_properties(cli.mpi_start PROPERTIES LABELS "cli;mpi")
 # Results folders: --force removes only freeflight's files, bad input writes nothing, file system errors.
 add_test(NAME cli.results_folder
          COMMAND ${CMAKE_COMMAND} -DFREEFLIGHT=$<TARGET_FILE:freeflight> -DSOURCE=${PROJECT_SOURCE_DIR}

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -172,11 +174,15 @@ int run_reporting_failures(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   flow::restart_with_passive_waiting(argv);  // before MPI and the threads start (thread_count.hpp)
+  // MPI starts here only under a launcher; a flow run starts it when it knows it is one (run_command).
   parallel::MpiSession mpi(argc, argv);
   const int code = run_reporting_failures(argc, argv);
   // The run log (when a run opened one) ends with how the program ended.
   log::run_log_line(fmt::format("exit status {} ({})", code, exit_meaning(code)));
   log::close_run_log();
+  // For the tests of start-up (tests/app/cli_mpi_start.cmake): whether this process started MPI.
+  if (std::getenv("FREEFLIGHT_REPORT_MPI") != nullptr)
+    std::fprintf(stderr, "freeflight: MPI %s\n", parallel::initialized() ? "started" : "not started");
   return code;
 }
 

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "core/log.hpp"
+#include "parallel/mpi_env.hpp"
 
 namespace freeflight::app {
 
@@ -45,14 +46,6 @@ double trend_slope(const std::vector<std::pair<long, double>>& pts) {
 
 }  // namespace
 
-bool under_mpi_launcher() {
-  // Set by mpirun (OpenMPI) and mpiexec (MPICH, Hydra), not by a program that starts MPI alone: a
-  // singleton MPI_Init sets PMIX_RANK, so that one says nothing.
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
-    if (std::getenv(v)) return true;
-  return false;
-}
-
 ConsoleProgress console_progress(bool quiet, bool stdout_is_terminal, bool stderr_is_terminal, bool launcher,
                                  const char* term) {
   if (quiet) return ConsoleProgress::none;
@@ -63,7 +56,7 @@ ConsoleProgress console_progress(bool quiet, bool stdout_is_terminal, bool stder
 
 ConsoleProgress console_progress(bool quiet) {
   return console_progress(quiet, isatty(fileno(stdout)) != 0, isatty(fileno(stderr)) != 0,
-                          under_mpi_launcher(), std::getenv("TERM"));
+                          parallel::started_by_launcher(), std::getenv("TERM"));
 }
 
 ProgressDisplay::ProgressDisplay(ConsoleProgress mode, double log_interval_s, std::FILE* out,

@@ -17,14 +17,12 @@ namespace freeflight::app {
 enum class ConsoleProgress { live, lines, none };
 
 // The console mode for this process: live only when stdout and stderr are both terminals, no MPI
-// launcher started it (mpirun hands its ranks a pseudo-terminal even when its own output goes to a
-// file) and TERM is not "dumb"; none with --quiet.
+// launcher started it (parallel::started_by_launcher: mpirun hands its ranks a pseudo-terminal even when
+// its own output goes to a file) and TERM is not "dumb"; none with --quiet.
 ConsoleProgress console_progress(bool quiet);
 // The same decision from its inputs (`term`: the TERM variable, may be null).
 ConsoleProgress console_progress(bool quiet, bool stdout_is_terminal, bool stderr_is_terminal,
                                  bool under_mpi_launcher, const char* term);
-// Whether an MPI launcher (OpenMPI's mpirun, MPICH's mpiexec) started this process.
-bool under_mpi_launcher();
 
 class ProgressDisplay {
  public:

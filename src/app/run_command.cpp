@@ -1,10 +1,13 @@
 #include <fmt/format.h>
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/peak_memory.hpp"
 #include "app/progress_display.hpp"
 #include "app/results_folder.hpp"
 #include "app/run_checks.hpp"
@@ -42,7 +45,19 @@ struct Ending {
   int signal = 0;    // interrupted by
   bool already_finished = false;
   std::filesystem::path checkpoint;
+  std::int64_t cells = 0;  // interior cells of the flow blocks this rank owned (0: no flow)
 };
+
+// The interior cells of the blocks this rank owned at the end of a flow run.
+std::int64_t owned_cells(const coupling::FlowResult& r) {
+  std::int64_t n = 0;
+  for (const std::size_t b : r.distribution.local) {
+    if (b >= r.blocks.size()) continue;
+    const std::array<int, 3> c = r.blocks[b].cells();
+    n += std::int64_t(c[0]) * c[1] * c[2];
+  }
+  return n;
+}
 
 }  // namespace
 
@@ -54,6 +69,9 @@ int run_command(const RunOptions& o) {
   // the checkpoint to continue from (kind, checksum, deck), the results folder. Bad input leaves nothing
   // behind, and a restart of a finished run does nothing at all.
   const deck::Case c = deck::load_case(o.deck);
+  // A flow (or free-flight) run calls MPI even on one rank (its halo exchange); a trajectory run needs
+  // MPI only when a launcher started several ranks, and then it is running already (mpi_env.hpp).
+  if (c.type != deck::CaseType::trajectory) parallel::start_mpi();
   const fs::path out = o.output.empty() ? default_output_dir(o.deck) : o.output;
   const bool restart = !o.restart.empty();
   parallel::collectively([&] {
@@ -94,7 +112,7 @@ int run_command(const RunOptions& o) {
     switch (c.type) {
       case deck::CaseType::flow: {
         const coupling::FlowResult r = coupling::run_flow(*c.flow, ctx);
-        end = {r.stop_reason, r.interrupted_by, r.already_finished, r.checkpoint};
+        end = {r.stop_reason, r.interrupted_by, r.already_finished, r.checkpoint, owned_cells(r)};
         break;
       }
       case deck::CaseType::trajectory: {
@@ -104,7 +122,8 @@ int run_command(const RunOptions& o) {
       }
       case deck::CaseType::free_flight: {
         const coupling::FreeFlightResult r = coupling::run_free_flight(*c.free_flight, ctx);
-        end = {r.stop_reason, r.flow.interrupted_by, r.flow.already_finished, r.flow.checkpoint};
+        end = {r.stop_reason, r.flow.interrupted_by, r.flow.already_finished, r.flow.checkpoint,
+               owned_cells(r.flow)};
         break;
       }
     }
@@ -117,6 +136,9 @@ int run_command(const RunOptions& o) {
     if (parallel::is_root()) folder->open();
   });
   const std::string results = fs::absolute(out).lexically_normal().string();
+  // The memory the run took, near the run log's end (bench/memory reads it): peak RSS now, after the
+  // output, which holds whole fields on rank 0.
+  log::info("{}", memory_report(gather_rank_memory({peak_resident_bytes(), end.cells})));
   if (end.signal != 0) {
     std::string again =
         fmt::format("freeflight run {} --restart {}", shell_word(o.deck), shell_word(end.checkpoint));

@@ -6,22 +6,59 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "core/log.hpp"
 
 namespace freeflight::parallel {
 
-MpiSession::MpiSession(int& argc, char**& argv) {
+namespace {
+
+// Slurm numbers the steps of a job from 0; the ids from SLURM_MAX_NORMAL_STEP_ID (0xfffffff0) up name
+// its batch script, extern and interactive steps, none of which is an MPI launch.
+constexpr unsigned long long slurm_max_normal_step_id = 0xfffffff0ULL;
+
+bool is_slurm_job_step(const char* step_id) {
+  if (step_id == nullptr || *step_id == '\0') return false;
+  const std::string s(step_id);
+  if (s.find_first_not_of("0123456789") != std::string::npos || s.size() > 10) return false;
+  return std::stoull(s) < slurm_max_normal_step_id;
+}
+
+void start_mpi(int* argc, char*** argv) {
+  (void)started_by_launcher();  // read the environment before MPI_Init adds to it
+  if (initialized()) return;
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (finalized) return;
   int provided = 0;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
   log::settings().rank = rank();
 }
 
-MpiSession::~MpiSession() {
-  int finalized = 0;
-  MPI_Finalized(&finalized);
-  if (!finalized) MPI_Finalize();
+}  // namespace
+
+bool launcher_environment(const std::function<const char*(const char*)>& getenv) {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "PMI_FD",
+                        "MPI_LOCALNRANKS", "MV2_COMM_WORLD_RANK", "PALS_RANKID", "ALPS_APP_PE"})
+    if (getenv(v) != nullptr) return true;
+  return is_slurm_job_step(getenv("SLURM_STEP_ID"));
 }
+
+bool started_by_launcher() {
+  static const bool launched = launcher_environment([](const char* v) { return std::getenv(v); });
+  return launched;
+}
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  if (started_by_launcher()) start_mpi(&argc, &argv);
+}
+
+MpiSession::~MpiSession() {
+  if (initialized()) MPI_Finalize();
+}
+
+void start_mpi() { start_mpi(nullptr, nullptr); }
 
 bool initialized() {
   int flag = 0;

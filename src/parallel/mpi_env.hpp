@@ -2,7 +2,14 @@
 // MPI for the whole program: a serial run is one rank (DESIGN.md "Parallelism"). One MpiSession lives in
 // main; everything else asks rank()/size() and uses the deterministic reductions below, so that 1 rank
 // and N ranks give the same numbers to round-off.
+//
+// MPI starts only where it is needed: at once in a process an MPI launcher started (its ranks must meet),
+// otherwise when a command asks for it (start_mpi: a flow or free-flight run). MPI_Init takes ~0.4 s here
+// (README "Start-up and memory"), most of what `--version`, a `check` or a trajectory run would cost. On
+// a process that never started MPI everything below works as on one rank: rank 0 of 1, the reductions
+// and broadcasts return their input.
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -10,11 +17,29 @@ namespace freeflight::parallel {
 
 class MpiSession {
  public:
-  MpiSession(int& argc, char**& argv);  // MPI_Init_thread (funneled: OpenMP threads never call MPI)
-  ~MpiSession();                        // MPI_Finalize
+  // Starts MPI at once when a launcher started this process (started_by_launcher), else leaves it to
+  // start_mpi.
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();  // MPI_Finalize, where MPI was started
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 };
+
+// MPI_Init_thread (funneled: OpenMP threads never call MPI) where MPI is not running yet; the log learns
+// this process's rank. For work that calls MPI even on one rank (a flow run's halo exchange).
+void start_mpi();
+
+// Whether an MPI launcher (mpirun, mpiexec, srun, ...) started this process, from the environment it had
+// at start-up (read once, before MPI_Init adds variables of its own; see launcher_environment).
+bool started_by_launcher();
+// The same decision for any environment (`getenv` returns a variable's value or null; for tests). True
+// where a variable set by a launcher for its processes is present: OpenMPI's mpirun (OMPI_COMM_WORLD_SIZE),
+// a PMIx server such as OpenMPI 5's or srun --mpi=pmix (PMIX_RANK), MPICH's, Intel MPI's and Flux's Hydra
+// or PMI-1/2 (PMI_RANK, PMI_SIZE, PMI_FD, MPI_LOCALNRANKS), MVAPICH's mpirun_rsh (MV2_COMM_WORLD_RANK),
+// Cray's PALS and ALPS (PALS_RANKID, ALPS_APP_PE), or a Slurm job step (SLURM_STEP_ID holding a step
+// number: Slurm's batch shell and salloc set SLURM_JOB_ID and the like but no numbered step, the test
+// OpenMPI's own Slurm detection makes).
+bool launcher_environment(const std::function<const char*(const char*)>& getenv);
 
 bool initialized();
 int rank();
