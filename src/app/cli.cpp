@@ -172,8 +172,27 @@ int run_reporting_failures(int argc, char** argv) {
 
 }  // namespace
 
+namespace {
+
+// Whether the subcommand may run OpenMP loops (a run, `grid`'s assembly): only those need the self-exec
+// that makes idle threads sleep (thread_count.hpp), which costs a second loading of every library
+// (~30 ms of `--version`'s 70 on the loaded development machine, bench/startup). The subcommand is the
+// first argument that is not an option: the program's own options (--quiet, --help, --version) take
+// no values.
+bool may_run_threads(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (!a.empty() && a[0] == '-') continue;
+    return a == "run" || a == "grid";
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  flow::restart_with_passive_waiting(argv);  // before MPI and the threads start (thread_count.hpp)
+  // Before MPI and the threads start (thread_count.hpp).
+  if (may_run_threads(argc, argv)) flow::restart_with_passive_waiting(argv);
   // MPI starts here only under a launcher; a flow run starts it when it knows it is one (run_command).
   parallel::MpiSession mpi(argc, argv);
   const int code = run_reporting_failures(argc, argv);
