@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "app/commands.hpp"
+#include "app/passive_waiting.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "flow/thread_count.hpp"
@@ -102,6 +103,10 @@ int dispatch(int argc, char** argv) {
   if (quiet || run.quiet || check_quiet || plot.quiet || grid.quiet || compare.quiet)
     log::settings().level = log::Level::quiet;
   run.quiet = run.quiet || quiet;
+  // A serial process that will run threads executes itself for passive waiting now, before any thread
+  // and before MPI (passive_waiting.hpp; under a launcher main did, and MPI is running).
+  if (!parallel::initialized() && ((*run_cmd && deck_may_run_threads(run.deck)) || *grid_cmd))
+    flow::restart_with_passive_waiting(argv);
   if (*run_cmd) {
     flow::use_threads(threads > 0 ? threads : flow::default_thread_count());
     return run_command(run);
@@ -172,36 +177,24 @@ int run_reporting_failures(int argc, char** argv) {
 
 }  // namespace
 
-namespace {
-
-// Whether the subcommand may run OpenMP loops (a run, `grid`'s assembly): only those need the self-exec
-// that makes idle threads sleep (thread_count.hpp), which costs a second loading of every library
-// (~30 ms of `--version`'s 70 on the loaded development machine, bench/startup). The subcommand is the
-// first argument that is not an option: the program's own options (--quiet, --help, --version) take
-// no values.
-bool may_run_threads(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    if (!a.empty() && a[0] == '-') continue;
-    return a == "run" || a == "grid";
-  }
-  return false;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  // Before MPI and the threads start (thread_count.hpp).
-  if (may_run_threads(argc, argv)) flow::restart_with_passive_waiting(argv);
+  // Under a launcher MPI starts at once, so a run or `grid` executes itself before (passive_waiting.hpp);
+  // a serial one does so in dispatch, once it knows whether its deck needs threads.
+  if (parallel::started_by_launcher() && subcommand_may_run_threads(argc, argv))
+    flow::restart_with_passive_waiting(argv);
   // MPI starts here only under a launcher; a flow run starts it when it knows it is one (run_command).
   parallel::MpiSession mpi(argc, argv);
   const int code = run_reporting_failures(argc, argv);
   // The run log (when a run opened one) ends with how the program ended.
   log::run_log_line(fmt::format("exit status {} ({})", code, exit_meaning(code)));
   log::close_run_log();
-  // For the tests of start-up (tests/app/cli_mpi_start.cmake): whether this process started MPI.
-  if (std::getenv("FREEFLIGHT_REPORT_MPI") != nullptr)
-    std::fprintf(stderr, "freeflight: MPI %s\n", parallel::initialized() ? "started" : "not started");
+  // For the tests of start-up (tests/app/cli_mpi_start.cmake): whether this process started MPI, and
+  // whether it executed itself for passive waiting (which sets OMP_WAIT_POLICY).
+  if (std::getenv("FREEFLIGHT_REPORT_MPI") != nullptr) {
+    const char* wait = std::getenv("OMP_WAIT_POLICY");
+    std::fprintf(stderr, "freeflight: MPI %s, OMP_WAIT_POLICY %s\n",
+                 parallel::initialized() ? "started" : "not started", wait ? wait : "unset");
+  }
   return code;
 }
 

@@ -4,6 +4,8 @@
 # Then the same serial commands in an environment where MPI_Init cannot succeed (OpenMPI told to use a
 # point-to-point layer that does not exist) must still work, and the flow run must fail there: proof that
 # the environment does stop MPI, so that the serial commands passing means they never started it.
+# The report also says whether the process executed itself to make idle OpenMP threads sleep
+# (src/app/passive_waiting.hpp): only a flow run and `grid` need it, a trajectory run and `check` do not.
 # Called by CTest with FREEFLIGHT, SOURCE (the source tree), DATA (tests/app/data), WORK, MPIEXEC.
 
 include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
@@ -18,6 +20,7 @@ foreach(v OMPI_COMM_WORLD_SIZE PMIX_RANK PMI_RANK PMI_SIZE PMI_FD MPI_LOCALNRANK
   unset(ENV{${v}})
 endforeach()
 set(ENV{FREEFLIGHT_REPORT_MPI} 1)
+unset(ENV{OMP_WAIT_POLICY})
 
 function(expect_mpi started)
   if(started)
@@ -27,21 +30,29 @@ function(expect_mpi started)
   endif()
 endfunction()
 
+function(expect_wait_policy policy)
+  expect_contains("${last_err}" "OMP_WAIT_POLICY ${policy}")
+endfunction()
+
 expect_run(0 ${FREEFLIGHT} --version)
 expect_mpi(FALSE)
 expect_run(0 ${FREEFLIGHT} --help)
 expect_mpi(FALSE)
 expect_run(0 ${FREEFLIGHT} check mk84.toml)
 expect_mpi(FALSE)
+expect_wait_policy(unset)
 expect_run(2 ${FREEFLIGHT} check nowhere.toml)
 expect_mpi(FALSE)
 expect_run(0 ${FREEFLIGHT} run mk84.toml --output trajectory)
 expect_mpi(FALSE)
+expect_wait_policy(unset)
 expect_contains("${last_out}" "memory: peak resident")
 expect_run(0 ${FREEFLIGHT} grid tiny_flow.toml --output grid)
 expect_mpi(FALSE)
+expect_wait_policy(passive)
 expect_run(0 ${FREEFLIGHT} run tiny_flow.toml --output flow)
 expect_mpi(TRUE)
+expect_wait_policy(passive)
 # A flow run's log ends with its memory: peak RSS and bytes per interior cell.
 file(READ ${WORK}/flow/run.log log)
 if(NOT log MATCHES "memory: peak resident [0-9.]+ MiB, [0-9,]+ B per interior cell \\([0-9,]+ cells\\)")
@@ -53,6 +64,9 @@ if(MPIEXEC)
   set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
   expect_run(0 ${MPIEXEC} -np 1 ${FREEFLIGHT} check mk84.toml)
   expect_mpi(TRUE)
+  expect_run(0 ${MPIEXEC} -np 1 ${FREEFLIGHT} run mk84.toml --output trajectory-one-rank)
+  expect_mpi(TRUE)
+  expect_wait_policy(passive)
   expect_run(0 ${MPIEXEC} --oversubscribe -np 2 ${FREEFLIGHT} run tiny_flow.toml --output flow-two-ranks)
   file(READ ${WORK}/flow-two-ranks/run.log log)
   if(NOT log MATCHES "on rank 0 \\([0-9,]+ B per interior cell of its [0-9,]+\\), [0-9.]+ MiB on rank 1")
