@@ -1,8 +1,8 @@
 #include "app/passive_waiting.hpp"
 
-#include <toml++/toml.h>
-
 #include <string_view>
+
+#include "case/case_type_peek.hpp"
 
 namespace freeflight::app {
 
@@ -16,12 +16,7 @@ bool subcommand_may_run_threads(int argc, char** argv) {
 }
 
 bool deck_may_run_threads(const std::filesystem::path& deck) {
-  try {
-    const toml::table t = toml::parse_file(deck.string());
-    return t["case"]["type"].value_or(std::string_view{}) != "trajectory";
-  } catch (const std::exception&) {
-    return true;  // load_case reports what is wrong with it
-  }
+  return deck::peek_case_type(deck) != deck::CaseType::trajectory;
 }
 
 }  // namespace freeflight::app
