@@ -4,7 +4,7 @@
 // and N ranks give the same numbers to round-off.
 //
 // MPI starts only where it is needed: at once in a process an MPI launcher started (its ranks must meet),
-// otherwise when a command asks for it (start_mpi: a flow or free-flight run). MPI_Init takes ~0.4 s here
+// otherwise when a command asks for it (start_mpi: a flow or free-flight run). MPI_Init takes 0.4-0.8 s
 // (README "Start-up and memory"), most of what `--version`, a `check` or a trajectory run would cost. On
 // a process that never started MPI everything below works as on one rank: rank 0 of 1, the reductions
 // and broadcasts return their input.
