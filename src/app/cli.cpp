@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -10,6 +12,7 @@
 #include <string_view>
 
 #include "app/commands.hpp"
+#include "app/passive_waiting.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "flow/thread_count.hpp"
@@ -100,6 +103,10 @@ int dispatch(int argc, char** argv) {
   if (quiet || run.quiet || check_quiet || plot.quiet || grid.quiet || compare.quiet)
     log::settings().level = log::Level::quiet;
   run.quiet = run.quiet || quiet;
+  // A serial process that will run threads executes itself for passive waiting now, before any thread
+  // and before MPI (passive_waiting.hpp; under a launcher main did, and MPI is running).
+  if (!parallel::initialized() && ((*run_cmd && deck_may_run_threads(run.deck)) || *grid_cmd))
+    flow::restart_with_passive_waiting(argv);
   if (*run_cmd) {
     flow::use_threads(threads > 0 ? threads : flow::default_thread_count());
     return run_command(run);
@@ -171,12 +178,23 @@ int run_reporting_failures(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  flow::restart_with_passive_waiting(argv);  // before MPI and the threads start (thread_count.hpp)
+  // Under a launcher MPI starts at once, so a run or `grid` executes itself before (passive_waiting.hpp);
+  // a serial one does so in dispatch, once it knows whether its deck needs threads.
+  if (parallel::started_by_launcher() && subcommand_may_run_threads(argc, argv))
+    flow::restart_with_passive_waiting(argv);
+  // MPI starts here only under a launcher; a flow run starts it when it knows it is one (run_command).
   parallel::MpiSession mpi(argc, argv);
   const int code = run_reporting_failures(argc, argv);
   // The run log (when a run opened one) ends with how the program ended.
   log::run_log_line(fmt::format("exit status {} ({})", code, exit_meaning(code)));
   log::close_run_log();
+  // For the tests of start-up (tests/app/cli_mpi_start.cmake): whether this process started MPI, and
+  // whether it executed itself for passive waiting (which sets OMP_WAIT_POLICY).
+  if (std::getenv("FREEFLIGHT_REPORT_MPI") != nullptr) {
+    const char* wait = std::getenv("OMP_WAIT_POLICY");
+    std::fprintf(stderr, "freeflight: MPI %s, OMP_WAIT_POLICY %s\n",
+                 parallel::initialized() ? "started" : "not started", wait ? wait : "unset");
+  }
   return code;
 }
 
