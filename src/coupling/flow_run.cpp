@@ -1097,12 +1097,14 @@ flow::StepOutcome FlowRunner::step_with_motion(std::span<const flow::GridPose> p
   return out;
 }
 
+// The result is moved out (the runner ends with the call): a copy held every block twice at the end of
+// the run, the process's peak (3.0 against 1.8 GB at 10^6 cells, bench/memory).
 FlowResult FlowRunner::run() {
   report_balance();
-  if (!m_ctx.restart_from.empty() && restart()) return m_res;
+  if (!m_ctx.restart_from.empty() && restart()) return std::move(m_res);
   if (m_ctx.restart_from.empty() && !m_initial_solution.empty()) start_from(m_initial_solution);
   conclude(run_loop(schedule(), driver()));
-  return m_res;
+  return std::move(m_res);
 }
 
 }  // namespace
