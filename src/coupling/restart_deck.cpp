@@ -130,6 +130,11 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
   e.add("time.inner_iterations", double(c.inner), R::schedule, 1);
   e.add("time.inner_tolerance", c.inner_tolerance, R::schedule, 1);
   if (c.pseudo_cfl > 0.0) e.add("time.pseudo_cfl", c.pseudo_cfl, R::schedule, 1);
+  // Only when on (as update_limit): the rebuild schedule decides the iterates, so a restart continues it.
+  if (c.reuse.reuses()) {
+    e.add("numerics.operator_rebuild_every", double(c.reuse.rebuild_every));
+    e.add("numerics.operator_rebuild_on_stall", c.reuse.rebuild_on_stall);
+  }
   for (const flow::ScheduleEntry& s : cfg.time.schedule) {
     const std::string k = fmt::format("time.schedule(at_step {})", s.at_step);
     if (s.dt) e.add(k + ".dt", *s.dt, R::schedule, s.at_step);
