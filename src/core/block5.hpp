@@ -135,43 +135,40 @@ constexpr Vec5 lu_solve(const Block5Lu& f, const Vec5& b) {
   return x;
 }
 
-// The inverse by Gauss-Jordan elimination with partial pivoting, in place: column k of the working
-// matrix, once it is the pivot column, holds the inverse's column of the pivot row's identity entry, and
-// the row interchanges are undone on the columns at the end. This is the elimination on [A | I] without
-// the operations on entries of the identity half that are still exact zeros (x - l * 0, 0 * r), so the
-// result is the [A | I] elimination's bit for bit, in about half the work. A singular block gives NaN
+// The inverse by Gauss-Jordan elimination with partial pivoting on [A | I]; a singular block gives NaN
 // entries. The implicit sweeps apply inverted diagonal blocks as matrix-vector products (five independent
-// dot products) instead of LU substitutions (a division per row) on the Gauss-Seidel recurrence from cell
-// to cell; inverting costs little more than factoring, once per operator build.
+// dot products, ~8 ns) instead of LU substitutions (~70 ns, a division per row) on the Gauss-Seidel
+// recurrence from cell to cell; inverting costs ~35 ns more than factoring, once per sub-iteration.
 inline Block5 inverse(const Block5& a) {
-  Block5 m = a;
-  int swapped_with[5];
+  double m[5][10];
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) {
+      m[r][c] = a.a[r][c];
+      m[r][5 + c] = r == c ? 1.0 : 0.0;
+    }
+  Block5 inv;
   for (int k = 0; k < 5; ++k) {
     int p = k;
     for (int r = k + 1; r < 5; ++r)
-      if (std::abs(m.a[r][k]) > std::abs(m.a[p][k])) p = r;
-    if (m.a[p][k] == 0.0) {
+      if (std::abs(m[r][k]) > std::abs(m[p][k])) p = r;
+    if (m[p][k] == 0.0) {
       for (int r = 0; r < 5; ++r)
-        for (int c = 0; c < 5; ++c) m.a[r][c] = std::numeric_limits<double>::quiet_NaN();
-      return m;
+        for (int c = 0; c < 5; ++c) inv.a[r][c] = std::numeric_limits<double>::quiet_NaN();
+      return inv;
     }
-    swapped_with[k] = p;
     if (p != k)
-      for (int c = 0; c < 5; ++c) std::swap(m.a[k][c], m.a[p][c]);
-    const double rp = 1.0 / m.a[k][k];
-    m.a[k][k] = 1.0;
-    for (int c = 0; c < 5; ++c) m.a[k][c] *= rp;
+      for (int c = 0; c < 10; ++c) std::swap(m[k][c], m[p][c]);
+    const double rp = 1.0 / m[k][k];
+    for (int c = 0; c < 10; ++c) m[k][c] *= rp;
     for (int r = 0; r < 5; ++r) {
       if (r == k) continue;
-      const double l = m.a[r][k];
-      m.a[r][k] = 0.0;
-      for (int c = 0; c < 5; ++c) m.a[r][c] -= l * m.a[k][c];
+      const double l = m[r][k];
+      for (int c = 0; c < 10; ++c) m[r][c] -= l * m[k][c];
     }
   }
-  for (int k = 4; k >= 0; --k)
-    if (swapped_with[k] != k)
-      for (int r = 0; r < 5; ++r) std::swap(m.a[r][k], m.a[r][swapped_with[k]]);
-  return m;
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) inv.a[r][c] = m[r][5 + c];
+  return inv;
 }
 
 }  // namespace freeflight
