@@ -59,15 +59,9 @@ Outcome run(int n, int steps, int newton, int rebuild_every, double omega) {
   bp.hi = {half, half, 1.0};
   bp.cells = {n, n, 1};
   fb.grid = grid::make_box(bp);
-  std::vector<grid::BlockInterface> periodic;
+  // Periodic on all six faces: each direction a self-interface shifted by the box's period.
+  const std::vector<grid::BlockInterface> periodic = flow::periodic_in_every_direction(0, fb.grid);
   const std::array<int, 3> cells = fb.grid.cells();
-  for (int d = 0; d < 3; ++d) {
-    std::array<int, 3> top{0, 0, 0};
-    top[d] = cells[d];
-    const Vec3 period = fb.grid.vertex(top[0], top[1], top[2]) - fb.grid.vertex(0, 0, 0);
-    for (const grid::BlockInterface& f : flow::periodic_interfaces(0, cells, d, period))
-      periodic.push_back(f);
-  }
   fb.motion.omega = {0.0, 0.0, omega};  // about the z-axis through the origin: the vertices turn
   const double u = 0.5;
   const Vec5 w_inf{1.0, u, 0.0, 0.0, 1.0 / gam};

@@ -189,6 +189,18 @@ std::vector<grid::BlockInterface> periodic_interfaces(int block, const std::arra
   return out;
 }
 
+std::vector<grid::BlockInterface> periodic_in_every_direction(int block, const grid::StructuredBlock& grid) {
+  std::vector<grid::BlockInterface> out;
+  const std::array<int, 3> cells = grid.cells();
+  for (int d = 0; d < 3; ++d) {
+    std::array<int, 3> top{0, 0, 0};
+    top[d] = cells[d];
+    const Vec3 period = grid.vertex(top[0], top[1], top[2]) - grid.vertex(0, 0, 0);
+    for (const grid::BlockInterface& f : periodic_interfaces(block, cells, d, period)) out.push_back(f);
+  }
+  return out;
+}
+
 BlockHalos::BlockHalos(HaloPlan plan) : m_plan(std::move(plan)) {
   for (const HaloPeer& p : m_plan.peers) m_messages.push_back({p.rank, {}, {}});
 }

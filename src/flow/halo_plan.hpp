@@ -22,6 +22,7 @@
 #include "core/ghosted_array.hpp"
 #include "core/vec3.hpp"
 #include "grid/block_interface.hpp"
+#include "grid/structured_block.hpp"
 #include "parallel/block_distribution.hpp"
 #include "parallel/halo_exchange.hpp"
 
@@ -75,6 +76,9 @@ HaloPlan build_halo_plan(HaloKind kind, std::span<const std::array<int, 3>> cell
 // ghost vertices are the high side's minus it.
 std::vector<grid::BlockInterface> periodic_interfaces(int block, const std::array<int, 3>& cells, int dir,
                                                       const Vec3& period);
+// A block periodic in all three directions (a box of flow repeating in space): periodic_interfaces of
+// every direction, each period the block's vertex n_d minus its vertex 0.
+std::vector<grid::BlockInterface> periodic_in_every_direction(int block, const grid::StructuredBlock& grid);
 
 // A plan with its message buffers, carried out on one array per local block (views in local order, all
 // of the plan's kind: 5 comps for W and dQ, 3 for vertices).

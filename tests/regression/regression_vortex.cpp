@@ -54,34 +54,11 @@ verification::VortexRun regression_run() {
 // error norms.
 int run(const verification::VortexRun& run, const fs::path& out) {
   const double gamma = run.vortex.gamma;
-  std::vector<flow::FlowBlock> blocks(1);
+  verification::VortexSetUp set_up = verification::set_up_vortex(run, cells_per_side);
+  std::vector<flow::FlowBlock>& blocks = set_up.blocks;
   flow::FlowBlock& fb = blocks[0];
-  fb.grid = verification::periodic_stretched_box(run, cells_per_side);
-  std::vector<grid::BlockInterface> periodic;
-  const std::array<int, 3> cells = fb.grid.cells();
-  for (int d = 0; d < 3; ++d) {
-    std::array<int, 3> top{0, 0, 0};
-    top[d] = cells[d];
-    const Vec3 period = fb.grid.vertex(top[0], top[1], top[2]) - fb.grid.vertex(0, 0, 0);
-    for (const grid::BlockInterface& f : flow::periodic_interfaces(0, cells, d, period))
-      periodic.push_back(f);
-  }
-  fb.motion = run.motion;
-  const Vec5 w_inf{1.0, run.vortex.stream.x, run.vortex.stream.y, run.vortex.stream.z, 1.0 / gamma};
-  flow::initialise_block(fb, w_inf, gamma);
-  const std::array<int, 3> all_cells[1] = {cells};
-  const parallel::BlockDistribution one_rank =
-      parallel::distribute_blocks(std::vector<std::int64_t>{1}, 1, 0);
-  flow::BlockHalos vertex_halos(
-      flow::build_halo_plan(flow::HaloKind::vertices, all_cells, periodic, one_rank));
-  flow::connect_ghost_vertices(blocks, vertex_halos);
-  flow::BlockHalos halos(flow::build_halo_plan(flow::HaloKind::cells, all_cells, periodic, one_rank));
-  for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
-    flow::put5(fb.q, i, j, k,
-               flow::to_conserved(run.vortex.primitive(fb.metrics.centroid(i, j, k), 0.0), gamma));
-  });
-  fb.q_n = fb.q;
-  fb.q_nm1 = fb.q;
+  flow::BlockHalos& halos = set_up.halos;
+  const Vec5 w_inf = set_up.w_inf;
 
   flow::Numerics num = run.numerics;
   num.flux.gamma = gamma;
@@ -99,7 +76,7 @@ int run(const verification::VortexRun& run, const fs::path& out) {
       return 1;
     }
   }
-  const io::Plot3dFunctionBlock field{cells, std::as_const(fb.q).view()};
+  const io::Plot3dFunctionBlock field{fb.grid.cells(), std::as_const(fb.q).view()};
   fs::create_directories(out);
   io::write_plot3d_function(out / fmt::format("vortex_{:06d}.f", steps), std::span(&field, 1), {});
   return 0;

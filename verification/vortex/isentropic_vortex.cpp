@@ -31,32 +31,24 @@ grid::StructuredBlock periodic_stretched_box(const VortexRun& run, int n) {
   return b;
 }
 
-VortexError run_vortex(const VortexRun& run, int n, int steps) {
-  const auto t0 = std::chrono::steady_clock::now();
+VortexSetUp set_up_vortex(const VortexRun& run, int n) {
   const double gamma = run.vortex.gamma;
-  std::vector<flow::FlowBlock> blocks(1);
-  flow::FlowBlock& fb = blocks[0];
+  VortexSetUp out;
+  out.blocks.resize(1);
+  flow::FlowBlock& fb = out.blocks[0];
   fb.grid = periodic_stretched_box(run, n);
   // Periodic on all six faces: each direction a self-interface shifted by the box's period.
-  std::vector<grid::BlockInterface> periodic;
-  const std::array<int, 3> cells = fb.grid.cells();
-  for (int d = 0; d < 3; ++d) {
-    std::array<int, 3> top{0, 0, 0};
-    top[d] = cells[d];
-    const Vec3 period = fb.grid.vertex(top[0], top[1], top[2]) - fb.grid.vertex(0, 0, 0);
-    for (const grid::BlockInterface& f : flow::periodic_interfaces(0, cells, d, period))
-      periodic.push_back(f);
-  }
+  const std::vector<grid::BlockInterface> periodic = flow::periodic_in_every_direction(0, fb.grid);
+  const std::array<int, 3> all_cells[1] = {fb.grid.cells()};
   fb.motion = run.motion;
-  const Vec5 w_inf{1.0, run.vortex.stream.x, run.vortex.stream.y, run.vortex.stream.z, 1.0 / gamma};
-  flow::initialise_block(fb, w_inf, gamma);
-  const std::array<int, 3> all_cells[1] = {cells};
+  out.w_inf = {1.0, run.vortex.stream.x, run.vortex.stream.y, run.vortex.stream.z, 1.0 / gamma};
+  flow::initialise_block(fb, out.w_inf, gamma);
   const parallel::BlockDistribution one_rank =
       parallel::distribute_blocks(std::vector<std::int64_t>{1}, 1, 0);
   flow::BlockHalos vertex_halos(
       flow::build_halo_plan(flow::HaloKind::vertices, all_cells, periodic, one_rank));
-  flow::connect_ghost_vertices(blocks, vertex_halos);
-  flow::BlockHalos halos(flow::build_halo_plan(flow::HaloKind::cells, all_cells, periodic, one_rank));
+  flow::connect_ghost_vertices(out.blocks, vertex_halos);
+  out.halos = flow::BlockHalos(flow::build_halo_plan(flow::HaloKind::cells, all_cells, periodic, one_rank));
   // The initial condition: the exact vortex at the cell centroids (t = 0: grid and inertial frames agree).
   for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
     flow::put5(fb.q, i, j, k,
@@ -64,6 +56,17 @@ VortexError run_vortex(const VortexRun& run, int n, int steps) {
   });
   fb.q_n = fb.q;
   fb.q_nm1 = fb.q;
+  return out;
+}
+
+VortexError run_vortex(const VortexRun& run, int n, int steps) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double gamma = run.vortex.gamma;
+  VortexSetUp set_up = set_up_vortex(run, n);
+  std::vector<flow::FlowBlock>& blocks = set_up.blocks;
+  flow::FlowBlock& fb = blocks[0];
+  flow::BlockHalos& halos = set_up.halos;
+  const Vec5 w_inf = set_up.w_inf;
 
   flow::Numerics num = run.numerics;
   num.flux.gamma = gamma;  // the vortex's gamma is the run's

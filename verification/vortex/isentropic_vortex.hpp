@@ -17,6 +17,7 @@
 #include "core/vec3.hpp"
 #include "flow/flow_block.hpp"
 #include "flow/gas.hpp"
+#include "flow/halo_plan.hpp"
 #include "flow/solver.hpp"
 #include "flow/time_stepper.hpp"
 #include "grid/structured_block.hpp"
@@ -68,6 +69,15 @@ struct VortexError {
 
 // The n x n x nk grid of the run: [-half, half]^2 x [0, depth], stretched in x and y.
 grid::StructuredBlock periodic_stretched_box(const VortexRun& run, int n);
+
+// The run's block at t = 0 on an n x n x nk grid: its motion, the exact vortex at the cell centroids,
+// ghost vertices across the periodic seams; with its W / dQ halo plan (one rank) and the free stream.
+struct VortexSetUp {
+  std::vector<flow::FlowBlock> blocks;
+  flow::BlockHalos halos;
+  Vec5 w_inf{};
+};
+VortexSetUp set_up_vortex(const VortexRun& run, int n);
 
 // Runs the case on an n x n x nk grid with `steps` equal steps and returns the density error at t_end
 // against the exact vortex at the cell centroids, placed in the inertial frame.
