@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/for_each.hpp"
 #include "flow/gas.hpp"
 
 namespace freeflight::flow {
@@ -101,7 +102,10 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
   const int out = high ? 1 : -1;  // index step out of the domain
   const ArrayView<double>& w = ctx.w;
 
-  for_each_index(face, [&](int i, int j, int k) {
+  // A kernel over the region's boundary cells (core/for_each.hpp): each writes only its own two ghosts and
+  // reads interior cells, so the faces run in parallel; on a grid one cell thick these faces are as many
+  // as the cells. Regions stay in order (a later one overrides an earlier one on a shared edge).
+  exec::for_each(face, [&](int i, int j, int k) {
     std::array<int, 3> c{i, j, k};
     // The boundary face (index n_d on the high side, 0 on the low side), outward normal and grid speed.
     std::array<int, 3> f = c;
