@@ -30,10 +30,6 @@ inline Vec3 load3(const ArrayView<const double>& a, std::int64_t o) {
   return {a.data[o], a.data[o + cs], a.data[o + 2 * cs]};
 }
 
-inline bool active(const FlowBlock& fb, int i, int j, int k) {
-  return fb.grid.iblank()(i, j, k) == grid::iblank_active;
-}
-
 // The faces of one cell, as plain views: direction d's face_area and gflux (face layouts).
 struct CellFaceViews {
   std::array<ArrayView<const double>, 3> area, gflux;
@@ -248,7 +244,6 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
   const ArrayView<const double> w = std::as_const(fb.w).view();
   // Every face's blocks: A+ of its left state, A- of its right one (ghost cells at the block's faces).
   for (int d = 0; d < 3; ++d) {
-    const auto e = unit(d);
     const ArrayLayout& fl = fv.area[d].layout;
     Block5f* jp = fb.jac_plus[d].data();
     Block5f* jm = fb.jac_minus[d].data();
@@ -259,7 +254,6 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
       jp[o] = to_single(sw_jacobian(load5(w, oc - step), f, gamma, +1));
       jm[o] = to_single(sw_jacobian(load5(w, oc), f, gamma, -1));
     });
-    (void)e;
   }
   // The diagonal blocks c0 V/dt I + sum_d (A+(S_hi) - A-(S_lo)) [+ V/dtau I] [+ the ghosts' dependence],
   // inverted.
