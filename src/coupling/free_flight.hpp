@@ -130,9 +130,11 @@ std::string summarize(const FreeFlightConfig& cfg);
 //   of the attitude body -> I in the CFD axes order z-y-x),
 //   p_deg_s q_deg_s r_deg_s (omega, CFD body axes x, y, z), XC_m YC_m ZC_m, VCx_m_s VCy_m_s VCz_m_s
 //   (frame C), Fx_N Fy_N Fz_N Mx_N_m My_N_m Mz_N_m (flow loads, I axes, about the CG), mach (relative to
-//   the air), altitude_m, phase (0 captive, 1 held, 2 free), then per component
-//   hinge_<name>_deg, hinge_<name>_rate_deg_s, hinge_<name>_moment_N_m (the flow's moment about its hinge
-//   axis). Imperial units (TelemetryUnits::imperial) write ft, ft/s, lbf, ft_lbf instead.
+//   the air), altitude_m, phase (0 captive, 1 held, 2 free), rho_inf_kg_m3 p_inf_Pa (the far field the
+//   flow solved the step with: the release air, or the 1976 air at the first store's altitude), then per
+//   component hinge_<name>_deg, hinge_<name>_rate_deg_s, hinge_<name>_moment_N_m (the flow's moment about
+//   its hinge axis). Imperial units (TelemetryUnits::imperial) write ft, ft/s, lbf, ft_lbf, slug_ft3,
+//   lbf_ft2 instead.
 std::filesystem::path motion_history_file(const std::filesystem::path& dir, const std::string& body_name);
 
 }  // namespace freeflight::coupling

@@ -39,8 +39,8 @@ Vec3 cfd_euler(const Mat3& r) {
 }
 
 struct UnitNames {
-  double length, velocity, force, moment;
-  const char *l, *v, *f, *m;
+  double length, velocity, force, moment, density, pressure;
+  const char *l, *v, *f, *m, *rho, *p;
 };
 UnitNames unit_names(TelemetryUnits u) {
   if (u == TelemetryUnits::imperial)
@@ -48,11 +48,15 @@ UnitNames unit_names(TelemetryUnits u) {
             1.0 / constants::foot,
             1.0 / constants::pound_force,
             1.0 / (constants::pound_force * constants::foot),
+            constants::foot * constants::foot * constants::foot / constants::slug,
+            constants::foot * constants::foot / constants::pound_force,
             "ft",
             "ft_s",
             "lbf",
-            "ft_lbf"};
-  return {1.0, 1.0, 1.0, 1.0, "m", "m_s", "N", "N_m"};
+            "ft_lbf",
+            "slug_ft3",
+            "lbf_ft2"};
+  return {1.0, 1.0, 1.0, 1.0, 1.0, 1.0, "m", "m_s", "N", "N_m", "kg_m3", "Pa"};
 }
 
 std::vector<std::string> motion_columns(TelemetryUnits units, const std::vector<std::string>& hinges) {
@@ -68,6 +72,9 @@ std::vector<std::string> motion_columns(TelemetryUnits units, const std::vector<
   c.push_back("mach");
   c.push_back(fmt::format("altitude_{}", u.l));
   c.push_back("phase");
+  // The far field the flow had this step: the release air, or (us1976) the air at the first store's altitude.
+  c.push_back(fmt::format("rho_inf_{}", u.rho));
+  c.push_back(fmt::format("p_inf_{}", u.p));
   for (const std::string& h : hinges) {
     c.push_back(fmt::format("hinge_{}_deg", h));
     c.push_back(fmt::format("hinge_{}_rate_deg_s", h));
@@ -139,6 +146,9 @@ class FreeFlightRunner {
   const FreeFlightConfig& m_cfg;
   const RunContext& m_ctx;
   FlowConfig m_flow;
+  // The far field the flow solves with, as last handed to it: the release free stream, or (us1976) the
+  // air at the first store's altitude at the step's poses.
+  Vec5 m_far_field;
   FlowMotionHooks m_hooks;
   const ReferenceScales m_scales;
   const double m_time_unit;  // s per flow time unit
@@ -165,6 +175,7 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
     : m_cfg(cfg),
       m_ctx(ctx),
       m_flow(cfg.flow),
+      m_far_field(freestream_state(cfg.flow.freestream)),
       m_scales(cfg.flow.scales),
       m_time_unit(cfg.flow.scales.time()) {
   if (!m_scales.dimensional)
@@ -214,7 +225,7 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
     h.sub_iterate = [this](int m, const std::vector<flow::WallLoads>& l) { return sub_iterate(m, l); };
   h.undo = [this] { undo(); };
   if (m_cfg.atmosphere.model == motion::AtmosphereModel::us1976)
-    h.freestream = [this](double t) { return freestream(t); };
+    h.freestream = [this](double t) { return m_far_field = freestream(t); };
   h.record = [this](long step, double t1, const std::vector<flow::WallLoads>& l) {
     return record(step, t1, l);
   };
@@ -559,6 +570,8 @@ void FreeFlightRunner::write_history(StoreRun& s, long step, double t) {
   put(s.frozen.main.force, u.force);
   put(s.frozen.main.moment, u.moment);
   row.insert(row.end(), {s.mach, s.altitude * u.length, double(int(phase))});
+  const Vec5& far = m_far_field;
+  row.insert(row.end(), {far[0] * m_scales.density * u.density, far[4] * m_scales.pressure() * u.pressure});
   for (std::size_t c = 0; c < st.components.size(); ++c) {
     const motion::HingedComponent& hc = s.cfg->motion.body.components[c];
     const Vec3 axis = r * hc.hinge_axis;

@@ -19,13 +19,19 @@ std::vector<ResidualSums> sums_of(const std::vector<FlowBlock>& blocks) {
   return sums;
 }
 
-// The non-dimensional free stream has p = 1 / gamma (gas.hpp): a Numerics gamma other than the one the
-// free stream was made with would mix two gases in one run.
-void check_one_gamma(const Numerics& num, const Vec5& freestream) {
-  if (!(std::abs(freestream[p_p] * num.flux.gamma - 1.0) <= 1e-12))
-    throw std::invalid_argument(fmt::format(
-        "the numerics' gamma {} is not the free stream's (p_inf = {} means gamma = {}): a run has one gamma",
-        num.flux.gamma, freestream[p_p], 1.0 / freestream[p_p]));
+// The far field need not be the reference state: a free flight through the 1976 atmosphere hands the
+// air at the store's altitude over the release air (rho and p other than 1 and 1 / gamma). One gamma per
+// run is the run's to keep (coupling::FlowRunner takes the numerics' gamma from the free stream's); here
+// a gamma never set (NaN) and a far field no gas can have are refused.
+void check_far_field(const Numerics& num, const Vec5& far) {
+  if (!(num.flux.gamma > 1.0 && std::isfinite(num.flux.gamma)))
+    throw std::invalid_argument(
+        fmt::format("the numerics' gamma {} is not a gas's (set it to the free stream's)", num.flux.gamma));
+  if (!(far[p_rho] > 0.0 && far[p_p] > 0.0 && std::isfinite(far[p_rho]) && std::isfinite(far[p_p]) &&
+        std::isfinite(far[1]) && std::isfinite(far[2]) && std::isfinite(far[3])))
+    throw std::invalid_argument(
+        fmt::format("the far field (rho {}, u {}, v {}, w {}, p {}) is not a gas state", far[0], far[1],
+                    far[2], far[3], far[4]));
 }
 
 }  // namespace
@@ -57,7 +63,7 @@ StepControls controls_at(const StepControls& base, const std::vector<ScheduleEnt
 
 std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHalos& halos,
                                         const Numerics& num, const Vec5& freestream, OversetFill* overset) {
-  check_one_gamma(num, freestream);
+  check_far_field(num, freestream);
   PhaseTimes unused;
   update_primitives(blocks, num.flux.gamma, unused);
   fill_ghosts_and_residuals(blocks, halos, freestream, num, unused, overset);
@@ -68,7 +74,7 @@ StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, cons
                          Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
                          PhaseTimes& times, std::span<const GridPose> poses, OversetFill* overset,
                          OperatorReuse* reuse) {
-  check_one_gamma(num, freestream);
+  check_far_field(num, freestream);
   const StepPlan step = begin_step(blocks, poses, integ, ctl, state, times);
   StepOutcome out;
   for (int m = 0; m < ctl.newton; ++m)

@@ -98,22 +98,34 @@ TEST(OneGamma, AGammaOtherThan14IsOneGammaThroughTheRunAndItsOutput) {
   EXPECT_LT(r.last_l2[0] + r.last_l2[4], 1e-12);
 }
 
-// The stepper refuses numerics whose gamma is not the free stream's, rather than mixing two gases.
-TEST(OneGamma, TheStepperRefusesASecondGamma) {
+// The stepper refuses a gamma never set and a far field no gas has; a far field other than the reference
+// state (a free flight's 1976 air at the store's altitude over the release air) is the flow's to take.
+// The run keeps one gamma by taking the numerics' from the free stream's (the test above).
+TEST(OneGamma, TheStepperRefusesAnUnsetGammaAndANonGasFarField) {
   FlowBlockSet set = build_flow_blocks(far_field_box(1.3));
   std::vector<flow::FlowBlock>& blocks = set.local;
   flow::BlockHalos& halos = set.halos;
-  flow::Numerics num;
-  num.flux.gamma = 1.4;
   flow::StepState st;
   flow::PhaseTimes times;
   const Vec5 w13 = freestream_state(far_field_box(1.3).freestream);
-  EXPECT_THROW(flow::advance_step(blocks, halos, num, flow::Integrator::steady, {}, w13, st, times),
-               std::invalid_argument);
-  flow::Numerics unset;  // gamma never set: NaN, refused too
+  flow::Numerics unset;  // gamma never set: NaN
   EXPECT_THROW(flow::evaluate_residual(blocks, halos, unset, w13), std::invalid_argument);
+  EXPECT_THROW(flow::advance_step(blocks, halos, unset, flow::Integrator::steady, {}, w13, st, times),
+               std::invalid_argument);
+  flow::Numerics num;
   num.flux.gamma = 1.3;
+  Vec5 vacuum = w13;
+  vacuum[0] = 0.0;
+  EXPECT_THROW(flow::advance_step(blocks, halos, num, flow::Integrator::steady, {}, vacuum, st, times),
+               std::invalid_argument);
+  Vec5 nan_p = w13;
+  nan_p[4] = std::nan("");
+  EXPECT_THROW(flow::evaluate_residual(blocks, halos, num, nan_p), std::invalid_argument);
   EXPECT_NO_THROW(flow::advance_step(blocks, halos, num, flow::Integrator::steady, {}, w13, st, times));
+  Vec5 denser = w13;  // 2 % denser air at 1 % more pressure
+  denser[0] *= 1.02;
+  denser[4] *= 1.01;
+  EXPECT_NO_THROW(flow::advance_step(blocks, halos, num, flow::Integrator::steady, {}, denser, st, times));
 }
 
 // A BDF2 run whose schedule halves dt at step 4, stopped at step 5 and restarted: the previous step size

@@ -180,6 +180,45 @@ TEST(FreeFlight, FrozenLoadsMoveTheStore) {
   EXPECT_GT(column(h, 3, "Fx_N"), 1.0);
 }
 
+// atmosphere = us1976: the far field the flow solves with follows the store's altitude. The sphere is
+// released diving at 150 m/s, so that it drops about 2.4 m in the 6 steps (its drag slows the light
+// sphere) and the 1976 density (scale height about 9 km at 6 km) grows by 2.7e-4 of itself; the history's far
+// field must be the 1976 air at the altitude of each row (the flow took it at the step's poses, which are the
+// row's with the motion updated once a step), and the constant atmosphere keeps the release air.
+TEST(FreeFlight, Us1976FarFieldFollowsTheAltitude) {
+  const auto far_field_rows = [](motion::AtmosphereModel model, const std::string& name) {
+    FreeFlightConfig c = sphere_flight(coupling::FreeFlightMode::pinned);
+    c.stores[0].motion.velocity = {0.0, -150.0, 0.0};
+    c.atmosphere.model = model;
+    const auto dir = test::scratch_dir("ff_", name);
+    fly(c, dir);
+    return history(dir);
+  };
+  const motion::AtmosphereState release = motion::us1976(6096.0);
+  const io::CsvData h = far_field_rows(motion::AtmosphereModel::us1976, "us1976");
+  ASSERT_EQ(h.rows.size(), 7u);
+  for (std::size_t r = 0; r < h.rows.size(); ++r) {
+    const motion::AtmosphereState air = motion::us1976(column(h, r, "altitude_m"));
+    EXPECT_NEAR(column(h, r, "rho_inf_kg_m3"), air.density, 1e-12 * air.density) << "row " << r;
+    EXPECT_NEAR(column(h, r, "p_inf_Pa"), air.pressure, 1e-12 * air.pressure) << "row " << r;
+  }
+  const double drop = column(h, 0, "altitude_m") - column(h, 6, "altitude_m");
+  EXPECT_GT(drop, 2.0);
+  EXPECT_GT(column(h, 6, "rho_inf_kg_m3") / release.density - 1.0, 2e-4);
+
+  const io::CsvData k = far_field_rows(motion::AtmosphereModel::constant, "constant_air");
+  for (std::size_t r = 0; r < k.rows.size(); ++r) {
+    EXPECT_NEAR(column(k, r, "rho_inf_kg_m3"), release.density, 1e-14) << "row " << r;
+    EXPECT_NEAR(column(k, r, "p_inf_Pa"), release.pressure, 1e-9) << "row " << r;
+  }
+  // The denser air pushes harder: the drag of the diving sphere at its last step is larger in the 1976
+  // air than in the release air by about the density's change (measured: 2.9e-4 against 2.7e-4; the
+  // flow near the sphere lags its far field by a few steps, and the two runs' motions differ a little).
+  const double fx = column(h, 6, "Fx_N"), fx_const = column(k, 6, "Fx_N");
+  const double denser = column(h, 6, "rho_inf_kg_m3") / release.density - 1.0;
+  EXPECT_NEAR(fx / fx_const - 1.0, denser, 0.5 * denser);
+}
+
 // The motion re-integrated after every Newton sub-iteration with the loads averaged over the step (a
 // trapezoid in place of the lagged loads). On this very light store (2 kg under kilonewtons of drag: its
 // speed changes by 50 m/s in 20 ms) the lag matters: the velocity reached at t = 19 ms is compared with a
