@@ -64,7 +64,7 @@ std::int64_t owned_cells(const coupling::FlowResult& r) {
 int run_command(const RunOptions& o) {
   // From here on Ctrl-C and SIGTERM stop the run after a step, with a checkpoint (before the run starts:
   // at once, having written nothing).
-  StopOnSignals signals;
+  stop_on_signals();
   // Everything the run reads is checked before any file is made, in this order: the deck, every grid,
   // the checkpoint to continue from (kind, checksum, deck), the results folder. Bad input leaves nothing
   // behind, and a restart of a finished run does nothing at all.

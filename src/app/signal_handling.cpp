@@ -10,8 +10,6 @@ namespace freeflight::app {
 
 namespace {
 
-struct sigaction previous_int, previous_term;
-
 extern "C" void on_stop_signal(int signal) {
   // Async-signal-safe only: a flag, or _exit on the second signal.
   if (request_stop(signal) != 0) ::_exit(exit_code_for_signal(signal));
@@ -21,19 +19,14 @@ extern "C" void on_stop_signal(int signal) {
 
 int exit_code_for_signal(int signal) { return 128 + signal; }
 
-StopOnSignals::StopOnSignals() {
+void stop_on_signals() {
   clear_stop_request();
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;  // writes in progress go on; the loop checks the flag after the step
-  sigaction(SIGINT, &sa, &previous_int);
-  sigaction(SIGTERM, &sa, &previous_term);
-}
-
-StopOnSignals::~StopOnSignals() {
-  sigaction(SIGINT, &previous_int, nullptr);
-  sigaction(SIGTERM, &previous_term, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 }
 
 }  // namespace freeflight::app

@@ -5,14 +5,10 @@
 
 namespace freeflight::app {
 
-// Installs the handlers for the lifetime of the object and restores the previous ones after.
-class StopOnSignals {
- public:
-  StopOnSignals();
-  ~StopOnSignals();
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-};
+// Installs the handlers for the rest of the process: a signal that comes after the run's last step, while
+// the process closes its files and MPI, is recorded and changes nothing (the run is complete and exits
+// with its own code); with the default action back it would kill the finished run by the signal.
+void stop_on_signals();
 
 // The exit code for a run stopped by `signal`: 128 + signal (130 for SIGINT, 143 for SIGTERM).
 int exit_code_for_signal(int signal);
