@@ -23,3 +23,9 @@ free_flight_test(restart check_restart.py slow 1200)
 free_flight_test(mk84_m06 check_examples.py slow 43200 mk84-m06)
 free_flight_test(mk84_m09 check_examples.py slow 43200 mk84-m09)
 free_flight_test(generic_store_fins check_examples.py slow 43200 generic-store)
+# The extended flights of examples/mk84-extended: 135 s from sea level, killed once and continued (on the
+# ci grids the store departs in pitch past Mach 0.8 and the run stops at 24 s: this test fails until that
+# is solved; docs/verification-free-flight.md), and 20 s from 20,000 ft in the 1976 and the constant
+# atmosphere (about 40 min on one core).
+free_flight_test(mk84_extended check_extended.py slow 21600 mk84-extended)
+free_flight_test(mk84_20kft check_extended.py slow 14400 mk84-20kft)
