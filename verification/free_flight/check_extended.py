@@ -99,16 +99,19 @@ def extended(c):
         k = above[0]
         t1 = tf[k - 1] + (1.0 - mach[k - 1]) * (tf[k] - tf[k - 1]) / (mach[k] - mach[k - 1])
         c.note(f"Mach 1 at {t1:.1f} s of flight (thesis: {THESIS['supersonic_s']:.0f} s)")
-    for s in (10, 20, 30, 40, 60, 80, 100, 120, 135):
-        i = min(np.searchsorted(tf, s - 1e-9), len(tf) - 1)
-        c.note(f"  t {tf[i]:6.1f} s: Mach {mach[i]:.3f}, altitude {m['altitude_ft'][free][i]:9.0f} ft, "
-               f"pitch {t['pitch_deg'][free][i]:7.2f} deg")
-    fall = m["altitude_ft"][free][0] - m["altitude_ft"][free][-1]
-    c.note(f"at 135 s: Mach {mach[-1]:.3f} (thesis {THESIS['mach_end']}), fall {fall:.0f} ft (thesis "
-           f"{THESIS['fall_ft']:.0f}), pitch {t['pitch_deg'][free][-1]:.2f} deg (thesis {THESIS['pitch_end_deg']})")
-    # Stable: the total angle of attack of the release transient dies out.
-    ft = t["time_s"]  # flight time: the telemetry starts at release
+    ft = t["time_s"]  # the telemetry's rows are the flight's, from release on
     alpha = t["alpha_total_deg"]
+    for s in [x for x in (10, 20, 30, 40, 60, 80, 100, 120, 135) if x <= tf[-1] + 1e-9] + [tf[-1]]:
+        i = min(np.searchsorted(tf, s - 1e-9), len(tf) - 1)
+        j = min(np.searchsorted(ft, s - 1e-9), len(ft) - 1)
+        c.note(f"  t {tf[i]:6.1f} s: Mach {mach[i]:.3f}, altitude {m['altitude_ft'][free][i]:9.0f} ft, "
+               f"pitch {t['pitch_deg'][j]:7.2f} deg, total angle of attack {alpha[j]:6.2f} deg")
+    fall = m["altitude_ft"][free][0] - m["altitude_ft"][free][-1]
+    c.note(f"at {tf[-1]:.1f} s: Mach {mach[-1]:.3f} (thesis at 135 s {THESIS['mach_end']}), fall {fall:.0f} ft "
+           f"(thesis {THESIS['fall_ft']:.0f}), pitch {t['pitch_deg'][-1]:.2f} deg (thesis {THESIS['pitch_end_deg']})")
+    if tf[-1] < 135.0 - 0.021:
+        return  # flew short (failed above): the rest is about the end of the 135 s
+    # Stable: the total angle of attack of the release transient dies out.
     early = alpha[(ft > 0.0) & (ft <= 10.0)].max()
     late = alpha[ft >= 105.0].max()
     c.check(late < 0.5 * early, f"stable: the largest total angle of attack {late:.3f} deg over the last 30 s, "
@@ -134,7 +137,10 @@ def twenty_thousand_feet(c):
     p_1976 = np.array([us1976_troposphere(h * FT)[1] for h in u["altitude_ft"]]) * FT ** 2 / lbf
     err_rho = np.max(np.abs(u["rho_inf_slug_ft3"] / rho_1976 - 1.0))
     err_p = np.max(np.abs(u["p_inf_lbf_ft2"] / p_1976 - 1.0))
-    c.check(err_rho < 1e-6 and err_p < 1e-6,
+    # 1e-5: the flow takes its far field at each step's predicted poses, the row's altitude is the
+    # corrected one (motion_update = "newton"): millimetres apart, 1e-7 of density per 4 mm at 9 km of
+    # scale height (measured: 4.6e-7 and 6.2e-7).
+    c.check(err_rho < 1e-5 and err_p < 1e-5,
             f"us1976: the far field is the 1976 air at each row's altitude: density within {err_rho:.1e}, "
             f"pressure within {err_p:.1e} (of {len(rho_1976)} rows)")
     ratio = u["rho_inf_slug_ft3"][-1] / u["rho_inf_slug_ft3"][0]
