@@ -133,8 +133,8 @@ def twenty_thousand_feet(c):
                 f"Mach {m['mach'][-1]:.4f} ({wall / 60:.1f} min wall)")
     u, k = runs["us1976"], runs["constant"]
     slug, lbf = 14.593902937206364, 4.4482216152605
-    rho_1976 = np.array([us1976_troposphere(h * FT)[0] for h in u["altitude_ft"]]) * FT ** 3 / slug
-    p_1976 = np.array([us1976_troposphere(h * FT)[1] for h in u["altitude_ft"]]) * FT ** 2 / lbf
+    air = np.array([us1976_troposphere(h * FT) for h in u["altitude_ft"]])  # rows of (density, pressure), SI
+    rho_1976, p_1976 = air[:, 0] * FT ** 3 / slug, air[:, 1] * FT ** 2 / lbf
     err_rho = np.max(np.abs(u["rho_inf_slug_ft3"] / rho_1976 - 1.0))
     err_p = np.max(np.abs(u["p_inf_lbf_ft2"] / p_1976 - 1.0))
     # 1e-5: the flow takes its far field at each step's predicted poses, the row's altitude is the
