@@ -40,6 +40,13 @@ constexpr Vec5 operator*(double s, const Vec5& x) {
   return r;
 }
 
+constexpr Block5 transpose(const Block5& x) {
+  Block5 t;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) t.a[j][i] = x.a[i][j];
+  return t;
+}
+
 constexpr Block5 operator+(const Block5& x, const Block5& y) {
   Block5 r;
   for (int i = 0; i < 5; ++i)

@@ -251,8 +251,8 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
     exec::for_each(fl.interior(), [=](int i, int j, int k) {
       const std::int64_t o = fl.offset(i, j, k), oc = w.layout.offset(i, j, k);
       const Face f = face_at(fv, d, o);
-      jp[o] = to_single(sw_jacobian(load5(w, oc - step), f, gamma, +1));
-      jm[o] = to_single(sw_jacobian(load5(w, oc), f, gamma, -1));
+      jp[o] = sw_jacobian_single(load5(w, oc - step), f, gamma, +1);
+      jm[o] = sw_jacobian_single(load5(w, oc), f, gamma, -1);
     });
   }
   // The diagonal blocks c0 V/dt I + sum_d (A+(S_hi) - A-(S_lo)) [+ V/dtau I] [+ the ghosts' dependence],
@@ -271,16 +271,17 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
     double vdt = c0 * vol.data[oc] / dt.data[oc];
     // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
     if (pseudo_cfl > 0.0) vdt += spectral_radius_sum(fv, load5(w, oc), i, j, k, gamma) / pseudo_cfl;
-    Block5 dgl = vdt * Block5::identity();
+    // Summed and inverted as its transpose, which the column-major blocks widen to contiguously.
+    Block5 dgl_t = vdt * Block5::identity();
     for (int d = 0; d < 3; ++d) {
       const auto e = unit(d);
       const ArrayLayout& fl = fv.area[d].layout;
-      dgl = dgl + to_double(jp[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -
-            to_double(jm[d][fl.offset(i, j, k)]);
+      dgl_t = dgl_t + transpose_to_double(jp[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -
+              transpose_to_double(jm[d][fl.offset(i, j, k)]);
     }
     if (i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1)
-      dgl = dgl + ghost_diagonal_terms(cfb, fv, i, j, k);
-    diag[oc] = to_single(inverse(dgl));
+      dgl_t = dgl_t + transpose(ghost_diagonal_terms(cfb, fv, i, j, k));
+    diag[oc] = from_transpose(inverse(dgl_t));
   });
 }
 

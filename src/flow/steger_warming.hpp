@@ -6,6 +6,7 @@
 //   F = F+(Q_L) + F-(Q_R).
 // A+ + A- is the exact ALE Jacobian dF/dQ; A+ Q reproduces the split flux the residual uses.
 
+#include "flow/block5f.hpp"
 #include "flow/face_flux.hpp"
 #include "flow/schemes.hpp"
 
@@ -65,6 +66,40 @@ inline Block5 sw_jacobian(const SplitState& st, const Face& f, double gamma, int
 
 inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) {
   return sw_jacobian(split_state(w, gamma), f, gamma, sign);
+}
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 stays inside the (inlined) function
+// sw_jacobian rounded to single precision, as the implicit operator stores it. The same products in the
+// same order as Eigen::matrix, d4 rp_r lp_c + d5 rm_r lm_c, but a column at a time: rows 0-3 as one
+// packed vector (a quarter of the scalar multiplies, adds and conversions), row 4 scalar.
+inline Block5f sw_jacobian_single(const SplitState& st, const Face& f, double gamma, int sign) {
+  const SplitEigen s = split_eigen(st, f, gamma);
+  const double a = s.e.a;
+  const double l1 = sign > 0 ? plus_part(s.u) : minus_part(s.u);
+  const double l4 = sign > 0 ? plus_part(s.u + a) : minus_part(s.u + a);
+  const double l5 = sign > 0 ? plus_part(s.u - a) : minus_part(s.u - a);
+  const double d4 = s.area * (l4 - l1), d5 = s.area * (l5 - l1), dl = s.area * l1;
+  const Eigen& e = s.e;
+  const Double4 u = {d4 * e.rp[0], d4 * e.rp[1], d4 * e.rp[2], d4 * e.rp[3]};
+  const Double4 v = {d5 * e.rm[0], d5 * e.rm[1], d5 * e.rm[2], d5 * e.rm[3]};
+  const double u4 = d4 * e.rp[4], v4 = d5 * e.rm[4];
+  Block5f m;
+  for (int c = 0; c < 5; ++c) {
+    // + dl on the diagonal entry as a vector add (x + 0 = x), not an element insert.
+    const Double4 diag = {c == 0 ? dl : 0.0, c == 1 ? dl : 0.0, c == 2 ? dl : 0.0, c == 3 ? dl : 0.0};
+    const Double4 col = u * e.lp[c] + v * e.lm[c] + diag;
+    double row4 = u4 * e.lp[c] + v4 * e.lm[c];
+    if (c == 4) row4 += dl;
+    const Float4 top = __builtin_convertvector(col, Float4);
+    std::memcpy(m.col[c], &top, sizeof top);
+    m.col[c][4] = static_cast<float>(row4);
+  }
+  return m;
+}
+#pragma GCC diagnostic pop
+inline Block5f sw_jacobian_single(const Vec5& w, const Face& f, double gamma, int sign) {
+  return sw_jacobian_single(split_state(w, gamma), f, gamma, sign);
 }
 
 // Spectral radius (|U| + a) A of the face, for local time steps.
