@@ -19,14 +19,25 @@ struct Face {
   double g = 0.0;  // grid flux x_t . S
 };
 
-// Exact ALE flux of one primitive state.
+// Exact ALE flux of one primitive state w[5], over any value type (flow/lanes.hpp: one face or a
+// register of faces), into f[5].
+template <class T>
+inline void ale_flux_of(const T w[5], const T& sx, const T& sy, const T& sz, const T& g, double gamma,
+                        T f[5]) {
+  const T vs = w[p_u] * sx + w[p_v] * sy + w[p_w] * sz;  // V . S
+  const T us = vs - g;                                   // U A
+  const T rho = w[p_rho], p = w[p_p];
+  const T e = p / (gamma - 1.0) + 0.5 * rho * (w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w]);
+  f[0] = rho * us;
+  f[1] = rho * w[p_u] * us + p * sx;
+  f[2] = rho * w[p_v] * us + p * sy;
+  f[3] = rho * w[p_w] * us + p * sz;
+  f[4] = (e + p) * us + p * g;
+}
 inline Vec5 ale_flux(const Vec5& w, const Face& f, double gamma) {
-  const double vs = w[p_u] * f.S.x + w[p_v] * f.S.y + w[p_w] * f.S.z;  // V . S
-  const double us = vs - f.g;                                          // U A
-  const double rho = w[p_rho], p = w[p_p];
-  const double e = p / (gamma - 1.0) + 0.5 * rho * (w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w]);
-  return {rho * us, rho * w[p_u] * us + p * f.S.x, rho * w[p_v] * us + p * f.S.y,
-          rho * w[p_w] * us + p * f.S.z, (e + p) * us + p * f.g};
+  Vec5 out;
+  ale_flux_of<double>(w.data(), f.S.x, f.S.y, f.S.z, f.g, gamma, out.data());
+  return out;
 }
 
 // The eigen-structure of the ALE Jacobian at a state given by velocity V, total enthalpy H and sound
@@ -35,46 +46,57 @@ inline Vec5 ale_flux(const Vec5& w, const Face& f, double gamma) {
 //   l+- = 1/(2a^2) [ (gamma-1)|V|^2/2 -+ a V.n, -(gamma-1) V +- a n, gamma - 1 ],
 // so that l+- . dQ = (dp +- rho a dV.n) / (2 a^2). Any matrix R diag(l1, l1, l1, l4, l5) R^-1 equals
 //   l1 I + (l4 - l1) r+ l+^T + (l5 - l1) r- l-^T,
-// which is how Roe's |A| and Steger-Warming's A+- are formed below, from one routine.
-struct Eigen {
-  Vec3 V;
-  Vec3 n;
-  double H = 0.0, a = 0.0, gamma = 0.0;
-  double un = 0.0;  // V . n (inertial)
-  double rp[5], rm[5], lp[5], lm[5];
+// which is how Roe's |A| and Steger-Warming's A+- are formed below, from one routine. Over any value
+// type T (flow/lanes.hpp); Eigen is the one-face form.
+template <class T>
+struct EigenOf {
+  T a;
+  T un;  // V . n (inertial)
+  T rp[5], rm[5], lp[5], lm[5];
 
-  Eigen(const Vec3& vel, double h, double c, const Vec3& normal, double gam)
-      : V(vel), n(normal), H(h), a(c), gamma(gam), un(dot(vel, normal)) {
+  EigenOf(const T& vx, const T& vy, const T& vz, const T& h, const T& c, const T& nx, const T& ny,
+          const T& nz, double gamma)
+      : a(c), un(vx * nx + vy * ny + vz * nz) {
     const double gm1 = gamma - 1.0;
-    const double q2 = 0.5 * dot(V, V);
-    const double inv2a2 = 0.5 / (a * a);
+    const T q2 = 0.5 * (vx * vx + vy * vy + vz * vz);
+    const T inv2a2 = 0.5 / (a * a);
+    const T v[3] = {vx, vy, vz}, n[3] = {nx, ny, nz};
     rp[0] = 1.0;
     rm[0] = 1.0;
     lp[0] = inv2a2 * (gm1 * q2 - a * un);
     lm[0] = inv2a2 * (gm1 * q2 + a * un);
     for (int d = 0; d < 3; ++d) {
-      rp[1 + d] = V[d] + a * n[d];
-      rm[1 + d] = V[d] - a * n[d];
-      lp[1 + d] = inv2a2 * (-gm1 * V[d] + a * n[d]);
-      lm[1 + d] = inv2a2 * (-gm1 * V[d] - a * n[d]);
+      rp[1 + d] = v[d] + a * n[d];
+      rm[1 + d] = v[d] - a * n[d];
+      lp[1 + d] = inv2a2 * (-gm1 * v[d] + a * n[d]);
+      lm[1 + d] = inv2a2 * (-gm1 * v[d] - a * n[d]);
     }
-    rp[4] = H + a * un;
-    rm[4] = H - a * un;
+    rp[4] = h + a * un;
+    rm[4] = h - a * un;
     lp[4] = inv2a2 * gm1;
     lm[4] = inv2a2 * gm1;
   }
 
-  // scale * (l1 x + (l4 - l1) r+ (l+ . x) + (l5 - l1) r- (l- . x)).
-  Vec5 apply(double l1, double l4, double l5, const Vec5& x, double scale) const {
-    double ap = 0.0, am = 0.0;
-    for (int c = 0; c < 5; ++c) {
+  // r = scale * (l1 x + (l4 - l1) r+ (l+ . x) + (l5 - l1) r- (l- . x)).
+  void apply_to(const T& l1, const T& l4, const T& l5, const T x[5], const T& scale, T r[5]) const {
+    T ap = lp[0] * x[0], am = lm[0] * x[0];
+    for (int c = 1; c < 5; ++c) {
       ap += lp[c] * x[c];
       am += lm[c] * x[c];
     }
     ap *= (l4 - l1);
     am *= (l5 - l1);
-    Vec5 r{};
     for (int c = 0; c < 5; ++c) r[c] = scale * (l1 * x[c] + ap * rp[c] + am * rm[c]);
+  }
+};
+
+struct Eigen : EigenOf<double> {
+  Eigen(const Vec3& vel, double h, double c, const Vec3& normal, double gam)
+      : EigenOf<double>(vel.x, vel.y, vel.z, h, c, normal.x, normal.y, normal.z, gam) {}
+
+  Vec5 apply(double l1, double l4, double l5, const Vec5& x, double scale) const {
+    Vec5 r;
+    apply_to(l1, l4, l5, x.data(), scale, r.data());
     return r;
   }
   // The same combination as a matrix.

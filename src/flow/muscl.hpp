@@ -6,6 +6,7 @@
 //  - first order (no slope).
 
 #include "core/block5.hpp"
+#include "flow/lanes.hpp"
 #include "flow/schemes.hpp"
 
 namespace freeflight::flow {
@@ -17,9 +18,10 @@ namespace freeflight::flow {
 inline constexpr double van_albada_epsilon = 1e-4;
 
 // The limited slope of one component from its backward and forward differences, the limiter fixed at
-// compile time (the kernels are instantiated per limiter: no switch per face).
-template <Limiter L>
-inline double limited_slope(double dm, double dp) {
+// compile time (the kernels are instantiated per limiter: no switch per face). Over any value type
+// (flow/lanes.hpp: one face or a register of faces).
+template <Limiter L, class T>
+inline T limited_slope(const T& dm, const T& dp) {
   if constexpr (L == Limiter::van_albada) {
     // The smooth form (as in CFL3D): differentiable everywhere, which lets steady residuals converge to
     // machine zero where a clipped limiter chatters; near an extremum it returns a small slope of the
@@ -27,10 +29,10 @@ inline double limited_slope(double dm, double dp) {
     return (dm * (dp * dp + van_albada_epsilon) + dp * (dm * dm + van_albada_epsilon)) /
            (dm * dm + dp * dp + 2.0 * van_albada_epsilon);
   } else if constexpr (L == Limiter::minmod) {
-    const double m = std::abs(dm) < std::abs(dp) ? dm : dp;
-    return dm * dp <= 0.0 ? 0.0 : m;
+    const T m = select(abs_of(dm) < abs_of(dp), dm, dp);
+    return select(dm * dp <= 0.0, T(0.0), m);
   } else {
-    return 0.0;
+    return T(0.0);
   }
 }
 

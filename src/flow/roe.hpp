@@ -6,41 +6,72 @@
 // Galilean invariant (a test).
 
 #include "flow/face_flux.hpp"
+#include "flow/lanes.hpp"
 #include "flow/schemes.hpp"
 
 namespace freeflight::flow {
 
-inline double harten_abs(double lambda, double delta) {
-  const double l = std::abs(lambda);
-  return (l >= delta) ? l : 0.5 * (lambda * lambda + delta * delta) / delta;
+// Harten's |lambda| with the entropy fix below delta.
+template <class T>
+inline T harten_abs_of(const T& lambda, const T& delta) {
+  const T l = abs_of(lambda);
+  return select(l >= delta, l, 0.5 * (lambda * lambda + delta * delta) / delta);
+}
+inline double harten_abs(double lambda, double delta) { return harten_abs_of<double>(lambda, delta); }
+
+// The Roe flux of the face states wl[5], wr[5] (primitive) through the face (sx, sy, sz, g), over any
+// value type (flow/lanes.hpp: one face, or a register of faces), into out[5].
+template <class T>
+inline void roe_flux_of(const T wl[5], const T wr[5], const T& sx, const T& sy, const T& sz, const T& g,
+                        const FluxParams& prm, T out[5]) {
+  const double gamma = prm.gamma;
+  const T area = sqrt_of(sx * sx + sy * sy + sz * sz);
+  // A face collapsed to a line (a polar axis) has no area and passes no flux: no 0 / 0.
+  const T inv_area = select(area > 0.0, 1.0 / area, T(0.0));
+  const T nx = sx * inv_area, ny = sy * inv_area, nz = sz * inv_area;
+  const T at = g * inv_area;
+  T fl[5], fr[5];
+  ale_flux_of<T>(wl, sx, sy, sz, g, gamma, fl);
+  ale_flux_of<T>(wr, sx, sy, sz, g, gamma, fr);
+
+  const T sl = sqrt_of(wl[p_rho]), sr = sqrt_of(wr[p_rho]);
+  const T wgt_l = sl / (sl + sr), wgt_r = 1.0 - wgt_l;
+  const T vx = wgt_l * wl[p_u] + wgt_r * wr[p_u], vy = wgt_l * wl[p_v] + wgt_r * wr[p_v],
+          vz = wgt_l * wl[p_w] + wgt_r * wr[p_w];
+  const auto enthalpy = [gamma](const T w[5]) {
+    const T v2 = w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w];
+    return gamma / (gamma - 1.0) * w[p_p] / w[p_rho] + 0.5 * v2;
+  };
+  const T h = wgt_l * enthalpy(wl) + wgt_r * enthalpy(wr);
+  const T a2 = (gamma - 1.0) * (h - 0.5 * (vx * vx + vy * vy + vz * vz));
+  const T a = sqrt_of(select(a2 > 0.0, a2, T(1e-300)));
+  const EigenOf<T> e(vx, vy, vz, h, a, nx, ny, nz, gamma);
+  const T u = e.un - at;
+  const T delta = prm.entropy_fix * a;
+  const T l1 = harten_abs_of<T>(u, delta), l4 = harten_abs_of<T>(u + a, delta),
+          l5 = harten_abs_of<T>(u - a, delta);
+
+  // Q_R - Q_L.
+  const auto conserved = [gamma](const T w[5], T q[5]) {
+    const T rho = w[p_rho];
+    const T ke = 0.5 * rho * (w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w]);
+    q[0] = rho;
+    q[1] = rho * w[p_u];
+    q[2] = rho * w[p_v];
+    q[3] = rho * w[p_w];
+    q[4] = w[p_p] / (gamma - 1.0) + ke;
+  };
+  T ql[5], qr[5], dq[5], diss[5];
+  conserved(wl, ql);
+  conserved(wr, qr);
+  for (int c = 0; c < 5; ++c) dq[c] = qr[c] - ql[c];
+  e.apply_to(l1, l4, l5, dq, area, diss);
+  for (int c = 0; c < 5; ++c) out[c] = 0.5 * (fl[c] + fr[c] - diss[c]);
 }
 
 inline Vec5 roe_flux(const Vec5& wl, const Vec5& wr, const Face& f, const FluxParams& prm) {
-  const double gamma = prm.gamma;
-  const double area = norm(f.S);
-  // A face collapsed to a line (a polar axis) has no area and passes no flux: no 0 / 0.
-  const double inv_area = area > 0.0 ? 1.0 / area : 0.0;
-  const Vec3 n = f.S * inv_area;
-  const double at = f.g * inv_area;
-  const Vec5 fl = ale_flux(wl, f, gamma);
-  const Vec5 fr = ale_flux(wr, f, gamma);
-
-  const double sl = std::sqrt(wl[p_rho]), sr = std::sqrt(wr[p_rho]);
-  const double wgt_l = sl / (sl + sr), wgt_r = 1.0 - wgt_l;
-  const Vec3 v{wgt_l * wl[p_u] + wgt_r * wr[p_u], wgt_l * wl[p_v] + wgt_r * wr[p_v],
-               wgt_l * wl[p_w] + wgt_r * wr[p_w]};
-  const double h = wgt_l * total_enthalpy(wl, gamma) + wgt_r * total_enthalpy(wr, gamma);
-  const double a2 = (gamma - 1.0) * (h - 0.5 * dot(v, v));
-  const double a = std::sqrt(a2 > 0.0 ? a2 : 1e-300);
-  const Eigen e(v, h, a, n, gamma);
-  const double u = e.un - at;
-  const double delta = prm.entropy_fix * a;
-  const double l1 = harten_abs(u, delta), l4 = harten_abs(u + a, delta), l5 = harten_abs(u - a, delta);
-
-  const Vec5 dq = to_conserved(wr, gamma) - to_conserved(wl, gamma);
-  const Vec5 diss = e.apply(l1, l4, l5, dq, area);
-  Vec5 out{};
-  for (int c = 0; c < 5; ++c) out[c] = 0.5 * (fl[c] + fr[c] - diss[c]);
+  Vec5 out;
+  roe_flux_of<double>(wl.data(), wr.data(), f.S.x, f.S.y, f.S.z, f.g, prm, out.data());
   return out;
 }
 

@@ -1,0 +1,51 @@
+#pragma once
+// SIMD lanes for the face kernels (issue 12, "vectorise across cells"): a kernel written once over a
+// value type T runs with T = double (one face: the tail of a line, the tests, a GPU thread later) and
+// with T = Lanes, consecutive faces of an i-line in the lanes of one register (2 with SSE2, 4 with AVX2,
+// 8 with AVX-512: std::experimental::simd's native width for the build's target). Branches become
+// selects; every lane does the scalar path's operations in the same order, so the two agree to the bit
+// when the compiler contracts neither into fused multiply-adds.
+
+#include <cmath>
+#include <experimental/simd>
+
+namespace freeflight::flow {
+
+namespace stdx = std::experimental;
+using Lanes = stdx::native_simd<double>;
+
+// The scalar and the lane forms of what the generic kernels use beside + - * /.
+inline double select(bool m, double a, double b) { return m ? a : b; }
+inline Lanes select(const Lanes::mask_type& m, const Lanes& a, const Lanes& b) {
+  Lanes r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+inline double sqrt_of(double x) { return std::sqrt(x); }
+inline Lanes sqrt_of(const Lanes& x) { return stdx::sqrt(x); }
+inline double abs_of(double x) { return std::abs(x); }
+inline Lanes abs_of(const Lanes& x) { return stdx::abs(x); }
+
+template <class T>
+T load_lanes(const double* p);
+template <>
+inline double load_lanes<double>(const double* p) {
+  return *p;
+}
+template <>
+inline Lanes load_lanes<Lanes>(const double* p) {
+  return Lanes(p, stdx::element_aligned);
+}
+inline void store_lanes(double* p, double v) { *p = v; }
+inline void store_lanes(double* p, const Lanes& v) { v.copy_to(p, stdx::element_aligned); }
+
+// How many faces one T holds.
+template <class T>
+constexpr int lane_count() {
+  if constexpr (std::is_same_v<T, double>)
+    return 1;
+  else
+    return int(T::size());
+}
+
+}  // namespace freeflight::flow

@@ -1,0 +1,98 @@
+// The face-flux kernel runs Roe a register of faces at a time (flow/lanes.hpp) and the tail of each line
+// one face at a time. Both must be the one-face path (MUSCL states, first order where they leave physics,
+// roe_flux) face by face, whatever the line length and direction, at collapsed faces and where MUSCL
+// leaves physics.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "core/ghosted_array.hpp"
+#include "flow/flux_kernel.hpp"
+#include "flow/gas.hpp"
+#include "flow/muscl.hpp"
+#include "flow/roe.hpp"
+
+namespace freeflight::flow {
+namespace {
+
+constexpr double gam = 1.4;
+
+Vec5 face_flux_one_by_one(const GhostedArray<double>& w, const GhostedArray<double>& area,
+                          const GhostedArray<double>& g, int d, int i, int j, int k, Limiter lim,
+                          const FluxParams& prm, long& first_order) {
+  const std::array<int, 3> e{d == 0, d == 1, d == 2};
+  const auto state = [&](int s) {
+    Vec5 v;
+    for (int c = 0; c < 5; ++c) v[c] = w(i + s * e[0], j + s * e[1], k + s * e[2], c);
+    return v;
+  };
+  const Vec5 wll = state(-2), wl = state(-1), wr = state(0), wrr = state(1);
+  Vec5 left = reconstruct(wll, wl, wr, lim), right = reconstruct(wrr, wr, wl, lim);
+  if (!(left[p_rho] > 0.0 && left[p_p] > 0.0 && right[p_rho] > 0.0 && right[p_p] > 0.0)) {
+    left = wl;
+    right = wr;
+    ++first_order;
+  }
+  const Face f{{area(i, j, k, 0), area(i, j, k, 1), area(i, j, k, 2)}, g(i, j, k)};
+  return roe_flux(left, right, f, prm);
+}
+
+class RoeLanes : public ::testing::TestWithParam<std::tuple<int, int, Limiter>> {};
+
+TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
+  const auto [ni, d, lim] = GetParam();
+  const std::array<int, 3> n{ni, 3, 2};
+  std::array<int, 3> nf = n;
+  nf[d] += 1;
+  std::mt19937 rng(1234u + unsigned(ni) * 7u + unsigned(d));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  GhostedArray<double> w(n, 2, 5), area(nf, 2, 3), g(nf, 2, 1), flux(nf, 2, 5);
+  // Physical states, with runs of near-vacuum cells whose densities and pressures vary by factors of 100:
+  // differences far below van Albada's epsilon^(1/2) give central slopes, and MUSCL leaves physics there.
+  int cell = 0;
+  for_each_index(w.layout().with_ghosts(), [&](int i, int j, int k) {
+    const bool thin = cell++ % 5 < 3;
+    const auto vacuum = [&] { return 1e-6 * (5.05 + 4.95 * u(rng)); };
+    w(i, j, k, p_rho) = thin ? vacuum() : 1.0 + 0.5 * u(rng);
+    w(i, j, k, p_u) = 0.8 * u(rng);
+    w(i, j, k, p_v) = 0.4 * u(rng);
+    w(i, j, k, p_w) = 0.4 * u(rng);
+    w(i, j, k, p_p) = thin ? vacuum() : (1.0 + 0.5 * u(rng)) / gam;
+  });
+  int face = 0;
+  for_each_index(area.layout().interior(), [&](int i, int j, int k) {
+    const bool collapsed = face++ % 7 == 3;  // a polar axis' face
+    for (int c = 0; c < 3; ++c) area(i, j, k, c) = collapsed ? 0.0 : u(rng) + (c == d ? 2.0 : 0.0);
+    g(i, j, k) = collapsed ? 0.0 : 0.3 * u(rng);
+  });
+  const FluxParams prm{gam, 0.1};
+  const FaceFluxViews v{std::as_const(w).view(), std::as_const(area).view(), std::as_const(g).view(),
+                        flux.view(), d};
+  face_fluxes(v, Scheme::roe, lim, prm, area.layout().interior());
+  long first_order = 0;
+  for_each_index(area.layout().interior(), [&](int i, int j, int k) {
+    const Vec5 want = face_flux_one_by_one(w, area, g, d, i, j, k, lim, prm, first_order);
+    for (int c = 0; c < 5; ++c) {
+#ifdef __FMA__
+      // A fused multiply-add may round one path differently from the other: a few ulps of the terms.
+      EXPECT_NEAR(flux(i, j, k, c), want[c], 1e-13 * (1.0 + std::abs(want[c])))
+          << "face " << i << "," << j << "," << k << " component " << c;
+#else
+      EXPECT_EQ(flux(i, j, k, c), want[c]) << "face " << i << "," << j << "," << k << " component " << c;
+#endif
+    }
+  });
+  // (minmod keeps every state between its neighbours: it never leaves physics.)
+  if (lim == Limiter::van_albada && area.layout().interior().count() > 20) {
+    EXPECT_GT(first_order, 0) << "no face fell back to first order: the fallback went untested";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    LineLengthsDirectionsLimiters, RoeLanes,
+    ::testing::Combine(::testing::Values(1, 2, 3, 5, 8, 9, 13), ::testing::Values(0, 1, 2),
+                       ::testing::Values(Limiter::van_albada, Limiter::minmod, Limiter::first_order)));
+
+}  // namespace
+}  // namespace freeflight::flow
