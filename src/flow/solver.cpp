@@ -6,6 +6,7 @@
 #include "core/for_each.hpp"
 #include "flow/flux_kernel.hpp"
 #include "flow/gas.hpp"
+#include "flow/lanes.hpp"
 #include "flow/steger_warming.hpp"
 #include "grid/structured_block.hpp"
 
@@ -237,22 +238,73 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, const CellFaceViews& fv, int i,
 
 }  // namespace
 
+namespace {
+
+// What the face-Jacobian kernel reads: W (its component stride, the cell offset along d), S and g.
+struct FaceJacobianViews {
+  const double* w;
+  std::int64_t wcs, step;
+  const double* area;
+  std::int64_t acs;
+  const double* g;
+  double gamma;
+};
+
+inline float lane_of(double x, int) { return static_cast<float>(x); }
+inline float lane_of(const Lanes& x, int l) { return static_cast<float>(x[l]); }
+
+// A+(W_L) into jp and A-(W_R) into jm for the face at offset `of` (its high-side cell at offset `oc`) and,
+// with T = Lanes, the faces after it along i.
+template <class T>
+inline void face_jacobians(const FaceJacobianViews& v, std::int64_t oc, std::int64_t of, Block5f* jp,
+                           Block5f* jm) {
+  T wl[5], wr[5];
+  for (int c = 0; c < 5; ++c) {
+    wl[c] = load_lanes<T>(v.w + oc + c * v.wcs - v.step);
+    wr[c] = load_lanes<T>(v.w + oc + c * v.wcs);
+  }
+  const T sx = load_lanes<T>(v.area + of), sy = load_lanes<T>(v.area + of + v.acs),
+          sz = load_lanes<T>(v.area + of + 2 * v.acs), g = load_lanes<T>(v.g + of);
+  T m[5][5];
+  const auto store = [&m](Block5f* out) {
+    for (int l = 0; l < lane_count<T>(); ++l)
+      for (int c = 0; c < 5; ++c)
+        for (int r = 0; r < 5; ++r) out[l].col[c][r] = lane_of(m[c][r], l);
+  };
+  sw_jacobian_of<+1, T>(wl, sx, sy, sz, g, v.gamma, m);
+  store(jp);
+  sw_jacobian_of<-1, T>(wr, sx, sy, sz, g, v.gamma, m);
+  store(jm);
+}
+
+}  // namespace
+
 void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl) {
   const auto n = fb.cells();
   fb.ghost_rules.update(fb.boundaries, n);
   const CellFaceViews fv = face_views(fb);
   const ArrayView<const double> w = std::as_const(fb.w).view();
-  // Every face's blocks: A+ of its left state, A- of its right one (ghost cells at the block's faces).
+  // Every face's blocks: A+ of its left state, A- of its right one (ghost cells at the block's faces),
+  // along each i-line a register of faces at a time, the tail one by one.
   for (int d = 0; d < 3; ++d) {
     const ArrayLayout& fl = fv.area[d].layout;
+    const FaceJacobianViews v{w.data,
+                              w.layout.stride_comp(),
+                              d == 0 ? 1 : (d == 1 ? w.layout.stride_j() : w.layout.stride_k()),
+                              fv.area[d].data,
+                              fl.stride_comp(),
+                              fv.gflux[d].data,
+                              gamma};
     Block5f* jp = fb.jac_plus[d].data();
     Block5f* jm = fb.jac_minus[d].data();
-    const std::int64_t step = d == 0 ? 1 : (d == 1 ? w.layout.stride_j() : w.layout.stride_k());
-    exec::for_each(fl.interior(), [=](int i, int j, int k) {
-      const std::int64_t o = fl.offset(i, j, k), oc = w.layout.offset(i, j, k);
-      const Face f = face_at(fv, d, o);
-      jp[o] = sw_jacobian_single(load5(w, oc - step), f, gamma, +1);
-      jm[o] = sw_jacobian_single(load5(w, oc), f, gamma, -1);
+    const int count = fl.n[0];
+    constexpr int lanes = lane_count<Lanes>();
+    exec::for_each_line(fl.interior(), [=](int j, int k) {
+      const std::int64_t of = fl.offset(0, j, k), oc = w.layout.offset(0, j, k);
+      int i = 0;
+      for (; i + lanes <= count; i += lanes)
+        face_jacobians<Lanes>(v, oc + i, of + i, jp + of + i, jm + of + i);
+      for (; i < count; ++i) face_jacobians<double>(v, oc + i, of + i, jp + of + i, jm + of + i);
     });
   }
   // The diagonal blocks c0 V/dt I + sum_d (A+(S_hi) - A-(S_lo)) [+ V/dtau I] [+ the ghosts' dependence],

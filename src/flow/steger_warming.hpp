@@ -6,8 +6,8 @@
 //   F = F+(Q_L) + F-(Q_R).
 // A+ + A- is the exact ALE Jacobian dF/dQ; A+ Q reproduces the split flux the residual uses.
 
-#include "flow/block5f.hpp"
 #include "flow/face_flux.hpp"
+#include "flow/lanes.hpp"
 #include "flow/schemes.hpp"
 
 namespace freeflight::flow {
@@ -40,8 +40,16 @@ inline SplitEigen split_eigen(const Vec5& w, const Face& f, double gamma) {
   return split_eigen(split_state(w, gamma), f, gamma);
 }
 
-inline double plus_part(double l) { return 0.5 * (l + std::abs(l)); }
-inline double minus_part(double l) { return 0.5 * (l - std::abs(l)); }
+template <class T>
+inline T plus_part_of(const T& l) {
+  return 0.5 * (l + abs_of(l));
+}
+template <class T>
+inline T minus_part_of(const T& l) {
+  return 0.5 * (l - abs_of(l));
+}
+inline double plus_part(double l) { return plus_part_of(l); }
+inline double minus_part(double l) { return minus_part_of(l); }
 
 // F+ (sign = +1) or F- (sign = -1) of one state.
 inline Vec5 sw_split_flux(const Vec5& w, const Face& f, double gamma, int sign) {
@@ -56,50 +64,40 @@ inline Vec5 steger_warming_flux(const Vec5& wl, const Vec5& wr, const Face& f, c
   return sw_split_flux(wl, f, prm.gamma, +1) + sw_split_flux(wr, f, prm.gamma, -1);
 }
 
-// A+ at the state w (sign = +1) or A- (sign = -1), times the face area.
-inline Block5 sw_jacobian(const SplitState& st, const Face& f, double gamma, int sign) {
-  const SplitEigen s = split_eigen(st, f, gamma);
-  const double a = s.e.a;
-  if (sign > 0) return s.e.matrix(plus_part(s.u), plus_part(s.u + a), plus_part(s.u - a), s.area);
-  return s.e.matrix(minus_part(s.u), minus_part(s.u + a), minus_part(s.u - a), s.area);
-}
-
-inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) {
-  return sw_jacobian(split_state(w, gamma), f, gamma, sign);
-}
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"  // Double4 stays inside the (inlined) function
-// sw_jacobian rounded to single precision, as the implicit operator stores it. The same products in the
-// same order as Eigen::matrix, d4 rp_r lp_c + d5 rm_r lm_c, but a column at a time: rows 0-3 as one
-// packed vector (a quarter of the scalar multiplies, adds and conversions), row 4 scalar.
-inline Block5f sw_jacobian_single(const SplitState& st, const Face& f, double gamma, int sign) {
-  const SplitEigen s = split_eigen(st, f, gamma);
-  const double a = s.e.a;
-  const double l1 = sign > 0 ? plus_part(s.u) : minus_part(s.u);
-  const double l4 = sign > 0 ? plus_part(s.u + a) : minus_part(s.u + a);
-  const double l5 = sign > 0 ? plus_part(s.u - a) : minus_part(s.u - a);
-  const double d4 = s.area * (l4 - l1), d5 = s.area * (l5 - l1), dl = s.area * l1;
-  const Eigen& e = s.e;
-  const Double4 u = {d4 * e.rp[0], d4 * e.rp[1], d4 * e.rp[2], d4 * e.rp[3]};
-  const Double4 v = {d5 * e.rm[0], d5 * e.rm[1], d5 * e.rm[2], d5 * e.rm[3]};
-  const double u4 = d4 * e.rp[4], v4 = d5 * e.rm[4];
-  Block5f m;
-  for (int c = 0; c < 5; ++c) {
-    // + dl on the diagonal entry as a vector add (x + 0 = x), not an element insert.
-    const Double4 diag = {c == 0 ? dl : 0.0, c == 1 ? dl : 0.0, c == 2 ? dl : 0.0, c == 3 ? dl : 0.0};
-    const Double4 col = u * e.lp[c] + v * e.lm[c] + diag;
-    double row4 = u4 * e.lp[c] + v4 * e.lm[c];
-    if (c == 4) row4 += dl;
-    const Float4 top = __builtin_convertvector(col, Float4);
-    std::memcpy(m.col[c], &top, sizeof top);
-    m.col[c][4] = static_cast<float>(row4);
+// A+ (Sign = +1) or A- (Sign = -1) at the primitive state w[5], times the face area, over any value type
+// (flow/lanes.hpp: one face or a register of faces), column-major into m[c][r] = entry (r, c):
+// split_eigen and Eigen::matrix's operations in their order.
+template <int Sign, class T>
+inline void sw_jacobian_of(const T w[5], const T& sx, const T& sy, const T& sz, const T& g, double gamma,
+                           T m[5][5]) {
+  const T v2 = w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w];
+  const T h = gamma / (gamma - 1.0) * w[p_p] / w[p_rho] + 0.5 * v2;
+  const T a = sqrt_of(gamma * w[p_p] / w[p_rho]);
+  const T area = sqrt_of(sx * sx + sy * sy + sz * sz);
+  const T inv_area = select(area > 0.0, 1.0 / area, T(0.0));  // a collapsed face (polar axis): all zero
+  const EigenOf<T> e(w[p_u], w[p_v], w[p_w], h, a, sx * inv_area, sy * inv_area, sz * inv_area, gamma);
+  const T u = e.un - g * inv_area;
+  const auto part = [](const T& l) { return Sign > 0 ? plus_part_of(l) : minus_part_of(l); };
+  const T l1 = part(u), l4 = part(u + a), l5 = part(u - a);
+  const T d4 = area * (l4 - l1), d5 = area * (l5 - l1), dl = area * l1;
+  for (int r = 0; r < 5; ++r) {
+    const T ur = d4 * e.rp[r], vr = d5 * e.rm[r];
+    for (int c = 0; c < 5; ++c) m[c][r] = ur * e.lp[c] + vr * e.lm[c];
+    m[r][r] += dl;
   }
-  return m;
 }
-#pragma GCC diagnostic pop
-inline Block5f sw_jacobian_single(const Vec5& w, const Face& f, double gamma, int sign) {
-  return sw_jacobian_single(split_state(w, gamma), f, gamma, sign);
+
+// A+ at the state w (sign = +1) or A- (sign = -1), times the face area.
+inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) {
+  double m[5][5];
+  if (sign > 0)
+    sw_jacobian_of<+1, double>(w.data(), f.S.x, f.S.y, f.S.z, f.g, gamma, m);
+  else
+    sw_jacobian_of<-1, double>(w.data(), f.S.x, f.S.y, f.S.z, f.g, gamma, m);
+  Block5 b;
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) b.a[r][c] = m[c][r];
+  return b;
 }
 
 // Spectral radius (|U| + a) A of the face, for local time steps.

@@ -12,6 +12,9 @@
 #include "flow/gas.hpp"
 #include "flow/muscl.hpp"
 #include "flow/roe.hpp"
+#include "flow/solver.hpp"
+#include "flow/steger_warming.hpp"
+#include "flow_test_grids.hpp"
 
 namespace freeflight::flow {
 namespace {
@@ -93,6 +96,64 @@ INSTANTIATE_TEST_SUITE_P(
     LineLengthsDirectionsLimiters, RoeLanes,
     ::testing::Combine(::testing::Values(1, 2, 3, 5, 8, 9, 13), ::testing::Values(0, 1, 2),
                        ::testing::Values(Limiter::van_albada, Limiter::minmod, Limiter::first_order)));
+
+}  // namespace
+}  // namespace freeflight::flow
+
+namespace freeflight::flow {
+namespace {
+
+// assemble_implicit builds the face Jacobians a register of faces at a time along each i-line and the
+// line's tail one by one: every stored block must be sw_jacobian of its face's left (A+) or right (A-)
+// state, rounded to float, on a perturbed grid with moving faces and line lengths that leave tails.
+TEST(FaceJacobianLanes, EveryStoredBlockIsTheOneFaceJacobianRounded) {
+  for (const std::array<int, 3> n :
+       {std::array<int, 3>{7, 3, 2}, std::array<int, 3>{1, 2, 3}, std::array<int, 3>{9, 1, 1}}) {
+    FlowBlock fb;
+    fb.grid = testing::perturbed_box(n);
+    fb.boundaries = testing::all_round(BcKind::farfield, n);
+    initialise_block(fb, freestream_primitive(0.7, 0.1, 0.05, gam), gam);
+    std::mt19937 rng(99u + unsigned(n[0]));
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for_each_index(fb.w.layout().with_ghosts(), [&](int i, int j, int k) {
+      const Vec5 w{1.0 + 0.3 * u(rng), 0.7 * u(rng), 0.3 * u(rng), 0.3 * u(rng), (1.0 + 0.3 * u(rng)) / gam};
+      for (int c = 0; c < 5; ++c) fb.w(i, j, k, c) = w[c];
+    });
+    for (int d = 0; d < 3; ++d)
+      for_each_index(fb.gflux[d].layout().interior(),
+                     [&](int i, int j, int k) { fb.gflux[d](i, j, k) = 0.2 * u(rng); });
+    compute_time_steps(fb, gam, 5.0, 0.0);
+    assemble_implicit(fb, gam, 1.0);
+    for (int d = 0; d < 3; ++d) {
+      const std::array<int, 3> e{d == 0, d == 1, d == 2};
+      const ArrayLayout& fl = fb.face_flux[d].layout();
+      for_each_index(fl.interior(), [&](int i, int j, int k) {
+        Vec5 wl, wr;
+        for (int c = 0; c < 5; ++c) {
+          wl[c] = fb.w(i - e[0], j - e[1], k - e[2], c);
+          wr[c] = fb.w(i, j, k, c);
+        }
+        const Face f{{fb.metrics.face_area[d](i, j, k, 0), fb.metrics.face_area[d](i, j, k, 1),
+                      fb.metrics.face_area[d](i, j, k, 2)},
+                     fb.gflux[d](i, j, k)};
+        const Block5f want_p = to_single(sw_jacobian(wl, f, gam, +1)),
+                      want_m = to_single(sw_jacobian(wr, f, gam, -1));
+        const Block5f& got_p = fb.jac_plus[d][fl.offset(i, j, k)];
+        const Block5f& got_m = fb.jac_minus[d][fl.offset(i, j, k)];
+        for (int c = 0; c < 5; ++c)
+          for (int r = 0; r < 5; ++r) {
+#ifdef __FMA__
+            EXPECT_NEAR(got_p.col[c][r], want_p.col[c][r], 1e-6 * (1.0 + std::abs(want_p.col[c][r])));
+            EXPECT_NEAR(got_m.col[c][r], want_m.col[c][r], 1e-6 * (1.0 + std::abs(want_m.col[c][r])));
+#else
+            EXPECT_EQ(got_p.col[c][r], want_p.col[c][r]) << "d " << d << " face " << i << "," << j << "," << k;
+            EXPECT_EQ(got_m.col[c][r], want_m.col[c][r]) << "d " << d << " face " << i << "," << j << "," << k;
+#endif
+          }
+      });
+    }
+  }
+}
 
 }  // namespace
 }  // namespace freeflight::flow

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "flow/block5f.hpp"
 #include "flow/face_flux.hpp"
 #include "flow/gas.hpp"
 #include "flow/muscl.hpp"
@@ -109,9 +110,7 @@ TEST(Jacobian, JacobianTimesStateIsTheSplitFluxOfTheResidual) {
   for (int s : {+1, -1}) expect_near(sw_jacobian(w, f, gam, s) * q, sw_split_flux(w, f, gam, s), tight);
 }
 
-// The stored operator: sw_jacobian_single is sw_jacobian rounded to float, entry by entry, and the
-// column-major block's product and transposes are those of the double block. The bound is one float
-// rounding of the entry (6e-8 relative) plus a fused multiply-add's difference in the double sum.
+// The stored operator: column-major float blocks, whose product is the double block's rounded.
 TEST(Jacobian, SinglePrecisionBlocksAreTheDoubleOnesRounded) {
   const Vec5 w{1.05, 0.2, -0.1, 0.3, 0.69};
   Face f = oblique_face;
@@ -119,16 +118,13 @@ TEST(Jacobian, SinglePrecisionBlocksAreTheDoubleOnesRounded) {
   const Vec5 x{0.7, -1.1, 0.4, 2.3, -0.6};
   for (int s : {+1, -1}) {
     const Block5 m = sw_jacobian(w, f, gam, s);
-    const Block5f single = sw_jacobian_single(w, f, gam, s);
-    double scale = 0.0;
-    for (int r = 0; r < 5; ++r)
-      for (int c = 0; c < 5; ++c) scale = std::max(scale, std::abs(m(r, c)));
+    const Block5f single = to_single(m);
     const Block5 back = to_double(single), back_t = transpose_to_double(single);
     for (int r = 0; r < 5; ++r)
       for (int c = 0; c < 5; ++c) {
-        EXPECT_NEAR(back(r, c), m(r, c), 1.2e-7 * std::abs(m(r, c)) + 1e-15 * scale) << r << "," << c;
+        EXPECT_EQ(single.col[c][r], static_cast<float>(m(r, c)));
+        EXPECT_EQ(back(r, c), static_cast<double>(single.col[c][r]));
         EXPECT_EQ(back_t(c, r), back(r, c));
-        EXPECT_EQ(to_single(m).col[c][r], static_cast<float>(m(r, c)));
       }
     expect_near(mul(single, x), back * x, tight);
     const Block5f round_trip = from_transpose(transpose(back));
