@@ -6,6 +6,7 @@
 #include "core/for_each.hpp"
 #include "flow/flux_kernel.hpp"
 #include "flow/gas.hpp"
+#include "flow/inverse_lanes.hpp"
 #include "flow/lanes.hpp"
 #include "flow/steger_warming.hpp"
 #include "grid/structured_block.hpp"
@@ -279,6 +280,7 @@ inline void face_jacobians(const FaceJacobianViews& v, std::int64_t oc, std::int
 
 }  // namespace
 
+
 void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl) {
   const auto n = fb.cells();
   fb.ghost_rules.update(fb.boundaries, n);
@@ -318,12 +320,12 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
     jm[d] = fb.jac_minus[d].data();
   }
   const FlowBlock& cfb = fb;
-  exec::for_each(fb.q.layout().interior(), [=, &cfb](int i, int j, int k) {
+  // Summed as its transpose, which the column-major blocks widen to contiguously.
+  const auto transposed_diagonal = [=, &cfb](int i, int j, int k) {
     const std::int64_t oc = w.layout.offset(i, j, k);
     double vdt = c0 * vol.data[oc] / dt.data[oc];
     // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
     if (pseudo_cfl > 0.0) vdt += spectral_radius_sum(fv, load5(w, oc), i, j, k, gamma) / pseudo_cfl;
-    // Summed and inverted as its transpose, which the column-major blocks widen to contiguously.
     Block5 dgl_t = vdt * Block5::identity();
     for (int d = 0; d < 3; ++d) {
       const auto e = unit(d);
@@ -333,7 +335,20 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
     }
     if (i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1)
       dgl_t = dgl_t + transpose(ghost_diagonal_terms(cfb, fv, i, j, k));
-    diag[oc] = from_transpose(inverse(dgl_t));
+    return dgl_t;
+  };
+  // Inverted a register of cells at a time along each i-line (the inverse of the transpose is the
+  // transpose of the inverse), the tail and any block that needs a row exchange one by one.
+  constexpr int lanes = lane_count<Lanes>();
+  exec::for_each_line(fb.q.layout().interior(), [=](int j, int k) {
+    const std::int64_t o0 = w.layout.offset(0, j, k);
+    int i = 0;
+    for (; i + lanes <= n[0]; i += lanes) {
+      Block5 blocks[lanes];
+      for (int l = 0; l < lanes; ++l) blocks[l] = transposed_diagonal(i + l, j, k);
+      invert_lanes(blocks, diag + o0 + i);
+    }
+    for (; i < n[0]; ++i) diag[o0 + i] = from_transpose(inverse(transposed_diagonal(i, j, k)));
   });
 }
 
