@@ -44,5 +44,4 @@ inline void invert_lanes(const Block5 (&t)[lane_count<Lanes>()], Block5f* out) {
   }
 }
 
-
 }  // namespace freeflight::flow
