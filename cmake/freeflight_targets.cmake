@@ -2,6 +2,11 @@
 
 add_library(freeflight_options INTERFACE)
 target_compile_options(freeflight_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# No fused multiply-adds made by the compiler: the SIMD lanes of the flow kernels and their one-face path
+# (flow/lanes.hpp) then agree to the bit on any target, so results do not depend on how a block's lines
+# split into registers and tails (ranks, pieces). No effect with the default x86-64-v2, which has no FMA;
+# with -march=x86-64-v3 (AVX2) it was measured to cost nothing (README "flow speed").
+target_compile_options(freeflight_options INTERFACE -ffp-contract=off)
 if(FREEFLIGHT_SANITIZE)
   target_compile_options(freeflight_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                       -fno-sanitize-recover=undefined)

@@ -77,13 +77,7 @@ TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
   for_each_index(area.layout().interior(), [&](int i, int j, int k) {
     const Vec5 want = face_flux_one_by_one(w, area, g, d, i, j, k, lim, prm, first_order);
     for (int c = 0; c < 5; ++c) {
-#ifdef __FMA__
-      // A fused multiply-add may round one path differently from the other: a few ulps of the terms.
-      EXPECT_NEAR(flux(i, j, k, c), want[c], 1e-13 * (1.0 + std::abs(want[c])))
-          << "face " << i << "," << j << "," << k << " component " << c;
-#else
       EXPECT_EQ(flux(i, j, k, c), want[c]) << "face " << i << "," << j << "," << k << " component " << c;
-#endif
     }
   });
   // (minmod keeps every state between its neighbours: it never leaves physics.)
@@ -142,13 +136,8 @@ TEST(FaceJacobianLanes, EveryStoredBlockIsTheOneFaceJacobianRounded) {
         const Block5f& got_m = fb.jac_minus[d][fl.offset(i, j, k)];
         for (int c = 0; c < 5; ++c)
           for (int r = 0; r < 5; ++r) {
-#ifdef __FMA__
-            EXPECT_NEAR(got_p.col[c][r], want_p.col[c][r], 1e-6 * (1.0 + std::abs(want_p.col[c][r])));
-            EXPECT_NEAR(got_m.col[c][r], want_m.col[c][r], 1e-6 * (1.0 + std::abs(want_m.col[c][r])));
-#else
             EXPECT_EQ(got_p.col[c][r], want_p.col[c][r]) << "d " << d << " face " << i << "," << j << "," << k;
             EXPECT_EQ(got_m.col[c][r], want_m.col[c][r]) << "d " << d << " face " << i << "," << j << "," << k;
-#endif
           }
       });
     }

@@ -18,11 +18,7 @@ void expect_same_bits(const Block5f& got, const Block5f& want) {
         EXPECT_TRUE(std::isnan(got.col[c][r])) << r << "," << c;
         continue;
       }
-#ifdef __FMA__
-      EXPECT_NEAR(got.col[c][r], want.col[c][r], 1e-6 * (1.0 + std::abs(want.col[c][r]))) << r << "," << c;
-#else
       EXPECT_EQ(got.col[c][r], want.col[c][r]) << r << "," << c;
-#endif
     }
 }
 
