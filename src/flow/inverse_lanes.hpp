@@ -8,10 +8,10 @@
 namespace freeflight::flow {
 
 // The inverses of a register's worth of blocks (each the transpose of a diagonal block), rounded into
-// their transposes' float blocks: Gauss-Jordan on [A | I] across the lanes without row exchanges, which
-// are inverse()'s operations whenever its partial pivoting keeps every pivot on the diagonal (no larger
-// entry below a pivot, no zero pivot; the usual case for V/dt I plus the split Jacobians). A block for
-// which that fails is inverted by inverse() itself, so every result is inverse()'s.
+// their transposes' float blocks: inverse()'s Gauss-Jordan across the lanes, in place and without row
+// exchanges, which are inverse()'s operations whenever its partial pivoting keeps every pivot on the diagonal
+// (no larger entry below a pivot, no zero pivot; the usual case for V/dt I plus the split Jacobians). A block
+// for which that fails is inverted by inverse() itself, so every result is inverse()'s.
 inline void invert_lanes(const Block5 (&t)[lane_count<Lanes>()], Block5f* out) {
   constexpr int lanes = lane_count<Lanes>();
   // In place: after step p, column p holds the inverse's column p (inverse()'s right half) where the
@@ -40,7 +40,7 @@ inline void invert_lanes(const Block5 (&t)[lane_count<Lanes>()], Block5f* out) {
       continue;
     }
     for (int c = 0; c < 5; ++c)
-      for (int r = 0; r < 5; ++r) out[l].col[c][r] = static_cast<float>(m[c][r][l]);
+      for (int r = 0; r < 5; ++r) out[l].col[c][r] = static_cast<float>(lane_of(m[c][r], l));
   }
 }
 

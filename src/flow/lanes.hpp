@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <experimental/simd>
+#include <type_traits>
 
 namespace freeflight::flow {
 
@@ -38,6 +39,10 @@ inline Lanes load_lanes<Lanes>(const double* p) {
 }
 inline void store_lanes(double* p, double v) { *p = v; }
 inline void store_lanes(double* p, const Lanes& v) { v.copy_to(p, stdx::element_aligned); }
+
+// Lane l of a value (the value itself for one face).
+inline double lane_of(double x, int) { return x; }
+inline double lane_of(const Lanes& x, int l) { return x[l]; }
 
 // How many faces one T holds.
 template <class T>

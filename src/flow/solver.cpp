@@ -237,10 +237,6 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, const CellFaceViews& fv, int i,
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // What the face-Jacobian kernel reads: W (its component stride, the cell offset along d), S and g.
 struct FaceJacobianViews {
   const double* w;
@@ -250,9 +246,6 @@ struct FaceJacobianViews {
   const double* g;
   double gamma;
 };
-
-inline float lane_of(double x, int) { return static_cast<float>(x); }
-inline float lane_of(const Lanes& x, int l) { return static_cast<float>(x[l]); }
 
 // A+(W_L) into jp and A-(W_R) into jm for the face at offset `of` (its high-side cell at offset `oc`) and,
 // with T = Lanes, the faces after it along i.
@@ -270,7 +263,7 @@ inline void face_jacobians(const FaceJacobianViews& v, std::int64_t oc, std::int
   const auto store = [&m](Block5f* out) {
     for (int l = 0; l < lane_count<T>(); ++l)
       for (int c = 0; c < 5; ++c)
-        for (int r = 0; r < 5; ++r) out[l].col[c][r] = lane_of(m[c][r], l);
+        for (int r = 0; r < 5; ++r) out[l].col[c][r] = static_cast<float>(lane_of(m[c][r], l));
   };
   sw_jacobian_of<+1, T>(wl, sx, sy, sz, g, v.gamma, m);
   store(jp);
@@ -279,7 +272,6 @@ inline void face_jacobians(const FaceJacobianViews& v, std::int64_t oc, std::int
 }
 
 }  // namespace
-
 
 void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl) {
   const auto n = fb.cells();
