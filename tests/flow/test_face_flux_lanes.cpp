@@ -136,8 +136,10 @@ TEST(FaceJacobianLanes, EveryStoredBlockIsTheOneFaceJacobianRounded) {
         const Block5f& got_m = fb.jac_minus[d][fl.offset(i, j, k)];
         for (int c = 0; c < 5; ++c)
           for (int r = 0; r < 5; ++r) {
-            EXPECT_EQ(got_p.col[c][r], want_p.col[c][r]) << "d " << d << " face " << i << "," << j << "," << k;
-            EXPECT_EQ(got_m.col[c][r], want_m.col[c][r]) << "d " << d << " face " << i << "," << j << "," << k;
+            EXPECT_EQ(got_p.col[c][r], want_p.col[c][r])
+                << "d " << d << " face " << i << "," << j << "," << k;
+            EXPECT_EQ(got_m.col[c][r], want_m.col[c][r])
+                << "d " << d << " face " << i << "," << j << "," << k;
           }
       });
     }
