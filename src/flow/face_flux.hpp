@@ -47,7 +47,7 @@ inline Vec5 ale_flux(const Vec5& w, const Face& f, double gamma) {
 // so that l+- . dQ = (dp +- rho a dV.n) / (2 a^2). Any matrix R diag(l1, l1, l1, l4, l5) R^-1 equals
 //   l1 I + (l4 - l1) r+ l+^T + (l5 - l1) r- l-^T,
 // which is how Roe's |A| and Steger-Warming's A+- are formed below, from one routine. Over any value
-// type T (flow/lanes.hpp); Eigen is the one-face form.
+// type T (flow/lanes.hpp: one face or a register of faces).
 template <class T>
 struct EigenOf {
   T a;
@@ -87,27 +87,6 @@ struct EigenOf {
     ap *= (l4 - l1);
     am *= (l5 - l1);
     for (int c = 0; c < 5; ++c) r[c] = scale * (l1 * x[c] + ap * rp[c] + am * rm[c]);
-  }
-};
-
-struct Eigen : EigenOf<double> {
-  Eigen(const Vec3& vel, double h, double c, const Vec3& normal, double gam)
-      : EigenOf<double>(vel.x, vel.y, vel.z, h, c, normal.x, normal.y, normal.z, gam) {}
-
-  Vec5 apply(double l1, double l4, double l5, const Vec5& x, double scale) const {
-    Vec5 r;
-    apply_to(l1, l4, l5, x.data(), scale, r.data());
-    return r;
-  }
-  // The same combination as a matrix.
-  Block5 matrix(double l1, double l4, double l5, double scale) const {
-    Block5 m;
-    const double d4 = scale * (l4 - l1), d5 = scale * (l5 - l1);
-    for (int r = 0; r < 5; ++r) {
-      for (int c = 0; c < 5; ++c) m.a[r][c] = d4 * rp[r] * lp[c] + d5 * rm[r] * lm[c];
-      m.a[r][r] += scale * l1;
-    }
-    return m;
   }
 };
 

@@ -13,8 +13,6 @@ namespace {
 
 inline Vec5 load5(const double* p, std::int64_t cs) { return {p[0], p[cs], p[2 * cs], p[3 * cs], p[4 * cs]}; }
 
-inline bool physical(const Vec5& w) { return w[p_rho] > 0.0 && w[p_p] > 0.0; }
-
 // Steger-Warming's faces, one at a time.
 template <Limiter L>
 void steger_warming_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, const IndexBox& faces) {
@@ -34,12 +32,8 @@ void steger_warming_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, c
     const Vec5 wl = load5(wr_p - step, wcs);
     const Vec5 wr = load5(wr_p, wcs);
     const Vec5 wrr = load5(wr_p + step, wcs);
-    Vec5 left = reconstruct<L>(wll, wl, wr);
-    Vec5 right = reconstruct<L>(wrr, wr, wl);
-    if (!physical(left) || !physical(right)) {  // first order where MUSCL would leave physics
-      left = wl;
-      right = wr;
-    }
+    Vec5 left, right;
+    muscl_face_states<L, double>(wll.data(), wl.data(), wr.data(), wrr.data(), left.data(), right.data());
     const std::int64_t o = fl.offset(i, j, k);
     const Face f{{area[o], area[o + acs], area[o + 2 * acs]}, g[o]};
     const Vec5 fx = steger_warming_flux(left, right, f, prm);
@@ -65,21 +59,7 @@ inline void roe_faces(const RoeLineViews& v, const double* wr_p, const double* a
     wr[c] = load_lanes<T>(p);
     wrr[c] = load_lanes<T>(p + v.step);
   }
-  for (int c = 0; c < 5; ++c) {
-    if constexpr (L == Limiter::first_order) {
-      left[c] = wl[c];
-      right[c] = wr[c];
-    } else {
-      left[c] = wl[c] + 0.5 * limited_slope<L>(wl[c] - wll[c], wr[c] - wl[c]);
-      right[c] = wr[c] + 0.5 * limited_slope<L>(wr[c] - wrr[c], wl[c] - wr[c]);
-    }
-  }
-  // First order where MUSCL would leave physics.
-  const auto muscl = left[p_rho] > 0.0 && left[p_p] > 0.0 && right[p_rho] > 0.0 && right[p_p] > 0.0;
-  for (int c = 0; c < 5; ++c) {
-    left[c] = select(muscl, left[c], wl[c]);
-    right[c] = select(muscl, right[c], wr[c]);
-  }
+  muscl_face_states<L, T>(wll, wl, wr, wrr, left, right);
   T fx[5];
   roe_flux_of<T>(left, right, load_lanes<T>(area), load_lanes<T>(area + v.acs),
                  load_lanes<T>(area + 2 * v.acs), load_lanes<T>(g), v.prm, fx);

@@ -7,6 +7,7 @@
 #include "core/block5.hpp"
 #include "core/freestream_direction.hpp"
 #include "core/vec3.hpp"
+#include "flow/lanes.hpp"
 
 namespace freeflight::flow {
 
@@ -24,19 +25,37 @@ inline Vec5 to_primitive(const Vec5& q, double gamma) {
   return {rho, u, v, w, p};
 }
 
-// W -> Q.
+// W -> Q, over any value type (flow/lanes.hpp: one cell or a register of cells).
+template <class T>
+inline void to_conserved_of(const T w[5], double gamma, T q[5]) {
+  const T rho = w[p_rho];
+  const T ke = 0.5 * rho * (w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w]);
+  q[0] = rho;
+  q[1] = rho * w[p_u];
+  q[2] = rho * w[p_v];
+  q[3] = rho * w[p_w];
+  q[4] = w[p_p] / (gamma - 1.0) + ke;
+}
 inline Vec5 to_conserved(const Vec5& w, double gamma) {
-  const double rho = w[p_rho];
-  const double ke = 0.5 * rho * (w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w]);
-  return {rho, rho * w[p_u], rho * w[p_v], rho * w[p_w], w[p_p] / (gamma - 1.0) + ke};
+  Vec5 q;
+  to_conserved_of<double>(w.data(), gamma, q.data());
+  return q;
 }
 
-inline double sound_speed(const Vec5& w, double gamma) { return std::sqrt(gamma * w[p_p] / w[p_rho]); }
+template <class T>
+inline T sound_speed_of(const T w[5], double gamma) {
+  return sqrt_of(gamma * w[p_p] / w[p_rho]);
+}
+inline double sound_speed(const Vec5& w, double gamma) { return sound_speed_of<double>(w.data(), gamma); }
 
 // Total enthalpy H = (E + p) / rho from primitives.
-inline double total_enthalpy(const Vec5& w, double gamma) {
-  const double v2 = w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w];
+template <class T>
+inline T total_enthalpy_of(const T w[5], double gamma) {
+  const T v2 = w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w];
   return gamma / (gamma - 1.0) * w[p_p] / w[p_rho] + 0.5 * v2;
+}
+inline double total_enthalpy(const Vec5& w, double gamma) {
+  return total_enthalpy_of<double>(w.data(), gamma);
 }
 
 // The free stream of DESIGN.md: rho = 1, a = 1, speed = Mach, direction from angle of attack alpha and

@@ -6,6 +6,7 @@
 //  - first order (no slope).
 
 #include "core/block5.hpp"
+#include "flow/gas.hpp"
 #include "flow/lanes.hpp"
 #include "flow/schemes.hpp"
 
@@ -38,12 +39,35 @@ inline T limited_slope(const T& dm, const T& dp) {
 
 // The state at the face on the high side of cell `c`, from cells m (= c - 1), c, p (= c + 1); for the
 // state on the low side of a cell pass its neighbours in reverse order.
+// Over any value type, into r[5].
+template <Limiter L, class T>
+inline void reconstruct_of(const T m[5], const T c[5], const T p[5], T r[5]) {
+  for (int q = 0; q < 5; ++q) {
+    if constexpr (L == Limiter::first_order)
+      r[q] = c[q];
+    else
+      r[q] = c[q] + 0.5 * limited_slope<L>(c[q] - m[q], p[q] - c[q]);
+  }
+}
 template <Limiter L>
 inline Vec5 reconstruct(const Vec5& m, const Vec5& c, const Vec5& p) {
-  Vec5 r = c;
-  if constexpr (L != Limiter::first_order)
-    for (int q = 0; q < 5; ++q) r[q] = c[q] + 0.5 * limited_slope<L>(c[q] - m[q], p[q] - c[q]);
+  Vec5 r;
+  reconstruct_of<L, double>(m.data(), c.data(), p.data(), r.data());
   return r;
+}
+
+// The states either side of the face between cells wl and wr, from the four cells across it (wll, wl |
+// wr, wrr): MUSCL, or first order where either MUSCL state would leave physics.
+template <Limiter L, class T>
+inline void muscl_face_states(const T wll[5], const T wl[5], const T wr[5], const T wrr[5], T left[5],
+                              T right[5]) {
+  reconstruct_of<L, T>(wll, wl, wr, left);
+  reconstruct_of<L, T>(wrr, wr, wl, right);
+  const auto physical = left[p_rho] > 0.0 && left[p_p] > 0.0 && right[p_rho] > 0.0 && right[p_p] > 0.0;
+  for (int c = 0; c < 5; ++c) {
+    left[c] = select(physical, left[c], wl[c]);
+    right[c] = select(physical, right[c], wr[c]);
+  }
 }
 
 // The same with the limiter chosen at run time (tests, callers outside the hot loops).

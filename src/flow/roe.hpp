@@ -38,11 +38,7 @@ inline void roe_flux_of(const T wl[5], const T wr[5], const T& sx, const T& sy, 
   const T wgt_l = sl / (sl + sr), wgt_r = 1.0 - wgt_l;
   const T vx = wgt_l * wl[p_u] + wgt_r * wr[p_u], vy = wgt_l * wl[p_v] + wgt_r * wr[p_v],
           vz = wgt_l * wl[p_w] + wgt_r * wr[p_w];
-  const auto enthalpy = [gamma](const T w[5]) {
-    const T v2 = w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w];
-    return gamma / (gamma - 1.0) * w[p_p] / w[p_rho] + 0.5 * v2;
-  };
-  const T h = wgt_l * enthalpy(wl) + wgt_r * enthalpy(wr);
+  const T h = wgt_l * total_enthalpy_of<T>(wl, gamma) + wgt_r * total_enthalpy_of<T>(wr, gamma);
   const T a2 = (gamma - 1.0) * (h - 0.5 * (vx * vx + vy * vy + vz * vz));
   const T a = sqrt_of(select(a2 > 0.0, a2, T(1e-300)));
   const EigenOf<T> e(vx, vy, vz, h, a, nx, ny, nz, gamma);
@@ -52,18 +48,9 @@ inline void roe_flux_of(const T wl[5], const T wr[5], const T& sx, const T& sy, 
           l5 = harten_abs_of<T>(u - a, delta);
 
   // Q_R - Q_L.
-  const auto conserved = [gamma](const T w[5], T q[5]) {
-    const T rho = w[p_rho];
-    const T ke = 0.5 * rho * (w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w]);
-    q[0] = rho;
-    q[1] = rho * w[p_u];
-    q[2] = rho * w[p_v];
-    q[3] = rho * w[p_w];
-    q[4] = w[p_p] / (gamma - 1.0) + ke;
-  };
   T ql[5], qr[5], dq[5], diss[5];
-  conserved(wl, ql);
-  conserved(wr, qr);
+  to_conserved_of<T>(wl, gamma, ql);
+  to_conserved_of<T>(wr, gamma, qr);
   for (int c = 0; c < 5; ++c) dq[c] = qr[c] - ql[c];
   e.apply_to(l1, l4, l5, dq, area, diss);
   for (int c = 0; c < 5; ++c) out[c] = 0.5 * (fl[c] + fr[c] - diss[c]);

@@ -1,6 +1,6 @@
 #pragma once
 // Steger-Warming flux-vector splitting in moving-grid form, and the first-order Steger-Warming flux
-// Jacobians of the implicit operator (thesis §2.1.2). Both come from one place, Eigen::apply / matrix:
+// Jacobians of the implicit operator (thesis §2.1.2). Both come from one place, SplitEigenOf:
 //   A+-(Q) = R diag(l+-) R^-1 . A,  l = U, U + a, U - a relative to the grid, l+- = (l +- |l|) / 2,
 //   F+-(Q) = A+-(Q) Q  (the Euler flux is homogeneous of degree one in Q, also on a moving grid),
 //   F = F+(Q_L) + F-(Q_R).
@@ -12,33 +12,23 @@
 
 namespace freeflight::flow {
 
-struct SplitEigen {
-  Eigen e;
-  double area;
-  double u;  // relative normal velocity
-};
+// The split of one state w[5] at one face (S, g): the area, the eigen-structure and the normal velocity
+// relative to the grid, over any value type (flow/lanes.hpp). Built in place (the eigen-structure is 22
+// values: no copy of it on a hot path).
+template <class T>
+struct SplitEigenOf {
+  T area;
+  T inv_area;  // 0 on a collapsed face (polar axis): all zero
+  EigenOf<T> e;
+  T u;  // relative normal velocity
 
-// What the split of one state needs at any face: velocity, total enthalpy, sound speed (computed once per
-// cell when several faces use the same state).
-struct SplitState {
-  Vec3 V;
-  double H = 0.0, a = 0.0;
+  SplitEigenOf(const T w[5], const T& sx, const T& sy, const T& sz, const T& g, double gamma)
+      : area(sqrt_of(sx * sx + sy * sy + sz * sz)),
+        inv_area(select(area > 0.0, 1.0 / area, T(0.0))),
+        e(w[p_u], w[p_v], w[p_w], total_enthalpy_of<T>(w, gamma), sound_speed_of<T>(w, gamma), sx * inv_area,
+          sy * inv_area, sz * inv_area, gamma),
+        u(e.un - g * inv_area) {}
 };
-inline SplitState split_state(const Vec5& w, double gamma) {
-  return {velocity_of(w), total_enthalpy(w, gamma), sound_speed(w, gamma)};
-}
-
-inline SplitEigen split_eigen(const SplitState& st, const Face& f, double gamma) {
-  const double area = norm(f.S);
-  const double inv_area = area > 0.0 ? 1.0 / area : 0.0;  // a collapsed face (polar axis): all zero
-  const Vec3 n = f.S * inv_area;
-  Eigen e(st.V, st.H, st.a, n, gamma);
-  const double u = e.un - f.g * inv_area;
-  return {e, area, u};
-}
-inline SplitEigen split_eigen(const Vec5& w, const Face& f, double gamma) {
-  return split_eigen(split_state(w, gamma), f, gamma);
-}
 
 template <class T>
 inline T plus_part_of(const T& l) {
@@ -53,11 +43,13 @@ inline double minus_part(double l) { return minus_part_of(l); }
 
 // F+ (sign = +1) or F- (sign = -1) of one state.
 inline Vec5 sw_split_flux(const Vec5& w, const Face& f, double gamma, int sign) {
-  const SplitEigen s = split_eigen(w, f, gamma);
+  const SplitEigenOf<double> s(w.data(), f.S.x, f.S.y, f.S.z, f.g, gamma);
   const Vec5 q = to_conserved(w, gamma);
   const double a = s.e.a;
-  if (sign > 0) return s.e.apply(plus_part(s.u), plus_part(s.u + a), plus_part(s.u - a), q, s.area);
-  return s.e.apply(minus_part(s.u), minus_part(s.u + a), minus_part(s.u - a), q, s.area);
+  const auto part = [sign](double l) { return sign > 0 ? plus_part(l) : minus_part(l); };
+  Vec5 out;
+  s.e.apply_to(part(s.u), part(s.u + a), part(s.u - a), q.data(), s.area, out.data());
+  return out;
 }
 
 inline Vec5 steger_warming_flux(const Vec5& wl, const Vec5& wr, const Face& f, const FluxParams& prm) {
@@ -66,20 +58,15 @@ inline Vec5 steger_warming_flux(const Vec5& wl, const Vec5& wr, const Face& f, c
 
 // A+ (Sign = +1) or A- (Sign = -1) at the primitive state w[5], times the face area, over any value type
 // (flow/lanes.hpp: one face or a register of faces), column-major into m[c][r] = entry (r, c):
-// split_eigen and Eigen::matrix's operations in their order.
+// l1 I + (l4 - l1) r+ l+^T + (l5 - l1) r- l-^T (flow/face_flux.hpp EigenOf) entry by entry.
 template <int Sign, class T>
 inline void sw_jacobian_of(const T w[5], const T& sx, const T& sy, const T& sz, const T& g, double gamma,
                            T m[5][5]) {
-  const T v2 = w[p_u] * w[p_u] + w[p_v] * w[p_v] + w[p_w] * w[p_w];
-  const T h = gamma / (gamma - 1.0) * w[p_p] / w[p_rho] + 0.5 * v2;
-  const T a = sqrt_of(gamma * w[p_p] / w[p_rho]);
-  const T area = sqrt_of(sx * sx + sy * sy + sz * sz);
-  const T inv_area = select(area > 0.0, 1.0 / area, T(0.0));  // a collapsed face (polar axis): all zero
-  const EigenOf<T> e(w[p_u], w[p_v], w[p_w], h, a, sx * inv_area, sy * inv_area, sz * inv_area, gamma);
-  const T u = e.un - g * inv_area;
+  const SplitEigenOf<T> s(w, sx, sy, sz, g, gamma);
+  const EigenOf<T>& e = s.e;
   const auto part = [](const T& l) { return Sign > 0 ? plus_part_of(l) : minus_part_of(l); };
-  const T l1 = part(u), l4 = part(u + a), l5 = part(u - a);
-  const T d4 = area * (l4 - l1), d5 = area * (l5 - l1), dl = area * l1;
+  const T l1 = part(s.u), l4 = part(s.u + e.a), l5 = part(s.u - e.a);
+  const T d4 = s.area * (l4 - l1), d5 = s.area * (l5 - l1), dl = s.area * l1;
   for (int r = 0; r < 5; ++r) {
     const T ur = d4 * e.rp[r], vr = d5 * e.rm[r];
     for (int c = 0; c < 5; ++c) m[c][r] = ur * e.lp[c] + vr * e.lm[c];
