@@ -67,8 +67,8 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother,
   base.inner = 4;
   base.reuse = reuse_policy;
   flow::OperatorReuse reuse;
-  const std::vector<flow::ScheduleEntry> schedule = {{20, {}, 40.0, {}, {}, {}, {}},
-                                                     {60, {}, 200.0, {}, {}, {}, {}}};
+  const std::vector<flow::ScheduleEntry> schedule = {{20, {}, 40.0, {}, {}, {}, {}, {}},
+                                                     {60, {}, 200.0, {}, {}, {}, {}, {}}};
   flow::StepState state;
   flow::PhaseTimes times;
   flow::BlockHalos halos;  // one block, no interfaces

@@ -450,8 +450,10 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
     cfg.numerics.flux.entropy_fix = n->number_or("entropy_fix", 0.1);
     n->expect(cfg.numerics.flux.entropy_fix >= 0.0 && cfg.numerics.flux.entropy_fix < 1.0, "entropy_fix",
               "a fraction 0 <= fix < 1 of the sound speed");
-    cfg.numerics.update_limit = n->number_or("update_limit", cfg.numerics.update_limit);
-    n->expect(cfg.numerics.update_limit >= 0.0 && cfg.numerics.update_limit < 1.0, "update_limit",
+    // A step control (flow/time_stepper.hpp), as the reuse below: [time]'s schedule may change it.
+    double& limit = cfg.time.controls.update_limit;
+    limit = n->number_or("update_limit", limit);
+    n->expect(limit >= 0.0 && limit < 1.0, "update_limit",
               "a fraction 0 <= f < 1 of a cell's density and pressure one update may take away (0: off)");
     // Implicit operator reuse (flow/operator_reuse.hpp): kept with the step controls, which carry it into
     // every step; [time] below sets the other controls one by one and leaves it as it is.
@@ -537,6 +539,11 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
       e.pseudo_cfl = s.number("pseudo_cfl");
       s.expect(*e.pseudo_cfl >= 0 && std::isfinite(*e.pseudo_cfl), "pseudo_cfl",
                "a pseudo-time CFL number > 0, or 0 (no pseudo-time term)");
+    }
+    if (s.has("update_limit")) {
+      e.update_limit = s.number("update_limit");
+      s.expect(*e.update_limit >= 0.0 && *e.update_limit < 1.0, "update_limit",
+               "a fraction 0 <= f < 1 of a cell's density and pressure one update may take away (0: off)");
     }
     cfg.time.schedule.push_back(e);
   }

@@ -980,9 +980,13 @@ void FlowRunner::conclude(const RunEnd& end) {
   log::info("{} steps, {} Newton sub-iterations, {:.3f} us per cell per sub-iteration, residual drop {:.3e}",
             m_res.steps, t.sub_iterations, m_res.us_per_cell_iteration, m_res.residual_drop);
   if (m_overset) log::info("{}", m_overset->summary(t.overset));
-  if (m_cfg.numerics.update_limit > 0.0)
-    log::info("update limit {}: {} cell update(s) scaled down in {} sub-iterations",
-              m_cfg.numerics.update_limit, t.limited_updates, t.sub_iterations);
+  const FlowTimeConfig& tc = m_cfg.time;
+  if (tc.controls.update_limit > 0.0 ||
+      std::any_of(tc.schedule.begin(), tc.schedule.end(),
+                  [](const flow::ScheduleEntry& e) { return e.update_limit.value_or(0.0) > 0.0; }))
+    log::info("update limit (numerics.update_limit, or the schedule's): {} cell update(s) scaled down in {} "
+              "sub-iterations",
+              t.limited_updates, t.sub_iterations);
   if (m_cfg.time.controls.reuse.reuses())
     log::info(
         "implicit operators (operator_rebuild_every {}, operator_rebuild_on_stall {}): {} block "

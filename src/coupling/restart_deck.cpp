@@ -103,8 +103,6 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
   e.add("numerics.limiter", std::to_string(int(cfg.numerics.limiter)));
   e.add("numerics.entropy_fix", cfg.numerics.flux.entropy_fix);
   e.add("numerics.smoother", std::string(name_of(cfg.numerics.smoother)));
-  // Only when on: checkpoints written before the key existed restart under decks without it.
-  if (cfg.numerics.update_limit > 0.0) e.add("numerics.update_limit", cfg.numerics.update_limit);
   // The pieces are what a checkpoint holds, block by block.
   e.add("partition.max_piece_cells", double(cfg.connectivity.max_piece_cells));
   e.add("connectivity.automatic", cfg.connectivity.automatic ? "true" : "false");
@@ -130,6 +128,9 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
   e.add("time.inner_iterations", double(c.inner), R::schedule, 1);
   e.add("time.inner_tolerance", c.inner_tolerance, R::schedule, 1);
   if (c.pseudo_cfl > 0.0) e.add("time.pseudo_cfl", c.pseudo_cfl, R::schedule, 1);
+  // Only when on: checkpoints written before the key existed restart under decks without it. A schedule
+  // entry may turn it on (or change it) from a step after the checkpoint's.
+  if (c.update_limit > 0.0) e.add("numerics.update_limit", c.update_limit, R::schedule, 1);
   // Only when on (as update_limit): the rebuild schedule decides the iterates, so a restart continues it.
   if (c.reuse.reuses()) {
     e.add("numerics.operator_rebuild_every", double(c.reuse.rebuild_every));
@@ -140,6 +141,7 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
     if (s.dt) e.add(k + ".dt", *s.dt, R::schedule, s.at_step);
     if (s.cfl) e.add(k + ".cfl", *s.cfl, R::schedule, s.at_step);
     if (s.pseudo_cfl) e.add(k + ".pseudo_cfl", *s.pseudo_cfl, R::schedule, s.at_step);
+    if (s.update_limit) e.add(k + ".update_limit", *s.update_limit, R::schedule, s.at_step);
     if (s.newton) e.add(k + ".newton_iterations", double(*s.newton), R::schedule, s.at_step);
     if (s.inner) e.add(k + ".inner_iterations", double(*s.inner), R::schedule, s.at_step);
     if (s.inner_tolerance) e.add(k + ".inner_tolerance", *s.inner_tolerance, R::schedule, s.at_step);

@@ -29,12 +29,6 @@ struct Numerics {
   Limiter limiter = Limiter::van_albada;
   FluxParams flux;  // gamma, entropy fix
   Smoother smoother = Smoother::lexicographic;
-  // Update limiting: the largest fraction of a cell's density or pressure one Newton update may take away
-  // (0 < f < 1), the update scaled down in that cell until it does not; 0: every update whole. A
-  // sub-iteration's update is a Newton step, not the answer: where a cell's linear solve overshoots (an
-  // impulsive start, a strong expansion around a flat base) the scaled step keeps the state physical and
-  // the next sub-iterations go on converging to the same answer.
-  double update_limit = 0.0;
 };
 
 enum class Integrator { steady, backward_euler, bdf2 };

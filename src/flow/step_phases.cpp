@@ -247,7 +247,7 @@ bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, con
     assemble_implicit_operators(blocks, step, gamma, times);
   out.sweeps_last =
       solve_newton(blocks, halos, num.smoother, step.ctl.inner, step.ctl.inner_tolerance, times);
-  apply_updates(blocks, gamma, out, times, num.update_limit);
+  apply_updates(blocks, gamma, out, times, step.ctl.update_limit);
   ++times.sub_iterations;
   // The step is redone from Q^n (or the run stops): no operator of the failed state may serve it.
   if (out.failed && reuse != nullptr) reuse->invalidate();

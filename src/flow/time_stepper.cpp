@@ -57,6 +57,7 @@ StepControls controls_at(const StepControls& base, const std::vector<ScheduleEnt
     if (e.inner) c.inner = *e.inner;
     if (e.inner_tolerance) c.inner_tolerance = *e.inner_tolerance;
     if (e.pseudo_cfl) c.pseudo_cfl = *e.pseudo_cfl;
+    if (e.update_limit) c.update_limit = *e.update_limit;
   }
   return c;
 }

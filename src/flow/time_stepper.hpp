@@ -31,6 +31,13 @@ struct StepControls {
   // but a sub-iteration can no longer jump far from a poor start (an impulsive start's expansion behind a
   // flat base). 0: off, the plain Newton sub-iterations.
   double pseudo_cfl = 0.0;
+  // Update limiting: the largest fraction of a cell's density or pressure one Newton update may take away
+  // (0 < f < 1), the update scaled down in that cell until it does not; 0: every update whole. A
+  // sub-iteration's update is a Newton step, not the answer: where a cell's linear solve overshoots (an
+  // impulsive start, a strong expansion around a flat base) the scaled step keeps the state physical and
+  // the next sub-iterations go on converging to the same answer. A step control, so that a schedule entry
+  // can turn it on from a step on (a restart past trouble) as it can the time step.
+  double update_limit = 0.0;
   // How long an implicit operator may serve (flow/operator_reuse.hpp; deck [numerics]). It acts only with
   // an OperatorReuse memory (advance_step's `reuse`); without one every sub-iteration builds.
   OperatorReusePolicy reuse;
@@ -41,7 +48,7 @@ struct ScheduleEntry {
   long at_step = 1;
   std::optional<double> dt, cfl, inner_tolerance;
   std::optional<int> newton, inner;
-  std::optional<double> pseudo_cfl;
+  std::optional<double> pseudo_cfl, update_limit;
 };
 
 // The controls in force at 1-based step `step`: `base` with every entry at_step <= step applied in order.

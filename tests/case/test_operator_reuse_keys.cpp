@@ -1,5 +1,6 @@
-// The [numerics] keys of implicit operator reuse (docs/case-reference.md, flow/operator_reuse.hpp): off by
-// default, parsed into the step controls, kept there by [time], carried by the schedule's controls.
+// The [numerics] keys that are step controls (docs/case-reference.md): implicit operator reuse
+// (flow/operator_reuse.hpp) and the update limit. Off by default, parsed into the step controls, kept there
+// by [time], carried by the schedule's controls; the update limit may also be set by a schedule entry.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -75,6 +76,30 @@ TEST(OperatorReuseKeys, ParsedAndKeptThroughTheTimeTableAndTheSchedule) {
   EXPECT_EQ(later.cfl, 20.0);
   EXPECT_EQ(later.reuse.rebuild_every, 5);
   EXPECT_EQ(later.reuse.rebuild_on_stall, 0.98);
+}
+
+TEST(UpdateLimitKeys, ABaseFromNumericsAndAScheduleEntryThatChangesItFromItsStep) {
+  const std::string unsteady = "integrator = \"bdf2\"\ndt = 0.1\nsteps = 30\n";
+  const Case off = load("limit_off", "", unsteady);
+  ASSERT_TRUE(off.flow);
+  EXPECT_EQ(off.flow->time.controls.update_limit, 0.0);
+  const Case c = load("limit_on", "update_limit = 0.3\n",
+                      unsteady + "[[time.schedule]]\nat_step = 10\nupdate_limit = 0.5\n"
+                                 "[[time.schedule]]\nat_step = 20\nupdate_limit = 0\n");
+  ASSERT_TRUE(c.flow);
+  const flow::StepControls& base = c.flow->time.controls;
+  EXPECT_EQ(base.update_limit, 0.3);
+  EXPECT_EQ(flow::controls_at(base, c.flow->time.schedule, 9).update_limit, 0.3);
+  EXPECT_EQ(flow::controls_at(base, c.flow->time.schedule, 10).update_limit, 0.5);
+  EXPECT_EQ(flow::controls_at(base, c.flow->time.schedule, 25).update_limit, 0.0);
+  // A limit of 1 would let an update take all of a cell's pressure: refused, naming the key.
+  try {
+    load("limit_bad", "", unsteady + "[[time.schedule]]\nat_step = 10\nupdate_limit = 1.0\n");
+    ADD_FAILURE() << "update_limit = 1 was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("update_limit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0 <= f < 1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

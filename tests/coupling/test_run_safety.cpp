@@ -184,11 +184,30 @@ TEST(RunSafety, FlowRestartFromAnotherDeckOnTheSameGridIsRefusedNamingWhatDiffer
   EXPECT_NE(rc.allowed_changes[1].find("time.steps: 3 in the checkpoint, 6 in the deck"), std::string::npos);
   // A changed dt from step 1 on changes steps already done: refused; a schedule after step 3 is not.
   FlowConfig later = small_flow(6);
-  later.time.schedule.push_back({5, 0.02, {}, {}, {}, {}, {}});
+  later.time.schedule.push_back({5, 0.02, {}, {}, {}, {}, {}, {}});
   EXPECT_NO_THROW(check_flow_restart(later, b.restart_from));
   FlowConfig earlier = small_flow(6);
-  earlier.time.schedule.push_back({2, 0.02, {}, {}, {}, {}, {}});
+  earlier.time.schedule.push_back({2, 0.02, {}, {}, {}, {}, {}, {}});
   EXPECT_THROW(check_flow_restart(earlier, b.restart_from), InputError);
+  // The update limit, a step control: on from step 1 it would have changed steps done (refused, named); on
+  // from a schedule entry after the checkpoint's step it is a safety net for the steps to come (allowed).
+  FlowConfig limited = small_flow(6);
+  limited.time.controls.update_limit = 0.5;
+  const std::string lm = message_of([&] { check_flow_restart(limited, b.restart_from); });
+  EXPECT_NE(lm.find("numerics.update_limit"), std::string::npos) << lm;
+  FlowConfig limited_later = small_flow(6);
+  flow::ScheduleEntry on;
+  on.at_step = 4;
+  on.update_limit = 0.5;
+  limited_later.time.schedule.push_back(on);
+  const RestartCheck lc = check_flow_restart(limited_later, b.restart_from);
+  bool listed = false;
+  for (const std::string& ch : lc.allowed_changes) listed = listed || ch.find("update_limit") != std::string::npos;
+  EXPECT_TRUE(listed);
+  RunContext c;
+  c.output_dir = fresh_dir("flow_deck_c");
+  c.restart_from = b.restart_from;
+  EXPECT_NO_THROW(run_flow(limited_later, c));
 }
 
 TEST(RunSafety, TrajectoryRestartWithAnotherMassIsRefusedNamingIt) {

@@ -138,19 +138,19 @@ testing::CutCase ramp_case(std::vector<testing::Piece> pieces = {{{{0, 0, 0}, {4
 
 const Vec5 w_inf = freestream_primitive(2.5, 0.0, 0.0, gam);
 
-Numerics ramp_numerics(double update_limit = 0.0) {
+Numerics ramp_numerics() {
   Numerics num;
   num.flux.gamma = gam;
   num.limiter = Limiter::minmod;
-  num.update_limit = update_limit;
   return num;
 }
 
-StepControls ramp_controls(const OperatorReusePolicy& policy) {
+StepControls ramp_controls(const OperatorReusePolicy& policy, double update_limit = 0.0) {
   StepControls ctl;
   ctl.cfl = 20.0;
   ctl.inner = 6;
   ctl.reuse = policy;
+  ctl.update_limit = update_limit;
   return ctl;
 }
 
@@ -165,8 +165,8 @@ struct Converged {
 Converged converge(const OperatorReusePolicy& policy, double orders, double update_limit = 0.0) {
   const testing::CutCase c = ramp_case();
   testing::LocalRun run = testing::set_up(c, testing::one_rank(c), w_inf, gam);
-  const Numerics num = ramp_numerics(update_limit);
-  const StepControls ctl = ramp_controls(policy);
+  const Numerics num = ramp_numerics();
+  const StepControls ctl = ramp_controls(policy, update_limit);
   StepState st;
   OperatorReuse reuse;
   Converged out;
@@ -340,7 +340,7 @@ TEST(OperatorReuseBdf2, BuildsWhenC0OrDtChanges) {
   StepControls base = ramp_controls(every(100));
   base.dt = 0.05;
   base.newton = 3;
-  const std::vector<ScheduleEntry> schedule = {{4, 0.04, {}, {}, {}, {}, {}}};
+  const std::vector<ScheduleEntry> schedule = {{4, 0.04, {}, {}, {}, {}, {}, {}}};
   StepState st;
   PhaseTimes t;
   OperatorReuse reuse;

@@ -124,7 +124,7 @@ RampLoads ramp_loads(std::array<int, 3> cells, double upstream, double corner_di
   cfg.time.controls.cfl = 10.0;
   cfg.time.controls.inner = 4;
   cfg.time.cfl_control.enabled = false;
-  cfg.time.schedule = {{20, {}, 40.0, {}, {}, {}, {}}, {60, {}, 200.0, {}, {}, {}, {}}};
+  cfg.time.schedule = {{20, {}, 40.0, {}, {}, {}, {}, {}}, {60, {}, 200.0, {}, {}, {}, {}, {}}};
   cfg.time.steps = 2000;
   cfg.time.residual_orders = 9.0;
   coupling::FlowResult r = run(cfg, name);
