@@ -7,6 +7,9 @@
 // every 1, 2, 3, 5 sub-iterations and with the stall rule (flow/operator_reuse.hpp), each run `repeats`
 // times in turn (side by side: the machine's load is shared alike), the wall time as min / median / max.
 //   ramp_steps ni nj nk orders threads reuse [repeats]
+// With "planar": the two-dimensional path (flow/planar.hpp) against the three-dimensional one on the same
+// ramp (nk = 1 for it to apply), alternated `repeats` times; steps, time and time per cell and sub-iteration.
+//   ramp_steps ni nj 1 orders threads planar [repeats]
 #include <omp.h>
 
 #include <algorithm>
@@ -45,7 +48,7 @@ struct Outcome {
 };
 
 Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother,
-            const flow::OperatorReusePolicy& reuse_policy = {}, bool quiet = false) {
+            const flow::OperatorReusePolicy& reuse_policy = {}, bool quiet = false, bool two_dimensional = true) {
   grid::RampParams rp;
   rp.cells = cells;
   std::vector<flow::FlowBlock> blocks(1);
@@ -62,6 +65,7 @@ Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother,
   flow::Numerics num;
   num.flux.gamma = gam;
   num.smoother = smoother;
+  num.two_dimensional = two_dimensional;
   flow::StepControls base;
   base.cfl = 10.0;
   base.inner = 4;
@@ -157,6 +161,36 @@ void compare_reuse(std::array<int, 3> cells, double orders, int repeats) {
   }
 }
 
+std::string three_of(std::vector<double> t) {
+  std::sort(t.begin(), t.end());
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3f / %.3f / %.3f", t.front(), t[t.size() / 2], t.back());
+  return std::string(b);
+}
+
+// The planar comparison: both paths once per round, `repeats` rounds.
+void compare_planar(std::array<int, 3> cells, double orders, int repeats) {
+  const double n = double(cells[0]) * cells[1] * cells[2];
+  std::vector<double> wall[2], cpu[2], per_cell[2];
+  Outcome first[2];
+  std::printf("load before: %s\n", load_average().c_str());
+  for (int r = 0; r < repeats; ++r)
+    for (int two_d = 1; two_d >= 0; --two_d) {
+      const Outcome o = run(cells, orders, flow::Smoother::lexicographic, {}, true, two_d == 1);
+      if (r == 0) first[two_d] = o;
+      wall[two_d].push_back(o.seconds);
+      cpu[two_d].push_back(o.cpu_seconds);
+      per_cell[two_d].push_back(1e6 * o.cpu_seconds / (n * double(o.sub_iterations)));
+    }
+  std::printf("load after:  %s\n", load_average().c_str());
+  for (int two_d = 1; two_d >= 0; --two_d) {
+    const Outcome& o = first[two_d];
+    std::printf("  %-18s %5ld steps (%.2f orders)  wall s %s  CPU s %s  CPU us per cell per sub-iteration %s\n",
+                two_d ? "two-dimensional" : "three-dimensional", o.steps, o.orders, three_of(wall[two_d]).c_str(),
+                three_of(cpu[two_d]).c_str(), three_of(per_cell[two_d]).c_str());
+  }
+}
+
 }  // namespace
 }  // namespace freeflight
 
@@ -171,6 +205,10 @@ int main(int argc, char** argv) {
   std::printf("ramp %d x %d x %d, %g orders, %d threads\n", cells[0], cells[1], cells[2], orders, threads);
   if (argc >= 7 && std::string(argv[6]) == "reuse") {
     compare_reuse(cells, orders, argc >= 8 ? std::max(1, std::atoi(argv[7])) : 3);
+    return 0;
+  }
+  if (argc >= 7 && std::string(argv[6]) == "planar") {
+    compare_planar(cells, orders, argc >= 8 ? std::max(1, std::atoi(argv[7])) : 3);
     return 0;
   }
   for (const auto& s : flow::smoother_names) {

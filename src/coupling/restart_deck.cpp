@@ -103,6 +103,8 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
   e.add("numerics.limiter", std::to_string(int(cfg.numerics.limiter)));
   e.add("numerics.entropy_fix", cfg.numerics.flux.entropy_fix);
   e.add("numerics.smoother", std::string(name_of(cfg.numerics.smoother)));
+  // Only when off (the default is on): checkpoints written before the key existed restart as they are.
+  if (!cfg.numerics.two_dimensional) e.add("numerics.two_dimensional", "false");
   // The pieces are what a checkpoint holds, block by block.
   e.add("partition.max_piece_cells", double(cfg.connectivity.max_piece_cells));
   e.add("connectivity.automatic", cfg.connectivity.automatic ? "true" : "false");

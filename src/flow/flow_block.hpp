@@ -4,6 +4,7 @@
 // Everything is sized once at set-up; a time step allocates nothing.
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/block5.hpp"
@@ -17,6 +18,10 @@
 #include "grid/structured_block.hpp"
 
 namespace freeflight::flow {
+
+// The index directions whose faces carry flux: all three, or i and j alone in a block one cell thick
+// between two symmetry planes (flow/planar.hpp), whose span faces' fluxes cancel.
+enum class Span : std::uint8_t { three_d = 3, planar = 2 };
 
 struct FlowBlock {
   grid::StructuredBlock grid;      // current vertices: pose.pose.apply(vertices0)
@@ -43,8 +48,12 @@ struct FlowBlock {
   std::array<std::vector<Block5f>, 3> jac_plus;   // A+(W_L) per face (single precision: block5f.hpp)
   std::array<std::vector<Block5f>, 3> jac_minus;  // A-(W_R) per face
   std::vector<Block5f> diag;                      // inverses of the diagonal blocks per cell
+  // Set per Newton sub-iteration by refresh_spans (flow/planar.hpp); the residual, the operator and the
+  // sweep of that sub-iteration all follow it.
+  Span span = Span::three_d;
 
   std::array<int, 3> cells() const { return grid.cells(); }
+  int flux_directions() const { return static_cast<int>(span); }
 };
 
 // Sizes every array of `fb` for its grid (metrics computed, ghosts zero) and sets Q to `w_init` everywhere.

@@ -31,6 +31,7 @@ struct SweepViews {
   std::array<ArrayLayout, 3> faces;          // of direction d's blocks
   std::array<std::int64_t, 3> step{};        // cell offset of the neighbour along d
   std::int64_t cs = 0;                       // component stride of rhs, dQ
+  bool span_faces = true;                    // false in a planar block: no k-face products (planar.hpp)
 
   explicit SweepViews(FlowBlock& fb)
       : rhs(fb.rhs.storage().data()),
@@ -38,7 +39,8 @@ struct SweepViews {
         iblank(fb.grid.iblank().storage().data()),
         diag(fb.diag.data()),
         cells(fb.dq.layout()),
-        cs(fb.dq.layout().stride_comp()) {
+        cs(fb.dq.layout().stride_comp()),
+        span_faces(fb.span == Span::three_d) {
     const ArrayLayout& il = fb.grid.iblank().layout();
     if (il.n != cells.n || il.ghosts != cells.ghosts || fb.rhs.layout().n != cells.n)
       throw std::logic_error("symmetric_sweep: the block's cell arrays do not share one layout");
@@ -77,10 +79,14 @@ inline LineOffsets line_offsets(const SweepViews& v, int j, int k) {
 inline double relax_cell(const SweepViews& v, const LineOffsets& lo, int i) {
   const std::int64_t oc = lo.cell + i;
   Vec5 r = load5(v.rhs + oc, v.cs);
-  for (int d = 0; d < 3; ++d) {
+  const auto neighbours = [&](int d) {
     r = r + mul(v.jp[d][lo.lo[d] + i], load5(v.dq + oc - v.step[d], v.cs));
     r = r - mul(v.jm[d][lo.hi[d] + i], load5(v.dq + oc + v.step[d], v.cs));
-  }
+  };
+  neighbours(0);
+  neighbours(1);
+  // A planar block's span neighbours are its mirror ghosts, whose dQ is zero: their products add nothing.
+  if (v.span_faces) neighbours(2);
   const Vec5 x = mul(v.diag[oc], r);
   double ch = 0.0;
   double* out = v.dq + oc;

@@ -49,11 +49,12 @@ inline Face face_at(const CellFaceViews& v, int d, std::int64_t o) {
   return {load3(v.area[d], o), v.gflux[d].data[o]};
 }
 
-// The sum over the three index directions of the mean spectral radius of a cell's two faces: a local time
-// step is CFL V / this.
-inline double spectral_radius_sum(const CellFaceViews& v, const Vec5& w, int i, int j, int k, double gamma) {
+// The sum over the index directions that carry flux (FlowBlock::span) of the mean spectral radius of a
+// cell's two faces: a local time step is CFL V / this.
+inline double spectral_radius_sum(const CellFaceViews& v, const Vec5& w, int i, int j, int k, double gamma,
+                                  int dirs) {
   double lam = 0.0;
-  for (int d = 0; d < 3; ++d) {
+  for (int d = 0; d < dirs; ++d) {
     const auto e = unit(d);
     const ArrayLayout& fl = v.area[d].layout;
     const Face lo = face_at(v, d, fl.offset(i, j, k));
@@ -115,7 +116,7 @@ void face_fluxes_in(FlowBlock& fb, const Numerics& num, int d, int lo, int hi) {
 
 void compute_face_fluxes(FlowBlock& fb, const Numerics& num, FaceBand band) {
   const auto n = fb.cells();
-  for (int d = 0; d < 3; ++d) {
+  for (int d = 0; d < fb.flux_directions(); ++d) {
     // Faces 2 .. n_d - 2 read cells 0 .. n_d - 1 only; the others reach into a ghost layer.
     const int lo_end = std::min(2, n[d] + 1);
     const int hi_start = std::max(lo_end, n[d] - 1);
@@ -144,6 +145,7 @@ void sum_face_fluxes(FlowBlock& fb) {
   std::array<ArrayView<const double>, 3> ff;
   for (int d = 0; d < 3; ++d) ff[d] = std::as_const(fb.face_flux[d]).view();
   const ArrayView<double> res = fb.res.view();
+  const int dirs = fb.flux_directions();
   exec::for_each(fb.res.layout().interior(), [=](int i, int j, int k) {
     const std::int64_t o = res.layout.offset(i, j, k);
     if (iblank.data[o] != grid::iblank_active) {
@@ -151,7 +153,7 @@ void sum_face_fluxes(FlowBlock& fb) {
       return;
     }
     Vec5 r{};
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < dirs; ++d) {
       const auto e = unit(d);
       const ArrayLayout& fl = ff[d].layout;
       r = r + (load5(ff[d], fl.offset(i + e[0], j + e[1], k + e[2])) - load5(ff[d], fl.offset(i, j, k)));
@@ -170,9 +172,10 @@ void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_globa
   const CellFaceViews fv = face_views(fb);
   const ArrayView<const double> w = std::as_const(fb.w).view();
   const ArrayView<const double> vol = std::as_const(fb.metrics.volume).view();
+  const int dirs = fb.flux_directions();
   exec::for_each(fb.dt.layout().interior(), [=](int i, int j, int k) {
     const std::int64_t o = dt.layout.offset(i, j, k);
-    dt.data[o] = cfl * vol.data[o] / spectral_radius_sum(fv, load5(w, o), i, j, k, gamma);
+    dt.data[o] = cfl * vol.data[o] / spectral_radius_sum(fv, load5(w, o), i, j, k, gamma, dirs);
   });
 }
 
@@ -213,7 +216,7 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, const CellFaceViews& fv, int i,
     const Side side = static_cast<Side>(s);
     const int d = side_dir(side);
     const bool high = side_is_high(side);
-    if (c[d] != (high ? n[d] - 1 : 0)) continue;
+    if (d >= fb.flux_directions() || c[d] != (high ? n[d] - 1 : 0)) continue;
     // The condition that fills this face's ghosts (none at a block-to-block interface: its ghost dQ is
     // the neighbour's, exchanged between sweeps).
     const std::optional<BcKind> kind = fb.ghost_rules.at(side, c);
@@ -279,8 +282,10 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
   const CellFaceViews fv = face_views(fb);
   const ArrayView<const double> w = std::as_const(fb.w).view();
   // Every face's blocks: A+ of its left state, A- of its right one (ghost cells at the block's faces),
-  // along each i-line a register of faces at a time, the tail one by one.
-  for (int d = 0; d < 3; ++d) {
+  // along each i-line a register of faces at a time, the tail one by one. A planar block's span faces
+  // have none (the sweep does not read them).
+  const int dirs = fb.flux_directions();
+  for (int d = 0; d < dirs; ++d) {
     const ArrayLayout& fl = fv.area[d].layout;
     const FaceJacobianViews v{w.data,
                               w.layout.stride_comp(),
@@ -317,9 +322,9 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
     const std::int64_t oc = w.layout.offset(i, j, k);
     double vdt = c0 * vol.data[oc] / dt.data[oc];
     // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
-    if (pseudo_cfl > 0.0) vdt += spectral_radius_sum(fv, load5(w, oc), i, j, k, gamma) / pseudo_cfl;
+    if (pseudo_cfl > 0.0) vdt += spectral_radius_sum(fv, load5(w, oc), i, j, k, gamma, dirs) / pseudo_cfl;
     Block5 dgl_t = vdt * Block5::identity();
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < dirs; ++d) {
       const auto e = unit(d);
       const ArrayLayout& fl = fv.area[d].layout;
       dgl_t = dgl_t + transpose_to_double(jp[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -

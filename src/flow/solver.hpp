@@ -29,6 +29,9 @@ struct Numerics {
   Limiter limiter = Limiter::van_albada;
   FluxParams flux;  // gamma, entropy fix
   Smoother smoother = Smoother::lexicographic;
+  // Blocks one cell thick between two symmetry planes solved as two-dimensional (flow/planar.hpp); off:
+  // every block three-dimensional, the path of the results before it existed.
+  bool two_dimensional = true;
 };
 
 enum class Integrator { steady, backward_euler, bdf2 };

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "flow/block_pose.hpp"
+#include "flow/planar.hpp"
 
 #include "parallel/mpi_env.hpp"
 
@@ -233,6 +234,7 @@ bool newton_sub_iteration(std::vector<FlowBlock>& blocks, BlockHalos& halos, con
                           const StepPlan& step, const Vec5& freestream, int m, StepOutcome& out,
                           PhaseTimes& times, OversetFill* overset, OperatorReuse* reuse) {
   const double gamma = num.flux.gamma;
+  refresh_spans(blocks, num, freestream);
   update_primitives(blocks, gamma, times);
   fill_ghosts_and_residuals(blocks, halos, freestream, num, times, overset);
   if (m == 0) {

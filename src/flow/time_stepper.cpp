@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "flow/gas.hpp"
+#include "flow/planar.hpp"
 #include "flow/step_phases.hpp"
 
 namespace freeflight::flow {
@@ -66,6 +67,7 @@ std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHal
                                         const Numerics& num, const Vec5& freestream, OversetFill* overset) {
   check_far_field(num, freestream);
   PhaseTimes unused;
+  refresh_spans(blocks, num, freestream);
   update_primitives(blocks, num.flux.gamma, unused);
   fill_ghosts_and_residuals(blocks, halos, freestream, num, unused, overset);
   return l2_of(sums_of(blocks));

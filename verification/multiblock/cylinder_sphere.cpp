@@ -141,7 +141,7 @@ struct CylinderFlow {
   double drop = 1.0;
 };
 
-CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name) {
+CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name, double orders = 10.0) {
   // Out to 20 radii, the first radial cell about square at the wall (as examples/cylinder): a spacing
   // that scales with the circumferential cells keeps the three grids of the order test alike.
   FlowConfig cfg = cylinder(4, cells, BcKind::tangent_wall, 0.3, 20.0, 0.16 / double(cells[0]));
@@ -154,7 +154,7 @@ CylinderFlow cylinder_flow(std::array<int, 3> cells, const std::string& name) {
   cfg.time.cfl_control.enabled = false;
   cfg.time.controls.inner = 6;
   cfg.time.steps = 2500;
-  cfg.time.residual_orders = 10.0;
+  cfg.time.residual_orders = orders;
   const coupling::FlowResult r = run(cfg, name);
   const double gamma = cfg.freestream.gamma, m = cfg.freestream.mach;
   const Vec5 w_inf = coupling::freestream_state(cfg.freestream);
@@ -204,8 +204,11 @@ double asymmetry(const WallPressure& w, bool fore_aft) {
 }
 
 TEST(CylinderFlow, SurfacePressureSymmetric) {
-  const CylinderFlow f = cylinder_flow({64, 32, 1}, "cyl_flow");
-  ASSERT_LE(f.drop, 1e-10) << f.steps << " steps";
+  // Top-bottom the cp differ by what the iteration has left: on the two-dimensional path (flow/planar.hpp)
+  // 1.2e-7, 1.2e-8, 1.2e-9 at 10, 11, 12 orders (measured; the three-dimensional path had 1.2e-9 at 10
+  // orders in 1,077 steps, the two-dimensional one takes 940 steps to 11).
+  const CylinderFlow f = cylinder_flow({64, 32, 1}, "cyl_flow", 11.0);
+  ASSERT_LE(f.drop, 1e-11) << f.steps << " steps";
   EXPECT_LE(asymmetry(f.wall, false), 1e-7);
   const double fa = asymmetry(f.wall, true);
   std::printf("cylinder 64 x 32: %ld steps, fore-aft asymmetry of cp %.3e, entropy error %.3e\n", f.steps, fa,
