@@ -448,6 +448,8 @@ coupling::FlowConfig parse_flow_case(const Table& root, const FlowDeckOptions& o
     cfg.numerics.limiter = n->choice_or("limiter", flow::Limiter::van_albada);
     cfg.numerics.smoother = n->choice_or("smoother", flow::Smoother::lexicographic);
     cfg.numerics.two_dimensional = n->boolean_or("two_dimensional", cfg.numerics.two_dimensional);
+    cfg.numerics.flux.positivity_fallback =
+        n->boolean_or("positivity_fallback", cfg.numerics.flux.positivity_fallback);
     cfg.numerics.flux.entropy_fix = n->number_or("entropy_fix", 0.1);
     n->expect(cfg.numerics.flux.entropy_fix >= 0.0 && cfg.numerics.flux.entropy_fix < 1.0, "entropy_fix",
               "a fraction 0 <= fix < 1 of the sound speed");

@@ -102,6 +102,8 @@ std::vector<DeckEntry> flow_deck_entries(const FlowConfig& cfg,
   e.add("numerics.scheme", std::to_string(int(cfg.numerics.scheme)));
   e.add("numerics.limiter", std::to_string(int(cfg.numerics.limiter)));
   e.add("numerics.entropy_fix", cfg.numerics.flux.entropy_fix);
+  // Only when off (the default is on): checkpoints written before the key existed restart as they are.
+  if (!cfg.numerics.flux.positivity_fallback) e.add("numerics.positivity_fallback", "false");
   e.add("numerics.smoother", std::string(name_of(cfg.numerics.smoother)));
   // Only when off (the default is on): checkpoints written before the key existed restart as they are.
   if (!cfg.numerics.two_dimensional) e.add("numerics.two_dimensional", "false");

@@ -26,6 +26,13 @@ inline double sqrt_of(double x) { return std::sqrt(x); }
 inline Lanes sqrt_of(const Lanes& x) { return stdx::sqrt(x); }
 inline double abs_of(double x) { return std::abs(x); }
 inline Lanes abs_of(const Lanes& x) { return stdx::abs(x); }
+inline double min_of(double a, double b) { return a < b ? a : b; }
+inline Lanes min_of(const Lanes& a, const Lanes& b) { return select(a < b, a, b); }
+inline double max_of(double a, double b) { return a > b ? a : b; }
+inline Lanes max_of(const Lanes& a, const Lanes& b) { return select(a > b, a, b); }
+// Whether any lane's condition holds.
+inline bool any_lane(bool m) { return m; }
+inline bool any_lane(const Lanes::mask_type& m) { return stdx::any_of(m); }
 
 template <class T>
 T load_lanes(const double* p);

@@ -4,6 +4,16 @@
 // |A~ - a_t I| from the Roe-averaged state with eigenvalues |U~|, |U~ + a~|, |U~ - a~|, U~ relative to the
 // grid. The Roe average of velocities is linear and a~ is invariant under a change of frame, so the scheme is
 // Galilean invariant (a test).
+//
+// Roe's linearisation is not positively conservative: across two strong rarefactions (a flow turning
+// around a base corner at supersonic speed, Einfeldt's 1-2-3 problem) its intermediate states have
+// negative pressure or density, and so does the update. Where the face's linearised intermediate states
+//   p* = (p_L + p_R) / 2 - rho~ a~ (U_R - U_L) / 2,
+//   rho*_L = rho_L + (dp - rho~ a~ dU) / (2 a~^2),   rho*_R = rho_R - (dp + rho~ a~ dU) / (2 a~^2)
+// are not all positive, the face takes HLLE's flux with Einfeldt's wave speeds
+//   S_L = min(U_L - a_L, U~ - a~),  S_R = max(U_R + a_R, U~ + a~)
+// (B. Einfeldt et al., J. Comput. Phys. 92, 1991), which keeps them positive. Elsewhere it is Roe's to the
+// bit. FluxParams::positivity_fallback turns it off.
 
 #include "flow/face_flux.hpp"
 #include "flow/lanes.hpp"
@@ -54,6 +64,25 @@ inline void roe_flux_of(const T wl[5], const T wr[5], const T& sx, const T& sy, 
   for (int c = 0; c < 5; ++c) dq[c] = qr[c] - ql[c];
   e.apply_to(l1, l4, l5, dq, area, diss);
   for (int c = 0; c < 5; ++c) out[c] = 0.5 * (fl[c] + fr[c] - diss[c]);
+  if (!prm.positivity_fallback) return;
+
+  const T unl = wl[p_u] * nx + wl[p_v] * ny + wl[p_w] * nz - at;
+  const T unr = wr[p_u] * nx + wr[p_v] * ny + wr[p_w] * nz - at;
+  const T rho_a = sl * sr * a;  // rho~ a~
+  const T dp = wr[p_p] - wl[p_p], du = unr - unl;
+  const T p_star = 0.5 * (wl[p_p] + wr[p_p]) - 0.5 * rho_a * du;
+  const T inv_2a2 = 0.5 / (a * a);
+  const T rho_l_star = wl[p_rho] + (dp - rho_a * du) * inv_2a2;
+  const T rho_r_star = wr[p_rho] - (dp + rho_a * du) * inv_2a2;
+  const auto not_positive = p_star <= 0.0 || rho_l_star <= 0.0 || rho_r_star <= 0.0;
+  if (!any_lane(not_positive)) return;
+  const T s_l = min_of(min_of(unl - sound_speed_of<T>(wl, gamma), u - a), T(0.0));
+  const T s_r = max_of(max_of(unr + sound_speed_of<T>(wr, gamma), u + a), T(0.0));
+  const T inv_span = 1.0 / (s_r - s_l);  // s_r - s_l >= a~ + a~ > 0
+  for (int c = 0; c < 5; ++c) {
+    const T hlle = (s_r * fl[c] - s_l * fr[c] + s_r * s_l * area * dq[c]) * inv_span;
+    out[c] = select(not_positive, hlle, out[c]);
+  }
 }
 
 inline Vec5 roe_flux(const Vec5& wl, const Vec5& wr, const Face& f, const FluxParams& prm) {

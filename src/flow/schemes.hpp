@@ -24,6 +24,9 @@ struct FluxParams {
   // Harten's entropy fix for Roe: eigenvalues below delta = entropy_fix * a are replaced by
   // (lambda^2 + delta^2) / (2 delta). Relative to the Roe-averaged sound speed, so it is frame-invariant.
   double entropy_fix = 0.1;
+  // Einfeldt's positivity fallback for Roe (flow/roe.hpp): HLLE's flux at a face whose linearised Riemann
+  // problem has an intermediate density or pressure that is not positive.
+  bool positivity_fallback = true;
 };
 
 }  // namespace freeflight::flow

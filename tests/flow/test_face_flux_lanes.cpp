@@ -53,15 +53,18 @@ TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
   GhostedArray<double> w(n, 2, 5), area(nf, 2, 3), g(nf, 2, 1), flux(nf, 2, 5);
   // Physical states, with runs of near-vacuum cells whose densities and pressures vary by factors of 100:
   // differences far below van Albada's epsilon^(1/2) give central slopes, and MUSCL leaves physics there.
-  int cell = 0;
   for_each_index(w.layout().with_ghosts(), [&](int i, int j, int k) {
-    const bool thin = cell++ % 5 < 3;
+    // Runs of three near-vacuum cells and two dense ones along d.
+    const int along = (d == 0 ? i : (d == 1 ? j : k)) + 2;
+    const bool thin = along % 5 < 3;
     const auto vacuum = [&] { return 1e-6 * (5.05 + 4.95 * u(rng)); };
     w(i, j, k, p_rho) = thin ? vacuum() : 1.0 + 0.5 * u(rng);
     w(i, j, k, p_u) = 0.8 * u(rng);
     w(i, j, k, p_v) = 0.4 * u(rng);
     w(i, j, k, p_w) = 0.4 * u(rng);
     w(i, j, k, p_p) = thin ? vacuum() : (1.0 + 0.5 * u(rng)) / gam;
+    // The two dense cells of a run rushing apart along d: two strong rarefactions between them.
+    if (!thin) w(i, j, k, p_u + d) = (along % 5 == 3 ? -3.0 : 3.0) + 0.1 * u(rng);
   });
   int face = 0;
   for_each_index(area.layout().interior(), [&](int i, int j, int k) {
@@ -73,13 +76,20 @@ TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
   const FaceFluxViews v{std::as_const(w).view(), std::as_const(area).view(), std::as_const(g).view(),
                         flux.view(), d};
   face_fluxes(v, Scheme::roe, lim, prm, area.layout().interior());
-  long first_order = 0;
+  long first_order = 0, unused = 0, hlle = 0;
+  FluxParams roe_only = prm;
+  roe_only.positivity_fallback = false;
   for_each_index(area.layout().interior(), [&](int i, int j, int k) {
     const Vec5 want = face_flux_one_by_one(w, area, g, d, i, j, k, lim, prm, first_order);
     for (int c = 0; c < 5; ++c) {
       EXPECT_EQ(flux(i, j, k, c), want[c]) << "face " << i << "," << j << "," << k << " component " << c;
     }
+    hlle += face_flux_one_by_one(w, area, g, d, i, j, k, lim, roe_only, unused) != want;
   });
+  // The near-vacuum runs beside dense cells moving apart: some faces take the positivity fallback's HLLE.
+  if (area.layout().interior().count() > 20) {
+    EXPECT_GT(hlle, 0) << "no face took the positivity fallback: its lanes went untested";
+  }
   // (minmod keeps every state between its neighbours: it never leaves physics.)
   if (lim == Limiter::van_albada && area.layout().interior().count() > 20) {
     EXPECT_GT(first_order, 0) << "no face fell back to first order: the fallback went untested";
