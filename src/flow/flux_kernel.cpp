@@ -11,46 +11,16 @@ namespace freeflight::flow {
 
 namespace {
 
-inline Vec5 load5(const double* p, std::int64_t cs) { return {p[0], p[cs], p[2 * cs], p[3 * cs], p[4 * cs]}; }
-
-// Steger-Warming's faces, one at a time.
-template <Limiter L>
-void steger_warming_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, const IndexBox& faces) {
-  const ArrayLayout& cl = v.w.layout;
-  const ArrayLayout& fl = v.flux.layout;
-  const std::int64_t wcs = cl.stride_comp();
-  const std::int64_t step = v.d == 0 ? 1 : (v.d == 1 ? cl.stride_j() : cl.stride_k());
-  const std::int64_t acs = v.area.layout.stride_comp();
-  const std::int64_t fcs = fl.stride_comp();
-  const double* w = v.w.data;
-  const double* area = v.area.data;
-  const double* g = v.gflux.data;
-  double* out = v.flux.data;
-  exec::for_each(faces, [=](int i, int j, int k) {
-    const double* wr_p = w + cl.offset(i, j, k);  // the cell on the face's high side
-    const Vec5 wll = load5(wr_p - 2 * step, wcs);
-    const Vec5 wl = load5(wr_p - step, wcs);
-    const Vec5 wr = load5(wr_p, wcs);
-    const Vec5 wrr = load5(wr_p + step, wcs);
-    Vec5 left, right;
-    muscl_face_states<L, double>(wll.data(), wl.data(), wr.data(), wrr.data(), left.data(), right.data());
-    const std::int64_t o = fl.offset(i, j, k);
-    const Face f{{area[o], area[o + acs], area[o + 2 * acs]}, g[o]};
-    const Vec5 fx = steger_warming_flux(left, right, f, prm);
-    for (int c = 0; c < 5; ++c) out[o + c * fcs] = fx[c];
-  });
-}
-
-// The Roe flux of face (i, j, k) and, with T = Lanes, of the faces after it along i (flow/lanes.hpp):
-// MUSCL states, first order where they would leave physics, Roe. wr_p is the face's high-side cell in
-// component 0 of W; area, g, out are the face's entries in component 0 of their arrays.
-struct RoeLineViews {
+// The flux of face (i, j, k) and, with T = Lanes, of the faces after it along i (flow/lanes.hpp): MUSCL
+// states, first order where they would leave physics, then Roe or Steger-Warming. wr_p is the face's
+// high-side cell in component 0 of W; area, g, out are the face's entries in component 0 of their arrays.
+struct LineViews {
   std::int64_t step, wcs, acs, fcs;  // cell offset along d; component strides of W, S, F
   FluxParams prm;
 };
-template <Limiter L, class T>
-inline void roe_faces(const RoeLineViews& v, const double* wr_p, const double* area, const double* g,
-                      double* out) {
+template <Scheme S, Limiter L, class T>
+inline void faces_at(const LineViews& v, const double* wr_p, const double* area, const double* g,
+                     double* out) {
   T wll[5], wl[5], wr[5], wrr[5], left[5], right[5];
   for (int c = 0; c < 5; ++c) {
     const double* p = wr_p + c * v.wcs;
@@ -61,19 +31,23 @@ inline void roe_faces(const RoeLineViews& v, const double* wr_p, const double* a
   }
   muscl_face_states<L, T>(wll, wl, wr, wrr, left, right);
   T fx[5];
-  roe_flux_of<T>(left, right, load_lanes<T>(area), load_lanes<T>(area + v.acs),
-                 load_lanes<T>(area + 2 * v.acs), load_lanes<T>(g), v.prm, fx);
+  const T sx = load_lanes<T>(area), sy = load_lanes<T>(area + v.acs), sz = load_lanes<T>(area + 2 * v.acs),
+          gf = load_lanes<T>(g);
+  if constexpr (S == Scheme::roe)
+    roe_flux_of<T>(left, right, sx, sy, sz, gf, v.prm, fx);
+  else
+    steger_warming_flux_of<T>(left, right, sx, sy, sz, gf, v.prm, fx);
   for (int c = 0; c < 5; ++c) store_lanes(out + c * v.fcs, fx[c]);
 }
 
-// Roe's faces line by line: each i-line's faces a register at a time (consecutive i are consecutive in
+// The faces line by line: each i-line's faces a register at a time (consecutive i are consecutive in
 // every array), the line's tail one face at a time, by the same operations.
-template <Limiter L>
-void roe_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, const IndexBox& faces) {
+template <Scheme S, Limiter L>
+void line_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, const IndexBox& faces) {
   const ArrayLayout& cl = v.w.layout;
   const ArrayLayout& fl = v.flux.layout;
-  const RoeLineViews rv{v.d == 0 ? 1 : (v.d == 1 ? cl.stride_j() : cl.stride_k()), cl.stride_comp(),
-                        v.area.layout.stride_comp(), fl.stride_comp(), prm};
+  const LineViews rv{v.d == 0 ? 1 : (v.d == 1 ? cl.stride_j() : cl.stride_k()), cl.stride_comp(),
+                     v.area.layout.stride_comp(), fl.stride_comp(), prm};
   const double* w = v.w.data;
   const double* area = v.area.data;
   const double* g = v.gflux.data;
@@ -84,8 +58,8 @@ void roe_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, const IndexB
     const std::int64_t oc = cl.offset(i0, j, k), of = fl.offset(i0, j, k);
     int i = 0;
     for (; i + lanes <= count; i += lanes)
-      roe_faces<L, Lanes>(rv, w + oc + i, area + of + i, g + of + i, out + of + i);
-    for (; i < count; ++i) roe_faces<L, double>(rv, w + oc + i, area + of + i, g + of + i, out + of + i);
+      faces_at<S, L, Lanes>(rv, w + oc + i, area + of + i, g + of + i, out + of + i);
+    for (; i < count; ++i) faces_at<S, L, double>(rv, w + oc + i, area + of + i, g + of + i, out + of + i);
   });
 }
 
@@ -93,20 +67,11 @@ template <Scheme S>
 void with_limiter(const FaceFluxViews& v, Limiter limiter, const FluxParams& prm, const IndexBox& faces) {
   switch (limiter) {
     case Limiter::van_albada:
-      if constexpr (S == Scheme::roe)
-        return roe_face_fluxes<Limiter::van_albada>(v, prm, faces);
-      else
-        return steger_warming_face_fluxes<Limiter::van_albada>(v, prm, faces);
+      return line_face_fluxes<S, Limiter::van_albada>(v, prm, faces);
     case Limiter::minmod:
-      if constexpr (S == Scheme::roe)
-        return roe_face_fluxes<Limiter::minmod>(v, prm, faces);
-      else
-        return steger_warming_face_fluxes<Limiter::minmod>(v, prm, faces);
+      return line_face_fluxes<S, Limiter::minmod>(v, prm, faces);
     case Limiter::first_order:
-      if constexpr (S == Scheme::roe)
-        return roe_face_fluxes<Limiter::first_order>(v, prm, faces);
-      else
-        return steger_warming_face_fluxes<Limiter::first_order>(v, prm, faces);
+      return line_face_fluxes<S, Limiter::first_order>(v, prm, faces);
   }
 }
 

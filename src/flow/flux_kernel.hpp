@@ -2,8 +2,8 @@
 // The numerical fluxes of one direction's faces as a kernel over plain views (core/for_each.hpp): MUSCL
 // reconstruction of the primitives to the face (flow/muscl.hpp), then Roe or Steger-Warming. The scheme
 // and the limiter are template parameters, chosen once per call by face_fluxes (one switch outside the
-// loops), so the face loop holds no runtime choice. Roe runs along each i-line a register of faces at a
-// time (flow/lanes.hpp), by the same operations as one face.
+// loops), so the face loop holds no runtime choice. Both schemes run along each i-line a register of faces
+// at a time (flow/lanes.hpp), by the same operations as one face.
 
 #include "core/ghosted_array.hpp"
 #include "core/index_box.hpp"

@@ -41,19 +41,43 @@ inline T minus_part_of(const T& l) {
 inline double plus_part(double l) { return plus_part_of(l); }
 inline double minus_part(double l) { return minus_part_of(l); }
 
+// F+ (Sign = +1) or F- (Sign = -1) of the state w[5] through the face (sx, sy, sz, g), over any value
+// type (flow/lanes.hpp), into out[5].
+template <int Sign, class T>
+inline void sw_split_flux_of(const T w[5], const T& sx, const T& sy, const T& sz, const T& g, double gamma,
+                             T out[5]) {
+  const SplitEigenOf<T> s(w, sx, sy, sz, g, gamma);
+  T q[5];
+  to_conserved_of<T>(w, gamma, q);
+  const T a = s.e.a;
+  const auto part = [](const T& l) { return Sign > 0 ? plus_part_of(l) : minus_part_of(l); };
+  s.e.apply_to(part(s.u), part(s.u + a), part(s.u - a), q, s.area, out);
+}
+
+// F+(W_L) + F-(W_R), over any value type, into out[5].
+template <class T>
+inline void steger_warming_flux_of(const T wl[5], const T wr[5], const T& sx, const T& sy, const T& sz,
+                                   const T& g, const FluxParams& prm, T out[5]) {
+  T fp[5], fm[5];
+  sw_split_flux_of<+1, T>(wl, sx, sy, sz, g, prm.gamma, fp);
+  sw_split_flux_of<-1, T>(wr, sx, sy, sz, g, prm.gamma, fm);
+  for (int c = 0; c < 5; ++c) out[c] = fp[c] + fm[c];
+}
+
 // F+ (sign = +1) or F- (sign = -1) of one state.
 inline Vec5 sw_split_flux(const Vec5& w, const Face& f, double gamma, int sign) {
-  const SplitEigenOf<double> s(w.data(), f.S.x, f.S.y, f.S.z, f.g, gamma);
-  const Vec5 q = to_conserved(w, gamma);
-  const double a = s.e.a;
-  const auto part = [sign](double l) { return sign > 0 ? plus_part(l) : minus_part(l); };
   Vec5 out;
-  s.e.apply_to(part(s.u), part(s.u + a), part(s.u - a), q.data(), s.area, out.data());
+  if (sign > 0)
+    sw_split_flux_of<+1, double>(w.data(), f.S.x, f.S.y, f.S.z, f.g, gamma, out.data());
+  else
+    sw_split_flux_of<-1, double>(w.data(), f.S.x, f.S.y, f.S.z, f.g, gamma, out.data());
   return out;
 }
 
 inline Vec5 steger_warming_flux(const Vec5& wl, const Vec5& wr, const Face& f, const FluxParams& prm) {
-  return sw_split_flux(wl, f, prm.gamma, +1) + sw_split_flux(wr, f, prm.gamma, -1);
+  Vec5 out;
+  steger_warming_flux_of<double>(wl.data(), wr.data(), f.S.x, f.S.y, f.S.z, f.g, prm, out.data());
+  return out;
 }
 
 // A+ (Sign = +1) or A- (Sign = -1) at the primitive state w[5], times the face area, over any value type

@@ -1,7 +1,7 @@
-// The face-flux kernel runs Roe a register of faces at a time (flow/lanes.hpp) and the tail of each line
-// one face at a time. Both must be the one-face path (MUSCL states, first order where they leave physics,
-// roe_flux) face by face, whatever the line length and direction, at collapsed faces and where MUSCL
-// leaves physics.
+// The face-flux kernel runs Roe and Steger-Warming a register of faces at a time (flow/lanes.hpp) and
+// the tail of each line one face at a time. Both must be the one-face path (MUSCL states, first order
+// where they leave physics, roe_flux or steger_warming_flux) face by face, whatever the line length and
+// direction, at collapsed faces and where MUSCL leaves physics.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +23,7 @@ constexpr double gam = 1.4;
 
 Vec5 face_flux_one_by_one(const GhostedArray<double>& w, const GhostedArray<double>& area,
                           const GhostedArray<double>& g, int d, int i, int j, int k, Limiter lim,
-                          const FluxParams& prm, long& first_order) {
+                          const FluxParams& prm, long& first_order, Scheme scheme = Scheme::roe) {
   const std::array<int, 3> e{d == 0, d == 1, d == 2};
   const auto state = [&](int s) {
     Vec5 v;
@@ -38,13 +38,11 @@ Vec5 face_flux_one_by_one(const GhostedArray<double>& w, const GhostedArray<doub
     ++first_order;
   }
   const Face f{{area(i, j, k, 0), area(i, j, k, 1), area(i, j, k, 2)}, g(i, j, k)};
-  return roe_flux(left, right, f, prm);
+  return scheme == Scheme::roe ? roe_flux(left, right, f, prm) : steger_warming_flux(left, right, f, prm);
 }
 
-class RoeLanes : public ::testing::TestWithParam<std::tuple<int, int, Limiter>> {};
-
-TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
-  const auto [ni, d, lim] = GetParam();
+// Every face of an ni x 3 x 2 block's direction d by the kernel equals the one-face path to the bit.
+void check_lanes(int ni, int d, Limiter lim, Scheme scheme) {
   const std::array<int, 3> n{ni, 3, 2};
   std::array<int, 3> nf = n;
   nf[d] += 1;
@@ -75,19 +73,19 @@ TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
   const FluxParams prm{gam, 0.1};
   const FaceFluxViews v{std::as_const(w).view(), std::as_const(area).view(), std::as_const(g).view(),
                         flux.view(), d};
-  face_fluxes(v, Scheme::roe, lim, prm, area.layout().interior());
+  face_fluxes(v, scheme, lim, prm, area.layout().interior());
   long first_order = 0, unused = 0, hlle = 0;
   FluxParams roe_only = prm;
   roe_only.positivity_fallback = false;
   for_each_index(area.layout().interior(), [&](int i, int j, int k) {
-    const Vec5 want = face_flux_one_by_one(w, area, g, d, i, j, k, lim, prm, first_order);
+    const Vec5 want = face_flux_one_by_one(w, area, g, d, i, j, k, lim, prm, first_order, scheme);
     for (int c = 0; c < 5; ++c) {
       EXPECT_EQ(flux(i, j, k, c), want[c]) << "face " << i << "," << j << "," << k << " component " << c;
     }
-    hlle += face_flux_one_by_one(w, area, g, d, i, j, k, lim, roe_only, unused) != want;
+    hlle += face_flux_one_by_one(w, area, g, d, i, j, k, lim, roe_only, unused, scheme) != want;
   });
   // The near-vacuum runs beside dense cells moving apart: some faces take the positivity fallback's HLLE.
-  if (area.layout().interior().count() > 20) {
+  if (scheme == Scheme::roe && area.layout().interior().count() > 20) {
     EXPECT_GT(hlle, 0) << "no face took the positivity fallback: its lanes went untested";
   }
   // (minmod keeps every state between its neighbours: it never leaves physics.)
@@ -96,10 +94,24 @@ TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
   }
 }
 
+class RoeLanes : public ::testing::TestWithParam<std::tuple<int, int, Limiter>> {};
+TEST_P(RoeLanes, EveryFaceIsTheOneFacePath) {
+  const auto [ni, d, lim] = GetParam();
+  check_lanes(ni, d, lim, Scheme::roe);
+}
 INSTANTIATE_TEST_SUITE_P(
     LineLengthsDirectionsLimiters, RoeLanes,
     ::testing::Combine(::testing::Values(1, 2, 3, 5, 8, 9, 13), ::testing::Values(0, 1, 2),
                        ::testing::Values(Limiter::van_albada, Limiter::minmod, Limiter::first_order)));
+
+class StegerWarmingLanes : public ::testing::TestWithParam<std::tuple<int, int, Limiter>> {};
+TEST_P(StegerWarmingLanes, EveryFaceIsTheOneFacePath) {
+  const auto [ni, d, lim] = GetParam();
+  check_lanes(ni, d, lim, Scheme::steger_warming);
+}
+INSTANTIATE_TEST_SUITE_P(LineLengthsDirectionsLimiters, StegerWarmingLanes,
+                         ::testing::Combine(::testing::Values(1, 3, 8, 13), ::testing::Values(0, 1, 2),
+                                            ::testing::Values(Limiter::van_albada, Limiter::first_order)));
 
 }  // namespace
 }  // namespace freeflight::flow
