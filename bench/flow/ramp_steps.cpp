@@ -48,7 +48,8 @@ struct Outcome {
 };
 
 Outcome run(std::array<int, 3> cells, double orders, flow::Smoother smoother,
-            const flow::OperatorReusePolicy& reuse_policy = {}, bool quiet = false, bool two_dimensional = true) {
+            const flow::OperatorReusePolicy& reuse_policy = {}, bool quiet = false,
+            bool two_dimensional = true) {
   grid::RampParams rp;
   rp.cells = cells;
   std::vector<flow::FlowBlock> blocks(1);
@@ -185,9 +186,10 @@ void compare_planar(std::array<int, 3> cells, double orders, int repeats) {
   std::printf("load after:  %s\n", load_average().c_str());
   for (int two_d = 1; two_d >= 0; --two_d) {
     const Outcome& o = first[two_d];
-    std::printf("  %-18s %5ld steps (%.2f orders)  wall s %s  CPU s %s  CPU us per cell per sub-iteration %s\n",
-                two_d ? "two-dimensional" : "three-dimensional", o.steps, o.orders, three_of(wall[two_d]).c_str(),
-                three_of(cpu[two_d]).c_str(), three_of(per_cell[two_d]).c_str());
+    std::printf(
+        "  %-18s %5ld steps (%.2f orders)  wall s %s  CPU s %s  CPU us per cell per sub-iteration %s\n",
+        two_d ? "two-dimensional" : "three-dimensional", o.steps, o.orders, three_of(wall[two_d]).c_str(),
+        three_of(cpu[two_d]).c_str(), three_of(per_cell[two_d]).c_str());
   }
 }
 

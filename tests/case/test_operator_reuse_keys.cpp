@@ -84,8 +84,9 @@ TEST(UpdateLimitKeys, ABaseFromNumericsAndAScheduleEntryThatChangesItFromItsStep
   ASSERT_TRUE(off.flow);
   EXPECT_EQ(off.flow->time.controls.update_limit, 0.0);
   const Case c = load("limit_on", "update_limit = 0.3\n",
-                      unsteady + "[[time.schedule]]\nat_step = 10\nupdate_limit = 0.5\n"
-                                 "[[time.schedule]]\nat_step = 20\nupdate_limit = 0\n");
+                      unsteady +
+                          "[[time.schedule]]\nat_step = 10\nupdate_limit = 0.5\n"
+                          "[[time.schedule]]\nat_step = 20\nupdate_limit = 0\n");
   ASSERT_TRUE(c.flow);
   const flow::StepControls& base = c.flow->time.controls;
   EXPECT_EQ(base.update_limit, 0.3);

@@ -202,7 +202,8 @@ TEST(RunSafety, FlowRestartFromAnotherDeckOnTheSameGridIsRefusedNamingWhatDiffer
   limited_later.time.schedule.push_back(on);
   const RestartCheck lc = check_flow_restart(limited_later, b.restart_from);
   bool listed = false;
-  for (const std::string& ch : lc.allowed_changes) listed = listed || ch.find("update_limit") != std::string::npos;
+  for (const std::string& ch : lc.allowed_changes)
+    listed = listed || ch.find("update_limit") != std::string::npos;
   EXPECT_TRUE(listed);
   RunContext c;
   c.output_dir = fresh_dir("flow_deck_c");

@@ -64,7 +64,8 @@ TEST(PlanarPath, EverythingElseStaysThreeDimensional) {
   // A plane tilted out of the coordinate axes (the grid turned about x).
   FlowBlock tilted = ramp_block(1);
   GridPose turned = tilted.pose;
-  turned.pose.R = Mat3{{{1.0, 0.0, 0.0}, {0.0, std::cos(0.3), -std::sin(0.3)}, {0.0, std::sin(0.3), std::cos(0.3)}}};
+  turned.pose.R =
+      Mat3{{{1.0, 0.0, 0.0}, {0.0, std::cos(0.3), -std::sin(0.3)}, {0.0, std::sin(0.3), std::cos(0.3)}}};
   set_grid_pose(tilted, turned);
   EXPECT_EQ(span_of(tilted, w_inf), Span::three_d) << "planes not across a coordinate axis";
 }
@@ -151,9 +152,10 @@ TEST(PlanarPath, TheSteadyRampConvergesToTheThreeDimensionalField) {
     for_each_index(a.grid.cell_box(), [&](int i, int j, int k) { EXPECT_EQ(a.q(i, j, k, 3), 0.0); });
   }
   EXPECT_LT(dev, 1e-9);
-  std::printf("[ planar ] steady ramp 40 x 16 x 1, 11 orders: %ld steps two-dimensional, %ld three-dimensional; "
-              "largest difference %.2e\n",
-              planar.steps, full.steps, dev);
+  std::printf(
+      "[ planar ] steady ramp 40 x 16 x 1, 11 orders: %ld steps two-dimensional, %ld three-dimensional; "
+      "largest difference %.2e\n",
+      planar.steps, full.steps, dev);
 }
 
 }  // namespace

@@ -65,7 +65,8 @@ Vec5 exact_123(double xi) {
   if (x >= u + a) return {rho, side * u, 0.0, 0.0, p};
   if (x <= a_star) return {rho_star, 0.0, 0.0, 0.0, p_star};
   // Inside the right fan (the left one is its mirror image), Toro (4.56):
-  //   u = 2 / (g + 1) (-a + (g - 1) / 2 u_R + xi),  a_fan / a = 2 / (g + 1) - (g - 1) / ((g + 1) a) (u_R - xi).
+  //   u = 2 / (g + 1) (-a + (g - 1) / 2 u_R + xi),  a_fan / a = 2 / (g + 1) - (g - 1) / ((g + 1) a) (u_R -
+  //   xi).
   const double uf = 2.0 / g2 * (-a + 0.5 * g1 * u + x);
   const double ratio = 2.0 / g2 - g1 / (g2 * a) * (u - x);
   return {rho * std::pow(ratio, 2.0 / g1), side * uf, 0.0, 0.0, p * std::pow(ratio, 2.0 * gam / g1)};
@@ -135,9 +136,10 @@ TEST(PositivityFallback, EinfeldtsOneTwoThreeProblemRunsToTheExactSolution) {
   // A first-order-in-the-fans error that halves with the cells (rarefactions: L1 error ~ h^(1/2..1)).
   EXPECT_LT(fine.l1_density, 0.03);
   EXPECT_LT(fine.l1_density, 0.8 * coarse.l1_density);
-  std::printf("[ 1-2-3 ] density L1 error %.4f (100 cells), %.4f (200 cells); least density %.4f, pressure "
-              "%.5f (exact star state 0.02185, 0.00189)\n",
-              coarse.l1_density, fine.l1_density, fine.min_density, fine.min_pressure);
+  std::printf(
+      "[ 1-2-3 ] density L1 error %.4f (100 cells), %.4f (200 cells); least density %.4f, pressure "
+      "%.5f (exact star state 0.02185, 0.00189)\n",
+      coarse.l1_density, fine.l1_density, fine.min_density, fine.min_pressure);
 }
 
 }  // namespace
