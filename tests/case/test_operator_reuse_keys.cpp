@@ -1,6 +1,7 @@
 // The [numerics] keys that are step controls (docs/case-reference.md): implicit operator reuse
 // (flow/operator_reuse.hpp) and the update limit. Off by default, parsed into the step controls, kept there
 // by [time], carried by the schedule's controls; the update limit may also be set by a schedule entry.
+// And the two switches that are on by default: the two-dimensional path and the positivity fallback.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -100,6 +101,23 @@ TEST(UpdateLimitKeys, ABaseFromNumericsAndAScheduleEntryThatChangesItFromItsStep
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("update_limit"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("0 <= f < 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NumericsSwitches, TheTwoDimensionalPathAndThePositivityFallbackAreOnUnlessTurnedOff) {
+  const Case on = load("switches_default", "");
+  ASSERT_TRUE(on.flow);
+  EXPECT_TRUE(on.flow->numerics.two_dimensional);
+  EXPECT_TRUE(on.flow->numerics.flux.positivity_fallback);
+  const Case off = load("switches_off", "two_dimensional = false\npositivity_fallback = false\n");
+  ASSERT_TRUE(off.flow);
+  EXPECT_FALSE(off.flow->numerics.two_dimensional);
+  EXPECT_FALSE(off.flow->numerics.flux.positivity_fallback);
+  try {
+    load("switches_bad", "positivity_fallback = \"yes\"\n");
+    ADD_FAILURE() << "a string for a boolean was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("positivity_fallback"), std::string::npos) << e.what();
   }
 }
 

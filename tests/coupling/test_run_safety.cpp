@@ -205,6 +205,16 @@ TEST(RunSafety, FlowRestartFromAnotherDeckOnTheSameGridIsRefusedNamingWhatDiffer
   for (const std::string& ch : lc.allowed_changes)
     listed = listed || ch.find("update_limit") != std::string::npos;
   EXPECT_TRUE(listed);
+  // The switches that are on by default: turned off, a physics change the checkpoint's run did not make.
+  FlowConfig three_d = small_flow(6);
+  three_d.numerics.two_dimensional = false;
+  EXPECT_NE(message_of([&] { check_flow_restart(three_d, b.restart_from); }).find("numerics.two_dimensional"),
+            std::string::npos);
+  FlowConfig plain_roe = small_flow(6);
+  plain_roe.numerics.flux.positivity_fallback = false;
+  EXPECT_NE(
+      message_of([&] { check_flow_restart(plain_roe, b.restart_from); }).find("numerics.positivity_fallback"),
+      std::string::npos);
   RunContext c;
   c.output_dir = fresh_dir("flow_deck_c");
   c.restart_from = b.restart_from;
