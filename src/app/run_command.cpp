@@ -69,9 +69,9 @@ int run_command(const RunOptions& o) {
   // the checkpoint to continue from (kind, checksum, deck), the results folder. Bad input leaves nothing
   // behind, and a restart of a finished run does nothing at all.
   const deck::Case c = deck::load_case(o.deck);
-  // A flow (or free-flight) run calls MPI even on one rank (its halo exchange); a trajectory run needs
-  // MPI only when a launcher started several ranks, and then it is running already (mpi_env.hpp).
-  if (c.type != deck::CaseType::trajectory) parallel::start_mpi();
+  // No run starts MPI itself: under a launcher it is running already (mpi_env.hpp), and a process no
+  // launcher started is one rank, whose halo exchange has no peers and whose reductions are the identity:
+  // it never calls MPI, and MPI_Init's 0.4-0.8 s would be most of a small flow run's start.
   const fs::path out = o.output.empty() ? default_output_dir(o.deck) : o.output;
   const bool restart = !o.restart.empty();
   parallel::collectively([&] {

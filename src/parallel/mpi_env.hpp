@@ -4,10 +4,11 @@
 // and N ranks give the same numbers to round-off.
 //
 // MPI starts only where it is needed: at once in a process an MPI launcher started (its ranks must meet),
-// otherwise when a command asks for it (start_mpi: a flow or free-flight run). MPI_Init takes 0.4-0.8 s
-// (README "Start-up and memory"), most of what `--version`, a `check` or a trajectory run would cost. On
-// a process that never started MPI everything below works as on one rank: rank 0 of 1, the reductions
-// and broadcasts return their input.
+// otherwise only when something asks for it (start_mpi: the parallel layer's own tests). MPI_Init takes
+// 0.4-0.8 s (README "Start-up and memory"), most of what `--version`, a `check`, a trajectory run or a
+// small flow run would cost. On a process that never started MPI everything below works as on one rank:
+// rank 0 of 1, the reductions and broadcasts return their input, and a halo exchange has no peers (only
+// messages to other ranks call MPI), so a serial flow or free-flight run never needs it.
 
 #include <functional>
 #include <span>
@@ -26,7 +27,7 @@ class MpiSession {
 };
 
 // MPI_Init_thread (funneled: OpenMP threads never call MPI) where MPI is not running yet; the log learns
-// this process's rank. For work that calls MPI even on one rank (a flow run's halo exchange).
+// this process's rank. For work that must call MPI even on one rank (tests of the MPI paths).
 void start_mpi();
 
 // Whether an MPI launcher (mpirun, mpiexec, srun, ...) started this process, from the environment it had

@@ -1,9 +1,9 @@
-# MPI starts only where it is needed (src/parallel/mpi_env.hpp): `--version`, `check`, `grid` and a
-# trajectory run started without a launcher never call MPI_Init; a flow run does, and so does every
-# command that mpirun starts. FREEFLIGHT_REPORT_MPI makes the program say at exit whether it started MPI.
-# Then the same serial commands in an environment where MPI_Init cannot succeed (OpenMPI told to use a
-# point-to-point layer that does not exist) must still work, and the flow run must fail there: proof that
-# the environment does stop MPI, so that the serial commands passing means they never started it.
+# MPI starts only where it is needed (src/parallel/mpi_env.hpp): `--version`, `check`, `grid`, a trajectory
+# run and a flow run started without a launcher never call MPI_Init; every command that mpirun starts does.
+# FREEFLIGHT_REPORT_MPI makes the program say at exit whether it started MPI. Then the same serial commands
+# in an environment where MPI_Init cannot succeed (OpenMPI told to use a point-to-point layer that does not
+# exist) must still work, and a command under mpirun must fail there: proof that the environment does stop
+# MPI, so that the serial commands passing means they never started it.
 # The report also says whether the process executed itself to make idle OpenMP threads sleep
 # (src/app/passive_waiting.hpp): only a flow run and `grid` need it, a trajectory run and `check` do not.
 # Called by CTest with FREEFLIGHT, SOURCE (the source tree), DATA (tests/app/data), WORK, MPIEXEC.
@@ -51,7 +51,7 @@ expect_run(0 ${FREEFLIGHT} grid tiny_flow.toml --output grid)
 expect_mpi(FALSE)
 expect_wait_policy(passive)
 expect_run(0 ${FREEFLIGHT} run tiny_flow.toml --output flow)
-expect_mpi(TRUE)
+expect_mpi(FALSE)
 expect_wait_policy(passive)
 # A flow run's log ends with its memory: peak RSS and bytes per interior cell.
 file(READ ${WORK}/flow/run.log log)
@@ -79,9 +79,14 @@ set(ENV{OMPI_MCA_pml} no_such_pml)
 expect_run(0 ${FREEFLIGHT} --version)
 expect_run(0 ${FREEFLIGHT} check mk84.toml)
 expect_run(0 ${FREEFLIGHT} run mk84.toml --output trajectory-no-mpi)
-execute_process(COMMAND ${FREEFLIGHT} run tiny_flow.toml --output flow-no-mpi WORKING_DIRECTORY ${WORK}
-                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-if(rc EQUAL 0)
-  message(FATAL_ERROR "a flow run worked with OMPI_MCA_pml=no_such_pml: the environment does not stop "
-                      "MPI, so the serial commands above prove nothing")
+expect_run(0 ${FREEFLIGHT} run tiny_flow.toml --output flow-no-mpi)
+if(MPIEXEC)
+  execute_process(COMMAND ${MPIEXEC} -np 1 ${FREEFLIGHT} check mk84.toml WORKING_DIRECTORY ${WORK}
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "a command under mpirun worked with OMPI_MCA_pml=no_such_pml: the environment does "
+                        "not stop MPI, so the serial commands above prove nothing")
+  endif()
+else()
+  message(WARNING "no mpiexec: the serial commands' passing under OMPI_MCA_pml=no_such_pml is not proof")
 endif()
