@@ -984,9 +984,10 @@ void FlowRunner::conclude(const RunEnd& end) {
   if (tc.controls.update_limit > 0.0 ||
       std::any_of(tc.schedule.begin(), tc.schedule.end(),
                   [](const flow::ScheduleEntry& e) { return e.update_limit.value_or(0.0) > 0.0; }))
-    log::info("update limit (numerics.update_limit, or the schedule's): {} cell update(s) scaled down in {} "
-              "sub-iterations",
-              t.limited_updates, t.sub_iterations);
+    log::info(
+        "update limit (numerics.update_limit, or the schedule's): {} cell update(s) scaled down in {} "
+        "sub-iterations",
+        t.limited_updates, t.sub_iterations);
   if (m_cfg.time.controls.reuse.reuses())
     log::info(
         "implicit operators (operator_rebuild_every {}, operator_rebuild_on_stall {}): {} block "

@@ -46,7 +46,7 @@ template <Scheme S, Limiter L>
 void line_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, const IndexBox& faces) {
   const ArrayLayout& cl = v.w.layout;
   const ArrayLayout& fl = v.flux.layout;
-  const LineViews rv{v.d == 0 ? 1 : (v.d == 1 ? cl.stride_j() : cl.stride_k()), cl.stride_comp(),
+  const LineViews lv{v.d == 0 ? 1 : (v.d == 1 ? cl.stride_j() : cl.stride_k()), cl.stride_comp(),
                      v.area.layout.stride_comp(), fl.stride_comp(), prm};
   const double* w = v.w.data;
   const double* area = v.area.data;
@@ -58,8 +58,8 @@ void line_face_fluxes(const FaceFluxViews& v, const FluxParams& prm, const Index
     const std::int64_t oc = cl.offset(i0, j, k), of = fl.offset(i0, j, k);
     int i = 0;
     for (; i + lanes <= count; i += lanes)
-      faces_at<S, L, Lanes>(rv, w + oc + i, area + of + i, g + of + i, out + of + i);
-    for (; i < count; ++i) faces_at<S, L, double>(rv, w + oc + i, area + of + i, g + of + i, out + of + i);
+      faces_at<S, L, Lanes>(lv, w + oc + i, area + of + i, g + of + i, out + of + i);
+    for (; i < count; ++i) faces_at<S, L, double>(lv, w + oc + i, area + of + i, g + of + i, out + of + i);
   });
 }
 
