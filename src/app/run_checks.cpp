@@ -35,7 +35,7 @@ void check_grids(const deck::Case& c) {
   }
   for (std::size_t b = 0; b < grids.size(); ++b) {
     try {
-      grid::validate_geometry(grids[b], grid::compute_metrics(grids[b]));
+      grid::validate_geometry(grids[b]);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: [[block]] {}: {}", c.deck_file.string(), b + 1, e.what()));
     }

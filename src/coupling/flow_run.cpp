@@ -153,7 +153,7 @@ FlowBlockSet distribute_flow_blocks(const FlowConfig& cfg, std::vector<std::uint
     for (std::size_t p : set.distribution.local) {
       const grid::BlockPiece& pc = set.pieces[p];
       const std::size_t b = std::size_t(pc.parent);
-      if (!checked[b]) grid::validate_geometry(grids[b], grid::compute_metrics(grids[b]));
+      if (!checked[b]) grid::validate_geometry(grids[b]);
       checked[b] = 1;
       flow::FlowBlock fb;
       fb.grid = grid::extract_cells(grids[b], pc.cells, set.names[p], int(p));

@@ -505,7 +505,7 @@ std::vector<GeneratedBlock> make_body_of_revolution(const BodyOfRevolutionParams
         }
     }
     extrapolate_ghost_vertices(g.grid);
-    checked_metrics(g.grid);
+    validate_geometry(g.grid);
     const bool open_low = quadrants && blocks < 4 && q == 0;
     const bool open_high = quadrants && blocks < 4 && q == blocks - 1;
     g.faces = {whole_face(g.grid, Side::imin, FaceRole::polar_axis),

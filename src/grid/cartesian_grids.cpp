@@ -85,7 +85,7 @@ StructuredBlock tensor_block(const std::array<std::vector<double>, 3>& x, const 
     b.set_vertex(i, j, k, Vec3{x[0][i], x[1][j], x[2][k]});
   });
   extrapolate_ghost_vertices(b);
-  validate_geometry(b, compute_metrics(b));
+  validate_geometry(b);
   return b;
 }
 

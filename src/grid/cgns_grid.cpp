@@ -114,7 +114,7 @@ class Reader {
       read_boundaries(z);
     }
     complete_interfaces();
-    for (const StructuredBlock& b : m_grid.blocks) validate_geometry(b, compute_metrics(b));
+    for (const StructuredBlock& b : m_grid.blocks) validate_geometry(b);
     return std::move(m_grid);
   }
 

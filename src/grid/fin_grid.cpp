@@ -329,7 +329,7 @@ GeneratedBlock make_fin_grid(const FinParams& p) {
   GeneratedBlock out;
   out.faces = face_roles(b, p.span_cells);
   extrapolate_ghost_vertices(b);
-  checked_metrics(b);
+  validate_geometry(b);
   out.grid = std::move(b);
   out.component = GridComponent::fin;
   out.fin = 0;  // which fin of a store: make_store_grids numbers them

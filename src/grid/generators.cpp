@@ -39,7 +39,7 @@ std::vector<double> geometric(int cells, double first, const std::string& what) 
 
 StructuredBlock finish(StructuredBlock b) {
   extrapolate_ghost_vertices(b);
-  validate_geometry(b, compute_metrics(b));
+  validate_geometry(b);
   return b;
 }
 

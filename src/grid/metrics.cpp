@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -22,6 +23,49 @@ void put3(const ArrayView<double>& a, int i, int j, int k, const Vec3& v) {
   a(i, j, k, 0) = v.x;
   a(i, j, k, 1) = v.y;
   a(i, j, k, 2) = v.z;
+}
+
+// Face (i, j, k) of direction d: vertex (i,j,k) is the lower corner; e1, e2 are the other two directions
+// in cyclic order, so (v2 - v0) x (v3 - v1) / 2 points toward +d for a right-handed (i, j, k).
+struct FaceGeometry {
+  Vec3 area, centroid;
+};
+FaceGeometry face_geometry(const ArrayView<const double>& x, int d, int i, int j, int k) {
+  const auto e1 = unit((d + 1) % 3);
+  const auto e2 = unit((d + 2) % 3);
+  const Vec3 v0 = get3(x, i, j, k);
+  const Vec3 v1 = get3(x, i + e1[0], j + e1[1], k + e1[2]);
+  const Vec3 v2 = get3(x, i + e1[0] + e2[0], j + e1[1] + e2[1], k + e1[2] + e2[2]);
+  const Vec3 v3 = get3(x, i + e2[0], j + e2[1], k + e2[2]);
+  return {0.5 * cross(v2 - v0, v3 - v1), 0.25 * ((v0 + v1) + (v2 + v3))};
+}
+
+// Cell (i, j, k) from its vertices and its six faces (`face(d, high)`): V = (1/3) sum_f (x_f - x0) .
+// S_f,out with x0 the vertex average (subtracting x0 changes nothing in exact arithmetic, as sum S_f,out
+// = 0, and keeps round-off relative to the cell size), and the centroid.
+struct CellGeometry {
+  double volume;
+  Vec3 centroid;
+};
+template <class Face>
+CellGeometry cell_geometry(const ArrayView<const double>& x, int i, int j, int k, const Face& face) {
+  Vec3 x0{};
+  for (int dk = 0; dk < 2; ++dk)
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) x0 += get3(x, i + di, j + dj, k + dk);
+  x0 *= 0.125;
+  double v = 0.0;
+  Vec3 moment{};  // sum over pyramids of V_f * (3/4)(x_f - x0)
+  for (int d = 0; d < 3; ++d) {
+    const FaceGeometry lo = face(d, false), hi = face(d, true);
+    const Vec3 rlo = lo.centroid - x0;
+    const Vec3 rhi = hi.centroid - x0;
+    const double vlo = -dot(rlo, lo.area) / 3.0;  // outward S on the low face is -S
+    const double vhi = dot(rhi, hi.area) / 3.0;
+    v += vlo + vhi;
+    moment += (0.75 * vlo) * rlo + (0.75 * vhi) * rhi;
+  }
+  return {v, std::abs(v) > 1e-300 ? x0 + moment / v : x0};
 }
 
 void check_sizes(const StructuredBlock& block, const BlockMetrics& m) {
@@ -55,25 +99,16 @@ void update_metrics(const StructuredBlock& block, BlockMetrics& m) {
   check_sizes(block, m);
   const ArrayView<const double> x = block.vertices().view();
 
-  // Faces: vertex (i,j,k) is the lower corner; e1, e2 are the other two directions in cyclic order, so
-  // (v2 - v0) x (v3 - v1) / 2 points toward +d for a right-handed (i, j, k).
   for (int d = 0; d < 3; ++d) {
-    const auto e1 = unit((d + 1) % 3);
-    const auto e2 = unit((d + 2) % 3);
     const ArrayView<double> s = m.face_area[d].view();
     const ArrayView<double> c = m.face_centroid[d].view();
     for_each_index(m.face_area[d].layout().with_ghosts(), [&](int i, int j, int k) {
-      const Vec3 v0 = get3(x, i, j, k);
-      const Vec3 v1 = get3(x, i + e1[0], j + e1[1], k + e1[2]);
-      const Vec3 v2 = get3(x, i + e1[0] + e2[0], j + e1[1] + e2[1], k + e1[2] + e2[2]);
-      const Vec3 v3 = get3(x, i + e2[0], j + e2[1], k + e2[2]);
-      put3(s, i, j, k, 0.5 * cross(v2 - v0, v3 - v1));
-      put3(c, i, j, k, 0.25 * ((v0 + v1) + (v2 + v3)));
+      const FaceGeometry f = face_geometry(x, d, i, j, k);
+      put3(s, i, j, k, f.area);
+      put3(c, i, j, k, f.centroid);
     });
   }
 
-  // Cells: V = (1/3) sum_f (x_f - x0) . S_f,out with x0 the vertex average (subtracting x0 changes
-  // nothing in exact arithmetic, as sum S_f,out = 0, and keeps round-off relative to the cell size).
   const ArrayView<double> vol = m.volume.view();
   const ArrayView<double> xc = m.cell_centroid.view();
   std::array<ArrayView<const double>, 3> s, c;
@@ -82,24 +117,13 @@ void update_metrics(const StructuredBlock& block, BlockMetrics& m) {
     c[d] = std::as_const(m.face_centroid[d]).view();
   }
   for_each_index(m.volume.layout().with_ghosts(), [&](int i, int j, int k) {
-    Vec3 x0{};
-    for (int dk = 0; dk < 2; ++dk)
-      for (int dj = 0; dj < 2; ++dj)
-        for (int di = 0; di < 2; ++di) x0 += get3(x, i + di, j + dj, k + dk);
-    x0 *= 0.125;
-    double v = 0.0;
-    Vec3 moment{};  // sum over pyramids of V_f * (3/4)(x_f - x0)
-    for (int d = 0; d < 3; ++d) {
+    const CellGeometry g = cell_geometry(x, i, j, k, [&](int d, bool high) {
       const auto e = unit(d);
-      const Vec3 rlo = get3(c[d], i, j, k) - x0;
-      const Vec3 rhi = get3(c[d], i + e[0], j + e[1], k + e[2]) - x0;
-      const double vlo = -dot(rlo, get3(s[d], i, j, k)) / 3.0;  // outward S on the low face is -S
-      const double vhi = dot(rhi, get3(s[d], i + e[0], j + e[1], k + e[2])) / 3.0;
-      v += vlo + vhi;
-      moment += (0.75 * vlo) * rlo + (0.75 * vhi) * rhi;
-    }
-    vol(i, j, k) = v;
-    put3(xc, i, j, k, std::abs(v) > 1e-300 ? x0 + moment / v : x0);
+      const int ih = i + (high ? e[0] : 0), jh = j + (high ? e[1] : 0), kh = k + (high ? e[2] : 0);
+      return FaceGeometry{get3(s[d], ih, jh, kh), get3(c[d], ih, jh, kh)};
+    });
+    vol(i, j, k) = g.volume;
+    put3(xc, i, j, k, g.centroid);
   });
 }
 
@@ -162,10 +186,12 @@ std::string cell_name(int i, int j, int k) {
 
 }  // namespace
 
-void validate_geometry(const StructuredBlock& block, const BlockMetrics& m) {
-  check_sizes(block, m);
+namespace {
+
+// The checks of validate_geometry on the interior cells' volumes `vol(i, j, k)`.
+template <class Volume>
+void validate_volumes(const StructuredBlock& block, const Volume& vol) {
   const ArrayView<const double> x = block.vertices().view();
-  const ArrayView<const double> vol = m.volume.view();
   // A relative threshold: 1e-12 h^3 is far below any usable cell (aspect ratios of 1e4 in two
   // directions give 1e-8 h^3) and far above the round-off of V (~1e-16 h^3).
   constexpr double degenerate_fraction = 1e-12;
@@ -206,6 +232,34 @@ void validate_geometry(const StructuredBlock& block, const BlockMetrics& m) {
                           "(triple product {:.6g}) although its volume {:.6g} is positive",
                           describe(block), cell_name(i, j, k), t, v));
       }
+}
+
+}  // namespace
+
+void validate_geometry(const StructuredBlock& block, const BlockMetrics& m) {
+  check_sizes(block, m);
+  const ArrayView<const double> vol = m.volume.view();
+  validate_volumes(block, [&vol](int i, int j, int k) { return vol(i, j, k); });
+}
+
+void validate_geometry(const StructuredBlock& block) {
+  // The interior cells' volumes only, each from its own six faces: the same operations as
+  // compute_metrics, so the same values, without its ghost-inflated arrays (on a grid one cell thick
+  // five times its cells), which a check that keeps nothing need not allocate.
+  const auto n = block.cells();
+  const ArrayView<const double> x = block.vertices().view();
+  std::vector<double> volume(static_cast<std::size_t>(block.cell_count()));
+  const auto at = [&n](int i, int j, int k) {
+    return std::size_t(i) + std::size_t(n[0]) * (std::size_t(j) + std::size_t(n[1]) * std::size_t(k));
+  };
+  for_each_index(block.cell_box(), [&](int i, int j, int k) {
+    volume[at(i, j, k)] =
+        cell_geometry(x, i, j, k, [&](int d, bool high) {
+          const auto e = unit(d);
+          return high ? face_geometry(x, d, i + e[0], j + e[1], k + e[2]) : face_geometry(x, d, i, j, k);
+        }).volume;
+  });
+  validate_volumes(block, [&](int i, int j, int k) { return volume[at(i, j, k)]; });
 }
 
 BlockMetrics checked_metrics(const StructuredBlock& block) {

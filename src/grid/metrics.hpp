@@ -79,6 +79,8 @@ void transform_metrics(BlockMetrics& metrics, const RigidTransform& transform);
 //  - degenerate: a cell whose volume is below 1e-12 of the cube of its longest edge (zero volume).
 // Ghost cells are not checked: their geometry comes from extrapolation, not from the user.
 void validate_geometry(const StructuredBlock& block, const BlockMetrics& metrics);
+// The same checks from the block alone (the interior cells' volumes, computed as compute_metrics does).
+void validate_geometry(const StructuredBlock& block);
 
 // Computes metrics and validates them: the usual way to accept a user grid.
 BlockMetrics checked_metrics(const StructuredBlock& block);

@@ -525,7 +525,7 @@ Plot3dGridBlock from_structured_block(const StructuredBlock& b, bool with_iblank
 
 std::vector<StructuredBlock> read_plot3d_grid(const std::filesystem::path& file, int first_index) {
   auto blocks = to_structured_blocks(read_plot3d(file), file, first_index);
-  for (const auto& b : blocks) validate_geometry(b, compute_metrics(b));
+  for (const auto& b : blocks) validate_geometry(b);
   return blocks;
 }
 

@@ -176,7 +176,7 @@ void grow_box(const StructuredBlock& b, Vec3& lo, Vec3& hi) {
 
 void check_block(const GeneratedBlock& g) {
   check_face_roles(g);
-  checked_metrics(g.grid);
+  validate_geometry(g.grid);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "core/error.hpp"
@@ -205,13 +206,19 @@ TEST(Metrics, ExtrapolatedGhostsAreExactForAffineGrids) {
 }
 
 namespace {
-std::string refusal(const StructuredBlock& b) {
+std::string message_of(const std::function<void()>& check) {
   try {
-    checked_metrics(b);
+    check();
   } catch (const InputError& e) {
     return e.what();
   }
   return "accepted";
+}
+// The refusal of the metrics' check, which the check from the block alone must repeat word for word.
+std::string refusal(const StructuredBlock& b) {
+  const std::string from_metrics = message_of([&] { checked_metrics(b); });
+  EXPECT_EQ(message_of([&] { validate_geometry(b); }), from_metrics);
+  return from_metrics;
 }
 }  // namespace
 
