@@ -26,12 +26,12 @@ ArrayShape shape_of(const GhostedArray<T>& a, const std::array<int, 3>& cells) {
           double(a.storage().size() * sizeof(T)) / double(l.stride_comp())};
 }
 
-// A per-point vector sized to the points of `like` (the Jacobian blocks).
-template <class T, class U>
-ArrayShape shape_of(const std::vector<T>& v, const GhostedArray<U>& like, const std::array<int, 3>& cells) {
-  ArrayShape s = shape_of(like, cells);
-  s.bytes_per_point = double(v.size() * sizeof(T)) / double(like.layout().stride_comp());
-  return s;
+// A per-point vector laid out by `l` (the operator's blocks).
+template <class T>
+ArrayShape shape_of(const std::vector<T>& v, const ArrayLayout& l, const std::array<int, 3>& cells) {
+  return {{l.n[0] - cells[0], l.n[1] - cells[1], l.n[2] - cells[2]},
+          l.ghosts,
+          double(v.size() * sizeof(T)) / double(l.stride_comp())};
 }
 
 // The arrays of a real, initialised block, measured once. Every array member of flow::FlowBlock is
@@ -57,14 +57,14 @@ std::vector<ArrayShape> measured_shapes() {
                                shape_of(fb.rhs, n),
                                shape_of(fb.dq, n),
                                shape_of(fb.dt, n),
-                               shape_of(fb.diag, fb.q, n)};
+                               shape_of(fb.diag, fb.diag_cells, n)};
   for (int d = 0; d < 3; ++d) {
     s.push_back(shape_of(fb.metrics.face_area[std::size_t(d)], n));
     s.push_back(shape_of(fb.metrics.face_centroid[std::size_t(d)], n));
     s.push_back(shape_of(fb.gflux[std::size_t(d)], n));
     s.push_back(shape_of(fb.face_flux[std::size_t(d)], n));
-    s.push_back(shape_of(fb.jac_plus[std::size_t(d)], fb.face_flux[std::size_t(d)], n));
-    s.push_back(shape_of(fb.jac_minus[std::size_t(d)], fb.face_flux[std::size_t(d)], n));
+    s.push_back(shape_of(fb.jac_plus[std::size_t(d)], fb.jac_faces[std::size_t(d)], n));
+    s.push_back(shape_of(fb.jac_minus[std::size_t(d)], fb.jac_faces[std::size_t(d)], n));
   }
   // A checkpoint copies two time levels of Q (5 components each) out of one block at a time.
   s.push_back({{0, 0, 0}, grid::block_ghosts, 2.0 * 5.0 * sizeof(double)});

@@ -15,8 +15,9 @@ void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
     const ArrayLayout fl = grid::face_layout(n, d);
     fb.gflux[d] = GhostedArray<double>(fl.n, g, 1, 0.0);
     fb.face_flux[d] = GhostedArray<double>(fl.n, g, 5, 0.0);
-    fb.jac_plus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5f{});
-    fb.jac_minus[d].assign(static_cast<std::size_t>(fb.face_flux[d].layout().stride_comp()), Block5f{});
+    fb.jac_faces[d] = ArrayLayout{fl.n, 0, 1};
+    fb.jac_plus[d].assign(static_cast<std::size_t>(fb.jac_faces[d].total()), Block5f{});
+    fb.jac_minus[d].assign(static_cast<std::size_t>(fb.jac_faces[d].total()), Block5f{});
   }
   fb.grid_velocity = GhostedArray<double>(n, g, 3, 0.0);
   const Vec5 q0 = to_conserved(w_init, gamma);
@@ -32,7 +33,8 @@ void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
   fb.rhs = GhostedArray<double>(n, g, 5, 0.0);
   fb.dq = GhostedArray<double>(n, g, 5, 0.0);
   fb.dt = GhostedArray<double>(n, g, 1, 1.0);
-  fb.diag.assign(static_cast<std::size_t>(fb.q.layout().stride_comp()), Block5f{});
+  fb.diag_cells = ArrayLayout{n, 0, 1};
+  fb.diag.assign(static_cast<std::size_t>(fb.diag_cells.total()), Block5f{});
   fb.pose = pose_of(fb.motion, 0.0);  // the identity pose: the vertices are the reference ones
   compute_grid_speeds(fb.pose, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
 }

@@ -27,8 +27,9 @@ struct SweepViews {
   const int* iblank = nullptr;
   const Block5f* diag = nullptr;
   std::array<const Block5f*, 3> jp{}, jm{};  // A+(W_L), A-(W_R) per face of direction d
-  ArrayLayout cells;                         // of rhs, dQ, iblank, diag
-  std::array<ArrayLayout, 3> faces;          // of direction d's blocks
+  ArrayLayout cells;                         // of rhs, dQ, iblank
+  ArrayLayout diag_cells;                    // of diag (no ghosts)
+  std::array<ArrayLayout, 3> faces;          // of direction d's blocks (no ghosts)
   std::array<std::int64_t, 3> step{};        // cell offset of the neighbour along d
   std::int64_t cs = 0;                       // component stride of rhs, dQ
   bool span_faces = true;                    // false in a planar block: no k-face products (planar.hpp)
@@ -39,15 +40,18 @@ struct SweepViews {
         iblank(fb.grid.iblank().storage().data()),
         diag(fb.diag.data()),
         cells(fb.dq.layout()),
+        diag_cells(fb.diag_cells),
         cs(fb.dq.layout().stride_comp()),
         span_faces(fb.span == Span::three_d) {
     const ArrayLayout& il = fb.grid.iblank().layout();
     if (il.n != cells.n || il.ghosts != cells.ghosts || fb.rhs.layout().n != cells.n)
       throw std::logic_error("symmetric_sweep: the block's cell arrays do not share one layout");
+    if (diag_cells.n != cells.n || fb.diag.size() != std::size_t(diag_cells.total()))
+      throw std::logic_error("symmetric_sweep: the block's operator is not sized for its cells");
     for (int d = 0; d < 3; ++d) {
       jp[d] = fb.jac_plus[d].data();
       jm[d] = fb.jac_minus[d].data();
-      faces[d] = fb.face_flux[d].layout();
+      faces[d] = fb.jac_faces[d];
     }
     step = {1, cells.stride_j(), cells.stride_k()};
   }
@@ -57,16 +61,17 @@ struct SweepViews {
 
 inline Vec5 load5(const double* p, std::int64_t cs) { return {p[0], p[cs], p[2 * cs], p[3 * cs], p[4 * cs]}; }
 
-// Where one i-line's entries start: the cell arrays' offset of cell (0, j, k), and per direction d the
-// face blocks' offsets of the cell's low face (0, j, k) and high face (0, j, k) + e_d; along the line
-// every one of them advances by 1 per cell (i is contiguous in every layout).
+// Where one i-line's entries start: the cell arrays' and the diagonal blocks' offsets of cell (0, j, k),
+// and per direction d the face blocks' offsets of the cell's low face (0, j, k) and high face (0, j, k) +
+// e_d; along the line every one of them advances by 1 per cell (i is contiguous in every layout).
 struct LineOffsets {
-  std::int64_t cell = 0;
+  std::int64_t cell = 0, diag = 0;
   std::array<std::int64_t, 3> lo{}, hi{};
 };
 inline LineOffsets line_offsets(const SweepViews& v, int j, int k) {
   LineOffsets o;
   o.cell = v.cells.offset(0, j, k);
+  o.diag = v.diag_cells.offset(0, j, k);
   for (int d = 0; d < 3; ++d) {
     const auto e = unit(d);
     o.lo[d] = v.faces[d].offset(0, j, k);
@@ -87,7 +92,7 @@ inline double relax_cell(const SweepViews& v, const LineOffsets& lo, int i) {
   neighbours(1);
   // A planar block's span neighbours are its mirror ghosts, whose dQ is zero: their products add nothing.
   if (v.span_faces) neighbours(2);
-  const Vec5 x = mul(v.diag[oc], r);
+  const Vec5 x = mul(v.diag[lo.diag + i], r);
   double ch = 0.0;
   double* out = v.dq + oc;
   for (int c = 0; c < 5; ++c) {

@@ -231,7 +231,7 @@ Block5 ghost_diagonal_terms(const FlowBlock& fb, const CellFaceViews& fv, int i,
     const OutwardFace face = outward_face(fv.area[d], fv.gflux[d], f, high);
     Block5 dg;
     if (!ghost_jacobian(*kind, face, dg)) continue;
-    const std::int64_t o = fb.face_flux[d].layout().offset(f[0], f[1], f[2]);
+    const std::int64_t o = fb.jac_faces[d].offset(f[0], f[1], f[2]);
     if (high)
       out = out + to_double(fb.jac_minus[d][o]) * dg;
     else
@@ -294,16 +294,17 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
                               fl.stride_comp(),
                               fv.gflux[d].data,
                               gamma};
+    const ArrayLayout jl = fb.jac_faces[d];
     Block5f* jp = fb.jac_plus[d].data();
     Block5f* jm = fb.jac_minus[d].data();
     const int count = fl.n[0];
     constexpr int lanes = lane_count<Lanes>();
     exec::for_each_line(fl.interior(), [=](int j, int k) {
-      const std::int64_t of = fl.offset(0, j, k), oc = w.layout.offset(0, j, k);
+      const std::int64_t of = fl.offset(0, j, k), oc = w.layout.offset(0, j, k), ob = jl.offset(0, j, k);
       int i = 0;
       for (; i + lanes <= count; i += lanes)
-        face_jacobians<Lanes>(v, oc + i, of + i, jp + of + i, jm + of + i);
-      for (; i < count; ++i) face_jacobians<double>(v, oc + i, of + i, jp + of + i, jm + of + i);
+        face_jacobians<Lanes>(v, oc + i, of + i, jp + ob + i, jm + ob + i);
+      for (; i < count; ++i) face_jacobians<double>(v, oc + i, of + i, jp + ob + i, jm + ob + i);
     });
   }
   // The diagonal blocks c0 V/dt I + sum_d (A+(S_hi) - A-(S_lo)) [+ V/dtau I] [+ the ghosts' dependence],
@@ -311,6 +312,8 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
   const ArrayView<const double> vol = std::as_const(fb.metrics.volume).view(),
                                 dt = std::as_const(fb.dt).view();
   Block5f* diag = fb.diag.data();
+  const ArrayLayout dl = fb.diag_cells;
+  const std::array<ArrayLayout, 3> jl = fb.jac_faces;
   std::array<const Block5f*, 3> jp{}, jm{};
   for (int d = 0; d < 3; ++d) {
     jp[d] = fb.jac_plus[d].data();
@@ -326,9 +329,8 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
     Block5 dgl_t = vdt * Block5::identity();
     for (int d = 0; d < dirs; ++d) {
       const auto e = unit(d);
-      const ArrayLayout& fl = fv.area[d].layout;
-      dgl_t = dgl_t + transpose_to_double(jp[d][fl.offset(i + e[0], j + e[1], k + e[2])]) -
-              transpose_to_double(jm[d][fl.offset(i, j, k)]);
+      dgl_t = dgl_t + transpose_to_double(jp[d][jl[d].offset(i + e[0], j + e[1], k + e[2])]) -
+              transpose_to_double(jm[d][jl[d].offset(i, j, k)]);
     }
     if (i == 0 || j == 0 || k == 0 || i == n[0] - 1 || j == n[1] - 1 || k == n[2] - 1)
       dgl_t = dgl_t + transpose(ghost_diagonal_terms(cfb, fv, i, j, k));
@@ -338,7 +340,7 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
   // transpose of the inverse), the tail and any block that needs a row exchange one by one.
   constexpr int lanes = lane_count<Lanes>();
   exec::for_each_line(fb.q.layout().interior(), [=](int j, int k) {
-    const std::int64_t o0 = w.layout.offset(0, j, k);
+    const std::int64_t o0 = dl.offset(0, j, k);
     int i = 0;
     for (; i + lanes <= n[0]; i += lanes) {
       Block5 blocks[lanes];

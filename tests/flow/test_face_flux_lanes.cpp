@@ -154,8 +154,8 @@ TEST(FaceJacobianLanes, EveryStoredBlockIsTheOneFaceJacobianRounded) {
                      fb.gflux[d](i, j, k)};
         const Block5f want_p = to_single(sw_jacobian(wl, f, gam, +1)),
                       want_m = to_single(sw_jacobian(wr, f, gam, -1));
-        const Block5f& got_p = fb.jac_plus[d][fl.offset(i, j, k)];
-        const Block5f& got_m = fb.jac_minus[d][fl.offset(i, j, k)];
+        const Block5f& got_p = fb.jac_plus[d][fb.jac_faces[d].offset(i, j, k)];
+        const Block5f& got_m = fb.jac_minus[d][fb.jac_faces[d].offset(i, j, k)];
         for (int c = 0; c < 5; ++c)
           for (int r = 0; r < 5; ++r) {
             EXPECT_EQ(got_p.col[c][r], want_p.col[c][r])

@@ -122,13 +122,13 @@ TEST(GhostJacobian, SymmetryPlanesDropOutOfTheDiagonalForInPlanePerturbations) {
   for_each_index(fb.grid.cell_box(), [&](int i, int j, int k) {
     Block5 in_plane = (fb.metrics.volume(i, j, k) / fb.dt(i, j, k)) * Block5::identity();
     for (int d = 0; d < 2; ++d) {
-      const ArrayLayout& fl = fb.face_flux[d].layout();
+      const ArrayLayout& fl = fb.jac_faces[d];
       const int ip = i + (d == 0), jp = j + (d == 1);
       in_plane = in_plane + to_double(fb.jac_plus[d][fl.offset(ip, jp, k)]) -
                  to_double(fb.jac_minus[d][fl.offset(i, j, k)]);
     }
     const Vec5 want = in_plane * dq;
-    const Vec5 got = inverse(to_double(fb.diag[fb.q.layout().offset(i, j, k)])) * dq;
+    const Vec5 got = inverse(to_double(fb.diag[fb.diag_cells.offset(i, j, k)])) * dq;
     double scale = 0.0;
     for (int c = 0; c < 5; ++c) scale = std::max(scale, std::abs(want[c]));
     // The blocks are stored in single precision: the inverse and its re-inversion carry ~1e-6 relative.
