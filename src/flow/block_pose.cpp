@@ -8,8 +8,11 @@ void set_grid_pose(FlowBlock& fb, const GridPose& p) {
     place_vertices(p.pose, fb.vertices0, fb.grid.vertices());
     grid::update_metrics(fb.grid, fb.metrics);
   }
-  if (moved || !(p.velocity == fb.pose.velocity) || !(p.omega == fb.pose.omega))
+  const bool speeds = moved || !(p.velocity == fb.pose.velocity) || !(p.omega == fb.pose.omega);
+  if (speeds) {
     compute_grid_speeds(p, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
+    fb.span = Span::three_d;  // the planes may have moved: three-dimensional until refresh_spans looks again
+  }
   fb.pose = p;
 }
 

@@ -155,4 +155,21 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
   });
 }
 
+void apply_span_mirror(const BoundaryRegion& region, const BcContext& ctx, int axis) {
+  if (region.kind != BcKind::symmetry || side_dir(region.side) != 2 || ctx.n[2] != 1 || axis < 0 || axis > 2)
+    throw std::logic_error(
+        "apply_span_mirror: not a symmetry region on the span side of a block one cell thick");
+  const int out = side_is_high(region.side) ? 1 : -1;
+  IndexBox face = region.cells;
+  face.lo[2] = 0;
+  face.hi[2] = 1;
+  const ArrayView<double>& w = ctx.w;
+  exec::for_each(face, [&](int i, int j, int) {
+    Vec5 v = get5(w, i, j, 0);
+    v[p_u + axis] = -v[p_u + axis];
+    put5(w, i, j, out, v);
+    put5(w, i, j, 2 * out, v);
+  });
+}
+
 }  // namespace freeflight::flow

@@ -91,6 +91,13 @@ bool ghost_jacobian(BcKind kind, const OutwardFace& face, Block5& dqg_dqi);
 // interface (flow/halo_plan.hpp), not a condition.
 void apply_boundary(const BoundaryRegion& region, const BcContext& ctx);
 
+// apply_boundary of a symmetry region on a span side (kmin, kmax) of a planar block (flow/planar.hpp),
+// whose span faces lie across coordinate axis `axis` with no grid flux: the outward normal is +-e_axis
+// and a_t zero exactly, so the mirror image is the cell's state with its axis velocity negated, the same
+// values apply_boundary computes from the face (up to the sign of a zero). Without a face's normal to
+// form per ghost it costs a copy; on a grid one cell thick these ghosts are four per cell.
+void apply_span_mirror(const BoundaryRegion& region, const BcContext& ctx, int axis);
+
 // The characteristic far-field state at a face of outward unit normal n and outward normal grid speed
 // a_t, from the interior state wi and the free stream winf (thesis §2.1.3).
 Vec5 farfield_state(const Vec5& wi, const Vec5& winf, const Vec3& n, double at, double gamma);

@@ -49,6 +49,8 @@ Span span_of(FlowBlock& fb, const Vec5& freestream) {
   return Span::planar;
 }
 
+int span_axis(const FlowBlock& fb) { return axis_of(fb.metrics.face_area[2], 0, 0, 0); }
+
 void refresh_spans(std::vector<FlowBlock>& blocks, const Numerics& num, const Vec5& freestream) {
   for (FlowBlock& fb : blocks) fb.span = num.two_dimensional ? span_of(fb, freestream) : Span::three_d;
 }

@@ -23,6 +23,9 @@ namespace freeflight::flow {
 // Whether `fb` is planar (its ghost rules brought up to date).
 Span span_of(FlowBlock& fb, const Vec5& freestream);
 
+// The coordinate axis a planar block's span faces lie across (0, 1, 2 for x, y, z).
+int span_axis(const FlowBlock& fb);
+
 // Every block's span for the sub-iteration to come: span_of, or three_d for all when
 // num.two_dimensional is off.
 void refresh_spans(std::vector<FlowBlock>& blocks, const Numerics& num, const Vec5& freestream);

@@ -8,6 +8,7 @@
 #include "flow/gas.hpp"
 #include "flow/inverse_lanes.hpp"
 #include "flow/lanes.hpp"
+#include "flow/planar.hpp"
 #include "flow/steger_warming.hpp"
 #include "grid/structured_block.hpp"
 
@@ -95,7 +96,13 @@ void apply_boundaries(FlowBlock& fb, const Vec5& freestream, double gamma) {
   ctx.gamma = gamma;
   // Block-to-block interfaces (periodic pairs among them) are not regions: their ghosts come from the
   // halo exchange after every block's conditions (step_phases.cpp fill_ghosts).
-  for (const BoundaryRegion& r : fb.boundaries) apply_boundary(r, ctx);
+  const int axis = fb.span == Span::planar ? span_axis(fb) : -1;
+  for (const BoundaryRegion& r : fb.boundaries) {
+    if (axis >= 0 && r.kind == BcKind::symmetry && side_dir(r.side) == 2)
+      apply_span_mirror(r, ctx, axis);
+    else
+      apply_boundary(r, ctx);
+  }
 }
 
 namespace {

@@ -99,6 +99,49 @@ TEST(PlanarPath, TheResidualIsTheThreeDimensionalOneBitForBit) {
       for (int c = 0; c < 5; ++c) ASSERT_EQ(fb.res(i, j, 0, c), three_d(i, j, 0, c));
 }
 
+TEST(PlanarPath, TheSpanMirrorIsTheSymmetryRule) {
+  FlowBlock fb = ramp_block(1);
+  const auto n = fb.cells();
+  // Any state, a velocity across the planes included: the mirror must be the rule's for every value.
+  for (int j = 0; j < n[1]; ++j)
+    for (int i = 0; i < n[0]; ++i) {
+      Vec5 w = w_inf;
+      w[0] *= 1.0 + 0.1 * std::sin(0.3 * i + 0.2 * j);
+      w[2] = 0.1 * std::sin(0.4 * j);
+      w[3] = 0.07 * std::cos(0.3 * i - 0.1 * j);
+      w[4] *= 1.0 + 0.2 * std::cos(0.25 * i);
+      put5(fb.q, i, j, 0, to_conserved(w, gam));
+    }
+  compute_primitives(fb, gam);
+  const GhostedArray<double> before = fb.w;
+  fb.span = Span::three_d;
+  apply_boundaries(fb, w_inf, gam);
+  const GhostedArray<double> by_rule = fb.w;
+  fb.w = before;
+  fb.span = span_of(fb, w_inf);
+  ASSERT_EQ(fb.span, Span::planar);
+  ASSERT_EQ(span_axis(fb), 2);
+  apply_boundaries(fb, w_inf, gam);
+  ASSERT_EQ(fb.w.storage().size(), by_rule.storage().size());
+  for (std::size_t e = 0; e < by_rule.storage().size(); ++e)
+    ASSERT_EQ(fb.w.storage()[e], by_rule.storage()[e]) << e;
+  // The span's ghosts were written: the mirror image of the one cell, on both layers of both sides.
+  for (const int k : {-2, -1, 1, 2}) {
+    EXPECT_EQ(fb.w(5, 7, k, 3), -fb.w(5, 7, 0, 3));
+    EXPECT_EQ(fb.w(5, 7, k, 0), fb.w(5, 7, 0, 0));
+  }
+}
+
+TEST(PlanarPath, AMoveResetsTheSpanUntilTheNextLook) {
+  FlowBlock fb = ramp_block(1);
+  fb.span = span_of(fb, w_inf);
+  ASSERT_EQ(fb.span, Span::planar);
+  GridPose across = fb.pose;
+  across.velocity = {0.1, 0.0, 0.05};
+  set_grid_pose(fb, across);
+  EXPECT_EQ(fb.span, Span::three_d) << "a span kept past a move would take the mirror of planes that moved";
+}
+
 struct Converged {
   long steps = 0;
   std::vector<FlowBlock> blocks;
