@@ -45,6 +45,9 @@ void connect_ghost_vertices(std::vector<FlowBlock>& blocks, BlockHalos& vertex_h
   for (const FlowBlock& fb : blocks)
     if (!(fb.pose.pose.R == Mat3::identity() && fb.pose.pose.t == Vec3{}))
       throw std::logic_error("connect_ghost_vertices: a block has moved from its reference vertices");
+  // Nothing to receive on this rank (no interfaces touch its blocks): the vertices, and so the metrics
+  // initialise_block computed from them, stay as they are.
+  if (vertex_halos.plan().local.empty() && vertex_halos.plan().peers.empty()) return;
   std::vector<ArrayView<double>> views;
   for (FlowBlock& fb : blocks) views.push_back(fb.grid.vertices().view());
   vertex_halos.exchange(views, halo_tag_vertices);

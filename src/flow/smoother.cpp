@@ -349,8 +349,16 @@ double wavefront_sweep(FlowBlock& fb, const WavefrontPlan& plan) {
 }
 
 void zero_dq(FlowBlock& fb) {
-  std::vector<double>& v = fb.dq.storage();
-  std::fill(v.begin(), v.end(), 0.0);
+  IndexBox box = fb.dq.layout().interior();
+  for (int d = 0; d < fb.flux_directions(); ++d) {
+    box.lo[d] -= 1;
+    box.hi[d] += 1;
+  }
+  const ArrayView<double> dq = fb.dq.view();
+  const std::size_t len = std::size_t(box.hi[0] - box.lo[0]);
+  for (int c = 0; c < 5; ++c)
+    for (int k = box.lo[2]; k < box.hi[2]; ++k)
+      for (int j = box.lo[1]; j < box.hi[1]; ++j) std::fill_n(&dq(box.lo[0], j, k, c), len, 0.0);
 }
 
 double symmetric_sweep(FlowBlock& fb, Smoother smoother) {

@@ -38,7 +38,9 @@ inline constexpr EnumName<Smoother> smoother_names[] = {{Smoother::lexicographic
                                                         {Smoother::red_black, "red_black"}};
 constexpr std::span<const EnumName<Smoother>> enum_names(Smoother) { return smoother_names; }
 
-// dQ = 0 everywhere, ghosts included.
+// dQ = 0 wherever a sweep reads it: the interior cells and their first ghost layer across every face
+// the sweep takes (not a planar block's span ghosts). The sweep reads one neighbour each way, and nothing
+// reads the second ghost layer's dQ; zeroing only these is five times less on a grid one cell thick.
 void zero_dq(FlowBlock& fb);
 
 // One symmetric sweep (forward, then backward) over the active interior cells, on the threads of
