@@ -36,7 +36,7 @@ Row row(const std::string& name, const GhostedArray<T>& a) {
 }
 
 template <class T>
-Row row(const std::string& name, const std::vector<T>& v) {
+Row row(const std::string& name, const LargeVector<T>& v) {
   return {name, fmt::format("{} entries, {} B each", v.size(), sizeof(T)), double(v.capacity() * sizeof(T))};
 }
 

@@ -28,7 +28,7 @@ ArrayShape shape_of(const GhostedArray<T>& a, const std::array<int, 3>& cells) {
 
 // A per-point vector laid out by `l` (the operator's blocks).
 template <class T>
-ArrayShape shape_of(const std::vector<T>& v, const ArrayLayout& l, const std::array<int, 3>& cells) {
+ArrayShape shape_of(const LargeVector<T>& v, const ArrayLayout& l, const std::array<int, 3>& cells) {
   return {{l.n[0] - cells[0], l.n[1] - cells[1], l.n[2] - cells[2]},
           l.ghosts,
           double(v.size() * sizeof(T)) / double(l.stride_comp())};

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/index_box.hpp"
+#include "core/large_pages.hpp"
 
 namespace freeflight {
 
@@ -54,12 +55,12 @@ class GhostedArray {
   ArrayView<const T> view() const { return {m_data.data(), m_layout}; }
   T& operator()(int i, int j, int k, int c = 0) { return view()(i, j, k, c); }
   const T& operator()(int i, int j, int k, int c = 0) const { return view()(i, j, k, c); }
-  std::vector<T>& storage() { return m_data; }
-  const std::vector<T>& storage() const { return m_data; }
+  LargeVector<T>& storage() { return m_data; }
+  const LargeVector<T>& storage() const { return m_data; }
 
  private:
   ArrayLayout m_layout;
-  std::vector<T> m_data;
+  LargeVector<T> m_data;  // huge pages where the kernel gives them (core/large_pages.hpp)
 };
 
 }  // namespace freeflight

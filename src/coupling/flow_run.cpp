@@ -75,9 +75,9 @@ void write_residual_row(io::CsvTable& csv, const ResidualRow& r, const std::arra
 // Q^n and Q^{n-1} of one block, concatenated, as a checkpoint holds them. After a failed step the last
 // good level is (q_n, q_nm1); after a good one it is (q, q_n).
 std::vector<double> checkpoint_levels(const flow::FlowBlock& fb, bool from_previous_level) {
-  const std::vector<double>& a = from_previous_level ? fb.q_n.storage() : fb.q.storage();
-  const std::vector<double>& b = from_previous_level ? fb.q_nm1.storage() : fb.q_n.storage();
-  std::vector<double> both(a);
+  const LargeVector<double>& a = from_previous_level ? fb.q_n.storage() : fb.q.storage();
+  const LargeVector<double>& b = from_previous_level ? fb.q_nm1.storage() : fb.q_n.storage();
+  std::vector<double> both(a.begin(), a.end());
   both.insert(both.end(), b.begin(), b.end());
   return both;
 }
@@ -512,8 +512,8 @@ bool FlowRunner::restart() {
           cp.q_prev[b].size() != blocks[i].q.storage().size())
         throw InputError(fmt::format("{}: block {} has another size than in the case",
                                      m_ctx.restart_from.string(), b + 1));
-      blocks[i].q.storage() = std::move(cp.q[b]);
-      blocks[i].q_n.storage() = std::move(cp.q_prev[b]);
+      blocks[i].q.storage().assign(cp.q[b].begin(), cp.q[b].end());
+      blocks[i].q_n.storage().assign(cp.q_prev[b].begin(), cp.q_prev[b].end());
     }
   });
   m_run = std::move(cp.run);
@@ -876,7 +876,7 @@ void FlowRunner::write_fields(long step) {
   // Ghost primitives for output and probes. With overset grids the evaluation refills the receivers, and
   // a fill is not idempotent where donor stencils hold receivers: the state the run goes on from (and
   // the checkpoint that follows) must not depend on whether this step wrote fields, so Q is put back.
-  std::vector<std::vector<double>> kept;
+  std::vector<LargeVector<double>> kept;
   if (m_overset)
     for (const flow::FlowBlock& fb : m_set.local) kept.push_back(fb.q.storage());
   flow::evaluate_residual(m_set.local, m_set.halos, m_num, m_w_inf, overset_fill());
@@ -1073,8 +1073,8 @@ void FlowRunner::start_from(const std::filesystem::path& file) {
             fmt::format("{}: block piece {} has another size than in the case: not a solution on "
                         "these grids",
                         file.string(), b + 1));
-      blocks[i].q.storage() = std::move(cp.q[b]);
-      blocks[i].q_n.storage() = std::move(cp.q_prev[b]);
+      blocks[i].q.storage().assign(cp.q[b].begin(), cp.q[b].end());
+      blocks[i].q_n.storage().assign(cp.q_prev[b].begin(), cp.q_prev[b].end());
     }
     // BDF2 goes on from the solution's two levels, with its last time step.
     m_run.state.have_previous = cp.run.state.have_previous;

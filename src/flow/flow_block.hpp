@@ -47,9 +47,9 @@ struct FlowBlock {
   std::array<GhostedArray<double>, 3> face_flux;  // numerical fluxes, 5 comps, face layouts
   // The stored implicit operator, single precision (block5f.hpp). It has blocks for the interior faces and
   // cells only: no ghosts, which on a grid one cell thick would make it five times its size.
-  std::array<std::vector<Block5f>, 3> jac_plus;   // A+(W_L) per face, laid out by jac_faces[d]
-  std::array<std::vector<Block5f>, 3> jac_minus;  // A-(W_R) per face
-  std::vector<Block5f> diag;                      // inverses of the diagonal blocks per cell, by diag_cells
+  std::array<LargeVector<Block5f>, 3> jac_plus;   // A+(W_L) per face, laid out by jac_faces[d]
+  std::array<LargeVector<Block5f>, 3> jac_minus;  // A-(W_R) per face
+  LargeVector<Block5f> diag;                      // inverses of the diagonal blocks per cell, by diag_cells
   std::array<ArrayLayout, 3> jac_faces;           // direction d's faces (n + e_d), ghosts 0
   ArrayLayout diag_cells;                         // the interior cells, ghosts 0
   // Set per Newton sub-iteration by refresh_spans (flow/planar.hpp); the residual, the operator and the

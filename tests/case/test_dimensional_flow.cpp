@@ -133,8 +133,8 @@ Csv read_csv(const fs::path& file) {
 constexpr double round_off = 1e-12;
 
 double largest_difference(const coupling::FlowResult& a, const coupling::FlowResult& b) {
-  const std::vector<double>& qa = a.blocks[0].q.storage();
-  const std::vector<double>& qb = b.blocks[0].q.storage();
+  const LargeVector<double>& qa = a.blocks[0].q.storage();
+  const LargeVector<double>& qb = b.blocks[0].q.storage();
   if (qa.size() != qb.size()) return INFINITY;
   double worst = 0.0;
   for (std::size_t i = 0; i < qa.size(); ++i) worst = std::max(worst, std::abs(qa[i] - qb[i]));

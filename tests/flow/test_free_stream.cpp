@@ -120,7 +120,7 @@ TEST(Determinism, OneAndTwoThreadsAgreeBitForBit) {
     for (int s = 0; s < 4; ++s) advance_step(blocks, halos, num, Integrator::steady, ctl, w_inf, st, times);
     return blocks[0].q.storage();
   };
-  const std::vector<double> a = run(1), b = run(2);
+  const LargeVector<double> a = run(1), b = run(2);
   omp_set_num_threads(omp_get_num_procs());
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t m = 0; m < a.size(); ++m) ASSERT_EQ(a[m], b[m]) << m;

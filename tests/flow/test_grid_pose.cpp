@@ -271,7 +271,7 @@ void legacy_motion(const GridMotion& motion, double t, FlowBlock& fb) {
 }
 
 // The largest |a - b| over two arrays.
-double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
+double max_diff(const LargeVector<double>& a, const LargeVector<double>& b) {
   EXPECT_EQ(a.size(), b.size());
   double d = 0.0;
   for (std::size_t m = 0; m < a.size() && m < b.size(); ++m) d = std::max(d, std::abs(a[m] - b[m]));

@@ -168,7 +168,7 @@ TEST(MultiBlockRamp, TheResidualInBandsEqualsTheResidualInOnePass) {
     compute_face_fluxes(fb, num, FaceBand::interior);
     compute_face_fluxes(fb, num, FaceBand::near_ghosts);
     sum_face_fluxes(fb);
-    const std::vector<double> banded = fb.res.storage();
+    const LargeVector<double> banded = fb.res.storage();
     std::fill(fb.res.storage().begin(), fb.res.storage().end(), 0.0);
     compute_residual(fb, num);
     EXPECT_EQ(banded, fb.res.storage());

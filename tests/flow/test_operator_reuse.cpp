@@ -299,7 +299,7 @@ TEST(OperatorReuseRamp, AFailedSubIterationRebuildsAtTheNextOne) {
   };
   EXPECT_FALSE(step().failed);  // builds
   EXPECT_FALSE(step().failed);  // reuses
-  const std::vector<double> good = r.blocks[0].q.storage();
+  const LargeVector<double> good = r.blocks[0].q.storage();
   r.blocks[0].q(5, 5, 0, 0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(step().failed);  // reuses, fails
   r.blocks[0].q.storage() = good;

@@ -29,7 +29,7 @@ TEST(ThinBlockGhosts, SymmetryFillDoesNotDependOnTheLastFill) {
   apply_boundaries(fb, w_inf, 1.4);
   const GhostedArray<double> once = fb.w;
   // Spoil every ghost value, then fill again: the same ghosts (the fill reads interior cells only).
-  std::vector<double>& w = fb.w.storage();
+  LargeVector<double>& w = fb.w.storage();
   for (double& v : w) v += 0.25;
   compute_primitives(fb, 1.4);
   apply_boundaries(fb, w_inf, 1.4);

@@ -536,10 +536,10 @@ VortexOutcome vortex_case(const std::string& deck, int level, const std::string&
   for (std::size_t b = 0; b < r1.blocks.size(); ++b) {
     flow::FlowBlock now = r1.blocks[b];
     set_exact(now, v, r1.time);
-    cp.q.at(b) = now.q.storage();
+    cp.q.at(b).assign(now.q.storage().begin(), now.q.storage().end());
     flow::FlowBlock before = at0.local.at(b);
     set_exact(before, v, 0.0);
-    cp.q_prev.at(b) = before.q.storage();
+    cp.q_prev.at(b).assign(before.q.storage().begin(), before.q.storage().end());
   }
   cp.meta.stop_reason.clear();
   coupling::write_flow_checkpoint(ckpt, cp);

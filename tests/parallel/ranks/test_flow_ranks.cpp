@@ -81,8 +81,8 @@ Result run(const testing::CutCase& c, const parallel::BlockDistribution& d, Inte
     out.l2 = global_l2(d, o);
   }
   for (const FlowBlock& fb : r.blocks) {
-    out.q.push_back(fb.q.storage());
-    out.volume.push_back(fb.metrics.volume.storage());
+    out.q.emplace_back(fb.q.storage().begin(), fb.q.storage().end());
+    out.volume.emplace_back(fb.metrics.volume.storage().begin(), fb.metrics.volume.storage().end());
   }
   return out;
 }

@@ -46,7 +46,7 @@ std::vector<std::vector<double>> run(const parallel::BlockDistribution& d, Integ
     EXPECT_FALSE(o.failed);
   }
   std::vector<std::vector<double>> q;
-  for (const FlowBlock& fb : r.blocks) q.push_back(fb.q.storage());
+  for (const FlowBlock& fb : r.blocks) q.emplace_back(fb.q.storage().begin(), fb.q.storage().end());
   return q;
 }
 
@@ -101,7 +101,7 @@ std::vector<std::vector<double>> fresh_levels(const parallel::BlockDistribution&
   initialise_fresh_cells(r.blocks, fresh, d, gam);
   std::vector<std::vector<double>> out;
   for (const FlowBlock& fb : r.blocks)
-    for (const GhostedArray<double>* a : {&fb.q, &fb.q_n, &fb.q_nm1, &fb.w}) out.push_back(a->storage());
+    for (const GhostedArray<double>* a : {&fb.q, &fb.q_n, &fb.q_nm1, &fb.w}) out.emplace_back(a->storage().begin(), a->storage().end());
   return out;
 }
 
