@@ -101,7 +101,8 @@ std::vector<std::vector<double>> fresh_levels(const parallel::BlockDistribution&
   initialise_fresh_cells(r.blocks, fresh, d, gam);
   std::vector<std::vector<double>> out;
   for (const FlowBlock& fb : r.blocks)
-    for (const GhostedArray<double>* a : {&fb.q, &fb.q_n, &fb.q_nm1, &fb.w}) out.emplace_back(a->storage().begin(), a->storage().end());
+    for (const GhostedArray<double>* a : {&fb.q, &fb.q_n, &fb.q_nm1, &fb.w})
+      out.emplace_back(a->storage().begin(), a->storage().end());
   return out;
 }
 
