@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
-#include <vector>
 
 #include "core/error.hpp"
 
@@ -188,9 +187,8 @@ std::string cell_name(int i, int j, int k) {
 
 namespace {
 
-// The checks of validate_geometry on the interior cells' volumes `vol(i, j, k)`.
-template <class Volume>
-void validate_volumes(const StructuredBlock& block, const Volume& vol) {
+// The checks of validate_geometry on the interior cells' volumes `vol`.
+void validate_volumes(const StructuredBlock& block, const ArrayView<const double>& vol) {
   const ArrayView<const double> x = block.vertices().view();
   // A relative threshold: 1e-12 h^3 is far below any usable cell (aspect ratios of 1e4 in two
   // directions give 1e-8 h^3) and far above the round-off of V (~1e-16 h^3).
@@ -238,28 +236,23 @@ void validate_volumes(const StructuredBlock& block, const Volume& vol) {
 
 void validate_geometry(const StructuredBlock& block, const BlockMetrics& m) {
   check_sizes(block, m);
-  const ArrayView<const double> vol = m.volume.view();
-  validate_volumes(block, [&vol](int i, int j, int k) { return vol(i, j, k); });
+  validate_volumes(block, m.volume.view());
 }
 
 void validate_geometry(const StructuredBlock& block) {
   // The interior cells' volumes only, each from its own six faces: the same operations as
   // compute_metrics, so the same values, without its ghost-inflated arrays (on a grid one cell thick
   // five times its cells), which a check that keeps nothing need not allocate.
-  const auto n = block.cells();
   const ArrayView<const double> x = block.vertices().view();
-  std::vector<double> volume(static_cast<std::size_t>(block.cell_count()));
-  const auto at = [&n](int i, int j, int k) {
-    return std::size_t(i) + std::size_t(n[0]) * (std::size_t(j) + std::size_t(n[1]) * std::size_t(k));
-  };
+  GhostedArray<double> volume(block.cells(), 0, 1);
   for_each_index(block.cell_box(), [&](int i, int j, int k) {
-    volume[at(i, j, k)] =
+    volume(i, j, k) =
         cell_geometry(x, i, j, k, [&](int d, bool high) {
           const auto e = unit(d);
           return high ? face_geometry(x, d, i + e[0], j + e[1], k + e[2]) : face_geometry(x, d, i, j, k);
         }).volume;
   });
-  validate_volumes(block, [&](int i, int j, int k) { return volume[at(i, j, k)]; });
+  validate_volumes(block, std::as_const(volume).view());
 }
 
 BlockMetrics checked_metrics(const StructuredBlock& block) {
