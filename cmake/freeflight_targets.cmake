@@ -2,10 +2,21 @@
 
 add_library(freeflight_options INTERFACE)
 target_compile_options(freeflight_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# The instruction set every layer may use. `native`, the default, is the build machine's own: on this
+# project's machines AVX-512 gives the SIMD lanes of the flow kernels 8 doubles against SSE2's 2, and a
+# sub-iteration 0.33-0.37 us per cell at 64^3 against 0.48 (README "flow speed"). A binary for a cluster
+# whose nodes are older than the machine that builds it: -DFREEFLIGHT_ARCH=x86-64-v2 (any x86-64 since
+# 2009) or x86-64-v3 (AVX2). main refuses to start on a CPU that lacks what the build uses
+# (core/cpu_features.hpp). Empty: the compiler's default.
+set(FREEFLIGHT_ARCH "native" CACHE STRING "instruction set of the build (-march=): native, x86-64-v2, x86-64-v3, x86-64-v4, or empty")
+if(FREEFLIGHT_ARCH)
+  target_compile_options(freeflight_options INTERFACE -march=${FREEFLIGHT_ARCH})
+endif()
+
 # No fused multiply-adds made by the compiler: the SIMD lanes of the flow kernels and their one-face path
 # (flow/lanes.hpp) then agree to the bit on any target, so results do not depend on how a block's lines
-# split into registers and tails (ranks, pieces). No effect with the default x86-64-v2, which has no FMA;
-# with -march=x86-64-v3 (AVX2) it was measured to cost nothing (README "flow speed").
+# split into registers and tails (ranks, pieces). Measured to cost nothing with x86-64-v3
+# (README "flow speed"): the answers are then those of any FREEFLIGHT_ARCH, bit for bit.
 target_compile_options(freeflight_options INTERFACE -ffp-contract=off)
 if(FREEFLIGHT_SANITIZE)
   target_compile_options(freeflight_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -1,5 +1,8 @@
 # Layers, lowest first; dependencies point downward only (DESIGN.md "Layers").
 freeflight_layer(core DEPS fmt::fmt)
+# The instruction set the build was configured for, named in --version and refused on a CPU without it.
+set_property(SOURCE core/cpu_features.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             FREEFLIGHT_ARCH_NAME="${FREEFLIGHT_ARCH}")
 freeflight_layer(parallel DEPS freeflight::core MPI::MPI_CXX)
 freeflight_layer(io DEPS freeflight::core CGNS::CGNS)
 freeflight_layer(grid DEPS freeflight::core CGNS::CGNS)

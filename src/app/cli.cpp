@@ -13,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "app/passive_waiting.hpp"
+#include "core/cpu_features.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "flow/thread_count.hpp"
@@ -30,7 +31,8 @@ int dispatch(int argc, char** argv) {
   CLI::App app{"freeflight: aircraft store free-flight simulation (implicit overset CFD + 6+DOF)",
                "freeflight"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("freeflight ") + FREEFLIGHT_VERSION);
+  app.set_version_flag("--version",
+                       std::string("freeflight ") + FREEFLIGHT_VERSION + ", " + cpu::build_description());
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "print only errors");
 
@@ -178,6 +180,18 @@ int run_reporting_failures(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before anything that may use the build's vector instructions: a CPU without them would die of
+  // SIGILL mid-run instead.
+  const cpu::FeatureList missing = cpu::missing_features();
+  if (missing.count > 0) {
+    std::fputs("freeflight: this CPU lacks", stderr);
+    for (int i = 0; i < missing.count; ++i) std::fprintf(stderr, " %s", missing.names[i]);
+    std::fprintf(stderr,
+                 ", which this build uses (FREEFLIGHT_ARCH=%s); rebuild on this machine, or for an older "
+                 "instruction set everywhere: cmake --preset release -DFREEFLIGHT_ARCH=x86-64-v2\n",
+                 cpu::build_arch());
+    return static_cast<int>(ExitCode::failure);
+  }
   // Under a launcher MPI starts at once, so a run or `grid` executes itself before (passive_waiting.hpp);
   // a serial one does so in dispatch, once it knows whether its deck needs threads.
   if (parallel::started_by_launcher() && subcommand_may_run_threads(argc, argv))

@@ -13,6 +13,7 @@
 #include "app/run_checks.hpp"
 #include "app/signal_handling.hpp"
 #include "case/case.hpp"
+#include "core/cpu_features.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/stop_request.hpp"
@@ -94,6 +95,7 @@ int run_command(const RunOptions& o) {
   parallel::barrier();
 
   log::start_run_log();  // the run log opens with the folder, at the run's first file
+  log::run_log_line(fmt::format("freeflight {}, {}", FREEFLIGHT_VERSION, cpu::build_description()));
   log::info("{}", deck::summarize(c));
   ProgressDisplay display(console_progress(o.quiet), 5.0, stdout,
                           [](const std::string& line) { log::run_log_line(line); });

@@ -7,6 +7,9 @@
 // when the compiler contracts neither into fused multiply-adds.
 
 #include <cmath>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <experimental/simd>
 #include <type_traits>
 
@@ -23,7 +26,21 @@ inline Lanes select(const Lanes::mask_type& m, const Lanes& a, const Lanes& b) {
   return r;
 }
 inline double sqrt_of(double x) { return std::sqrt(x); }
+#if defined(__AVX512F__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+// GCC 12's _mm512_sqrt_pd, which stdx::sqrt calls on 8 lanes, merges into _mm512_undefined_pd() and
+// then warns that it is used uninitialised (GCC bug 105593, fixed in 13). The masked form with every lane
+// selected is the same instruction, merging into x.
+inline Lanes sqrt_of(const Lanes& x) {
+  if constexpr (Lanes::size() == 8) {
+    const __m512d v = static_cast<__m512d>(x);
+    return Lanes(_mm512_mask_sqrt_pd(v, __mmask8(0xFF), v));
+  } else {
+    return stdx::sqrt(x);
+  }
+}
+#else
 inline Lanes sqrt_of(const Lanes& x) { return stdx::sqrt(x); }
+#endif
 inline double abs_of(double x) { return std::abs(x); }
 inline Lanes abs_of(const Lanes& x) { return stdx::abs(x); }
 inline double min_of(double a, double b) { return a < b ? a : b; }
