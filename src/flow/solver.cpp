@@ -51,16 +51,26 @@ inline Face face_at(const CellFaceViews& v, int d, std::int64_t o) {
 }
 
 // The sum over the index directions that carry flux (FlowBlock::span) of the mean spectral radius of a
-// cell's two faces: a local time step is CFL V / this.
-inline double spectral_radius_sum(const CellFaceViews& v, const Vec5& w, int i, int j, int k, double gamma,
-                                  int dirs) {
-  double lam = 0.0;
+// cell's two faces: a local time step is CFL V / this. For the cell at offset oc of the cell layouts and,
+// with T = Lanes, the cells after it along i (whose faces follow each other in every face layout).
+template <class T>
+inline T spectral_radius_sum_of(const CellFaceViews& v, const double* w, std::int64_t wcs, std::int64_t oc,
+                                int i, int j, int k, double gamma, int dirs) {
+  T wc[5];
+  for (int c = 0; c < 5; ++c) wc[c] = load_lanes<T>(w + oc + c * wcs);
+  const T a = sound_speed_of<T>(wc, gamma);
+  T lam(0.0);
   for (int d = 0; d < dirs; ++d) {
     const auto e = unit(d);
     const ArrayLayout& fl = v.area[d].layout;
-    const Face lo = face_at(v, d, fl.offset(i, j, k));
-    const Face hi = face_at(v, d, fl.offset(i + e[0], j + e[1], k + e[2]));
-    lam += 0.5 * (spectral_radius(w, lo, gamma) + spectral_radius(w, hi, gamma));
+    const std::int64_t lo = fl.offset(i, j, k), hi = fl.offset(i + e[0], j + e[1], k + e[2]);
+    const std::int64_t cs = fl.stride_comp();
+    const auto radius = [&](std::int64_t o) {
+      const double* s = v.area[d].data + o;
+      return spectral_radius_of<T>(wc, a, load_lanes<T>(s), load_lanes<T>(s + cs), load_lanes<T>(s + 2 * cs),
+                                   load_lanes<T>(v.gflux[d].data + o));
+    };
+    lam += T(0.5) * (radius(lo) + radius(hi));
   }
   return lam;
 }
@@ -180,9 +190,21 @@ void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_globa
   const ArrayView<const double> w = std::as_const(fb.w).view();
   const ArrayView<const double> vol = std::as_const(fb.metrics.volume).view();
   const int dirs = fb.flux_directions();
-  exec::for_each(fb.dt.layout().interior(), [=](int i, int j, int k) {
-    const std::int64_t o = dt.layout.offset(i, j, k);
-    dt.data[o] = cfl * vol.data[o] / spectral_radius_sum(fv, load5(w, o), i, j, k, gamma, dirs);
+  const int count = fb.cells()[0];
+  const std::int64_t wcs = w.layout.stride_comp();
+  // A register of cells at a time along each i-line (dt, W and the volumes share one layout), the tail
+  // one by one.
+  constexpr int lanes = lane_count<Lanes>();
+  exec::for_each_line(fb.dt.layout().interior(), [=](int j, int k) {
+    const std::int64_t o0 = dt.layout.offset(0, j, k);
+    int i = 0;
+    for (; i + lanes <= count; i += lanes) {
+      const Lanes lam = spectral_radius_sum_of<Lanes>(fv, w.data, wcs, o0 + i, i, j, k, gamma, dirs);
+      store_lanes(dt.data + o0 + i, Lanes(cfl) * load_lanes<Lanes>(vol.data + o0 + i) / lam);
+    }
+    for (; i < count; ++i)
+      dt.data[o0 + i] = cfl * vol.data[o0 + i] /
+                        spectral_radius_sum_of<double>(fv, w.data, wcs, o0 + i, i, j, k, gamma, dirs);
   });
 }
 
@@ -332,7 +354,9 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
     const std::int64_t oc = w.layout.offset(i, j, k);
     double vdt = c0 * vol.data[oc] / dt.data[oc];
     // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
-    if (pseudo_cfl > 0.0) vdt += spectral_radius_sum(fv, load5(w, oc), i, j, k, gamma, dirs) / pseudo_cfl;
+    if (pseudo_cfl > 0.0)
+      vdt += spectral_radius_sum_of<double>(fv, w.data, w.layout.stride_comp(), oc, i, j, k, gamma, dirs) /
+             pseudo_cfl;
     Block5 dgl_t = vdt * Block5::identity();
     for (int d = 0; d < dirs; ++d) {
       const auto e = unit(d);

@@ -111,12 +111,13 @@ inline Block5 sw_jacobian(const Vec5& w, const Face& f, double gamma, int sign) 
   return b;
 }
 
-// Spectral radius (|U| + a) A of the face, for local time steps.
-inline double spectral_radius(const Vec5& w, const Face& f, double gamma) {
-  const double area = norm(f.S);
-  if (!(area > 0.0)) return 0.0;  // a collapsed face (polar axis)
-  const double u = (w[p_u] * f.S.x + w[p_v] * f.S.y + w[p_w] * f.S.z - f.g) / area;
-  return (std::abs(u) + sound_speed(w, gamma)) * area;
+// Spectral radius (|U| + a) A of the face (S, g), for local time steps, over any value type: a is the
+// cell's sound speed, formed once for all its faces.
+template <class T>
+inline T spectral_radius_of(const T w[5], const T& a, const T& sx, const T& sy, const T& sz, const T& g) {
+  const T area = sqrt_of(sx * sx + sy * sy + sz * sz);
+  const T u = (w[p_u] * sx + w[p_v] * sy + w[p_w] * sz - g) / area;
+  return select(area > T(0.0), (abs_of(u) + a) * area, T(0.0));  // 0 on a collapsed face (polar axis)
 }
 
 }  // namespace freeflight::flow
