@@ -12,6 +12,7 @@ void set_grid_pose(FlowBlock& fb, const GridPose& p) {
   if (speeds) {
     compute_grid_speeds(p, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
     fb.span = Span::three_d;  // the planes may have moved: three-dimensional until refresh_spans looks again
+    fb.span_looked_with.reset();
   }
   fb.pose = p;
 }

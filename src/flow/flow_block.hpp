@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/block5.hpp"
@@ -55,6 +56,9 @@ struct FlowBlock {
   // Set per Newton sub-iteration by refresh_spans (flow/planar.hpp); the residual, the operator and the
   // sweep of that sub-iteration all follow it.
   Span span = Span::three_d;
+  // The free stream refresh_spans last looked at the faces with; empty until it looks, and again once
+  // set_grid_pose moves the grid or changes its speeds (nothing else changes the faces during a run).
+  std::optional<Vec5> span_looked_with;
 
   std::array<int, 3> cells() const { return grid.cells(); }
   int flux_directions() const { return static_cast<int>(span); }

@@ -52,7 +52,18 @@ Span span_of(FlowBlock& fb, const Vec5& freestream) {
 int span_axis(const FlowBlock& fb) { return axis_of(fb.metrics.face_area[2], 0, 0, 0); }
 
 void refresh_spans(std::vector<FlowBlock>& blocks, const Numerics& num, const Vec5& freestream) {
-  for (FlowBlock& fb : blocks) fb.span = num.two_dimensional ? span_of(fb, freestream) : Span::three_d;
+  for (FlowBlock& fb : blocks) {
+    if (!num.two_dimensional) {
+      fb.span = Span::three_d;
+      fb.span_looked_with.reset();
+      continue;
+    }
+    // The look reads every span face; a steady run's faces and free stream never change, a pinned
+    // flight's free stream does every step.
+    if (fb.span_looked_with && *fb.span_looked_with == freestream) continue;
+    fb.span = span_of(fb, freestream);
+    fb.span_looked_with = freestream;
+  }
 }
 
 }  // namespace freeflight::flow

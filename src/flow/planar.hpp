@@ -27,7 +27,8 @@ Span span_of(FlowBlock& fb, const Vec5& freestream);
 int span_axis(const FlowBlock& fb);
 
 // Every block's span for the sub-iteration to come: span_of, or three_d for all when
-// num.two_dimensional is off.
+// num.two_dimensional is off. A block is looked at again only when the free stream or its grid's pose or
+// speeds changed since the last look (FlowBlock::span_looked_with).
 void refresh_spans(std::vector<FlowBlock>& blocks, const Numerics& num, const Vec5& freestream);
 
 }  // namespace freeflight::flow
