@@ -6,8 +6,11 @@
 // gives huge pages always or never, the advice changes nothing; the memory is the same either way.
 //
 // Arrays of at least huge_page_bytes are mapped on their own, starting on a huge page, their whole huge
-// pages advised as such and the rest in small pages (no memory held beyond the array's size); smaller
-// ones come from operator new as before.
+// pages advised as such and the rest in small pages (no memory held beyond the array's size). Every
+// mapped array (from mapped_array_bytes on) is populated at once (MADV_POPULATE_WRITE): one system call
+// instead of a fault per page on first touch, which in this virtual machine cost more than zeroing the
+// memory (40 % of a one-step run of the peer ramp). Every array is zero-filled on construction anyway,
+// so this holds no memory that would not be touched. Smaller arrays come from operator new.
 
 #include <cstddef>
 #include <new>
@@ -16,6 +19,7 @@
 namespace freeflight {
 
 inline constexpr std::size_t huge_page_bytes = std::size_t(2) << 20;
+inline constexpr std::size_t mapped_array_bytes = std::size_t(256) << 10;
 
 // Under AddressSanitizer every array comes from operator new, where its bounds are checked.
 #if defined(__SANITIZE_ADDRESS__)
@@ -24,8 +28,9 @@ inline constexpr bool map_large_arrays = false;
 inline constexpr bool map_large_arrays = true;
 #endif
 
-// `bytes` of zeroed memory starting on a huge page, its whole huge pages advised to the kernel as such
-// (throws std::bad_alloc when the mapping fails); release with release_large_pages(p, bytes).
+// `bytes` of zeroed, populated memory; from huge_page_bytes on it starts on a huge page and its whole huge
+// pages are advised to the kernel as such (throws std::bad_alloc when the mapping fails); release with
+// release_large_pages(p, bytes).
 void* map_large_pages(std::size_t bytes);
 void release_large_pages(void* p, std::size_t bytes) noexcept;
 
@@ -38,12 +43,12 @@ struct LargePageAllocator {
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (map_large_arrays && bytes >= huge_page_bytes) return static_cast<T*>(map_large_pages(bytes));
+    if (map_large_arrays && bytes >= mapped_array_bytes) return static_cast<T*>(map_large_pages(bytes));
     return static_cast<T*>(::operator new(bytes, std::align_val_t(alignof(T))));
   }
   void deallocate(T* p, std::size_t n) noexcept {
     const std::size_t bytes = n * sizeof(T);
-    if (map_large_arrays && bytes >= huge_page_bytes)
+    if (map_large_arrays && bytes >= mapped_array_bytes)
       release_large_pages(p, bytes);
     else
       ::operator delete(p, std::align_val_t(alignof(T)));
