@@ -191,8 +191,19 @@ Pipeline& pipeline(int threads) {
   return p;
 }
 
+// A row of a thin grid's pipeline is a few microseconds of work, less than a sleeping thread takes to
+// wake in a virtual machine: spin that long first (bounded, so that on a loaded machine a waiting thread
+// soon gives its core back).
+constexpr int row_wait_spins = 4096;
+
 inline void wait_for_rows(const RowProgress& other, int rows) {
   int seen = other.rows.load(std::memory_order_acquire);
+  for (int s = 0; seen < rows && s < row_wait_spins; ++s) {
+#if defined(__x86_64__)
+    __builtin_ia32_pause();
+#endif
+    seen = other.rows.load(std::memory_order_acquire);
+  }
   while (seen < rows) {
     other.rows.wait(seen, std::memory_order_acquire);
     seen = other.rows.load(std::memory_order_acquire);
@@ -238,6 +249,30 @@ double pipelined_wavefront(const SweepViews& v, const WavefrontPlan& plan) {
       part[flat(c)] = v.active(c[0], c[1], c[2]) ? relax_cell(v, c[0], c[1], c[2]) : 0.0;
     }
   };
+  // A thread's slabs [b0, b1) of one row. With slabs along i, the slab range of each line position is a
+  // contiguous piece of an i-line, relaxed from one set of line offsets: line position outside, i
+  // inside. That is another order of the same cells, which gives the same dQ: each cell still sees its
+  // lower neighbours (i - 1 before it in its piece, the lower line position before its own) new and its
+  // upper ones old.
+  const auto relax_row = [&](int r, int b0, int b1, bool forward, double* part) {
+    if (plan.slab != 0) {
+      if (forward)
+        for (int b = b0; b < b1; ++b) relax_line(r, b, true, part);
+      else
+        for (int b = b1 - 1; b >= b0; --b) relax_line(r, b, false, part);
+      return;
+    }
+    for (int u = 0; u < nl; ++u) {
+      const auto c = cell_at(forward ? u : nl - 1 - u, r, 0);
+      const LineOffsets lo = line_offsets(v, c[1], c[2]);
+      const int* ib = v.iblank + lo.cell;
+      double* pl = part + flat(c);
+      if (forward)
+        for (int i = b0; i < b1; ++i) pl[i] = ib[i] == grid::iblank_active ? relax_cell(v, lo, i) : 0.0;
+      else
+        for (int i = b1 - 1; i >= b0; --i) pl[i] = ib[i] == grid::iblank_active ? relax_cell(v, lo, i) : 0.0;
+    }
+  };
 #pragma omp parallel num_threads(workers)
   {
     const int p = omp_get_thread_num();
@@ -246,14 +281,14 @@ double pipelined_wavefront(const SweepViews& v, const WavefrontPlan& plan) {
     const int b1 = int(std::int64_t(ns) * (p + 1) / team);
     for (int r = 0; r < nr; ++r) {
       if (p > 0) wait_for_rows(pipe.forward[p - 1], r + 1);
-      for (int b = b0; b < b1; ++b) relax_line(r, b, true, fwd);
+      relax_row(r, b0, b1, true, fwd);
       finish_row(pipe.forward[p], r + 1);
     }
 #pragma omp barrier
     for (int done = 0; done < nr; ++done) {
       const int r = nr - 1 - done;
       if (p < team - 1) wait_for_rows(pipe.backward[p + 1], done + 1);
-      for (int b = b1 - 1; b >= b0; --b) relax_line(r, b, false, bwd);
+      relax_row(r, b0, b1, false, bwd);
       finish_row(pipe.backward[p], done + 1);
     }
   }
