@@ -350,13 +350,28 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
   }
   const FlowBlock& cfb = fb;
   // Summed as its transpose, which the column-major blocks widen to contiguously.
-  const auto transposed_diagonal = [=, &cfb](int i, int j, int k) {
-    const std::int64_t oc = w.layout.offset(i, j, k);
-    double vdt = c0 * vol.data[oc] / dt.data[oc];
-    // V / dtau = (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
-    if (pseudo_cfl > 0.0)
-      vdt += spectral_radius_sum_of<double>(fv, w.data, w.layout.stride_comp(), oc, i, j, k, gamma, dirs) /
-             pseudo_cfl;
+  // The time terms of one i-line's cells, c0 V/dt [+ V/dtau], a register of cells at a time: V / dtau =
+  // (sum of the spectral radii) / CFL, as compute_time_steps makes a local step.
+  const std::int64_t wcs = w.layout.stride_comp();
+  const auto line_time_terms = [=](int j, int k, double* out) {
+    const std::int64_t o0 = w.layout.offset(0, j, k);
+    constexpr int lanes = lane_count<Lanes>();
+    int i = 0;
+    for (; i + lanes <= n[0]; i += lanes) {
+      Lanes vdt = Lanes(c0) * load_lanes<Lanes>(vol.data + o0 + i) / load_lanes<Lanes>(dt.data + o0 + i);
+      if (pseudo_cfl > 0.0)
+        vdt +=
+            spectral_radius_sum_of<Lanes>(fv, w.data, wcs, o0 + i, i, j, k, gamma, dirs) / Lanes(pseudo_cfl);
+      store_lanes(out + i, vdt);
+    }
+    for (; i < n[0]; ++i) {
+      double vdt = c0 * vol.data[o0 + i] / dt.data[o0 + i];
+      if (pseudo_cfl > 0.0)
+        vdt += spectral_radius_sum_of<double>(fv, w.data, wcs, o0 + i, i, j, k, gamma, dirs) / pseudo_cfl;
+      out[i] = vdt;
+    }
+  };
+  const auto transposed_diagonal = [=, &cfb](int i, int j, int k, double vdt) {
     Block5 dgl_t = vdt * Block5::identity();
     for (int d = 0; d < dirs; ++d) {
       const auto e = unit(d);
@@ -371,14 +386,19 @@ void assemble_implicit(FlowBlock& fb, double gamma, double c0, double pseudo_cfl
   // transpose of the inverse), the tail and any block that needs a row exchange one by one.
   constexpr int lanes = lane_count<Lanes>();
   exec::for_each_line(fb.q.layout().interior(), [=](int j, int k) {
+    // Per thread, kept between calls (OpenMP's threads live on), grown only for a longer line.
+    thread_local std::vector<double> line;
+    if (line.size() < std::size_t(n[0])) line.resize(std::size_t(n[0]));
+    double* vdt = line.data();
+    line_time_terms(j, k, vdt);
     const std::int64_t o0 = dl.offset(0, j, k);
     int i = 0;
     for (; i + lanes <= n[0]; i += lanes) {
       Block5 blocks[lanes];
-      for (int l = 0; l < lanes; ++l) blocks[l] = transposed_diagonal(i + l, j, k);
+      for (int l = 0; l < lanes; ++l) blocks[l] = transposed_diagonal(i + l, j, k, vdt[i + l]);
       invert_lanes(blocks, diag + o0 + i);
     }
-    for (; i < n[0]; ++i) diag[o0 + i] = from_transpose(inverse(transposed_diagonal(i, j, k)));
+    for (; i < n[0]; ++i) diag[o0 + i] = from_transpose(inverse(transposed_diagonal(i, j, k, vdt[i])));
   });
 }
 
