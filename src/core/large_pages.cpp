@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdint>
 
 namespace freeflight {
@@ -18,6 +19,7 @@ constexpr int populate_write = MADV_POPULATE_WRITE;
 #else
 constexpr int populate_write = 23;
 #endif
+std::atomic<std::size_t> mapped_now{0};
 std::size_t mapped_length(std::size_t bytes) {
   return (bytes + small_page() - 1) / small_page() * small_page();
 }
@@ -47,11 +49,16 @@ void* map_large_pages(std::size_t bytes) {
   }
   // Advice too: a kernel before 5.14 refuses it, and the pages then fault in on first touch as before.
   madvise(p, len, populate_write);
+  mapped_now.fetch_add(len, std::memory_order_relaxed);
   return p;
 }
 
 void release_large_pages(void* p, std::size_t bytes) noexcept {
-  if (p) munmap(p, mapped_length(bytes));
+  if (!p) return;
+  munmap(p, mapped_length(bytes));
+  mapped_now.fetch_sub(mapped_length(bytes), std::memory_order_relaxed);
 }
+
+std::size_t large_pages_mapped_bytes() { return mapped_now.load(std::memory_order_relaxed); }
 
 }  // namespace freeflight

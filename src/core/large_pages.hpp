@@ -33,6 +33,8 @@ inline constexpr bool map_large_arrays = true;
 // release_large_pages(p, bytes).
 void* map_large_pages(std::size_t bytes);
 void release_large_pages(void* p, std::size_t bytes) noexcept;
+// The bytes mapped by map_large_pages and not yet released (the heap's statistics do not see them).
+std::size_t large_pages_mapped_bytes();
 
 template <class T>
 struct LargePageAllocator {

@@ -2,20 +2,23 @@
 #include <malloc.h>
 
 #include "case/memory_estimate.hpp"
+#include "core/large_pages.hpp"
 #include "flow/flow_block.hpp"
 #include "grid/generators.hpp"
 
 using namespace freeflight;
 using namespace freeflight::deck;
 
-// The estimate must follow the real arrays: the heap a block of 24 x 20 x 16 cells takes (measured by
-// glibc, independently of the member list the estimate walks) agrees within 5 %, so an array added to
-// flow::FlowBlock and not counted (the smallest, one double per cell, is 0.6 % of the whole; a 5-component
-// one 3 %) fails this once two such are missed, and any Jacobian-sized one at once. The estimate also
-// counts a checkpoint's copy of two time levels, which the block itself does not hold.
+// The estimate must follow the real arrays: the memory a block of 24 x 20 x 16 cells takes (measured by
+// glibc and the large-array mapper, independently of the member list the estimate walks) agrees within 5 %,
+// so an array added to flow::FlowBlock and not counted (the smallest, one double per cell, is 0.6 % of the
+// whole; a 5-component one 3 %) fails this once two such are missed, and any Jacobian-sized one at once. The
+// estimate also counts a checkpoint's copy of two time levels, which the block itself does not hold.
 TEST(MemoryEstimate, MatchesTheHeapARealBlockTakes) {
   const std::array<int, 3> n{24, 20, 16};
-  const std::size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
+  // The heap and the large arrays mapped on their own (core/large_pages.hpp), which the heap does not see.
+  const auto in_use = [] { return mallinfo2().uordblks + mallinfo2().hblkhd + large_pages_mapped_bytes(); };
+  const std::size_t before = in_use();
   double held = 0.0;
   {
     grid::BoxParams p;
@@ -23,7 +26,7 @@ TEST(MemoryEstimate, MatchesTheHeapARealBlockTakes) {
     flow::FlowBlock fb;
     fb.grid = grid::make_box(p);
     flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
-    held = double(mallinfo2().uordblks + mallinfo2().hblkhd - before);
+    held = double(in_use() - before);
   }
   // A sanitizer's allocator is invisible to mallinfo2 (it reports nothing): nothing to compare then.
   if (held < 1e5) GTEST_SKIP() << "mallinfo2 does not see this allocator";
