@@ -28,10 +28,6 @@ inline void store5(const ArrayView<double>& a, std::int64_t o, const Vec5& v) {
   double* p = a.data + o;
   for (int c = 0; c < 5; ++c) p[c * cs] = v[c];
 }
-inline Vec3 load3(const ArrayView<const double>& a, std::int64_t o) {
-  const std::int64_t cs = a.layout.stride_comp();
-  return {a.data[o], a.data[o + cs], a.data[o + 2 * cs]};
-}
 
 // The faces of one cell, as plain views: direction d's face_area and gflux (face layouts).
 struct CellFaceViews {
@@ -44,10 +40,6 @@ CellFaceViews face_views(const FlowBlock& fb) {
     v.gflux[d] = fb.gflux[d].view();
   }
   return v;
-}
-// Direction d's face at offset o of its layout.
-inline Face face_at(const CellFaceViews& v, int d, std::int64_t o) {
-  return {load3(v.area[d], o), v.gflux[d].data[o]};
 }
 
 // The sum over the index directions that carry flux (FlowBlock::span) of the mean spectral radius of a
