@@ -142,6 +142,36 @@ TEST(PlanarPath, AMoveResetsTheSpanUntilTheNextLook) {
   EXPECT_EQ(fb.span, Span::three_d) << "a span kept past a move would take the mirror of planes that moved";
 }
 
+// refresh_spans looks once for a steady free stream, again when the free stream or the grid's motion
+// changes: a sideslip that appears (a pinned flight's free stream changes every step) ends the planar path.
+TEST(PlanarPath, RefreshSpansLooksAgainWhenTheFreeStreamOrTheMotionChanges) {
+  std::vector<FlowBlock> blocks;
+  blocks.push_back(ramp_block(1));
+  Numerics num;
+  num.two_dimensional = true;
+  refresh_spans(blocks, num, w_inf);
+  EXPECT_EQ(blocks[0].span, Span::planar);
+  refresh_spans(blocks, num, w_inf);
+  EXPECT_EQ(blocks[0].span, Span::planar);
+  refresh_spans(blocks, num, freestream_primitive(2.5, 0.0, 0.01, gam));
+  EXPECT_EQ(blocks[0].span, Span::three_d) << "sideslip";
+  refresh_spans(blocks, num, w_inf);
+  EXPECT_EQ(blocks[0].span, Span::planar);
+  GridPose across = blocks[0].pose;
+  across.velocity = {0.1, 0.0, 0.05};
+  set_grid_pose(blocks[0], across);
+  refresh_spans(blocks, num, w_inf);
+  EXPECT_EQ(blocks[0].span, Span::three_d) << "grid flux through the planes";
+  GridPose in_plane = blocks[0].pose;
+  in_plane.velocity = {0.1, 0.0, 0.0};
+  set_grid_pose(blocks[0], in_plane);
+  refresh_spans(blocks, num, w_inf);
+  EXPECT_EQ(blocks[0].span, Span::planar) << "a move must make the next refresh look again";
+  num.two_dimensional = false;
+  refresh_spans(blocks, num, w_inf);
+  EXPECT_EQ(blocks[0].span, Span::three_d) << "two_dimensional off";
+}
+
 struct Converged {
   long steps = 0;
   std::vector<FlowBlock> blocks;
