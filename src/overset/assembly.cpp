@@ -44,6 +44,7 @@ struct Assembler::Impl {
   std::vector<std::vector<int>> sb_grids;        // grids of each superblock, in grid order
   std::vector<std::optional<SolidBody>> bodies;  // per superblock; none without walls
   std::vector<DonorLocator> locators;
+  std::vector<double> smallest_volume;  // per grid: its smallest interior cell's reference volume
   CellNeighbours neighbours;
   Placement at;  // of the current assemble()
   // The poses of the previous assemble() calls, the latest first (at most 2): the fresh cells' time levels.
@@ -56,9 +57,12 @@ struct Assembler::Impl {
   std::vector<std::vector<std::pair<int, Cell>>> previous_donor;
 
   // Overlap minimisation's searches of grid g's cell centres in grid h, kept while neither grid moves
-  // (bit for bit the same poses: background boxes, or bodies at rest): the same point gives the same
+  // (bit for bit the same poses: background boxes, or bodies at rest), or for as long as the two have
+  // the same pose (grids of one rigid body: the searches are then made in the shared reference frame,
+  // with the reference centres themselves, so that no pose enters them): the same point gives the same
   // cell, so only the decisions are taken again. Per flat cell of g.
   struct PairSearch {
+    bool same_frame = false;  // searched in the reference frame g and h share
     RigidTransform pose_g, pose_h;
     std::vector<char> state;  // 0: not searched, 1: outside h, 2: inside (hit), 3: inside, base known
     std::vector<grid::CellHit> hit;
@@ -68,7 +72,11 @@ struct Assembler::Impl {
   PairSearch& pair(std::size_t g, std::size_t h) {
     PairSearch& ps = pair_search[g * grids.size() + h];
     const std::size_t n = std::size_t(grids[g].block0.cell_count());
-    if (ps.state.size() != n || !same_bits(ps.pose_g, at.pose[g]) || !same_bits(ps.pose_h, at.pose[h])) {
+    const bool same_frame = same_bits(at.pose[g], at.pose[h]);
+    const bool kept = ps.state.size() == n && ps.same_frame == same_frame &&
+                      (same_frame || (same_bits(ps.pose_g, at.pose[g]) && same_bits(ps.pose_h, at.pose[h])));
+    if (!kept) {
+      ps.same_frame = same_frame;
       ps.pose_g = at.pose[g];
       ps.pose_h = at.pose[h];
       ps.state.assign(n, 0);
@@ -147,22 +155,29 @@ void Assembler::Impl::minimise_overlap(std::vector<GhostedArray<int>>& marks) {
     for_each_index(og.block0.cell_box(), [&](int i, int j, int k) {
       if (marks[g](i, j, k) != mark_field) return;
       const std::size_t f = std::size_t(flat(int(g), {i, j, k}));
-      const Vec3 x = at.pose[g].apply(og.metrics0.centroid(i, j, k));
+      const Vec3 x0 = og.metrics0.centroid(i, j, k);
+      const Vec3 x = at.pose[g].apply(x0);
       const double vol = og.metrics0.volume(i, j, k);
       for (int h : others) {
+        // A grid whose every cell is at least as large as this one, at no higher priority, cannot win:
+        // no search needed (its searches are the most part of the overlap's: a fine store grid in a
+        // coarse background).
+        const OversetGrid& oh = grids[std::size_t(h)];
+        if (oh.priority < og.priority ||
+            (oh.priority == og.priority && !(smallest_volume[std::size_t(h)] < vol)))
+          continue;
         PairSearch& ps = *searches[std::size_t(h)];
-        const Vec3 p = at.to_ref[std::size_t(h)].apply(x);
+        const Vec3 p = ps.same_frame ? x0 : at.to_ref[std::size_t(h)].apply(x);
         const DonorLocator& loc = locators[std::size_t(h)];
         if (ps.state[f] == 0) {
           std::optional<grid::CellHit> found;
-          if (at.grid_box[std::size_t(h)].contains(x) && loc.bounds().contains(p))
+          if ((ps.same_frame || at.grid_box[std::size_t(h)].contains(x)) && loc.bounds().contains(p))
             found = loc.containing_cell(p, hint[std::size_t(h)]);
           ps.state[f] = found ? 2 : 1;
           if (found) ps.hit[f] = *found;
         }
         if (ps.state[f] == 1) continue;
         hint[std::size_t(h)] = ps.hit[f].cell;
-        const OversetGrid& oh = grids[std::size_t(h)];
         const Cell& d = ps.hit[f].cell;
         const bool wins = oh.priority > og.priority ||
                           (oh.priority == og.priority && oh.metrics0.volume(d[0], d[1], d[2]) < vol);
@@ -199,8 +214,12 @@ std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const C
   std::tuple<int, int, double, double, int> best_key{INT_MAX, INT_MAX, 1e300, 1e300, INT_MAX};
   for (std::size_t h = 0; h < grids.size(); ++h) {
     const OversetGrid& oh = grids[h];
-    if (oh.superblock == sb || !at.grid_box[h].contains(x)) continue;
-    const Vec3 p = at.to_ref[h].apply(x);
+    // Grids of one rigid body (the same pose): searched in their shared reference frame, as the overlap
+    // minimisation did.
+    const bool same_frame = same_bits(at.pose[std::size_t(g)], at.pose[h]);
+    if (oh.superblock == sb || !(same_frame || at.grid_box[h].contains(x))) continue;
+    const Vec3 p =
+        same_frame ? grids[std::size_t(g)].metrics0.centroid(c[0], c[1], c[2]) : at.to_ref[h].apply(x);
     if (!locators[h].bounds().contains(p)) continue;
     std::optional<Cell> start;
     if (hint && hint->first == int(h)) start = hint->second;
@@ -297,7 +316,8 @@ void Assembler::Impl::search_donors() {
             f.level[l] = f.donor;
             if (l >= pose_history.size()) continue;
             const std::vector<RigidTransform>& then = pose_history[l];
-            const Vec3 p = inverse(then[h]).apply(then[g].apply(og.metrics0.centroid(i, j, k)));
+            const Vec3 x0 = og.metrics0.centroid(i, j, k);
+            const Vec3 p = same_bits(then[h], then[g]) ? x0 : inverse(then[h]).apply(then[g].apply(x0));
             if (const auto at_then = locators[h].locate(p, found->cell))
               f.level[l] = without_holes(int(h), {int(h), at_then->stencil.base, at_then->stencil.weights});
           }
@@ -344,6 +364,12 @@ Assembler::Assembler(std::vector<OversetGrid> grids, std::vector<grid::BlockInte
   m.bodies = superblock_bodies(m.grids, m.sb_grids, closing, m.options);
   m.locators.reserve(m.grids.size());
   for (const OversetGrid& g : m.grids) m.locators.emplace_back(g);
+  for (const OversetGrid& g : m.grids) {
+    double v = 1e300;
+    for_each_index(g.block0.cell_box(),
+                   [&](int i, int j, int k) { v = std::min(v, g.metrics0.volume(i, j, k)); });
+    m.smallest_volume.push_back(v);
+  }
   m.pair_search.resize(m.grids.size() * m.grids.size());
   m.neighbours = CellNeighbours(m.grids, interfaces);
   m.previous_donor.assign(m.grids.size(), {});
