@@ -33,8 +33,16 @@ void check_memory(const coupling::FlowConfig& cfg, const std::vector<BlockTables
                   const std::vector<std::array<int, 3>>& cells) {
   double bytes = 0.0, total_cells = 0.0;
   std::size_t largest = 0;
+  // A block that turns keeps its reference geometry too: a body's (it may turn at any time), or one whose
+  // [block.motion] rotates.
+  std::vector<bool> turns(cells.size(), false);
+  for (const coupling::FlowBodyConfig& body : cfg.bodies)
+    for (const int b : body.blocks)
+      if (b >= 0 && std::size_t(b) < turns.size()) turns[std::size_t(b)] = true;
+  for (std::size_t b = 0; b < cells.size() && b < cfg.blocks.size(); ++b)
+    if (cfg.blocks[b].motion.rotates()) turns[b] = true;
   for (std::size_t b = 0; b < cells.size(); ++b) {
-    bytes += flow_block_bytes(cells[b]);
+    bytes += flow_block_bytes(cells[b], turns[b]);
     const double n = double(cells[b][0]) * double(cells[b][1]) * double(cells[b][2]);
     if (n > double(cells[largest][0]) * double(cells[largest][1]) * double(cells[largest][2])) largest = b;
     total_cells += n;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "flow/block_pose.hpp"
 #include "flow/flow_block.hpp"
 #include "grid/generators.hpp"
 
@@ -71,10 +72,28 @@ std::vector<ArrayShape> measured_shapes() {
   return s;
 }
 
-}  // namespace
+// What a turning block keeps besides (flow::RigidReference), measured on one turned.
+std::vector<ArrayShape> measured_turning_shapes() {
+  grid::BoxParams p;
+  p.cells = {3, 4, 5};
+  flow::FlowBlock fb;
+  fb.grid = grid::make_box(p);
+  flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
+  flow::GridPose turned;
+  turned.omega = {0.0, 0.0, 1.0};
+  flow::set_grid_pose(fb, turned);
+  const std::array<int, 3> n = p.cells;
+  const grid::BlockMetrics& m = fb.reference->metrics;
+  std::vector<ArrayShape> s = {shape_of(m.volume, n), shape_of(m.cell_centroid, n)};
+  for (int d = 0; d < 3; ++d) {
+    s.push_back(shape_of(m.face_area[std::size_t(d)], n));
+    s.push_back(shape_of(m.face_centroid[std::size_t(d)], n));
+    s.push_back(shape_of(fb.reference->face_moment[std::size_t(d)], n));
+  }
+  return s;
+}
 
-double flow_block_bytes(const std::array<int, 3>& cells) {
-  static const std::vector<ArrayShape> shapes = measured_shapes();
+double bytes_of(const std::vector<ArrayShape>& shapes, const std::array<int, 3>& cells) {
   double bytes = 0.0;
   for (const ArrayShape& s : shapes) {
     double points = 1.0;
@@ -83,6 +102,14 @@ double flow_block_bytes(const std::array<int, 3>& cells) {
     bytes += points * s.bytes_per_point;
   }
   return bytes;
+}
+
+}  // namespace
+
+double flow_block_bytes(const std::array<int, 3>& cells, bool turns) {
+  static const std::vector<ArrayShape> shapes = measured_shapes();
+  static const std::vector<ArrayShape> turning = measured_turning_shapes();
+  return bytes_of(shapes, cells) + (turns ? bytes_of(turning, cells) : 0.0);
 }
 
 std::optional<double> physical_memory_bytes() {

@@ -12,7 +12,9 @@ namespace freeflight::deck {
 
 // Bytes of the arrays of one flow::FlowBlock of `cells` (grid, metrics, states, fluxes, Jacobians), taken
 // from the arrays of a real block (see the .cpp), plus the two time levels a checkpoint copies out.
-double flow_block_bytes(const std::array<int, 3>& cells);
+// A block that turns (a store's, or a [block.motion] with a rotation) also keeps its reference geometry
+// (flow::RigidReference): `turns`.
+double flow_block_bytes(const std::array<int, 3>& cells, bool turns = false);
 
 // Physical memory of this machine in bytes (sysconf), or nothing where it cannot be told.
 std::optional<double> physical_memory_bytes();

@@ -1,16 +1,24 @@
 #include "flow/block_pose.hpp"
 
+#include <stdexcept>
+
 namespace freeflight::flow {
 
 void set_grid_pose(FlowBlock& fb, const GridPose& p) {
   const bool moved = !(p.pose.R == fb.pose.pose.R && p.pose.t == fb.pose.pose.t);
   if (moved) {
+    if (!fb.reference) {
+      if (!(fb.pose.pose.R == Mat3::identity() && fb.pose.pose.t == Vec3{}))
+        throw std::logic_error("set_grid_pose: the block moved before its reference geometry was kept");
+      fb.reference = rigid_reference(fb.vertices0, fb.metrics);
+    }
     place_vertices(p.pose, fb.vertices0, fb.grid.vertices());
-    grid::update_metrics(fb.grid, fb.metrics);
+    grid::place_metrics(p.pose, fb.reference->metrics, fb.metrics);
   }
   const bool speeds = moved || !(p.velocity == fb.pose.velocity) || !(p.omega == fb.pose.omega);
   if (speeds) {
-    compute_grid_speeds(p, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
+    fb.pose.pose = p.pose;  // the transform the metrics are now at (update_grid_speeds' check)
+    update_grid_speeds(fb, p);
     fb.span = Span::three_d;  // the planes may have moved: three-dimensional until refresh_spans looks again
     fb.span_looked_with.reset();
   }

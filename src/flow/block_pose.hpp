@@ -8,8 +8,10 @@
 namespace freeflight::flow {
 
 // Puts `fb` at `p` and remembers it in fb.pose:
-//  - the vertices become p.pose.apply(vertices0) (ghost vertices too) and the metrics are recomputed,
-//    only when p.pose differs from fb.pose.pose (an unchanged transform leaves the geometry bit for bit);
+//  - the vertices become p.pose.apply(vertices0) (ghost vertices too) and the metrics the reference
+//    metrics moved (grid::place_metrics: S = R S0, volumes V0 bit for bit), only when p.pose differs from
+//    fb.pose.pose (an unchanged transform leaves the geometry bit for bit); the first such move keeps the
+//    reference (fb.reference, from the identity pose the block must then be at, else std::logic_error);
 //  - the face grid fluxes and cell grid velocities are recomputed when the transform, the velocity or
 //    omega differ from fb.pose (so a velocity-only block follows a changed V_C).
 // Q and its time levels are untouched: a rigid motion keeps every cell volume, so the time levels stay

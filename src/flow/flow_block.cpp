@@ -6,6 +6,16 @@
 
 namespace freeflight::flow {
 
+void update_grid_speeds(FlowBlock& fb, const GridPose& p) {
+  const bool rotates = p.omega.x != 0.0 || p.omega.y != 0.0 || p.omega.z != 0.0;
+  if (rotates && !fb.reference) {
+    if (!(fb.pose.pose.R == Mat3::identity() && fb.pose.pose.t == Vec3{}))
+      throw std::logic_error("update_grid_speeds: the block moved before its reference geometry was kept");
+    fb.reference = rigid_reference(fb.vertices0, fb.metrics);
+  }
+  compute_grid_speeds(p, fb.metrics, fb.reference ? &*fb.reference : nullptr, fb.gflux, fb.grid_velocity);
+}
+
 void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
   const auto n = fb.grid.cells();
   const int g = grid::block_ghosts;
@@ -36,7 +46,8 @@ void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {
   fb.diag_cells = ArrayLayout{n, 0, 1};
   fb.diag.assign(static_cast<std::size_t>(fb.diag_cells.total()), Block5f{});
   fb.pose = pose_of(fb.motion, 0.0);  // the identity pose: the vertices are the reference ones
-  compute_grid_speeds(fb.pose, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
+  fb.reference.reset();
+  update_grid_speeds(fb, fb.pose);
 }
 
 void connect_ghost_vertices(std::vector<FlowBlock>& blocks, BlockHalos& vertex_halos) {
@@ -54,7 +65,8 @@ void connect_ghost_vertices(std::vector<FlowBlock>& blocks, BlockHalos& vertex_h
   for (FlowBlock& fb : blocks) {
     fb.metrics = grid::compute_metrics(fb.grid);
     fb.vertices0 = fb.grid.vertices();
-    compute_grid_speeds(fb.pose, fb.grid.vertices(), fb.metrics, fb.gflux, fb.grid_velocity);
+    fb.reference.reset();
+    update_grid_speeds(fb, fb.pose);
   }
 }
 

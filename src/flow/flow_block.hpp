@@ -28,8 +28,11 @@ struct FlowBlock {
   grid::StructuredBlock grid;      // current vertices: pose.pose.apply(vertices0)
   grid::BlockMetrics metrics;      // of the current vertices
   GhostedArray<double> vertices0;  // the reference vertices (identity pose), ghosts included
-  GridMotion motion;               // legacy recipe: begin_step without poses evaluates it (pose_of)
-  GridPose pose;                   // the pose and screw velocity the grid and gflux are at (block_pose.hpp)
+  // What the metrics and grid fluxes move rigidly from (grid_motion.hpp), made when the block first moves
+  // or rotates (a block that holds still keeps none: 240 bytes a cell).
+  std::optional<RigidReference> reference;
+  GridMotion motion;  // legacy recipe: begin_step without poses evaluates it (pose_of)
+  GridPose pose;      // the pose and screw velocity the grid and gflux are at (block_pose.hpp)
   std::vector<BoundaryRegion> boundaries;
   GhostRules ghost_rules;  // the condition behind each boundary face, from `boundaries` (kept up to date
                            // by assemble_implicit)
@@ -63,6 +66,11 @@ struct FlowBlock {
   std::array<int, 3> cells() const { return grid.cells(); }
   int flux_directions() const { return static_cast<int>(span); }
 };
+
+// The face grid fluxes and cell grid velocities of `fb` at `p`, whose transform the metrics are already at;
+// makes fb.reference when p rotates and there is none (the block must then still be at the identity pose,
+// else std::logic_error).
+void update_grid_speeds(FlowBlock& fb, const GridPose& p);
 
 // Sizes every array of `fb` for its grid (metrics computed, ghosts zero) and sets Q to `w_init` everywhere.
 // The grid stays where it is (the reference vertices) and takes pose = pose_of(motion, 0): identity, with

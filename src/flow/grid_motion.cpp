@@ -1,6 +1,7 @@
 #include "flow/grid_motion.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace freeflight::flow {
 
@@ -57,28 +58,49 @@ void place_vertices(const RigidTransform& pose, const GhostedArray<double>& vert
   }
 }
 
-void compute_grid_speeds(const GridPose& p, const GhostedArray<double>& xv, const grid::BlockMetrics& metrics,
-                         std::array<GhostedArray<double>, 3>& gflux, GhostedArray<double>& xt_cell) {
-  // A block that does not rotate has no moment term (and, like the legacy path, evaluates none).
-  const bool rot = p.omega.x != 0.0 || p.omega.y != 0.0 || p.omega.z != 0.0;
-  const Vec3 wxt = cross(p.omega, p.pose.t);
+RigidReference rigid_reference(const GhostedArray<double>& xv, const grid::BlockMetrics& metrics0) {
+  RigidReference r;
+  r.metrics = metrics0;
   for (int d = 0; d < 3; ++d) {
     const auto e1 = unit((d + 1) % 3);
     const auto e2 = unit((d + 2) % 3);
-    GhostedArray<double>& g = gflux[d];
-    const auto& s = metrics.face_area[d];
+    GhostedArray<double>& m = r.face_moment[std::size_t(d)];
+    m = GhostedArray<double>(metrics0.face_area[std::size_t(d)].layout().n,
+                             metrics0.face_area[std::size_t(d)].layout().ghosts, 3, 0.0);
     // Every face of the layout, ghosts included, has its four vertices (the vertex array reaches n + 2).
-    for_each_index(g.layout().with_ghosts(), [&](int i, int j, int k) {
-      const Vec3 sv{s(i, j, k, 0), s(i, j, k, 1), s(i, j, k, 2)};
-      double flux = dot(p.velocity, sv);
-      if (rot) {
-        const Vec3 m = face_moment(vtx(xv, i, j, k), vtx(xv, i + e1[0], j + e1[1], k + e1[2]),
-                                   vtx(xv, i + e1[0] + e2[0], j + e1[1] + e2[1], k + e1[2] + e2[2]),
-                                   vtx(xv, i + e2[0], j + e2[1], k + e2[2]));
-        flux += dot(p.omega, m) - dot(wxt, sv);
-      }
-      g(i, j, k) = flux;
+    for_each_index(m.layout().with_ghosts(), [&](int i, int j, int k) {
+      const Vec3 f = face_moment(vtx(xv, i, j, k), vtx(xv, i + e1[0], j + e1[1], k + e1[2]),
+                                 vtx(xv, i + e1[0] + e2[0], j + e1[1] + e2[1], k + e1[2] + e2[2]),
+                                 vtx(xv, i + e2[0], j + e2[1], k + e2[2]));
+      m(i, j, k, 0) = f.x;
+      m(i, j, k, 1) = f.y;
+      m(i, j, k, 2) = f.z;
     });
+  }
+  return r;
+}
+
+void compute_grid_speeds(const GridPose& p, const grid::BlockMetrics& metrics,
+                         const RigidReference* reference, std::array<GhostedArray<double>, 3>& gflux,
+                         GhostedArray<double>& xt_cell) {
+  // A block that does not rotate has no moment term (and evaluates none).
+  const bool rot = p.omega.x != 0.0 || p.omega.y != 0.0 || p.omega.z != 0.0;
+  if (rot && !reference)
+    throw std::invalid_argument("compute_grid_speeds: a rotating block needs its reference");
+  const Vec3 omega0 = transpose(p.pose.R) * p.omega;  // omega in the reference frame
+  for (int d = 0; d < 3; ++d) {
+    const std::int64_t n = gflux[d].layout().stride_comp();
+    const double* s = metrics.face_area[d].storage().data();
+    double* g = gflux[d].storage().data();
+    if (!rot) {
+      for (std::int64_t q = 0; q < n; ++q)
+        g[q] = p.velocity.x * s[q] + p.velocity.y * s[q + n] + p.velocity.z * s[q + 2 * n];
+      continue;
+    }
+    const double* m = reference->face_moment[d].storage().data();
+    for (std::int64_t q = 0; q < n; ++q)
+      g[q] = (p.velocity.x * s[q] + p.velocity.y * s[q + n] + p.velocity.z * s[q + 2 * n]) +
+             (omega0.x * m[q] + omega0.y * m[q + n] + omega0.z * m[q + 2 * n]);
   }
   for_each_index(xt_cell.layout().with_ghosts(), [&](int i, int j, int k) {
     const Vec3 v = p.velocity_at(metrics.centroid(i, j, k));

@@ -12,6 +12,8 @@
 // to zero to round-off for any pose, velocity and omega (its volume is constant) and a uniform stream
 // stays uniform.
 
+#include <array>
+
 #include "core/ghosted_array.hpp"
 #include "core/mat3.hpp"
 #include "core/rigid_transform.hpp"
@@ -61,11 +63,27 @@ GridPose pose_of(const GridMotion& motion, double t);
 void place_vertices(const RigidTransform& pose, const GhostedArray<double>& vertices0,
                     GhostedArray<double>& vertices);
 
+// The reference geometry a block's metrics and grid fluxes move rigidly from (block_pose.hpp): the metrics
+// at the identity pose and the face moments M0 = face_moment of every reference face (ghost faces too;
+// layouts of metrics.face_area, 3 comps). A rigid motion x = R x0 + t makes a face's moment
+// M = R M0 + t x S, so the grid flux above is
+//   g = velocity . S + omega . (R M0) + (omega . (t x S) - (omega x t) . S) = velocity . S + (R^T omega) .
+//   M0,
+// the last bracket being zero (a triple product), and the moments never need the moved vertices.
+struct RigidReference {
+  grid::BlockMetrics metrics;
+  std::array<GhostedArray<double>, 3> face_moment;
+};
+
+// The reference of a block whose vertices `vertices0` are at the identity pose, with their `metrics0`.
+RigidReference rigid_reference(const GhostedArray<double>& vertices0, const grid::BlockMetrics& metrics0);
+
 // The face grid fluxes `gflux` (1 comp per face layout, ghost faces too) and the cell grid velocities
-// `xt_cell` (3 comps, at the centroids, ghosts too) of the screw velocity of `p` on the current
-// `vertices` and their `metrics` (p.pose is not applied here: the vertices must already be at it).
-void compute_grid_speeds(const GridPose& p, const GhostedArray<double>& vertices,
-                         const grid::BlockMetrics& metrics, std::array<GhostedArray<double>, 3>& gflux,
+// `xt_cell` (3 comps, at the centroids, ghosts too) of the screw velocity of `p` on the block's current
+// `metrics` (already at p.pose), with the face moments of `reference` (needed only when p.omega is not
+// zero: std::invalid_argument without it then).
+void compute_grid_speeds(const GridPose& p, const grid::BlockMetrics& metrics,
+                         const RigidReference* reference, std::array<GhostedArray<double>, 3>& gflux,
                          GhostedArray<double>& xt_cell);
 
 }  // namespace freeflight::flow

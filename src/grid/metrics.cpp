@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "core/error.hpp"
@@ -144,6 +145,36 @@ void transform_metrics(BlockMetrics& m, const RigidTransform& t) {
   const ArrayView<double> xc = m.cell_centroid.view();
   for_each_index(m.cell_centroid.layout().with_ghosts(),
                  [&](int i, int j, int k) { put3(xc, i, j, k, t.apply(get3(xc, i, j, k))); });
+}
+
+void place_metrics(const RigidTransform& t, const BlockMetrics& reference, BlockMetrics& m) {
+  auto same_size = [](const auto& a, const auto& b) { return a.storage().size() == b.storage().size(); };
+  bool fits = reference.cells == m.cells && same_size(reference.volume, m.volume) &&
+              same_size(reference.cell_centroid, m.cell_centroid);
+  for (int d = 0; d < 3; ++d)
+    fits = fits && same_size(reference.face_area[d], m.face_area[d]) &&
+           same_size(reference.face_centroid[d], m.face_centroid[d]);
+  if (!fits) throw std::invalid_argument("place_metrics: the reference metrics are of another block");
+  // Component-major arrays: point q's components at q, q + n, q + 2n.
+  auto move = [](const GhostedArray<double>& from, GhostedArray<double>& to, auto&& map) {
+    const std::int64_t n = from.layout().stride_comp();
+    const double* a = from.storage().data();
+    double* b = to.storage().data();
+    for (std::int64_t q = 0; q < n; ++q) {
+      const Vec3 v = map(Vec3{a[q], a[q + n], a[q + 2 * n]});
+      b[q] = v.x;
+      b[q + n] = v.y;
+      b[q + 2 * n] = v.z;
+    }
+  };
+  const auto rotate = [&](const Vec3& v) { return t.apply_vector(v); };
+  const auto place = [&](const Vec3& x) { return t.apply(x); };
+  for (int d = 0; d < 3; ++d) {
+    move(reference.face_area[d], m.face_area[d], rotate);
+    move(reference.face_centroid[d], m.face_centroid[d], place);
+  }
+  move(reference.cell_centroid, m.cell_centroid, place);
+  std::copy(reference.volume.storage().begin(), reference.volume.storage().end(), m.volume.storage().begin());
 }
 
 namespace {

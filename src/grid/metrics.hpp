@@ -70,6 +70,12 @@ void apply_transform(StructuredBlock& block, const RigidTransform& transform);
 // Moves the metrics rigidly: S <- R S, centroids <- T x; volumes unchanged.
 void transform_metrics(BlockMetrics& metrics, const RigidTransform& transform);
 
+// The metrics of the reference geometry moved rigidly to `transform`, into `metrics` (no allocation; same
+// sizes, else std::invalid_argument): S = R S0, centroids T x0, volumes V0 bit for bit. What a rigidly
+// moving block's metrics are at each pose: the same as update_metrics on the moved vertices to round-off,
+// at a fraction of its cost, and with every volume and every interface face's S0 left as they were.
+void place_metrics(const RigidTransform& transform, const BlockMetrics& reference, BlockMetrics& metrics);
+
 // Refuses a block with a bad interior cell by throwing InputError naming the grid source, the block and
 // the cell (1-based (i, j, k), Plot3D numbering, said in the message):
 //  - left-handed: the cell volumes of the block are (nearly) all negative: the (i, j, k) directions form

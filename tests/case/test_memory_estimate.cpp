@@ -3,6 +3,7 @@
 
 #include "case/memory_estimate.hpp"
 #include "core/large_pages.hpp"
+#include "flow/block_pose.hpp"
 #include "flow/flow_block.hpp"
 #include "grid/generators.hpp"
 
@@ -32,6 +33,26 @@ TEST(MemoryEstimate, MatchesTheHeapARealBlockTakes) {
   if (held < 1e5) GTEST_SKIP() << "mallinfo2 does not see this allocator";
   const double checkpoint_copy = 2.0 * 5.0 * sizeof(double) * (n[0] + 4) * (n[1] + 4) * (n[2] + 4);
   EXPECT_NEAR(flow_block_bytes(n) - checkpoint_copy, held, 0.05 * held);
+}
+
+// A turning block keeps its reference geometry besides (flow::RigidReference): the same 5 % against what
+// the first turn takes from the heap.
+TEST(MemoryEstimate, CountsWhatATurningBlockKeeps) {
+  const std::array<int, 3> n{24, 20, 16};
+  const auto in_use = [] { return mallinfo2().uordblks + mallinfo2().hblkhd + large_pages_mapped_bytes(); };
+  grid::BoxParams p;
+  p.cells = n;
+  flow::FlowBlock fb;
+  fb.grid = grid::make_box(p);
+  flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
+  flow::GridPose turned;
+  turned.pose.R = Mat3::identity();
+  turned.omega = {0.0, 0.3, 0.0};
+  const std::size_t before = in_use();
+  flow::set_grid_pose(fb, turned);
+  const double held = double(in_use() - before);
+  if (held < 1e5) GTEST_SKIP() << "mallinfo2 does not see this allocator";
+  EXPECT_NEAR(flow_block_bytes(n, true) - flow_block_bytes(n), held, 0.05 * held);
 }
 
 TEST(MemoryEstimate, GrowsWithTheCellsAndNeverOverflows) {

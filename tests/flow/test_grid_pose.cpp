@@ -302,13 +302,18 @@ TEST(GridPose, PoseOfTheLegacyMotionIsTheLegacyMotion) {
   GridMotion about_point = about_origin;
   about_point.point = {0.4, 0.3, -0.2};
   for (const double t : {0.0, 0.35, 2.0}) {
-    // Bit for bit where the arithmetic is the same: no rotation, or a rotation about the origin.
-    for (const GridMotion& m : {translating, about_origin}) {
-      const Compared c = compare_with_legacy(m, t);
-      EXPECT_EQ(c.vertices, 0.0) << t;
-      EXPECT_EQ(c.gflux, 0.0) << t;
-      EXPECT_EQ(c.grid_velocity, 0.0) << t;
-    }
+    // Bit for bit where the arithmetic is the same: no rotation, and the vertices of a rotation about the
+    // origin. The metrics of a rotated block are its reference metrics rotated (grid::place_metrics), not
+    // recomputed from the rotated vertices, and its grid fluxes come from the reference face moments
+    // (grid_motion.hpp RigidReference): a few ulps of grid fluxes of faces of area ~0.1 and of speeds ~1.
+    const Compared still = compare_with_legacy(translating, t);
+    EXPECT_EQ(still.vertices, 0.0) << t;
+    EXPECT_EQ(still.gflux, 0.0) << t;
+    EXPECT_EQ(still.grid_velocity, 0.0) << t;
+    const Compared turned = compare_with_legacy(about_origin, t);
+    EXPECT_EQ(turned.vertices, 0.0) << t;
+    EXPECT_LT(turned.gflux, 1e-15) << t;
+    EXPECT_LT(turned.grid_velocity, 2e-15) << t;
     // About another point the pose applies R x0 + (p - R p) instead of R (x0 - p) + p: a few ulps of
     // coordinates up to ~2 (ulp 4.4e-16), of grid fluxes of faces of area ~0.1 and of speeds ~1.
     const Compared c = compare_with_legacy(about_point, t);
@@ -359,6 +364,33 @@ TEST(GridPose, NoPosesIsTheLegacyMotionEvaluatedEachStep) {
     return blocks[0].q.storage();
   };
   EXPECT_EQ(run(false), run(true));
+}
+
+// The reference geometry is kept only by a block that turns (a block that holds still or translates, such
+// as a background, keeps none), and only once: later poses move the metrics from it, so a block taken
+// round and back to the identity has its reference metrics again bit for bit.
+TEST(GridPose, OnlyATurningBlockKeepsItsReference) {
+  const Vec5 w_inf = freestream_primitive(0.8, 0.0, 0.0, gam);
+  std::vector<FlowBlock> blocks = one_curvilinear_block(w_inf);
+  FlowBlock& fb = blocks[0];
+  const grid::BlockMetrics start = fb.metrics;
+  GridPose translating;
+  translating.velocity = {0.3, -0.1, 0.0};
+  set_grid_pose(fb, translating);
+  EXPECT_FALSE(fb.reference);
+  GridPose turned = translating;
+  turned.pose = RigidTransform::rotation_about(rotation_matrix({0.2, 0.5, -0.4}, 1.0), {0.1, 0.2, 0.3});
+  turned.omega = {0.2, 0.5, -0.4};
+  set_grid_pose(fb, turned);
+  ASSERT_TRUE(fb.reference);
+  EXPECT_FALSE(fb.metrics.face_area[0].storage() == start.face_area[0].storage());
+  set_grid_pose(fb, translating);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_TRUE(fb.metrics.face_area[d].storage() == start.face_area[d].storage()) << d;
+    EXPECT_TRUE(fb.metrics.face_centroid[d].storage() == start.face_centroid[d].storage()) << d;
+  }
+  EXPECT_TRUE(fb.metrics.volume.storage() == start.volume.storage());
+  EXPECT_TRUE(fb.metrics.cell_centroid.storage() == start.cell_centroid.storage());
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <cmath>
 #include <functional>
@@ -193,6 +194,31 @@ TEST(Metrics, RigidMotionOfVerticesOrMetricsAgree) {
     EXPECT_NEAR(norm(m.centroid(i, j, k) - moved.centroid(i, j, k)), 0.0, 1e-14);
     for (int d = 0; d < 3; ++d) EXPECT_NEAR(norm(m.area(d, i, j, k) - moved.area(d, i, j, k)), 0.0, 1e-15);
   });
+}
+
+// place_metrics moves a reference into another block's metrics: the same as transform_metrics on a copy,
+// bit for bit, with the volumes the reference's; a reference of another size is refused.
+TEST(Metrics, PlaceMetricsIsTheReferenceMovedInPlace) {
+  const auto b = mapped_block({5, 4, 3}, wavy);
+  const BlockMetrics reference = checked_metrics(b);
+  BlockMetrics placed = reference, moved = reference;
+  const RigidTransform t =
+      RigidTransform::rotation_about(to_matrix(Quat::from_axis_angle({-1, 2, 0.5}, 1.1)), {0.3, -0.2, 0.7});
+  for (int again = 0; again < 2; ++again)
+    place_metrics(t, reference, placed);  // from the reference each time
+  transform_metrics(moved, t);
+  auto same = [](const GhostedArray<double>& a, const GhostedArray<double>& c) {
+    return a.storage().size() == c.storage().size() &&
+           std::equal(a.storage().begin(), a.storage().end(), c.storage().begin());
+  };
+  EXPECT_TRUE(same(placed.volume, reference.volume));
+  EXPECT_TRUE(same(placed.cell_centroid, moved.cell_centroid));
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_TRUE(same(placed.face_area[d], moved.face_area[d])) << d;
+    EXPECT_TRUE(same(placed.face_centroid[d], moved.face_centroid[d])) << d;
+  }
+  BlockMetrics other = checked_metrics(mapped_block({5, 4, 4}, wavy));
+  EXPECT_THROW(place_metrics(t, reference, other), std::invalid_argument);
 }
 
 TEST(Metrics, ExtrapolatedGhostsAreExactForAffineGrids) {
