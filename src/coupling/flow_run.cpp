@@ -1036,14 +1036,15 @@ void FlowRunner::keep_frame(FrameState fs) {
   m_frame = std::move(fs);
 }
 
-// Collective. The pressure loads of every body on the state just reached: ghosts and face fluxes of
-// that state first (a residual evaluation), then the force the numerical flux carries through each wall
-// face (flow::WallPressure::wall_flux: the discrete momentum balance's own, whose drag on a closed body
-// in subsonic flow converges to zero; the wall cell's state does not), about each body's reference point.
+// Collective. The pressure loads of every body on the state just reached: ghosts and wall-face fluxes of
+// that state first (flow::evaluate_wall_fluxes: a residual evaluation's, on the wall faces alone), then the
+// force the numerical flux carries through each wall face (flow::WallPressure::wall_flux: the discrete
+// momentum balance's own, whose drag on a closed body in subsonic flow converges to zero; the wall cell's
+// state does not), about each body's reference point.
 std::vector<flow::WallLoads> FlowRunner::body_loads() {
   if (m_cfg.bodies.empty()) return {};
   const auto t0 = clock::now();
-  flow::evaluate_residual(m_set.local, m_set.halos, m_num, m_w_inf, overset_fill());
+  flow::evaluate_wall_fluxes(m_set.local, m_set.halos, m_num, m_w_inf, overset_fill());
   std::vector<Vec3> points;
   for (std::size_t b = 0; b < m_cfg.bodies.size(); ++b)
     points.push_back(m_frame.reference_point(m_cfg.bodies, b));

@@ -144,6 +144,21 @@ void compute_face_fluxes(FlowBlock& fb, const Numerics& num, FaceBand band) {
   }
 }
 
+void compute_wall_face_fluxes(FlowBlock& fb, const Numerics& num) {
+  const auto n = fb.cells();
+  for (const BoundaryRegion& r : fb.boundaries) {
+    const int d = side_dir(r.side);
+    if (r.kind != BcKind::tangent_wall || d >= fb.flux_directions()) continue;
+    IndexBox faces = r.cells;
+    faces.lo[d] = side_is_high(r.side) ? n[d] : 0;
+    faces.hi[d] = faces.lo[d] + 1;
+    if (faces.count() == 0) continue;
+    const FaceFluxViews v{std::as_const(fb.w).view(), std::as_const(fb.metrics.face_area[d]).view(),
+                          std::as_const(fb.gflux[d]).view(), fb.face_flux[d].view(), d};
+    face_fluxes(v, num.scheme, num.limiter, num.flux, faces);
+  }
+}
+
 void compute_residual(FlowBlock& fb, const Numerics& num) {
   compute_face_fluxes(fb, num, FaceBand::all);
   sum_face_fluxes(fb);

@@ -62,6 +62,10 @@ void compute_residual(FlowBlock& fb, const Numerics& num);
 enum class FaceBand { all, interior, near_ghosts };
 void compute_face_fluxes(FlowBlock& fb, const Numerics& num, FaceBand band);
 void sum_face_fluxes(FlowBlock& fb);
+// The numerical fluxes of the tangent-wall faces alone (those a direction of fb.span carries), by the same
+// operations as compute_face_fluxes: what the wall-flux loads read (surface_loads.hpp), bit for bit as after
+// compute_residual, at a small part of its cost. Needs W with ghosts; the other faces keep what they had.
+void compute_wall_face_fluxes(FlowBlock& fb, const Numerics& num);
 // dt per cell: cfl * V / sum_d (|U| + a) |S|_d (steady), or the global dt everywhere (cfl <= 0).
 void compute_time_steps(FlowBlock& fb, double gamma, double cfl, double dt_global);
 // rhs = -G for the current coefficients; returns nothing. Needs res and dt.

@@ -73,6 +73,16 @@ std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHal
   return l2_of(sums_of(blocks));
 }
 
+void evaluate_wall_fluxes(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
+                          const Vec5& freestream, OversetFill* overset) {
+  check_far_field(num, freestream);
+  PhaseTimes unused;
+  refresh_spans(blocks, num, freestream);
+  update_primitives(blocks, num.flux.gamma, unused);
+  fill_ghosts(blocks, halos, freestream, num.flux.gamma, unused, overset);
+  for (FlowBlock& fb : blocks) compute_wall_face_fluxes(fb, num);
+}
+
 StepOutcome advance_step(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                          Integrator integ, const StepControls& ctl, const Vec5& freestream, StepState& state,
                          PhaseTimes& times, std::span<const GridPose> poses, OversetFill* overset,

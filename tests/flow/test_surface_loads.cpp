@@ -4,10 +4,12 @@
 // round-off, and only regions tagged with a body count, each in its own.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 
+#include "flow/block_pose.hpp"
 #include "flow/gas.hpp"
 #include "flow/solver.hpp"
 #include "flow/surface_loads.hpp"
@@ -172,6 +174,54 @@ TEST(SurfaceLoads, WallFluxPressureAtRestIsThePressure) {
     EXPECT_LE(norm(flux[b].force - state[b].force), 1e-14);
     EXPECT_LE(norm(flux[b].moment - state[b].moment), 1e-14);
   }
+}
+
+// The wall faces' fluxes alone (compute_wall_face_fluxes, what the loads of a free flight read) are the
+// full residual's on those faces bit for bit, on a curved moving block in a non-uniform flow; the other
+// faces are not touched.
+TEST(SurfaceLoads, WallFaceFluxesAreTheResidualsOnTheWalls) {
+  const std::array<int, 3> n{9, 7, 6};
+  std::vector<BoundaryRegion> regions = testing::all_round(BcKind::farfield, n);
+  regions[0].kind = BcKind::tangent_wall;  // imin: a register-wide line of one face
+  regions[3].kind = BcKind::tangent_wall;  // jmax: whole i-lines
+  regions[3].cells.hi[0] = 7;              // part of it
+  FlowBlock fb = block(testing::perturbed_box(n), regions);
+  GridPose p;
+  p.pose = RigidTransform::rotation_about(rotation_matrix({0.1, -0.3, 0.2}, 1.0), {0.2, 0.1, 0.0});
+  p.velocity = {-0.4, 0.1, 0.05};
+  p.omega = {0.1, -0.3, 0.2};
+  set_grid_pose(fb, p);
+  for_each_index(fb.q.layout().with_ghosts(), [&](int i, int j, int k) {
+    const Vec3 x = fb.metrics.centroid(i, j, k);
+    const Vec5 w{1.0 + 0.1 * std::sin(3 * x.x), 0.5 + 0.1 * x.y, 0.05 * x.z, -0.1 * x.x,
+                 0.7 + 0.05 * std::cos(x.y)};
+    put5(fb.q, i, j, k, to_conserved(w, gam));
+  });
+  Numerics num;
+  num.flux.gamma = gam;
+  const Vec5 w_inf = freestream_primitive(0.5, 0.0, 0.0, gam);
+  compute_primitives(fb, gam);
+  apply_boundaries(fb, w_inf, gam);
+  compute_residual(fb, num);
+  const std::array<GhostedArray<double>, 3> full = fb.face_flux;
+  for (int d = 0; d < 3; ++d)
+    std::fill(fb.face_flux[d].storage().begin(), fb.face_flux[d].storage().end(), -7.0);
+  compute_wall_face_fluxes(fb, num);
+  std::size_t walls = 0;
+  for (int d = 0; d < 3; ++d)
+    for_each_index(fb.face_flux[d].layout().with_ghosts(), [&](int i, int j, int k) {
+      const bool wall = (d == 0 && i == 0 && j >= 0 && j < n[1] && k >= 0 && k < n[2]) ||
+                        (d == 1 && j == n[1] && i >= 0 && i < 7 && k >= 0 && k < n[2]);
+      walls += wall;
+      for (int c = 0; c < 5; ++c) {
+        if (wall)
+          ASSERT_EQ(fb.face_flux[d](i, j, k, c), full[d](i, j, k, c))
+              << d << " " << i << " " << j << " " << k;
+        else
+          ASSERT_EQ(fb.face_flux[d](i, j, k, c), -7.0) << d << " " << i << " " << j << " " << k;
+      }
+    });
+  EXPECT_EQ(walls, std::size_t(n[1] * n[2] + 7 * n[2]));
 }
 
 // The wall state is the mean of the cell and its ghost; its velocity relative to the wall is that mean.
