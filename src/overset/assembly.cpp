@@ -47,6 +47,7 @@ struct Assembler::Impl {
   std::vector<double> smallest_volume;  // per grid: its smallest interior cell's reference volume
   CellNeighbours neighbours;
   Placement at;  // of the current assemble()
+  HoleCutMemory hole_memory;
   // The poses of the previous assemble() calls, the latest first (at most 2): the fresh cells' time levels.
   std::vector<std::vector<RigidTransform>> pose_history;
 
@@ -395,7 +396,7 @@ const Assembly& Assembler::assemble(std::span<const RigidTransform> poses) {
   t0 = Clock::now();
   std::vector<GhostedArray<int>> marks;
   for (const OversetGrid& og : m.grids) marks.emplace_back(og.cells(), grid::block_ghosts, 1, mark_field);
-  cut_holes(m.grids, m.sb_grids, m.bodies, m.at, marks, mark_hole);
+  cut_holes(m.grids, m.sb_grids, m.bodies, m.at, marks, mark_hole, m.hole_memory);
   mark_never_solving(m.grids, m.neighbours, m.options.fringe_layers, marks);
   m.times.hole_cut += seconds_since(t0);
 

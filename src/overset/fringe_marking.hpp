@@ -45,6 +45,19 @@ class CellNeighbours {
   // Whether pred(grid, cell) holds for a cell within `layers` steps of c along one index direction.
   template <class P>
   bool near(int g, const Cell& c, int layers, P&& pred) const {
+    // Most cells lie `layers` or more inside their block: every step stays in it (no interface to follow).
+    const std::array<int, 3> n = m_grids[std::size_t(g)].cells();
+    if (c[0] >= layers && c[0] + layers < n[0] && c[1] >= layers && c[1] + layers < n[1] && c[2] >= layers &&
+        c[2] + layers < n[2]) {
+      for (int d = 0; d < 3; ++d)
+        for (int sgn = -1; sgn <= 1; sgn += 2)
+          for (int s = 1; s <= layers; ++s) {
+            Cell t = c;
+            t[std::size_t(d)] += sgn * s;
+            if (pred(g, t)) return true;
+          }
+      return false;
+    }
     for (int d = 0; d < 3; ++d)
       for (int sgn = -1; sgn <= 1; sgn += 2)
         for (int s = 1; s <= layers; ++s) {

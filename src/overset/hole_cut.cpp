@@ -1,6 +1,7 @@
 #include "overset/hole_cut.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -72,19 +73,43 @@ std::vector<std::optional<SolidBody>> superblock_bodies(std::span<const OversetG
 
 void cut_holes(std::span<const OversetGrid> grids, const std::vector<std::vector<int>>& members,
                const std::vector<std::optional<SolidBody>>& bodies, const Placement& at,
-               std::vector<GhostedArray<int>>& marks, int hole) {
+               std::vector<GhostedArray<int>>& marks, int hole, HoleCutMemory& memory) {
+  const std::size_t superblocks = bodies.size();
+  memory.inside.resize(grids.size() * superblocks);
   for (std::size_t g = 0; g < grids.size(); ++g) {
     const OversetGrid& og = grids[g];
+    const std::array<int, 3> n = og.cells();
     std::vector<std::size_t> cutters;
-    for (std::size_t s = 0; s < bodies.size(); ++s)
-      if (int(s) != og.superblock && bodies[s] && overlaps(at.sb_box[s], at.grid_box[g]))
-        cutters.push_back(s);
+    for (std::size_t s = 0; s < superblocks; ++s) {
+      if (int(s) == og.superblock || !bodies[s]) continue;
+      // The grids of a superblock share one body, hence one pose.
+      const std::size_t first = std::size_t(members[s].front());
+      std::vector<char>& kept = memory.inside[g * superblocks + s];
+      if (!same_bits(at.pose[g], at.pose[first])) {
+        kept.clear();
+        if (overlaps(at.sb_box[s], at.grid_box[g])) cutters.push_back(s);
+        continue;
+      }
+      if (kept.empty()) {
+        const SolidBody& body = *bodies[s];
+        kept.assign(std::size_t(og.block0.cell_count()), 0);
+        for_each_index(og.block0.cell_box(), [&](int i, int j, int k) {
+          const Vec3 p = og.metrics0.centroid(i, j, k);
+          if (body.bounds().contains(p) && body.classify(p) != PointSide::outside)
+            kept[std::size_t(i + std::int64_t(n[0]) * (j + std::int64_t(n[1]) * k))] = 1;
+        });
+      }
+      for_each_index(og.block0.cell_box(), [&](int i, int j, int k) {
+        if (kept[std::size_t(i + std::int64_t(n[0]) * (j + std::int64_t(n[1]) * k))])
+          marks[g](i, j, k) = hole;
+      });
+    }
     if (cutters.empty()) continue;
     for_each_index(og.block0.cell_box(), [&](int i, int j, int k) {
+      if (marks[g](i, j, k) == hole) return;
       const Vec3 x = at.pose[g].apply(og.metrics0.centroid(i, j, k));
       for (std::size_t s : cutters) {
         if (!at.sb_box[s].contains(x)) continue;
-        // The grids of a superblock share one body, hence one pose.
         const Vec3 p = at.to_ref[std::size_t(members[s].front())].apply(x);
         const SolidBody& body = *bodies[s];
         if (!body.bounds().contains(p)) continue;

@@ -29,10 +29,17 @@ std::vector<std::optional<SolidBody>> superblock_bodies(std::span<const OversetG
                                                         std::span<const ClosingSurface> closing,
                                                         const AssemblyOptions& options);
 
+// What cut_holes keeps between assemblies: for grid g and a superblock s at bit for bit the same pose (one
+// rigid body's grids), which of g's cells lie inside or on s's body, classified in their shared reference
+// frame with the reference centres (no pose enters), for as long as the two keep the same pose.
+struct HoleCutMemory {
+  std::vector<std::vector<char>> inside;  // [g * superblocks + s]: per flat cell of g; empty: not kept
+};
+
 // Sets marks[g] to `hole` at the interior cells of grid g whose centres lie inside or on the body of
 // another superblock.
 void cut_holes(std::span<const OversetGrid> grids, const std::vector<std::vector<int>>& members,
                const std::vector<std::optional<SolidBody>>& bodies, const Placement& at,
-               std::vector<GhostedArray<int>>& marks, int hole);
+               std::vector<GhostedArray<int>>& marks, int hole, HoleCutMemory& memory);
 
 }  // namespace freeflight::overset

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "assembly_cases.hpp"
+#include "core/quat.hpp"
 
 using namespace freeflight;
 using namespace freeflight::overset;
@@ -126,6 +127,55 @@ TEST(AssemblyBody, FreshCellsAppearWhenTheSphereMoves) {
     }
   });
   print_times("moving sphere (2 calls)", a);
+}
+
+// Grids of one rigid body keep their searches and hole cuts between assemblies (made in their shared
+// reference frame): a sphere and a finer box around it, both on body 1, in a background. Moved, turned and
+// moved again, then parted, every assembly is the one a fresh assembler makes at those poses: the same
+// iblank, donors in the same cells with the same weights to round-off.
+TEST(AssemblyBody, GridsOfOneBodyAssembleAsAFreshAssemblerDoes) {
+  auto grids = [] {
+    std::vector<OversetGrid> g;
+    g.push_back(box_grid({-2.5, -2.5, -2.5}, {2.5, 2.5, 2.5}, {20, 20, 20}, 0, -1, "background"));
+    std::vector<grid::BlockInterface> seam;
+    g.push_back(sphere_grid(radius, 1.5, {8, 16, 24}, 1, 1, seam));
+    g.push_back(inner_box({-0.9, -0.9, -0.9}, {0.9, 0.9, 0.9}, {24, 24, 24}, 2, "box"));
+    g.back().body = 1;
+    return std::pair{g, seam};
+  };
+  auto [g0, seam] = grids();
+  Assembler moving(std::move(g0), seam, {}, {});
+  const RigidTransform turned =
+      RigidTransform::from(Quat::from_axis_angle({0.2, 1.0, 0.3}, 0.4), {0.3, -0.1, 0.05});
+  const RigidTransform turned_on =
+      RigidTransform::from(Quat::from_axis_angle({0.2, 1.0, 0.3}, 0.45), {0.35, -0.1, 0.05});
+  // The last pair parts them (the box turned apart from the sphere, as a hinged part): nothing kept may
+  // serve.
+  const std::vector<std::pair<RigidTransform, RigidTransform>> sphere_and_box{
+      {RigidTransform{}, RigidTransform{}},
+      {RigidTransform::translation({0.3, -0.1, 0.0}), RigidTransform::translation({0.3, -0.1, 0.0})},
+      {turned, turned},
+      {turned_on, turned_on},
+      {turned_on, turned}};
+  for (const auto& [sphere, box] : sphere_and_box) {
+    const std::vector<RigidTransform> poses{RigidTransform{}, sphere, box};
+    const Assembly& r = moving.assemble(poses);
+    auto [g1, seam1] = grids();
+    Assembler fresh(std::move(g1), seam1, {}, {});
+    const Assembly& f = fresh.assemble(poses);
+    for (std::size_t g = 0; g < 3; ++g)
+      ASSERT_TRUE(r.iblank[g].storage() == f.iblank[g].storage()) << "grid " << g;
+    ASSERT_EQ(r.receivers.size(), f.receivers.size());
+    EXPECT_GT(r.stats.holes, 0);
+    for (std::size_t n = 0; n < r.receivers.size(); ++n) {
+      const Receiver &a = r.receivers[n], &b = f.receivers[n];
+      ASSERT_EQ(a.orphan, b.orphan);
+      ASSERT_EQ(a.donor.grid, b.donor.grid);
+      ASSERT_EQ(a.donor.base, b.donor.base);
+      for (int m = 0; m < 8; ++m)
+        ASSERT_NEAR(a.donor.weights[std::size_t(m)], b.donor.weights[std::size_t(m)], 1e-12);
+    }
+  }
 }
 
 TEST(AssemblyBody, RefusesASuperblockWithTwoBodies) {
