@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "overset/box_tree.hpp"
@@ -56,6 +57,10 @@ struct Assembler::Impl {
   std::vector<GhostedArray<int>> previous_iblank;
   // The previous donor's grid and containing cell per interior cell (grid -1: none).
   std::vector<std::vector<std::pair<int, Cell>>> previous_donor;
+  // The donor searches of grid g's receivers and fresh cells in a grid h of the same pose (one rigid
+  // body's), made in their shared reference frame: kept, per flat cell of g, while the two keep the same
+  // pose (only the stencil members' iblank is looked at again). [g * grids + h].
+  mutable std::vector<std::unordered_map<std::int64_t, std::optional<grid::CellLocation>>> same_frame_donors;
 
   // Overlap minimisation's searches of grid g's cell centres in grid h, kept while neither grid moves
   // (bit for bit the same poses: background boxes, or bodies at rest), or for as long as the two have
@@ -224,7 +229,15 @@ std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const C
     if (!locators[h].bounds().contains(p)) continue;
     std::optional<Cell> start;
     if (hint && hint->first == int(h)) start = hint->second;
-    const auto found = locators[h].locate(p, start);
+    std::optional<grid::CellLocation> found;
+    if (same_frame) {
+      auto& kept = same_frame_donors[std::size_t(g) * grids.size() + h];
+      auto it = kept.find(flat(g, c));
+      if (it == kept.end()) it = kept.emplace(flat(g, c), locators[h].locate(p, start)).first;
+      found = it->second;
+    } else {
+      found = locators[h].locate(p, start);
+    }
     if (!found) continue;
     int non_field = 0;
     bool valid = true;
@@ -275,6 +288,10 @@ std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const C
 void Assembler::Impl::search_donors() {
   result.receivers.clear();
   result.fresh.clear();
+  same_frame_donors.resize(grids.size() * grids.size());
+  for (std::size_t g = 0; g < grids.size(); ++g)
+    for (std::size_t h = 0; h < grids.size(); ++h)
+      if (!same_bits(at.pose[g], at.pose[h])) same_frame_donors[g * grids.size() + h].clear();
   std::vector<std::vector<std::pair<int, Cell>>> donors(grids.size());
   for (std::size_t g = 0; g < grids.size(); ++g) {
     const OversetGrid& og = grids[g];
