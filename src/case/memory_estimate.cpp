@@ -35,15 +35,22 @@ ArrayShape shape_of(const LargeVector<T>& v, const ArrayLayout& l, const std::ar
           double(v.size() * sizeof(T)) / double(l.stride_comp())};
 }
 
-// The arrays of a real, initialised block, measured once. Every array member of flow::FlowBlock is
-// listed here (a new one must be added; the unit test compares with a block's actual storage).
-std::vector<ArrayShape> measured_shapes() {
+// The small block the shapes are measured on.
+constexpr std::array<int, 3> measured_cells{3, 4, 5};
+flow::FlowBlock measured_block() {
   grid::BoxParams p;
-  p.cells = {3, 4, 5};
+  p.cells = measured_cells;
   flow::FlowBlock fb;
   fb.grid = grid::make_box(p);
   flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
-  const std::array<int, 3> n = p.cells;
+  return fb;
+}
+
+// The arrays of a real, initialised block, measured once. Every array member of flow::FlowBlock is
+// listed here (a new one must be added; the unit test compares with a block's actual storage).
+std::vector<ArrayShape> measured_shapes() {
+  const flow::FlowBlock fb = measured_block();
+  const std::array<int, 3> n = measured_cells;
   std::vector<ArrayShape> s = {shape_of(fb.grid.vertices(), n),
                                shape_of(fb.grid.iblank(), n),
                                shape_of(fb.metrics.volume, n),
@@ -74,15 +81,11 @@ std::vector<ArrayShape> measured_shapes() {
 
 // What a turning block keeps besides (flow::RigidReference), measured on one turned.
 std::vector<ArrayShape> measured_turning_shapes() {
-  grid::BoxParams p;
-  p.cells = {3, 4, 5};
-  flow::FlowBlock fb;
-  fb.grid = grid::make_box(p);
-  flow::initialise_block(fb, Vec5{1.0, 0.5, 0.0, 0.0, 1.0 / 1.4}, 1.4);
+  flow::FlowBlock fb = measured_block();
   flow::GridPose turned;
   turned.omega = {0.0, 0.0, 1.0};
   flow::set_grid_pose(fb, turned);
-  const std::array<int, 3> n = p.cells;
+  const std::array<int, 3> n = measured_cells;
   const grid::BlockMetrics& m = fb.reference->metrics;
   std::vector<ArrayShape> s = {shape_of(m.volume, n), shape_of(m.cell_centroid, n)};
   for (int d = 0; d < 3; ++d) {
