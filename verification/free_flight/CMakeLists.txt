@@ -23,9 +23,9 @@ free_flight_test(restart check_restart.py slow 1200)
 free_flight_test(mk84_m06 check_examples.py slow 43200 mk84-m06)
 free_flight_test(mk84_m09 check_examples.py slow 43200 mk84-m09)
 free_flight_test(generic_store_fins check_examples.py slow 43200 generic-store)
-# The extended flights of examples/mk84-extended: 135 s from sea level, killed once and continued (on the
-# ci grids the store departs in pitch past Mach 0.8 and the run stops at 24 s: this test fails until that
-# is solved; docs/verification-free-flight.md), and 20 s from 20,000 ft in the 1976 and the constant
-# atmosphere (about 40 min on one core).
+# The extended flights of examples/mk84-extended: 135 s from sea level on the refined fins, killed once and
+# continued (about 1.5 h on one core; it flies the 135 s but holds about 3 deg of incidence to the end, so
+# its stability and heading checks fail until that is understood: docs/verification-free-flight.md), and
+# 20 s from 20,000 ft on the ci fins in the 1976 and the constant atmosphere (about 40 min on one core).
 free_flight_test(mk84_extended check_extended.py slow 21600 mk84-extended)
 free_flight_test(mk84_20kft check_extended.py slow 14400 mk84-20kft)
