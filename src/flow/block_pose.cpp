@@ -1,19 +1,13 @@
 #include "flow/block_pose.hpp"
 
-#include <stdexcept>
-
 namespace freeflight::flow {
 
 void set_grid_pose(FlowBlock& fb, const GridPose& p) {
   const bool moved = !(p.pose.R == fb.pose.pose.R && p.pose.t == fb.pose.pose.t);
   if (moved) {
-    if (!fb.reference) {
-      if (!(fb.pose.pose.R == Mat3::identity() && fb.pose.pose.t == Vec3{}))
-        throw std::logic_error("set_grid_pose: the block moved before its reference geometry was kept");
-      fb.reference = rigid_reference(fb.vertices0, fb.metrics);
-    }
+    const RigidReference& reference = kept_reference(fb);
     place_vertices(p.pose, fb.vertices0, fb.grid.vertices());
-    grid::place_metrics(p.pose, fb.reference->metrics, fb.metrics);
+    grid::place_metrics(p.pose, reference.metrics, fb.metrics);
   }
   const bool speeds = moved || !(p.velocity == fb.pose.velocity) || !(p.omega == fb.pose.omega);
   if (speeds) {

@@ -3,17 +3,24 @@
 #include "flow/gas.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace freeflight::flow {
 
-void update_grid_speeds(FlowBlock& fb, const GridPose& p) {
-  const bool rotates = p.omega.x != 0.0 || p.omega.y != 0.0 || p.omega.z != 0.0;
-  if (rotates && !fb.reference) {
+const RigidReference& kept_reference(FlowBlock& fb) {
+  if (!fb.reference) {
     if (!(fb.pose.pose.R == Mat3::identity() && fb.pose.pose.t == Vec3{}))
-      throw std::logic_error("update_grid_speeds: the block moved before its reference geometry was kept");
+      throw std::logic_error("block '" + fb.grid.name() +
+                             "': it moved before its reference geometry was kept");
     fb.reference = rigid_reference(fb.vertices0, fb.metrics);
   }
-  compute_grid_speeds(p, fb.metrics, fb.reference ? &*fb.reference : nullptr, fb.gflux, fb.grid_velocity);
+  return *fb.reference;
+}
+
+void update_grid_speeds(FlowBlock& fb, const GridPose& p) {
+  const bool rotates = p.omega.x != 0.0 || p.omega.y != 0.0 || p.omega.z != 0.0;
+  const RigidReference* reference = rotates ? &kept_reference(fb) : nullptr;
+  compute_grid_speeds(p, fb.metrics, reference, fb.gflux, fb.grid_velocity);
 }
 
 void initialise_block(FlowBlock& fb, const Vec5& w_init, double gamma) {

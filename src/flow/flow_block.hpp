@@ -67,9 +67,12 @@ struct FlowBlock {
   int flux_directions() const { return static_cast<int>(span); }
 };
 
+// fb.reference, made now if there is none: the block must then still be at the identity pose (else
+// std::logic_error), its vertices and metrics the reference ones.
+const RigidReference& kept_reference(FlowBlock& fb);
+
 // The face grid fluxes and cell grid velocities of `fb` at `p`, whose transform the metrics are already at;
-// makes fb.reference when p rotates and there is none (the block must then still be at the identity pose,
-// else std::logic_error).
+// keeps the reference (kept_reference) when p rotates.
 void update_grid_speeds(FlowBlock& fb, const GridPose& p);
 
 // Sizes every array of `fb` for its grid (metrics computed, ghosts zero) and sets Q to `w_init` everywhere.

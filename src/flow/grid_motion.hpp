@@ -67,9 +67,9 @@ void place_vertices(const RigidTransform& pose, const GhostedArray<double>& vert
 // at the identity pose and the face moments M0 = face_moment of every reference face (ghost faces too;
 // layouts of metrics.face_area, 3 comps). A rigid motion x = R x0 + t makes a face's moment
 // M = R M0 + t x S, so the grid flux above is
-//   g = velocity . S + omega . (R M0) + (omega . (t x S) - (omega x t) . S) = velocity . S + (R^T omega) .
-//   M0,
-// the last bracket being zero (a triple product), and the moments never need the moved vertices.
+//   g = velocity . S + omega . (R M0) + (omega . (t x S) - (omega x t) . S)
+//     = velocity . S + (R^T omega) . M0,
+// the bracket being zero (a triple product), and the moments never need the moved vertices.
 struct RigidReference {
   grid::BlockMetrics metrics;
   std::array<GhostedArray<double>, 3> face_moment;

@@ -60,7 +60,7 @@ struct Assembler::Impl {
   // The donor searches of grid g's receivers and fresh cells in a grid h of the same pose (one rigid
   // body's), made in their shared reference frame: kept, per flat cell of g, while the two keep the same
   // pose (only the stencil members' iblank is looked at again). [g * grids + h].
-  mutable std::vector<std::unordered_map<std::int64_t, std::optional<grid::CellLocation>>> same_frame_donors;
+  std::vector<std::unordered_map<std::int64_t, std::optional<grid::CellLocation>>> same_frame_donors;
 
   // Overlap minimisation's searches of grid g's cell centres in grid h, kept while neither grid moves
   // (bit for bit the same poses: background boxes, or bodies at rest), or for as long as the two have
@@ -107,7 +107,7 @@ struct Assembler::Impl {
     int non_field = 0;
     bool partial = false;  // hole members dropped, the weights renormalised
   };
-  std::optional<Found> find_donor(int g, const Cell& c, const Vec3& x_c) const;
+  std::optional<Found> find_donor(int g, const Cell& c, const Vec3& x_c);
   // The stencil with the weights of its current hole members moved onto the others (as a partial
   // stencil); unchanged when it has none, or when all its weight lies on holes.
   Donor without_holes(int h, Donor d) const;
@@ -207,7 +207,7 @@ void Assembler::Impl::minimise_overlap(std::vector<GhostedArray<int>>& marks) {
     for (const Cell& c : losers[g]) marks[g](c[0], c[1], c[2]) = mark_forced;
 }
 
-std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const Cell& c, const Vec3& x) const {
+std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const Cell& c, const Vec3& x) {
   const int sb = grids[std::size_t(g)].superblock;
   const auto& prev = previous_donor[std::size_t(g)];
   const std::pair<int, Cell>* hint = nullptr;
