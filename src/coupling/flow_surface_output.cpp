@@ -15,8 +15,8 @@ namespace freeflight::coupling {
 
 namespace {
 
-// Per face: 4 corners (12), pressure, mach_relative, body, normal (3).
-constexpr std::size_t per_face = 18;
+// Per face: 4 corners (12), pressure, mach_relative, body, normal (3), counted in the loads.
+constexpr std::size_t per_face = 19;
 
 std::vector<double> surface_faces(const flow::FlowBlock& fb, double gamma) {
   std::vector<double> out;
@@ -25,7 +25,8 @@ std::vector<double> surface_faces(const flow::FlowBlock& fb, double gamma) {
     if (f.high) std::swap(v[1], v[3]);  // counter-clockwise seen from the fluid
     for (const Vec3& x : v) out.insert(out.end(), {x.x, x.y, x.z});
     const Vec3 n = f.s_into_fluid / norm(f.s_into_fluid);
-    out.insert(out.end(), {f.w[flow::p_p], flow::relative_mach(f, gamma), double(f.body), n.x, n.y, n.z});
+    out.insert(out.end(), {f.w[flow::p_p], flow::relative_mach(f, gamma), double(f.body), n.x, n.y, n.z,
+                           flow::counts_in_loads(f) ? 1.0 : 0.0});
   });
   return out;
 }
@@ -39,8 +40,8 @@ std::filesystem::path write_flow_surface(const std::filesystem::path& dir, const
   std::vector<std::size_t> local_of(d.blocks(), 0);
   for (std::size_t i = 0; i < d.local.size(); ++i) local_of[d.local[i]] = i;
   io::VtkSurface s;
-  s.fields = {{"pressure", 1, {}}, {"cp", 1, {}},    {"mach_relative", 1, {}},
-              {"body", 1, {}},     {"block", 1, {}}, {"normal", 3, {}}};
+  s.fields = {{"pressure", 1, {}}, {"cp", 1, {}},     {"mach_relative", 1, {}}, {"body", 1, {}},
+              {"block", 1, {}},    {"normal", 3, {}}, {"in_loads", 1, {}}};
   parallel::gather_blocks_to_root(
       d, [&](std::size_t b) { return surface_faces(set.local[local_of[b]], gamma); },
       [&](std::size_t b, std::span<const double> faces) {
@@ -55,6 +56,7 @@ std::filesystem::path write_flow_surface(const std::filesystem::path& dir, const
           s.fields[3].values.push_back(f[14]);
           s.fields[4].values.push_back(double(b));
           s.fields[5].values.insert(s.fields[5].values.end(), f + 15, f + 18);
+          s.fields[6].values.push_back(f[18]);
         }
       });
   std::filesystem::path file;

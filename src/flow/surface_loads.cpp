@@ -23,7 +23,7 @@ void accumulate_wall_loads(const FlowBlock& fb, double p_ref, std::span<const Ve
                       "of {}",
                       fb.grid.name(), r.body, per_body.size()));
   for_each_wall_face(fb, [&](const WallFace& f) {
-    if (f.body < 0 || !f.active) return;  // a wall under another grid's body or fringe: not this one's
+    if (!counts_in_loads(f)) return;
     const std::size_t b = std::size_t(f.body);
     const std::array<Vec3, 4> v = face_vertices(fb, f);
     const Vec3 m = face_moment(v[0], v[1], v[2], v[3]);  // along the layout's S

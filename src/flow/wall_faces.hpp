@@ -33,6 +33,9 @@ struct WallFace {
                                // assembly, whose face counts in no loads (DESIGN.md "Overset assembly")
 };
 
+// Whether the face counts in its body's loads: a tagged wall whose cell solves.
+inline bool counts_in_loads(const WallFace& f) { return f.body >= 0 && f.active; }
+
 // |V - x_t| / a on the face, from its state.
 double relative_mach(const WallFace& f, double gamma);
 

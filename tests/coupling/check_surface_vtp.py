@@ -3,7 +3,8 @@
 .vtp it writes with VTK's own XML PolyData reader (ParaView's; Debian package python3-vtk9): 24 quads,
 each normal array entry equal to the quad's own normal from its corner order (into the fluid), and the
 fields of the test's state: pressure = 0.8 + 0.1 x at the face centre, cp = (p - 1/1.4) / 0.125,
-mach_relative = 0.5 / sqrt(1.4 p), body and block as tagged, TimeValue 0.75.
+mach_relative = 0.5 / sqrt(1.4 p), body and block as tagged, in_loads 1 on the tagged walls (every cell
+solves) and 0 on the untagged one, TimeValue 0.75.
 Usage: check_surface_vtp.py TEST_COUPLING WORK_DIR. Exit 0 pass, 1 fail, 77 skipped (no VTK)."""
 import math
 import os
@@ -30,7 +31,7 @@ def main(exe, work):
         failures.append(f"{poly.GetNumberOfCells()} cells, expected 24")
     cd = poly.GetCellData()
     arrays = {cd.GetArrayName(a): cd.GetArray(a) for a in range(cd.GetNumberOfArrays())}
-    for name in ["pressure", "cp", "mach_relative", "body", "block", "normal"]:
+    for name in ["pressure", "cp", "mach_relative", "body", "block", "normal", "in_loads"]:
         if name not in arrays:
             failures.append(f"no cell array '{name}'")
     if failures:
@@ -67,6 +68,9 @@ def main(exe, work):
         m = arrays["mach_relative"].GetValue(c)
         if abs(m - 0.5 / math.sqrt(1.4 * p)) > 1e-14:
             failures.append(f"cell {c}: mach_relative {m}")
+        counted = arrays["in_loads"].GetValue(c)
+        if counted != (1.0 if arrays["body"].GetValue(c) >= 0 else 0.0):
+            failures.append(f"cell {c}: in_loads {counted} for body {arrays['body'].GetValue(c)}")
         key = (int(arrays["block"].GetValue(c)), int(arrays["body"].GetValue(c)), tuple(inward))
         counts[key] = counts.get(key, 0) + 1
     expected = {(0, 0, (0.0, 1.0, 0.0)): 6, (1, 1, (0.0, 1.0, 0.0)): 6, (1, 0, (0.0, -1.0, 0.0)): 6}

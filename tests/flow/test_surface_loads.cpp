@@ -140,6 +140,36 @@ TEST(SurfaceLoads, OnlyTaggedWallsCountEachInItsBody) {
   EXPECT_DOUBLE_EQ(l[0].area, 2.0 * top.area);
 }
 
+// The faces of a wall whose cells do not solve (a fin's root inside the body: holes; the strip next to
+// it: receivers) count in no loads; the surface output marks them (in_loads) alike.
+TEST(SurfaceLoads, WallFacesOfReceiversAndHolesCountInNoLoads) {
+  const std::array<int, 3> n{4, 3, 2};
+  const IndexBox all{{0, 0, 0}, n};
+  FlowBlock fb = block(testing::perturbed_box(n), {{BcKind::tangent_wall, Side::jmin, all, 0}});
+  set_pressure(fb, [](const Vec3& x) { return 0.9 + 0.1 * x.x + 0.05 * x.z; });
+  const WallLoads every = loads_of(fb, {0, 0, 0});
+  double kept_area = 0.0;
+  for_each_wall_face(fb, [&](const WallFace& f) {
+    if (f.cell[0] != 1) kept_area += norm(f.s_into_fluid);
+  });
+  // Cell (1, 0, 0) a receiver, (1, 0, 1) a hole: the other six faces count.
+  fb.grid.iblank()(1, 0, 0) = grid::iblank_fringe;
+  fb.grid.iblank()(1, 0, 1) = grid::iblank_hole;
+  int counted = 0;
+  for_each_wall_face(fb, [&](const WallFace& f) {
+    EXPECT_EQ(counts_in_loads(f), f.cell[0] != 1) << f.cell[0] << " " << f.cell[2];
+    counted += counts_in_loads(f) ? 1 : 0;
+  });
+  EXPECT_EQ(counted, 6);
+  const WallLoads kept = loads_of(fb, {0, 0, 0});
+  EXPECT_NEAR(kept.area, kept_area, 1e-14);
+  EXPECT_LT(kept.area, every.area);
+  EXPECT_GT(norm(kept.force - every.force), 1e-3);
+  // A tagged wall of no body (body -1) counts nowhere, whatever its cells.
+  fb.boundaries[0].body = -1;
+  for_each_wall_face(fb, [&](const WallFace& f) { EXPECT_FALSE(counts_in_loads(f)); });
+}
+
 TEST(SurfaceLoads, RefusesABodyBeyondTheListAndMismatchedSpans) {
   const std::array<int, 3> n{2, 2, 2};
   FlowBlock fb = block(testing::perturbed_box(n), {{BcKind::tangent_wall, Side::jmin, {{0, 0, 0}, n}, 2}});
