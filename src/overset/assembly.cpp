@@ -46,6 +46,7 @@ struct Assembler::Impl {
   std::vector<std::optional<SolidBody>> bodies;  // per superblock; none without walls
   std::vector<DonorLocator> locators;
   std::vector<double> smallest_volume;  // per grid: its smallest interior cell's reference volume
+  std::vector<double> largest_volume;   // and its largest
   CellNeighbours neighbours;
   Placement at;  // of the current assemble()
   HoleCutMemory hole_memory;
@@ -75,6 +76,18 @@ struct Assembler::Impl {
     std::vector<Cell> base;
   };
   std::vector<PairSearch> pair_search;  // [g * grids + h]
+
+  // Overlap minimisation's decisions for a grid whose every possible winner has its pose (the grids of one
+  // rigid body: a pinned store's among themselves, step after step) depend only on the marks of the cut of
+  // its superblock and of the winners' superblocks: kept while those marks stay the same, as is each
+  // grid's deep field while its superblock's marks do.
+  struct OverlapMemory {
+    std::vector<GhostedArray<int>> marks;   // the marks of the cut at the last minimisation, per grid
+    std::vector<GhostedArray<int>> deep;    // their deep field
+    std::vector<std::vector<Cell>> losers;  // the cells of each grid that lost then
+    std::vector<std::vector<int>> winners;  // the grids that may win a cell of it (all of its pose)
+    std::vector<char> kept;                 // its losers hold while those marks and poses do
+  } overlap_memory;
   PairSearch& pair(std::size_t g, std::size_t h) {
     PairSearch& ps = pair_search[g * grids.size() + h];
     const std::size_t n = std::size_t(grids[g].block0.cell_count());
@@ -146,15 +159,52 @@ void Assembler::Impl::minimise_overlap(std::vector<GhostedArray<int>>& marks) {
   // field cells with no non-field cell within fringe_layers along an index direction. The loser's
   // receivers then stay fringe_layers cells away from the winner's own fringes, whose donors in the
   // losing grid therefore remain field cells (clean stencils both ways).
-  const std::vector<GhostedArray<int>> deep = deep_field(grids, neighbours, options.fringe_layers, marks);
-  std::vector<std::vector<Cell>> losers(grids.size());
-  for (std::size_t g = 0; g < grids.size(); ++g) {
+  OverlapMemory& mem = overlap_memory;
+  const std::size_t n = grids.size();
+  const bool have = mem.marks.size() == n;
+  std::vector<char> sb_changed(sb_grids.size(), have ? 0 : 1);
+  if (have)
+    for (std::size_t g = 0; g < n; ++g)
+      if (mem.marks[g].storage() != marks[g].storage()) sb_changed[std::size_t(grids[g].superblock)] = 1;
+  const auto changed = [&](std::size_t g) { return sb_changed[std::size_t(grids[g].superblock)] != 0; };
+  std::vector<GhostedArray<int>> deep(n);
+  for (std::size_t g = 0; g < n; ++g)
+    deep[g] = have && !changed(g) ? std::move(mem.deep[g])
+                                  : deep_field_of(grids, neighbours, options.fringe_layers, marks, int(g));
+  std::vector<std::vector<Cell>> losers(n);
+  mem.winners.resize(n);
+  mem.kept.resize(n, 0);
+  for (std::size_t g = 0; g < n; ++g) {
     const OversetGrid& og = grids[g];
+    const auto same_pose = [&](int h) { return same_bits(at.pose[g], at.pose[std::size_t(h)]); };
+    if (have && mem.kept[g] && !changed(g) &&
+        std::all_of(mem.winners[g].begin(), mem.winners[g].end(),
+                    [&](int h) { return !changed(std::size_t(h)) && same_pose(h); })) {
+      losers[g] = std::move(mem.losers[g]);
+      continue;
+    }
     std::vector<int> others;
-    for (std::size_t h = 0; h < grids.size(); ++h)
+    for (std::size_t h = 0; h < n; ++h)
       if (grids[h].superblock != og.superblock && overlaps(at.grid_box[h], at.grid_box[g]))
         others.push_back(int(h));
+    // The grids that may win one of its cells (a higher priority, or a finer cell somewhere), wherever
+    // they are now: when they all share its pose (their boxes then overlap its box or not for good), the
+    // decisions below hold for as long as the marks do.
+    mem.winners[g].clear();
+    mem.kept[g] = 1;
+    for (std::size_t h = 0; h < n; ++h) {
+      const OversetGrid& oh = grids[h];
+      if (oh.superblock == og.superblock || oh.priority < og.priority ||
+          (oh.priority == og.priority && !(smallest_volume[h] < largest_volume[g])))
+        continue;
+      mem.winners[g].push_back(int(h));
+      if (!same_pose(int(h))) mem.kept[g] = 0;
+    }
     if (others.empty()) continue;
+    // Any winner makes the cell a loser: the cheap searches first (rectilinear grids, such as the interface
+    // mesh over a background's core), so that most cells stop before the curvilinear grids' searches.
+    std::stable_partition(others.begin(), others.end(),
+                          [&](int h) { return locators[std::size_t(h)].rectilinear(); });
     std::vector<std::optional<Cell>> hint(grids.size());
     std::vector<PairSearch*> searches(grids.size(), nullptr);
     for (int h : others) searches[std::size_t(h)] = &pair(g, std::size_t(h));
@@ -203,8 +253,12 @@ void Assembler::Impl::minimise_overlap(std::vector<GhostedArray<int>>& marks) {
       }
     });
   }
-  for (std::size_t g = 0; g < grids.size(); ++g)
+  mem.marks.resize(n);
+  for (std::size_t g = 0; g < n; ++g) mem.marks[g] = marks[g];
+  mem.deep = std::move(deep);
+  for (std::size_t g = 0; g < n; ++g)
     for (const Cell& c : losers[g]) marks[g](c[0], c[1], c[2]) = mark_forced;
+  mem.losers = std::move(losers);
 }
 
 std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const Cell& c, const Vec3& x) {
@@ -387,6 +441,10 @@ Assembler::Assembler(std::vector<OversetGrid> grids, std::vector<grid::BlockInte
     for_each_index(g.block0.cell_box(),
                    [&](int i, int j, int k) { v = std::min(v, g.metrics0.volume(i, j, k)); });
     m.smallest_volume.push_back(v);
+    double largest = 0.0;
+    for_each_index(g.block0.cell_box(),
+                   [&](int i, int j, int k) { largest = std::max(largest, g.metrics0.volume(i, j, k)); });
+    m.largest_volume.push_back(largest);
   }
   m.pair_search.resize(m.grids.size() * m.grids.size());
   m.neighbours = CellNeighbours(m.grids, interfaces);

@@ -16,7 +16,17 @@ constexpr double box_padding = 1e-9;
 
 }  // namespace
 
-DonorLocator::DonorLocator(const OversetGrid& grid) : m_grid(&grid) {
+DonorLocator::DonorLocator(const OversetGrid& grid)
+    : m_grid(&grid), m_axes(grid::rectilinear_axes(grid.block0, grid.metrics0)) {
+  if (m_axes) {
+    for (int d = 0; d < 3; ++d) {
+      const std::vector<double>& line = m_axes->vertex[std::size_t(d)];
+      const double pad = box_padding * (line.back() - line.front());
+      m_bounds.lo[d] = line.front() - pad;
+      m_bounds.hi[d] = line.back() + pad;
+    }
+    return;
+  }
   const auto n = grid.cells();
   std::vector<Box3> boxes;
   boxes.reserve(std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]));
@@ -57,6 +67,7 @@ std::optional<grid::CellHit> DonorLocator::search_tree(const Vec3& p) const {
 std::optional<grid::CellHit> DonorLocator::containing_cell(const Vec3& p_ref,
                                                            std::optional<std::array<int, 3>> hint) const {
   if (!m_bounds.contains(p_ref)) return std::nullopt;
+  if (m_axes) return grid::rectilinear_cell(*m_axes, p_ref);
   std::optional<grid::CellHit> hit;
   if (hint) hit = grid::walk_to_cell(m_grid->block0, p_ref, *hint, max_walk_steps);
   if (!hit) hit = search_tree(p_ref);
@@ -64,6 +75,7 @@ std::optional<grid::CellHit> DonorLocator::containing_cell(const Vec3& p_ref,
 }
 
 grid::InterpolationStencil DonorLocator::stencil(const Vec3& p_ref, const grid::CellHit& hit) const {
+  if (m_axes) return grid::rectilinear_stencil(*m_axes, p_ref);
   return grid::interpolation_stencil(m_grid->metrics0, p_ref, hit.cell, hit.local);
 }
 

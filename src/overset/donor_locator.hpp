@@ -4,7 +4,9 @@
 // reference frame, so the tree never needs rebuilding or refitting), a stencil walk from a hint cell
 // (the previous step's donor), and the trilinear interpolation weights over the eight surrounding cell
 // centres by Newton inversion (grid/cell_locator.hpp conventions: weights[a + 2b + 4c] for cell
-// base + (a, b, c); the first ghost layer's centres at block boundaries).
+// base + (a, b, c); the first ghost layer's centres at block boundaries). A rectilinear grid (Cartesian
+// or stretched box: grid/rectilinear_axes.hpp) is searched along its coordinate lines instead, with no
+// tree.
 
 #include <array>
 #include <optional>
@@ -12,6 +14,7 @@
 
 #include "core/vec3.hpp"
 #include "grid/cell_locator.hpp"
+#include "grid/rectilinear_axes.hpp"
 #include "overset/box_tree.hpp"
 #include "overset/overset_grid.hpp"
 #include "overset/solid_body.hpp"
@@ -39,12 +42,17 @@ class DonorLocator {
   // outside the grid).
   const Box3& bounds() const { return m_bounds; }
 
+  // Searched along its coordinate lines (a rectilinear grid): a search costs a few binary searches.
+  bool rectilinear() const { return m_axes.has_value(); }
+
  private:
   std::optional<grid::CellHit> search_tree(const Vec3& p_ref) const;
 
   const OversetGrid* m_grid;
+  std::optional<grid::RectilinearAxes> m_axes;
   Box3 m_bounds;
-  BoxTree m_tree;  // over the interior cells' vertex boxes (inflated); ids: i + ni (j + nj k)
+  BoxTree m_tree;  // (none for a rectilinear grid) over the interior cells' vertex boxes (inflated); ids: i +
+                   // ni (j + nj k)
 };
 
 }  // namespace freeflight::overset

@@ -148,18 +148,23 @@ void mark_never_solving(std::span<const OversetGrid> grids, const CellNeighbours
   marks = std::move(result);
 }
 
+GhostedArray<int> deep_field_of(std::span<const OversetGrid> grids, const CellNeighbours& nb, int layers,
+                                const std::vector<GhostedArray<int>>& marks, int g) {
+  GhostedArray<int> deep(grids[std::size_t(g)].cells(), grid::block_ghosts, 1, 0);
+  for_each_index(grids[std::size_t(g)].block0.cell_box(), [&](int i, int j, int k) {
+    deep(i, j, k) = marks[std::size_t(g)](i, j, k) == mark_field &&
+                    !nb.near(g, {i, j, k}, layers, [&](int h, const Cell& t) {
+                      return marks[std::size_t(h)](t[0], t[1], t[2]) != mark_field;
+                    });
+  });
+  return deep;
+}
+
 std::vector<GhostedArray<int>> deep_field(std::span<const OversetGrid> grids, const CellNeighbours& nb,
                                           int layers, const std::vector<GhostedArray<int>>& marks) {
   std::vector<GhostedArray<int>> deep;
-  for (std::size_t g = 0; g < grids.size(); ++g) {
-    deep.emplace_back(grids[g].cells(), grid::block_ghosts, 1, 0);
-    for_each_index(grids[g].block0.cell_box(), [&](int i, int j, int k) {
-      deep[g](i, j, k) =
-          marks[g](i, j, k) == mark_field && !nb.near(int(g), {i, j, k}, layers, [&](int h, const Cell& t) {
-            return marks[std::size_t(h)](t[0], t[1], t[2]) != mark_field;
-          });
-    });
-  }
+  for (std::size_t g = 0; g < grids.size(); ++g)
+    deep.push_back(deep_field_of(grids, nb, layers, marks, int(g)));
   return deep;
 }
 

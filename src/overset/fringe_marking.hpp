@@ -86,7 +86,10 @@ class CellNeighbours {
 void mark_never_solving(std::span<const OversetGrid> grids, const CellNeighbours& nb, int layers,
                         std::vector<GhostedArray<int>>& marks);
 
-// 1 for field cells with no non-field cell within `layers` along an index direction, else 0.
+// 1 for field cells with no non-field cell within `layers` along an index direction, else 0: of grid g
+// (its cells' neighbours across interfaces are its superblock's), and of every grid.
+GhostedArray<int> deep_field_of(std::span<const OversetGrid> grids, const CellNeighbours& nb, int layers,
+                                const std::vector<GhostedArray<int>>& marks, int g);
 std::vector<GhostedArray<int>> deep_field(std::span<const OversetGrid> grids, const CellNeighbours& nb,
                                           int layers, const std::vector<GhostedArray<int>>& marks);
 
