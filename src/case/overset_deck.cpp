@@ -144,6 +144,20 @@ void read_hierarchy(const Table& root, const std::vector<BlockTables>& tables,
     if (it == o.group_names.end()) o.group_names.push_back(name);
     any_group = true;
   }
+  // A free-flight store with hinged components and no group of its own: its components' flow bodies and
+  // its own form one super dynamic group, named after it, so that their grids count as one assembly
+  // (the donor search prefers a receiver's own assembly's grids, overset/assembly.hpp).
+  if (enabled)
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (group[i] >= 0 || std::count(body_table.begin(), body_table.end(), int(i)) < 2) continue;
+      const std::string name =
+          (bodies[i].has("name") ? bodies[i].string("name") : fmt::format("body{}", i + 1)) +
+          " and its components";
+      const auto it = std::find(o.group_names.begin(), o.group_names.end(), name);
+      group[i] = int(it - o.group_names.begin());
+      if (it == o.group_names.end()) o.group_names.push_back(name);
+      any_group = true;
+    }
   if (!any_group) return;
   // Per body: its table's group (a free-flight deck's components have bodies of their own).
   o.body_group.clear();

@@ -267,11 +267,21 @@ std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const C
   const std::pair<int, Cell>* hint = nullptr;
   if (!prev.empty() && prev[std::size_t(flat(g, c))].first >= 0) hint = &prev[std::size_t(flat(g, c))];
   std::optional<Found> best;
-  // Lower is better: a clean stencil (every member solving) before a compromised one (receivers among
-  // its members, or hole members dropped); then -priority, then the containing cell's volume, so that
-  // among compromised stencils the finer grid's wins (a junction's own grids, not a chain through a
-  // background many times coarser); then the weight lost to holes and the receivers among the members.
-  std::tuple<int, int, double, double, int> best_key{INT_MAX, INT_MAX, 1e300, 1e300, INT_MAX};
+  // Lower is better: a grid of the receiver's own assembly (its super dynamic group, or its rigid body
+  // without one: a store's body, fin and interface grids) before any other, so that how a store's grids
+  // interpolate among themselves does not depend on how the store lies in a background (at a fin-body
+  // junction no grid offers a clean stencil, and a coarse background's clean one would win there at some
+  // attitudes and not at others); then a clean stencil (every member solving) before a compromised one
+  // (receivers among its members, or hole members dropped); then -priority, then the containing cell's
+  // volume, so that among compromised stencils the finer grid's wins (a junction's own grids, not a chain
+  // through a background many times coarser); then the weight lost to holes and the receivers among the
+  // members.
+  const OversetGrid& og = grids[std::size_t(g)];
+  const auto foreign = [&](const OversetGrid& oh) {
+    if (og.group >= 0) return oh.group == og.group ? 0 : 1;
+    return og.body >= 0 && oh.body == og.body ? 0 : 1;
+  };
+  std::tuple<int, int, int, double, double, int> best_key{INT_MAX, INT_MAX, INT_MAX, 1e300, 1e300, INT_MAX};
   for (std::size_t h = 0; h < grids.size(); ++h) {
     const OversetGrid& oh = grids[h];
     // Grids of one rigid body (the same pose): searched in their shared reference frame, as the overlap
@@ -321,9 +331,10 @@ std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const C
       for (double& wm : w) wm /= kept;
     }
     const Cell& d = found->cell;
-    const std::tuple<int, int, double, double, int> key{partial || non_field > 0 ? 1 : 0, -oh.priority,
-                                                        oh.metrics0.volume(d[0], d[1], d[2]), lost,
-                                                        non_field};
+    const std::tuple<int, int, int, double, double, int> key{
+        foreign(oh),  partial || non_field > 0 ? 1 : 0,
+        -oh.priority, oh.metrics0.volume(d[0], d[1], d[2]),
+        lost,         non_field};
     if (key < best_key) {
       best_key = key;
       Found f;

@@ -16,9 +16,12 @@
 //     direction, across block-to-block interfaces) of a solving cell are receivers, the rest holes; the
 //     fringe_layers layers of cells next to a hole of step 2 never solve;
 //  5. donor search for every receiver in the other superblocks' grids (a tree search, then stencil walks
-//     from the previous step's donor): the best stencil has field cells only (then the finer, or higher
-//     priority, donor); a stencil with receivers in it is taken when there is nothing better and counted;
-//     a stencil with a hole or an unusable ghost is never taken. No stencil: an orphan;
+//     from the previous step's donor, or coordinate lines in a rectilinear grid): a grid of the receiver's
+//     own assembly (its super dynamic group, else its rigid body) before any other, so that a store's
+//     grids interpolate among themselves alike at every attitude in a background; then the best stencil
+//     has field cells only (then the finer, or higher priority, donor); a stencil with receivers in it is
+//     taken when there is nothing better and counted; a stencil with a hole or an unusable ghost is never
+//     taken. No stencil: an orphan;
 //  6. fresh cells: holes at the previous assemble() that are not holes now, each with a donor when one
 //     exists, for the flow solver to initialise at every time level.
 // Every rank holds every grid and computes the same assembly (deterministic: grid order, then cells in

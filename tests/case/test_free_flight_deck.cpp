@@ -232,6 +232,17 @@ TEST(FreeFlightDeck, AComponentsBodySharesItsBodysOversetGroup) {
   EXPECT_EQ(cfg.flow.overset.group_names[0], "store");
 }
 
+TEST(FreeFlightDeck, AStoreWithComponentsAndNoGroupFormsAGroupOfItsOwn) {
+  // Its flow body and its components' share one group, named after it: the donor search treats them
+  // as one assembly (overset/assembly.hpp).
+  const coupling::FreeFlightConfig cfg = parse_variant({});
+  ASSERT_GT(cfg.flow.bodies.size(), 1u);
+  ASSERT_EQ(cfg.flow.overset.body_group.size(), cfg.flow.bodies.size());
+  for (const int g : cfg.flow.overset.body_group) EXPECT_EQ(g, 0);
+  ASSERT_EQ(cfg.flow.overset.group_names.size(), 1u);
+  EXPECT_EQ(cfg.flow.overset.group_names[0], cfg.stores[0].motion.body.name + " and its components");
+}
+
 TEST(FreeFlightDeck, PressureAndTemperatureGiveTheAltitudeOfTheirPressure) {
   // The US 1976 state at 3000 m, given by its pressure and temperature: the release altitude comes back.
   const motion::AtmosphereState air = motion::us1976(3000.0);

@@ -154,6 +154,40 @@ TEST(Assembly, PriorityMakesTheCoarseBackgroundWin) {
   EXPECT_EQ(r.stats.receivers, 0);
 }
 
+// A store's grids interpolate among themselves before they take a background's stencil, even where the
+// background's is as good: the inner box A's receivers on its +x side lie in the field of box B (cells
+// as large as the background's), and take B's stencils when B is in A's body or A's group; with B in
+// another body and group they take the background's (the first grid of an equal choice).
+TEST(Assembly, ReceiversTakeTheirOwnAssemblysDonorsBeforeTheBackgrounds) {
+  const auto donors_in_b = [](int body_b, int group_a, int group_b) {
+    std::vector<OversetGrid> g;
+    g.push_back(box_grid({-2.5, -2.5, -2.5}, {2.5, 2.5, 2.5}, {20, 20, 20}, 0, -1, "background"));
+    g.push_back(inner_box({-1.6, -1.6, -1.6}, {1.6, 1.6, 1.6}, {32, 32, 32}, 1, "A"));
+    g.push_back(inner_box({0.6, -1.75, -1.75}, {2.35, 1.75, 1.75}, {7, 14, 14}, 2, "B"));
+    g[2].body = body_b;
+    g[1].group = group_a;
+    g[2].group = group_b;
+    Assembler a(std::move(g), {}, {}, {});
+    const std::vector<RigidTransform> poses(3);
+    const Assembly& r = a.assemble(poses);
+    int from_b = 0, from_background = 0;
+    for (const Receiver& rc : r.receivers) {
+      if (rc.grid != 1 || rc.orphan || !(rc.position.x > 1.35)) continue;
+      (rc.donor.grid == 2 ? from_b : from_background) += rc.donor.grid == 0 || rc.donor.grid == 2 ? 1 : 0;
+    }
+    return std::pair{from_b, from_background};
+  };
+  const auto [own_b, own_bg] = donors_in_b(1, -1, -1);  // B in A's body
+  EXPECT_GT(own_b, 1000);
+  EXPECT_EQ(own_bg, 0);
+  const auto [other_b, other_bg] = donors_in_b(2, -1, -1);  // B another body: the finer background's
+  EXPECT_EQ(other_b, 0);
+  EXPECT_EQ(other_bg, own_b);
+  const auto [group_b, group_bg] = donors_in_b(2, 0, 0);  // another body in A's group
+  EXPECT_EQ(group_b, own_b);
+  EXPECT_EQ(group_bg, 0);
+}
+
 TEST(Assembly, InnerBoxOutsideTheBackgroundReportsOrphansWithPositions) {
   std::vector<OversetGrid> g;
   g.push_back(box_grid({-2, -2, -2}, {2, 2, 2}, {16, 16, 16}, 0, -1, "background"));
