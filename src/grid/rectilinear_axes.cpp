@@ -10,7 +10,7 @@ namespace {
 // Relative to the local spacing: centroids computed cell by cell differ from their line by round-off.
 constexpr double centroid_tolerance = 1e-9;
 
-// The index b in [lo, lo + size - 2] of the interval line[b] <= x < line[b + 1] (clamped at the ends).
+// The index b in [0, size - 2] of the interval line[b] <= x < line[b + 1] (clamped at the ends).
 int interval(const std::vector<double>& line, double x) {
   const auto it = std::upper_bound(line.begin(), line.end(), x);
   const long b = long(it - line.begin()) - 1;

@@ -10,7 +10,6 @@
 #include <optional>
 #include <vector>
 
-#include "core/index_box.hpp"
 #include "core/vec3.hpp"
 #include "grid/cell_locator.hpp"
 #include "grid/metrics.hpp"
