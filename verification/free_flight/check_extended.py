@@ -11,10 +11,11 @@ depart after the release transient, and it ends in a steady trim (the preset's s
 grids is about zero at 3 deg of incidence: it trims there, where the thesis's store settled along its
 path).
 
-mk84-20kft: the same store from Mach 0.6 at 20,000 ft for 20 s (2 km down), once in the US 1976
-atmosphere and once in the release air. Checked: the far field of the 1976 run is the 1976 air at every
-row's altitude (rho_inf, p_inf), the constant run's is the release air; the 1976 run, in ever denser and
-warmer air, is slower in Mach number at the end.
+mk84-20kft: the same store from Mach 0.6 at 20,000 ft to the ground (about 36 s), once in the US 1976
+atmosphere and once in the release air. Checked: each reaches the ground without departing, the far
+field of the 1976 run is the 1976 air at every row's altitude (rho_inf, p_inf), the constant run's is the
+release air; the 1976 run, in ever denser and warmer air, is slower in Mach number at the ground and
+gets there later.
 
 Usage: check_extended.py FREEFLIGHT WORK_DIR CASE   (CASE: mk84-extended, mk84-20kft)"""
 import os
@@ -138,9 +139,15 @@ def twenty_thousand_feet(c):
         runs[atm] = motion(out)
         m = runs[atm]
         free = free_rows(m)
-        c.check(abs(m["flight_time_s"][free][-1] - 20.0) < 0.021,
-                f"{atm}: flew {m['flight_time_s'][free][-1]:.3f} s of 20, down to {m['altitude_ft'][-1]:.0f} ft, "
+        # stop_at_ground: the run ends at the first step whose CG is at or below altitude 0, about 36 s in.
+        ft = m["flight_time_s"][free]
+        c.check(m["altitude_ft"][-1] <= 0.0 < m["altitude_ft"][-2] and 30.0 < ft[-1] < 45.0,
+                f"{atm}: reached the ground at {ft[-1]:.3f} s of flight ({m['altitude_ft'][-1]:.0f} ft), "
                 f"Mach {m['mach'][-1]:.4f} ({wall / 60:.1f} min wall)")
+        t = telemetry(out)
+        after = t["alpha_total_deg"][t["time_s"] >= 10.0]
+        c.check(after.max() < 10.0, f"{atm}: no departure: total angle of attack at most {after.max():.2f} deg "
+                                    f"after 10 s")
     u, k = runs["us1976"], runs["constant"]
     slug, lbf = 14.593902937206364, 4.4482216152605
     air = np.array([us1976_troposphere(h * FT) for h in u["altitude_ft"]])  # rows of (density, pressure), SI
@@ -157,9 +164,10 @@ def twenty_thousand_feet(c):
     c.note(f"us1976: the far-field density grew {ratio:.3f} times on the way down")
     spread = np.ptp(k["rho_inf_slug_ft3"]) / k["rho_inf_slug_ft3"][0]
     c.check(spread == 0.0, f"constant: the far field stays the release air (spread {spread:.1e})")
-    c.check(u["mach"][-1] < k["mach"][-1],
-            f"the denser, warmer air slows the store: Mach at 20 s {u['mach'][-1]:.4f} (us1976) against "
-            f"{k['mach'][-1]:.4f} (constant)")
+    c.check(u["mach"][-1] < k["mach"][-1] and u["flight_time_s"][-1] > k["flight_time_s"][-1],
+            f"the denser, warmer air slows the store: Mach at the ground {u['mach'][-1]:.4f} (us1976) against "
+            f"{k['mach'][-1]:.4f} (constant), reached at {u['flight_time_s'][-1]:.2f} s against "
+            f"{k['flight_time_s'][-1]:.2f} s")
 
 
 CASES = {"mk84-extended": extended, "mk84-20kft": twenty_thousand_feet}
