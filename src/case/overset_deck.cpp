@@ -150,9 +150,7 @@ void read_hierarchy(const Table& root, const std::vector<BlockTables>& tables,
   if (enabled)
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       if (group[i] >= 0 || std::count(body_table.begin(), body_table.end(), int(i)) < 2) continue;
-      const std::string name =
-          (bodies[i].has("name") ? bodies[i].string("name") : fmt::format("body{}", i + 1)) +
-          " and its components";
+      const std::string name = bodies[i].string("name") + " and its components";
       const auto it = std::find(o.group_names.begin(), o.group_names.end(), name);
       group[i] = int(it - o.group_names.begin());
       if (it == o.group_names.end()) o.group_names.push_back(name);

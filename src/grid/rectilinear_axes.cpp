@@ -17,6 +17,11 @@ int interval(const std::vector<double>& line, double x) {
   return int(std::clamp(b, 0L, long(line.size()) - 2));
 }
 
+bool increasing(const std::vector<double>& line) {
+  return std::adjacent_find(line.begin(), line.end(), [](double a, double b) { return !(b > a); }) ==
+         line.end();
+}
+
 }  // namespace
 
 std::optional<RectilinearAxes> rectilinear_axes(const StructuredBlock& block, const BlockMetrics& metrics) {
@@ -29,9 +34,7 @@ std::optional<RectilinearAxes> rectilinear_axes(const StructuredBlock& block, co
       v[std::size_t(d)] = m;
       a.vertex[std::size_t(d)].push_back(x(v[0], v[1], v[2], d));
     }
-    const std::vector<double>& line = a.vertex[std::size_t(d)];
-    for (std::size_t m = 1; m < line.size(); ++m)
-      if (!(line[m] > line[m - 1])) return std::nullopt;
+    if (!increasing(a.vertex[std::size_t(d)])) return std::nullopt;
   }
   for (int k = 0; k <= n[2]; ++k)
     for (int j = 0; j <= n[1]; ++j)
@@ -45,11 +48,8 @@ std::optional<RectilinearAxes> rectilinear_axes(const StructuredBlock& block, co
       c[std::size_t(d)] = m;
       a.centroid[std::size_t(d)].push_back(metrics.cell_centroid(c[0], c[1], c[2], d));
     }
-  for (int d = 0; d < 3; ++d) {
-    const std::vector<double>& line = a.centroid[std::size_t(d)];
-    for (std::size_t m = 1; m < line.size(); ++m)
-      if (!(line[m] > line[m - 1])) return std::nullopt;
-  }
+  for (int d = 0; d < 3; ++d)
+    if (!increasing(a.centroid[std::size_t(d)])) return std::nullopt;
   for (int k = -1; k <= n[2]; ++k)
     for (int j = -1; j <= n[1]; ++j)
       for (int i = -1; i <= n[0]; ++i) {

@@ -448,13 +448,12 @@ Assembler::Assembler(std::vector<OversetGrid> grids, std::vector<grid::BlockInte
   m.locators.reserve(m.grids.size());
   for (const OversetGrid& g : m.grids) m.locators.emplace_back(g);
   for (const OversetGrid& g : m.grids) {
-    double v = 1e300;
-    for_each_index(g.block0.cell_box(),
-                   [&](int i, int j, int k) { v = std::min(v, g.metrics0.volume(i, j, k)); });
-    m.smallest_volume.push_back(v);
-    double largest = 0.0;
-    for_each_index(g.block0.cell_box(),
-                   [&](int i, int j, int k) { largest = std::max(largest, g.metrics0.volume(i, j, k)); });
+    double smallest = 1e300, largest = 0.0;
+    for_each_index(g.block0.cell_box(), [&](int i, int j, int k) {
+      smallest = std::min(smallest, g.metrics0.volume(i, j, k));
+      largest = std::max(largest, g.metrics0.volume(i, j, k));
+    });
+    m.smallest_volume.push_back(smallest);
     m.largest_volume.push_back(largest);
   }
   m.pair_search.resize(m.grids.size() * m.grids.size());
