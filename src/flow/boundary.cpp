@@ -102,57 +102,88 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
   const int out = high ? 1 : -1;  // index step out of the domain
   const ArrayView<double>& w = ctx.w;
 
-  // A kernel over the region's boundary cells (core/for_each.hpp): each writes only its own two ghosts and
-  // reads interior cells, so the faces run in parallel; on a grid one cell thick these faces are as many
-  // as the cells. Regions stay in order (a later one overrides an earlier one on a shared edge).
-  exec::for_each(face, [&](int i, int j, int k) {
-    std::array<int, 3> c{i, j, k};
-    // The boundary face (index n_d on the high side, 0 on the low side), outward normal and grid speed.
-    std::array<int, 3> f = c;
-    f[d] = high ? nd : 0;
-    const OutwardFace of = outward_face(ctx.area[d], ctx.gflux[d], f, high);
-    const Vec3 nrm = of.n;
-    const double at = of.at;
+  // The ghost layer `layer` (1, 2) of boundary cell c, and the interior cell it mirrors. A block one cell
+  // thick has no second cell to mirror, so both layers mirror the one cell (reading past it would read the
+  // opposite face's ghost, whatever the last fill left there: the run would depend on its history, and a
+  // restart or an output would change it).
+  const auto ghost = [&](std::array<int, 3> c, int layer) {
+    c[d] += out * layer;
+    return c;
+  };
+  const auto mirror = [&](std::array<int, 3> c, int layer) {
+    c[d] = std::clamp(c[d] - out * (layer - 1), 0, nd - 1);
+    return c;
+  };
+  const auto normal_at = [&](std::array<int, 3> c) {
+    c[d] = high ? nd : 0;  // the boundary face (index n_d on the high side, 0 on the low side)
+    return outward_face(ctx.area[d], ctx.gflux[d], c, high);
+  };
 
-    for (int layer = 1; layer <= 2; ++layer) {
-      std::array<int, 3> gh = c, src = c;
-      gh[d] = c[d] + out * layer;  // ghost cell
-      // Its mirror image inside; a block one cell thick has no second cell to mirror, so both layers
-      // mirror the one cell (reading past it would read the opposite face's ghost, whatever the last fill
-      // left there: the run would depend on its history, and a restart or an output would change it).
-      src[d] = std::clamp(c[d] - out * (layer - 1), 0, nd - 1);
-      Vec5 v{};
-      switch (region.kind) {
-        case BcKind::tangent_wall:
-        case BcKind::symmetry: {
-          v = get5(w, src[0], src[1], src[2]);
-          const double un = v[p_u] * nrm.x + v[p_v] * nrm.y + v[p_w] * nrm.z - at;
+  // Kernels over the region's boundary cells (core/for_each.hpp), one per kind so that no face pays for
+  // another kind's work (a copy needs no normal, the far field's state serves both layers): each writes
+  // only its own two ghosts and reads interior cells, so the faces run in parallel; on a grid one cell
+  // thick these faces are as many as the cells. Regions stay in order (a later one overrides an earlier
+  // one on a shared edge).
+  switch (region.kind) {
+    case BcKind::tangent_wall:
+    case BcKind::symmetry:
+      exec::for_each(face, [&](int i, int j, int k) {
+        const std::array<int, 3> c{i, j, k};
+        const OutwardFace of = normal_at(c);
+        const Vec3 nrm = of.n;
+        for (int layer = 1; layer <= 2; ++layer) {
+          const std::array<int, 3> src = mirror(c, layer), gh = ghost(c, layer);
+          Vec5 v = get5(w, src[0], src[1], src[2]);
+          const double un = v[p_u] * nrm.x + v[p_v] * nrm.y + v[p_w] * nrm.z - of.at;
           v[p_u] -= 2.0 * un * nrm.x;
           v[p_v] -= 2.0 * un * nrm.y;
           v[p_w] -= 2.0 * un * nrm.z;
-          break;
+          put5(w, gh[0], gh[1], gh[2], v);
         }
-        case BcKind::farfield:
-          v = farfield_state(get5(w, c[0], c[1], c[2]), ctx.freestream, nrm, at, ctx.gamma);
-          break;
-        case BcKind::supersonic_inflow:
-          v = ctx.freestream;
-          break;
-        case BcKind::extrapolation:
-        case BcKind::overset:
-          v = get5(w, c[0], c[1], c[2]);
-          break;
-        case BcKind::polar_axis:
-          // No flux crosses a face of zero area; the ghosts only feed the reconstruction of the next
-          // face, and the mirror image makes it first order there (zero slope in the axis cell).
-          v = get5(w, src[0], src[1], src[2]);
-          break;
-        case BcKind::periodic:  // refused above
-          break;
-      }
-      put5(w, gh[0], gh[1], gh[2], v);
-    }
-  });
+      });
+      break;
+    case BcKind::farfield:
+      exec::for_each(face, [&](int i, int j, int k) {
+        const std::array<int, 3> c{i, j, k};
+        const OutwardFace of = normal_at(c);
+        const Vec5 v = farfield_state(get5(w, i, j, k), ctx.freestream, of.n, of.at, ctx.gamma);
+        for (int layer = 1; layer <= 2; ++layer) {
+          const std::array<int, 3> gh = ghost(c, layer);
+          put5(w, gh[0], gh[1], gh[2], v);
+        }
+      });
+      break;
+    case BcKind::supersonic_inflow:
+      exec::for_each(face, [&](int i, int j, int k) {
+        for (int layer = 1; layer <= 2; ++layer) {
+          const std::array<int, 3> gh = ghost({i, j, k}, layer);
+          put5(w, gh[0], gh[1], gh[2], ctx.freestream);
+        }
+      });
+      break;
+    case BcKind::extrapolation:
+    case BcKind::overset:
+      exec::for_each(face, [&](int i, int j, int k) {
+        const Vec5 v = get5(w, i, j, k);
+        for (int layer = 1; layer <= 2; ++layer) {
+          const std::array<int, 3> gh = ghost({i, j, k}, layer);
+          put5(w, gh[0], gh[1], gh[2], v);
+        }
+      });
+      break;
+    case BcKind::polar_axis:
+      // No flux crosses a face of zero area; the ghosts only feed the reconstruction of the next face,
+      // and the mirror image makes it first order there (zero slope in the axis cell).
+      exec::for_each(face, [&](int i, int j, int k) {
+        for (int layer = 1; layer <= 2; ++layer) {
+          const std::array<int, 3> src = mirror({i, j, k}, layer), gh = ghost({i, j, k}, layer);
+          put5(w, gh[0], gh[1], gh[2], get5(w, src[0], src[1], src[2]));
+        }
+      });
+      break;
+    case BcKind::periodic:  // refused above
+      break;
+  }
 }
 
 void apply_span_mirror(const BoundaryRegion& region, const BcContext& ctx, int axis) {
