@@ -56,8 +56,6 @@ int main(int argc, char** argv) {
                            row("metrics cell_centroid", fb.metrics.cell_centroid)};
   for (int d = 0; d < 3; ++d)
     rows.push_back(row(fmt::format("metrics face_area[{}]", dirs[d]), fb.metrics.face_area[d]));
-  for (int d = 0; d < 3; ++d)
-    rows.push_back(row(fmt::format("metrics face_centroid[{}]", dirs[d]), fb.metrics.face_centroid[d]));
   rows.push_back(row("vertices0", fb.vertices0));
   for (int d = 0; d < 3; ++d) rows.push_back(row(fmt::format("gflux[{}]", dirs[d]), fb.gflux[d]));
   rows.push_back(row("grid_velocity", fb.grid_velocity));

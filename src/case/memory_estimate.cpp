@@ -68,7 +68,6 @@ std::vector<ArrayShape> measured_shapes() {
                                shape_of(fb.diag, fb.diag_cells, n)};
   for (int d = 0; d < 3; ++d) {
     s.push_back(shape_of(fb.metrics.face_area[std::size_t(d)], n));
-    s.push_back(shape_of(fb.metrics.face_centroid[std::size_t(d)], n));
     s.push_back(shape_of(fb.gflux[std::size_t(d)], n));
     s.push_back(shape_of(fb.face_flux[std::size_t(d)], n));
     s.push_back(shape_of(fb.jac_plus[std::size_t(d)], fb.jac_faces[std::size_t(d)], n));
@@ -90,7 +89,6 @@ std::vector<ArrayShape> measured_turning_shapes() {
   std::vector<ArrayShape> s = {shape_of(m.volume, n), shape_of(m.cell_centroid, n)};
   for (int d = 0; d < 3; ++d) {
     s.push_back(shape_of(m.face_area[std::size_t(d)], n));
-    s.push_back(shape_of(m.face_centroid[std::size_t(d)], n));
     s.push_back(shape_of(fb.reference->face_moment[std::size_t(d)], n));
   }
   return s;

@@ -42,7 +42,7 @@ WallFace wall_face(const FlowBlock& fb, const BoundaryRegion& r, int i, int j, i
   // S points towards increasing index: into the fluid on a low side, out of it on a high side.
   const Vec3 s = fb.metrics.area(f.dir, f.face[0], f.face[1], f.face[2]);
   f.s_into_fluid = f.high ? -s : s;
-  f.centroid = fb.metrics.face_center(f.dir, f.face[0], f.face[1], f.face[2]);
+  f.centroid = grid::face_centroid(fb.grid.vertices(), f.dir, f.face[0], f.face[1], f.face[2]);
   const Vec5 wi = get5(fb.w, i, j, k), wg = get5(fb.w, f.ghost[0], f.ghost[1], f.ghost[2]);
   for (int c = 0; c < 5; ++c) f.w[c] = 0.5 * (wi[c] + wg[c]);
   const auto xt = [&](const std::array<int, 3>& c) {

@@ -124,7 +124,8 @@ double volume_ratio(double a, double b) {
   return lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
-void measure_walls(const BlockMetrics& metrics, std::span<const WallPatch> walls, BlockQuality& q) {
+void measure_walls(const StructuredBlock& block, const BlockMetrics& metrics,
+                   std::span<const WallPatch> walls, BlockQuality& q) {
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const WallPatch& w : walls) {
     const int d = side_dir(w.side);
@@ -135,8 +136,8 @@ void measure_walls(const BlockMetrics& metrics, std::span<const WallPatch> walls
     for_each_index(box, [&](int i, int j, int k) {
       std::array<int, 3> low{i, j, k}, high{i, j, k};
       high[std::size_t(d)] += 1;  // the face index of the cell's high d-face
-      const Vec3 a = metrics.face_center(d, low[0], low[1], low[2]);
-      const Vec3 b = metrics.face_center(d, high[0], high[1], high[2]);
+      const Vec3 a = face_centroid(block.vertices(), d, low[0], low[1], low[2]);
+      const Vec3 b = face_centroid(block.vertices(), d, high[0], high[1], high[2]);
       const double h = norm(b - a);
       lo = std::min(lo, h);
       hi = std::max(hi, h);
@@ -184,7 +185,7 @@ BlockQuality block_quality(const StructuredBlock& block, const BlockMetrics& met
     if (j + 1 < n[1]) worse_if_more(q.max_volume_ratio, volume_ratio(v, vol(i, j + 1, k)), i, j, k);
     if (k + 1 < n[2]) worse_if_more(q.max_volume_ratio, volume_ratio(v, vol(i, j, k + 1)), i, j, k);
   });
-  measure_walls(metrics, walls, q);
+  measure_walls(block, metrics, walls, q);
   return q;
 }
 

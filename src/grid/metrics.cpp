@@ -75,6 +75,10 @@ void check_sizes(const StructuredBlock& block, const BlockMetrics& m) {
 
 }  // namespace
 
+Vec3 face_centroid(const GhostedArray<double>& vertices, int dir, int i, int j, int k) {
+  return face_geometry(vertices.view(), dir, i, j, k).centroid;
+}
+
 ArrayLayout face_layout(std::array<int, 3> cells, int dir) {
   std::array<int, 3> n = cells;
   n[dir] += 1;
@@ -87,7 +91,6 @@ BlockMetrics compute_metrics(const StructuredBlock& block) {
   for (int d = 0; d < 3; ++d) {
     const ArrayLayout l = face_layout(m.cells, d);
     m.face_area[d] = GhostedArray<double>(l.n, block_ghosts, 3, 0.0);
-    m.face_centroid[d] = GhostedArray<double>(l.n, block_ghosts, 3, 0.0);
   }
   m.volume = GhostedArray<double>(m.cells, block_ghosts, 1, 0.0);
   m.cell_centroid = GhostedArray<double>(m.cells, block_ghosts, 3, 0.0);
@@ -101,26 +104,21 @@ void update_metrics(const StructuredBlock& block, BlockMetrics& m) {
 
   for (int d = 0; d < 3; ++d) {
     const ArrayView<double> s = m.face_area[d].view();
-    const ArrayView<double> c = m.face_centroid[d].view();
-    for_each_index(m.face_area[d].layout().with_ghosts(), [&](int i, int j, int k) {
-      const FaceGeometry f = face_geometry(x, d, i, j, k);
-      put3(s, i, j, k, f.area);
-      put3(c, i, j, k, f.centroid);
-    });
+    for_each_index(m.face_area[d].layout().with_ghosts(),
+                   [&](int i, int j, int k) { put3(s, i, j, k, face_geometry(x, d, i, j, k).area); });
   }
 
+  // Each cell takes its faces' centroids from the vertices again (face_geometry's arithmetic: the same
+  // bits as a stored array's), and their areas from the array.
   const ArrayView<double> vol = m.volume.view();
   const ArrayView<double> xc = m.cell_centroid.view();
-  std::array<ArrayView<const double>, 3> s, c;
-  for (int d = 0; d < 3; ++d) {
-    s[d] = std::as_const(m.face_area[d]).view();
-    c[d] = std::as_const(m.face_centroid[d]).view();
-  }
+  std::array<ArrayView<const double>, 3> s;
+  for (int d = 0; d < 3; ++d) s[d] = std::as_const(m.face_area[d]).view();
   for_each_index(m.volume.layout().with_ghosts(), [&](int i, int j, int k) {
     const CellGeometry g = cell_geometry(x, i, j, k, [&](int d, bool high) {
       const auto e = unit(d);
       const int ih = i + (high ? e[0] : 0), jh = j + (high ? e[1] : 0), kh = k + (high ? e[2] : 0);
-      return FaceGeometry{get3(s[d], ih, jh, kh), get3(c[d], ih, jh, kh)};
+      return FaceGeometry{get3(s[d], ih, jh, kh), face_geometry(x, d, ih, jh, kh).centroid};
     });
     vol(i, j, k) = g.volume;
     put3(xc, i, j, k, g.centroid);
@@ -136,11 +134,8 @@ void apply_transform(StructuredBlock& block, const RigidTransform& t) {
 void transform_metrics(BlockMetrics& m, const RigidTransform& t) {
   for (int d = 0; d < 3; ++d) {
     const ArrayView<double> s = m.face_area[d].view();
-    const ArrayView<double> c = m.face_centroid[d].view();
-    for_each_index(m.face_area[d].layout().with_ghosts(), [&](int i, int j, int k) {
-      put3(s, i, j, k, t.apply_vector(get3(s, i, j, k)));
-      put3(c, i, j, k, t.apply(get3(c, i, j, k)));
-    });
+    for_each_index(m.face_area[d].layout().with_ghosts(),
+                   [&](int i, int j, int k) { put3(s, i, j, k, t.apply_vector(get3(s, i, j, k))); });
   }
   const ArrayView<double> xc = m.cell_centroid.view();
   for_each_index(m.cell_centroid.layout().with_ghosts(),
@@ -151,9 +146,7 @@ void place_metrics(const RigidTransform& t, const BlockMetrics& reference, Block
   auto same_size = [](const auto& a, const auto& b) { return a.storage().size() == b.storage().size(); };
   bool fits = reference.cells == m.cells && same_size(reference.volume, m.volume) &&
               same_size(reference.cell_centroid, m.cell_centroid);
-  for (int d = 0; d < 3; ++d)
-    fits = fits && same_size(reference.face_area[d], m.face_area[d]) &&
-           same_size(reference.face_centroid[d], m.face_centroid[d]);
+  for (int d = 0; d < 3; ++d) fits = fits && same_size(reference.face_area[d], m.face_area[d]);
   if (!fits) throw std::invalid_argument("place_metrics: the reference metrics are of another block");
   // Component-major arrays: point q's components at q, q + n, q + 2n.
   auto move = [](const GhostedArray<double>& from, GhostedArray<double>& to, auto&& map) {
@@ -169,10 +162,7 @@ void place_metrics(const RigidTransform& t, const BlockMetrics& reference, Block
   };
   const auto rotate = [&](const Vec3& v) { return t.apply_vector(v); };
   const auto place = [&](const Vec3& x) { return t.apply(x); };
-  for (int d = 0; d < 3; ++d) {
-    move(reference.face_area[d], m.face_area[d], rotate);
-    move(reference.face_centroid[d], m.face_centroid[d], place);
-  }
+  for (int d = 0; d < 3; ++d) move(reference.face_area[d], m.face_area[d], rotate);
   move(reference.cell_centroid, m.cell_centroid, place);
   std::copy(reference.volume.storage().begin(), reference.volume.storage().end(), m.volume.storage().begin());
 }

@@ -8,7 +8,9 @@
 //    d1, d2 the face diagonals: the exact area vector of the bilinear face through its four vertices,
 //    so that the six faces of a cell close exactly (sum of outward S = 0 to round-off) and a uniform
 //    free stream is preserved.
-//  - face_centroid[d]: the vertex average of the face (same layout as face_area).
+//  - the face centroid x_f, the vertex average of the face, is not stored: face_centroid() takes it from
+//    the vertices (the loads' wall faces and the quality report need it, the flow solver does not, and a
+//    moving block would move nine more numbers a cell at every pose).
 //  - volume: cells, block_ghosts ghosts, 1 component; V = (1/3) sum_f x_f . S_f (outward), which is
 //    the exact volume of the trilinear hexahedron with those bilinear faces (the vertex-average point
 //    makes the trace of each face's first-moment error vanish), and satisfies the discrete divergence
@@ -36,23 +38,22 @@ namespace freeflight::grid {
 
 struct BlockMetrics {
   std::array<int, 3> cells{0, 0, 0};
-  std::array<GhostedArray<double>, 3> face_area;      // S per direction, 3 comps
-  std::array<GhostedArray<double>, 3> face_centroid;  // x_f per direction, 3 comps
-  GhostedArray<double> volume;                        // V, 1 comp
-  GhostedArray<double> cell_centroid;                 // x_c, 3 comps
+  std::array<GhostedArray<double>, 3> face_area;  // S per direction, 3 comps
+  GhostedArray<double> volume;                    // V, 1 comp
+  GhostedArray<double> cell_centroid;             // x_c, 3 comps
 
   Vec3 area(int dir, int i, int j, int k) const {
     const auto& s = face_area[dir];
-    return {s(i, j, k, 0), s(i, j, k, 1), s(i, j, k, 2)};
-  }
-  Vec3 face_center(int dir, int i, int j, int k) const {
-    const auto& s = face_centroid[dir];
     return {s(i, j, k, 0), s(i, j, k, 1), s(i, j, k, 2)};
   }
   Vec3 centroid(int i, int j, int k) const {
     return {cell_centroid(i, j, k, 0), cell_centroid(i, j, k, 1), cell_centroid(i, j, k, 2)};
   }
 };
+
+// The centroid x_f of face (i, j, k) of direction `dir` (face_area's indexing), the vertex average of its
+// four vertices, from a block's vertex array (ghosts included): the point the volumes are measured with.
+Vec3 face_centroid(const GhostedArray<double>& vertices, int dir, int i, int j, int k);
 
 // Array layout of the d-faces of a block of `cells` (n = cells + e_d, block_ghosts ghosts, 3 comps).
 ArrayLayout face_layout(std::array<int, 3> cells, int dir);
@@ -67,11 +68,11 @@ void update_metrics(const StructuredBlock& block, BlockMetrics& metrics);
 // x <- T x for every vertex, ghosts included.
 void apply_transform(StructuredBlock& block, const RigidTransform& transform);
 
-// Moves the metrics rigidly: S <- R S, centroids <- T x; volumes unchanged.
+// Moves the metrics rigidly: S <- R S, cell centroids <- T x; volumes unchanged.
 void transform_metrics(BlockMetrics& metrics, const RigidTransform& transform);
 
 // The metrics of the reference geometry moved rigidly to `transform`, into `metrics` (no allocation; same
-// sizes, else std::invalid_argument): S = R S0, centroids T x0, volumes V0 bit for bit. What a rigidly
+// sizes, else std::invalid_argument): S = R S0, cell centroids T x0, volumes V0 bit for bit. What a rigidly
 // moving block's metrics are at each pose: the same as update_metrics on the moved vertices to round-off,
 // at a fraction of its cost, and with every volume and every interface face's S0 left as they were.
 void place_metrics(const RigidTransform& transform, const BlockMetrics& reference, BlockMetrics& metrics);

@@ -179,8 +179,9 @@ TEST(GridPose, GridFluxesOfEveryCellCloseForAnyPose) {
     for (int d = 0; d < 3; ++d)
       for_each_index(fb.gflux[d].layout().interior(), [&](int i, int j, int k) {
         const Vec3 s = fb.metrics.area(d, i, j, k);
-        off = std::max(
-            off, std::abs(fb.gflux[d](i, j, k) - dot(p.velocity_at(fb.metrics.face_center(d, i, j, k)), s)));
+        off = std::max(off,
+                       std::abs(fb.gflux[d](i, j, k) -
+                                dot(p.velocity_at(grid::face_centroid(fb.grid.vertices(), d, i, j, k)), s)));
         flux = std::max(flux, std::abs(fb.gflux[d](i, j, k)));
       });
     std::printf("t = %g: cell closure %.1e, face flux vs centroid x_t . S %.1e (fluxes up to %.2g)\n", t,
@@ -387,7 +388,6 @@ TEST(GridPose, OnlyATurningBlockKeepsItsReference) {
   set_grid_pose(fb, translating);
   for (int d = 0; d < 3; ++d) {
     EXPECT_TRUE(fb.metrics.face_area[d].storage() == start.face_area[d].storage()) << d;
-    EXPECT_TRUE(fb.metrics.face_centroid[d].storage() == start.face_centroid[d].storage()) << d;
   }
   EXPECT_TRUE(fb.metrics.volume.storage() == start.volume.storage());
   EXPECT_TRUE(fb.metrics.cell_centroid.storage() == start.cell_centroid.storage());

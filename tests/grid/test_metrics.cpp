@@ -80,7 +80,7 @@ TEST(Metrics, BoxHasExactAreasVolumesCentroids) {
   EXPECT_EQ(m.area(1, 0, 3, 1).y, dx * dz);
   EXPECT_EQ(m.area(2, 3, 2, 2).z, dx * dy);
   EXPECT_EQ(m.area(0, 4, 0, 0).y, 0.0);
-  const Vec3 fc = m.face_center(0, 4, 1, 1);
+  const Vec3 fc = face_centroid(b.vertices(), 0, 4, 1, 1);
   EXPECT_DOUBLE_EQ(fc.x, 3.0);
   EXPECT_DOUBLE_EQ(fc.y, -2 + 1.5 * dy);
   EXPECT_DOUBLE_EQ(fc.z, 1.5 * dz);
@@ -143,12 +143,13 @@ TEST(Metrics, DivergenceTheoremForLinearFields) {
   const Mat3 A{{{0.7, -1.3, 2.0}, {0.4, 1.1, -0.5}, {3.0, 0.2, -2.5}}};
   const Vec3 c{1.0, -2.0, 0.5};
   const double divF = 0.7 + 1.1 - 2.5;
-  auto flux_sum = [&](const BlockMetrics& m, auto field, int i, int j, int k) {
+  auto flux_sum = [&](const StructuredBlock& g, const BlockMetrics& m, auto field, int i, int j, int k) {
     double s = 0.0;
     for (int d = 0; d < 3; ++d) {
       const int di = d == 0, dj = d == 1, dk = d == 2;
-      s += dot(field(m.face_center(d, i + di, j + dj, k + dk)), m.area(d, i + di, j + dj, k + dk));
-      s -= dot(field(m.face_center(d, i, j, k)), m.area(d, i, j, k));
+      s += dot(field(face_centroid(g.vertices(), d, i + di, j + dj, k + dk)),
+               m.area(d, i + di, j + dj, k + dk));
+      s -= dot(field(face_centroid(g.vertices(), d, i, j, k)), m.area(d, i, j, k));
     }
     return s;
   };
@@ -156,7 +157,7 @@ TEST(Metrics, DivergenceTheoremForLinearFields) {
   for_each_index(affine.cell_box(), [&](int i, int j, int k) {
     // Fields up to ~30 on O(1) faces: 1e-13 is round-off of the 6-term sum.
     EXPECT_NEAR(flux_sum(
-                    ma, [&](Vec3 x) { return A * x + c; }, i, j, k),
+                    affine, ma, [&](Vec3 x) { return A * x + c; }, i, j, k),
                 divF * ma.volume(i, j, k), 1e-13);
   });
   // On general (non-affine) cells the identity holds exactly for F = x (div 3) and any constant F.
@@ -165,10 +166,10 @@ TEST(Metrics, DivergenceTheoremForLinearFields) {
   for_each_index(b.cell_box(), [&](int i, int j, int k) {
     const double v = m.volume(i, j, k);
     EXPECT_NEAR(flux_sum(
-                    m, [](Vec3 x) { return x; }, i, j, k),
+                    b, m, [](Vec3 x) { return x; }, i, j, k),
                 3 * v, 64 * eps);
     EXPECT_NEAR(flux_sum(
-                    m,
+                    b, m,
                     [](Vec3) {
                       return Vec3{1.0, -2.0, 3.0};
                     },
@@ -215,7 +216,6 @@ TEST(Metrics, PlaceMetricsIsTheReferenceMovedInPlace) {
   EXPECT_TRUE(same(placed.cell_centroid, moved.cell_centroid));
   for (int d = 0; d < 3; ++d) {
     EXPECT_TRUE(same(placed.face_area[d], moved.face_area[d])) << d;
-    EXPECT_TRUE(same(placed.face_centroid[d], moved.face_centroid[d])) << d;
   }
   BlockMetrics other = checked_metrics(mapped_block({5, 4, 4}, wavy));
   EXPECT_THROW(place_metrics(t, reference, other), std::invalid_argument);
