@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -100,6 +101,44 @@ void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& 
     overset->fill(blocks, gamma);
   }
   conditions_and_halos(blocks, halos, freestream, gamma, times);
+}
+
+namespace {
+
+bool has_wall(const FlowBlock& fb) {
+  return std::any_of(fb.boundaries.begin(), fb.boundaries.end(),
+                     [](const BoundaryRegion& r) { return r.kind == BcKind::tangent_wall; });
+}
+
+// A wall face's flux reads the two cells inside it; with one cell across, the second is the opposite
+// side's ghost, which may be a halo's.
+bool thin_across_a_wall(const FlowBlock& fb) {
+  const auto n = fb.cells();
+  return std::any_of(fb.boundaries.begin(), fb.boundaries.end(), [&](const BoundaryRegion& r) {
+    return r.kind == BcKind::tangent_wall && n[std::size_t(side_dir(r.side))] < 2;
+  });
+}
+
+}  // namespace
+
+void fill_wall_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
+                      PhaseTimes& times, OversetFill* overset) {
+  conditions_and_halos(blocks, halos, freestream, gamma, times);
+  if (overset == nullptr) return;
+  {
+    Stopwatch sw(times.overset);
+    overset->fill(blocks, gamma);
+  }
+  // Collective: every rank takes the same path (the halos are an exchange).
+  if (parallel::any(std::any_of(blocks.begin(), blocks.end(), thin_across_a_wall))) {
+    conditions_and_halos(blocks, halos, freestream, gamma, times);
+    return;
+  }
+  // The second pass where a wall face reads it: the conditions of the blocks with a wall, in their
+  // order, so that a wall ghost mirrors the receivers just filled. No halo reaches a wall face's cells.
+  Stopwatch sw(times.bcs);
+  for (FlowBlock& fb : blocks)
+    if (has_wall(fb)) apply_boundaries(fb, freestream, gamma);
 }
 
 void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times) {

@@ -63,6 +63,13 @@ void update_primitives(std::vector<FlowBlock>& blocks, double gamma, PhaseTimes&
 // under another block's ghosts. Without it the result is the plain one, bit for bit.
 void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
                  PhaseTimes& times, OversetFill* overset = nullptr);
+// Collective as fill_ghosts. The ghosts that the tangent-wall faces' fluxes read (compute_wall_face_fluxes)
+// as fill_ghosts leaves them, bit for bit, and the receivers as it fills them; other ghosts may be left
+// from before the overset fill (the second pass runs only over the blocks with a wall, without halos,
+// unless some block is one cell thick across a wall). For the loads (evaluate_wall_fluxes): whatever
+// reads a ghost next (a sub-iteration's fill_ghosts, an output's evaluate_residual) refills them all.
+void fill_wall_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
+                      PhaseTimes& times, OversetFill* overset = nullptr);
 void compute_residuals(std::vector<FlowBlock>& blocks, const Numerics& num, PhaseTimes& times);
 // fill_ghosts then compute_residuals, bit for bit, with the halo messages in flight while the faces
 // that read no ghost are computed (post, compute the interior, finish, then the faces near the ghosts).

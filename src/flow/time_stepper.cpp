@@ -79,7 +79,7 @@ void evaluate_wall_fluxes(std::vector<FlowBlock>& blocks, BlockHalos& halos, con
   PhaseTimes unused;
   refresh_spans(blocks, num, freestream);
   update_primitives(blocks, num.flux.gamma, unused);
-  fill_ghosts(blocks, halos, freestream, num.flux.gamma, unused, overset);
+  fill_wall_ghosts(blocks, halos, freestream, num.flux.gamma, unused, overset);
   for (FlowBlock& fb : blocks) compute_wall_face_fluxes(fb, num);
 }
 

@@ -107,9 +107,10 @@ std::array<double, 5> evaluate_residual(std::vector<FlowBlock>& blocks, BlockHal
                                         const Numerics& num, const Vec5& freestream,
                                         OversetFill* overset = nullptr);
 
-// evaluate_residual's ghost-filled primitives with the numerical fluxes of the tangent-wall faces alone
-// (compute_wall_face_fluxes), for the wall-flux loads of the current Q: those faces' fluxes are
-// evaluate_residual's bit for bit; the residual and the other faces' fluxes are left as they were.
+// evaluate_residual's primitives, and its ghosts where a wall face reads them (fill_wall_ghosts), with the
+// numerical fluxes of the tangent-wall faces alone (compute_wall_face_fluxes), for the wall-flux loads of
+// the current Q: those faces' fluxes and the receivers are evaluate_residual's bit for bit; the residual,
+// the other faces' fluxes and the ghosts no wall face reads may be left as they were.
 void evaluate_wall_fluxes(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Numerics& num,
                           const Vec5& freestream, OversetFill* overset = nullptr);
 

@@ -315,6 +315,47 @@ TEST(OversetFill, HolesAndReceiversKeepTheirStateThroughSteps) {
   EXPECT_EQ(o.block_sums[0].cells, 62);
 }
 
+// The loads' evaluation between sub-iterations fills only the ghosts a wall face reads: its wall faces'
+// fluxes and the receivers are a residual evaluation's, bit for bit. B's imin side made a wall: its
+// boundary cells are receivers, so the wall ghosts must mirror them as the fill leaves them.
+TEST(OversetFillLoads, WallFluxesAreTheResidualEvaluationsBitForBit) {
+  const Vec5 w_inf = freestream_primitive(0.6, 0.2, -0.1, gam);
+  testing::CutCase c = testing::two_box_case();
+  for (BoundaryRegion& r : c.boundaries[1])
+    if (r.side == Side::imin) {
+      r.kind = BcKind::tangent_wall;
+      r.body = 0;
+    }
+  const parallel::BlockDistribution d = testing::one_rank(c);
+  testing::LocalRun r1 = testing::set_up(c, d, w_inf, gam), r2 = testing::set_up(c, d, w_inf, gam);
+  OversetFill f1(build_overset_fill_plan(testing::two_box_receivers(), d)),
+      f2(build_overset_fill_plan(testing::two_box_receivers(), d));
+  for (testing::LocalRun* r : {&r1, &r2})
+    for (std::size_t b = 0; b < 2; ++b)
+      for_each_index(r->blocks[b].q.layout().interior(), [&](int i, int j, int k) {
+        Vec5 w = w_inf;
+        w[p_rho] += 0.1 * std::sin(i + 2.0 * j + 3.0 * k + double(b));
+        w[p_v] += 0.05 * std::cos(3.0 * i - j + k);
+        put5(r->blocks[b].q, i, j, k, to_conserved(w, gam));
+      });
+  const Vec5 q_before = get5(r2.blocks[1].q, 0, 3, 3);
+  Numerics num;
+  num.flux.gamma = gam;
+  evaluate_residual(r1.blocks, r1.halos, num, w_inf, &f1);
+  evaluate_wall_fluxes(r2.blocks, r2.halos, num, w_inf, &f2);
+  const FlowBlock &b1 = r1.blocks[1], &b2 = r2.blocks[1];
+  EXPECT_EQ(b1.q.storage(), b2.q.storage());
+  EXPECT_EQ(r1.blocks[0].q.storage(), r2.blocks[0].q.storage());
+  int faces = 0;
+  for_each_index(IndexBox{{0, 0, 0}, {1, 6, 6}}, [&](int i, int j, int k) {
+    for (int m = 0; m < 5; ++m) EXPECT_EQ(b1.face_flux[0](i, j, k, m), b2.face_flux[0](i, j, k, m)) << j << k;
+    ++faces;
+  });
+  EXPECT_EQ(faces, 36);
+  // The fill moved the receivers the wall mirrors: wall ghosts left from before it would differ.
+  EXPECT_NE(get5(b2.q, 0, 3, 3), q_before);
+}
+
 // A wall face counts only where its cell solves: a wall cell made a hole drops its face's force and area.
 TEST(OversetFillLoads, AHoleWallCellDropsItsFace) {
   const std::array<int, 3> n{4, 4, 4};
