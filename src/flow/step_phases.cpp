@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "flow/block_pose.hpp"
 #include "flow/planar.hpp"
@@ -54,11 +55,18 @@ StepPlan begin_step(std::vector<FlowBlock>& blocks, std::span<const GridPose> po
   p.tc =
       time_coefficients(integ, state.have_previous, state.have_previous ? ctl.dt / state.dt_previous : 1.0);
   p.t_new = p.unsteady ? state.time + ctl.dt : state.time;
+  {
+    // The levels are the flow's, moving or not: timed with the update, and the oldest level's storage
+    // is reused for the newest (a swap, not a second copy).
+    Stopwatch sw(times.update);
+    for (FlowBlock& fb : blocks) {
+      if (integ == Integrator::bdf2) std::swap(fb.q_nm1, fb.q_n);
+      fb.q_n = fb.q;
+    }
+  }
   Stopwatch sw(times.motion);
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     FlowBlock& fb = blocks[b];
-    if (integ == Integrator::bdf2) fb.q_nm1 = fb.q_n;
-    fb.q_n = fb.q;
     if (!poses.empty())
       set_grid_pose(fb, poses[b]);
     else if (p.unsteady)
