@@ -282,71 +282,75 @@ std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const C
     return og.body >= 0 && oh.body == og.body ? 0 : 1;
   };
   std::tuple<int, int, int, double, double, int> best_key{INT_MAX, INT_MAX, INT_MAX, 1e300, 1e300, INT_MAX};
-  for (std::size_t h = 0; h < grids.size(); ++h) {
-    const OversetGrid& oh = grids[h];
-    // Grids of one rigid body (the same pose): searched in their shared reference frame, as the overlap
-    // minimisation did.
-    const bool same_frame = same_bits(at.pose[std::size_t(g)], at.pose[h]);
-    if (oh.superblock == sb || !(same_frame || at.grid_box[h].contains(x))) continue;
-    const Vec3 p =
-        same_frame ? grids[std::size_t(g)].metrics0.centroid(c[0], c[1], c[2]) : at.to_ref[h].apply(x);
-    if (!locators[h].bounds().contains(p)) continue;
-    std::optional<Cell> start;
-    if (hint && hint->first == int(h)) start = hint->second;
-    std::optional<grid::CellLocation> found;
-    if (same_frame) {
-      auto& kept = same_frame_donors[std::size_t(g) * grids.size() + h];
-      auto it = kept.find(flat(g, c));
-      if (it == kept.end()) it = kept.emplace(flat(g, c), locators[h].locate(p, start)).first;
-      found = it->second;
-    } else {
-      found = locators[h].locate(p, start);
-    }
-    if (!found) continue;
-    int non_field = 0;
-    bool valid = true;
-    bool partial = false;
-    double lost = 0.0;  // the weight of hole members
-    std::array<double, 8> w = found->stencil.weights;
-    const Cell& b = found->stencil.base;
-    for (int m = 0; m < 8 && valid; ++m) {
-      const int v = neighbours.member_value(
-          int(h), {b[0] + (m & 1), b[1] + ((m >> 1) & 1), b[2] + ((m >> 2) & 1)}, result.iblank);
-      if (v == invalid_value) valid = false;
-      if (v == grid::iblank_fringe) ++non_field;
-      if (v == grid::iblank_hole) {
-        // Where a fin's root meets the body, each grid's cells next to the junction lie beside holes the
-        // other cut: no clean stencil exists either way. The members that are not holes, their weights
-        // renormalised, still interpolate (a convex combination of the donor's values, first order
-        // instead of second) - better than an orphan filled from its neighbours.
-        partial = true;
-        lost += w[std::size_t(m)];
-        w[std::size_t(m)] = 0.0;
+  // The receiver's own assembly's grids first, each pass in grid order (ties go to the lower index, as
+  // in one pass): once one of them gives a stencil, no other grid can win, so none is searched.
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t h = 0; h < grids.size(); ++h) {
+      const OversetGrid& oh = grids[h];
+      if (foreign(oh) != pass || (pass == 1 && std::get<0>(best_key) == 0)) continue;
+      // Grids of one rigid body (the same pose): searched in their shared reference frame, as the overlap
+      // minimisation did.
+      const bool same_frame = same_bits(at.pose[std::size_t(g)], at.pose[h]);
+      if (oh.superblock == sb || !(same_frame || at.grid_box[h].contains(x))) continue;
+      const Vec3 p =
+          same_frame ? grids[std::size_t(g)].metrics0.centroid(c[0], c[1], c[2]) : at.to_ref[h].apply(x);
+      if (!locators[h].bounds().contains(p)) continue;
+      std::optional<Cell> start;
+      if (hint && hint->first == int(h)) start = hint->second;
+      std::optional<grid::CellLocation> found;
+      if (same_frame) {
+        auto& kept = same_frame_donors[std::size_t(g) * grids.size() + h];
+        auto it = kept.find(flat(g, c));
+        if (it == kept.end()) it = kept.emplace(flat(g, c), locators[h].locate(p, start)).first;
+        found = it->second;
+      } else {
+        found = locators[h].locate(p, start);
+      }
+      if (!found) continue;
+      int non_field = 0;
+      bool valid = true;
+      bool partial = false;
+      double lost = 0.0;  // the weight of hole members
+      std::array<double, 8> w = found->stencil.weights;
+      const Cell& b = found->stencil.base;
+      for (int m = 0; m < 8 && valid; ++m) {
+        const int v = neighbours.member_value(
+            int(h), {b[0] + (m & 1), b[1] + ((m >> 1) & 1), b[2] + ((m >> 2) & 1)}, result.iblank);
+        if (v == invalid_value) valid = false;
+        if (v == grid::iblank_fringe) ++non_field;
+        if (v == grid::iblank_hole) {
+          // Where a fin's root meets the body, each grid's cells next to the junction lie beside holes the
+          // other cut: no clean stencil exists either way. The members that are not holes, their weights
+          // renormalised, still interpolate (a convex combination of the donor's values, first order
+          // instead of second) - better than an orphan filled from its neighbours.
+          partial = true;
+          lost += w[std::size_t(m)];
+          w[std::size_t(m)] = 0.0;
+        }
+      }
+      if (!valid) continue;
+      if (partial) {
+        const double kept = 1.0 - lost;
+        if (!(kept > 1e-6)) continue;  // all the weight on holes: nothing to interpolate from
+        for (double& wm : w) wm /= kept;
+      }
+      const Cell& d = found->cell;
+      const std::tuple<int, int, int, double, double, int> key{
+          foreign(oh),  partial || non_field > 0 ? 1 : 0,
+          -oh.priority, oh.metrics0.volume(d[0], d[1], d[2]),
+          lost,         non_field};
+      if (key < best_key) {
+        best_key = key;
+        Found f;
+        f.donor.grid = int(h);
+        f.donor.base = b;
+        f.donor.weights = w;
+        f.cell = d;
+        f.non_field = non_field;
+        f.partial = partial;
+        best = f;
       }
     }
-    if (!valid) continue;
-    if (partial) {
-      const double kept = 1.0 - lost;
-      if (!(kept > 1e-6)) continue;  // all the weight on holes: nothing to interpolate from
-      for (double& wm : w) wm /= kept;
-    }
-    const Cell& d = found->cell;
-    const std::tuple<int, int, int, double, double, int> key{
-        foreign(oh),  partial || non_field > 0 ? 1 : 0,
-        -oh.priority, oh.metrics0.volume(d[0], d[1], d[2]),
-        lost,         non_field};
-    if (key < best_key) {
-      best_key = key;
-      Found f;
-      f.donor.grid = int(h);
-      f.donor.base = b;
-      f.donor.weights = w;
-      f.cell = d;
-      f.non_field = non_field;
-      f.partial = partial;
-      best = f;
-    }
-  }
   return best;
 }
 
