@@ -50,6 +50,7 @@ struct Assembler::Impl {
   CellNeighbours neighbours;
   Placement at;  // of the current assemble()
   HoleCutMemory hole_memory;
+  KeptByMarks never_solving_kept, fringes_kept;  // mark_never_solving's and fringe_iblank's, per grid
   // The poses of the previous assemble() calls, the latest first (at most 2): the fresh cells' time levels.
   std::vector<std::vector<RigidTransform>> pose_history;
 
@@ -486,7 +487,7 @@ const Assembly& Assembler::assemble(std::span<const RigidTransform> poses) {
   std::vector<GhostedArray<int>> marks;
   for (const OversetGrid& og : m.grids) marks.emplace_back(og.cells(), grid::block_ghosts, 1, mark_field);
   cut_holes(m.grids, m.sb_grids, m.bodies, m.at, marks, mark_hole, m.hole_memory);
-  mark_never_solving(m.grids, m.neighbours, m.options.fringe_layers, marks);
+  mark_never_solving(m.grids, m.neighbours, m.options.fringe_layers, marks, &m.never_solving_kept);
   m.times.hole_cut += seconds_since(t0);
 
   t0 = Clock::now();
@@ -494,7 +495,7 @@ const Assembly& Assembler::assemble(std::span<const RigidTransform> poses) {
   m.times.overlap += seconds_since(t0);
 
   t0 = Clock::now();
-  m.result.iblank = fringe_iblank(m.grids, m.neighbours, m.options.fringe_layers, marks);
+  m.result.iblank = fringe_iblank(m.grids, m.neighbours, m.options.fringe_layers, marks, &m.fringes_kept);
   m.times.fringes += seconds_since(t0);
 
   t0 = Clock::now();

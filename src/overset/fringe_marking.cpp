@@ -87,6 +87,28 @@ CellNeighbours::CellNeighbours(std::span<const OversetGrid> grids,
       });
     }
   }
+  m_linked.resize(grids.size());
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    std::vector<int>& linked = m_linked[g];
+    for (const Link& l : m_links[g])
+      if (l.grid != int(g)) linked.push_back(l.grid);
+    std::sort(linked.begin(), linked.end());
+    linked.erase(std::unique(linked.begin(), linked.end()), linked.end());
+  }
+}
+
+std::vector<char> KeptByMarks::same_marks(const std::vector<GhostedArray<int>>& now) const {
+  std::vector<char> same(now.size(), 0);
+  if (marks.size() != now.size() || output.size() != now.size()) return same;
+  for (std::size_t g = 0; g < now.size(); ++g) same[g] = marks[g].storage() == now[g].storage();
+  return same;
+}
+
+bool KeptByMarks::holds(const CellNeighbours& nb, std::size_t g, const std::vector<char>& same) const {
+  if (!same[g]) return false;
+  for (int h : nb.linked_grids(int(g)))
+    if (!same[std::size_t(h)]) return false;
+  return true;
 }
 
 int CellNeighbours::member_value(int h, const Cell& c, const std::vector<GhostedArray<int>>& arr) const {
@@ -129,10 +151,15 @@ void CellNeighbours::copy_over_interfaces(std::vector<GhostedArray<int>>& arr) c
 }
 
 void mark_never_solving(std::span<const OversetGrid> grids, const CellNeighbours& nb, int layers,
-                        std::vector<GhostedArray<int>>& marks) {
+                        std::vector<GhostedArray<int>>& marks, KeptByMarks* kept) {
   // Decided on the cut's holes alone (a copy), so that the grid order does not matter.
   std::vector<GhostedArray<int>> result = marks;
+  const std::vector<char> same = kept ? kept->same_marks(marks) : std::vector<char>(grids.size(), 0);
   for (std::size_t g = 0; g < grids.size(); ++g) {
+    if (kept && kept->holds(nb, g, same)) {
+      result[g] = kept->output[g];
+      continue;
+    }
     const OversetGrid& og = grids[g];
     for_each_index(og.block0.cell_box(), [&](int i, int j, int k) {
       if (marks[g](i, j, k) != mark_field) return;
@@ -144,6 +171,10 @@ void mark_never_solving(std::span<const OversetGrid> grids, const CellNeighbours
       for_each_index(patch_layers(p, og.cells(), layers), [&](int i, int j, int k) {
         if (result[g](i, j, k) == mark_field) result[g](i, j, k) = mark_forced;
       });
+  }
+  if (kept) {
+    kept->marks = marks;
+    kept->output = result;
   }
   marks = std::move(result);
 }
@@ -169,11 +200,18 @@ std::vector<GhostedArray<int>> deep_field(std::span<const OversetGrid> grids, co
 }
 
 std::vector<GhostedArray<int>> fringe_iblank(std::span<const OversetGrid> grids, const CellNeighbours& nb,
-                                             int layers, const std::vector<GhostedArray<int>>& marks) {
+                                             int layers, const std::vector<GhostedArray<int>>& marks,
+                                             KeptByMarks* kept) {
   std::vector<GhostedArray<int>> iblank;
-  for (const OversetGrid& og : grids)
-    iblank.emplace_back(og.cells(), grid::block_ghosts, 1, grid::iblank_active);
+  const std::vector<char> same = kept ? kept->same_marks(marks) : std::vector<char>(grids.size(), 0);
   for (std::size_t g = 0; g < grids.size(); ++g) {
+    if (kept && kept->holds(nb, g, same))
+      iblank.push_back(kept->output[g]);  // before the copy over interfaces, as kept below
+    else
+      iblank.emplace_back(grids[g].cells(), grid::block_ghosts, 1, grid::iblank_active);
+  }
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    if (kept && kept->holds(nb, g, same)) continue;
     for_each_index(grids[g].block0.cell_box(), [&](int i, int j, int k) {
       const int m = marks[g](i, j, k);
       if (m == mark_field) return;
@@ -182,6 +220,10 @@ std::vector<GhostedArray<int>> fringe_iblank(std::span<const OversetGrid> grids,
       });
       iblank[g](i, j, k) = receives ? grid::iblank_fringe : grid::iblank_hole;
     });
+  }
+  if (kept) {
+    kept->marks = marks;
+    kept->output = iblank;
   }
   nb.copy_over_interfaces(iblank);
   return iblank;

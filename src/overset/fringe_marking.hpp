@@ -71,6 +71,10 @@ class CellNeighbours {
   // Ghosts over interfaces take the neighbour's value of arr.
   void copy_over_interfaces(std::vector<GhostedArray<int>>& arr) const;
 
+  // The grids other than g whose cells g's ghosts stand for (its interface neighbours), ascending: a
+  // decision on g's cell neighbourhoods reads only their arrays and g's.
+  const std::vector<int>& linked_grids(int g) const { return m_linked[std::size_t(g)]; }
+
  private:
   struct Link {
     int grid = 0;
@@ -79,12 +83,27 @@ class CellNeighbours {
   std::span<const OversetGrid> m_grids;
   std::vector<GhostedArray<int>> m_code;  // per grid: a code (< 0) or an index into m_links[g]
   std::vector<std::vector<Link>> m_links;
+  std::vector<std::vector<int>> m_linked;
+};
+
+// A per-grid decision on marks kept between assemblies: grid g's output holds while g's marks and its
+// linked grids' are those it was made from (a pinned store's grids, step after step, among themselves).
+struct KeptByMarks {
+  std::vector<GhostedArray<int>> marks;   // the marks each grid's output was made from
+  std::vector<GhostedArray<int>> output;  // per grid
+  // Whether grid g's output may be reused (its own and its linked grids' marks unchanged).
+  // `same` from same_marks.
+  bool holds(const CellNeighbours& nb, std::size_t g, const std::vector<char>& same) const;
+  // Per grid: marks[g] equals the kept marks of g.
+  std::vector<char> same_marks(const std::vector<GhostedArray<int>>& marks) const;
 };
 
 // Marks the field cells within `layers` of a cut hole (along one index direction, across interfaces)
 // and within `layers` of an overlap patch (from that face inward) as never solving.
+// With `kept`, a grid whose marks and linked grids' marks are those of the last call takes that call's
+// result (the same, bit for bit), and `kept` is brought up to this call.
 void mark_never_solving(std::span<const OversetGrid> grids, const CellNeighbours& nb, int layers,
-                        std::vector<GhostedArray<int>>& marks);
+                        std::vector<GhostedArray<int>>& marks, KeptByMarks* kept = nullptr);
 
 // 1 for field cells with no non-field cell within `layers` along an index direction, else 0: of grid g
 // (its cells' neighbours across interfaces are its superblock's), and of every grid.
@@ -96,7 +115,9 @@ std::vector<GhostedArray<int>> deep_field(std::span<const OversetGrid> grids, co
 // The iblank of the marks: field cells active; other cells receivers when a field cell lies within
 // `layers` of them along one index direction (cut holes never), else holes; ghosts over interfaces the
 // neighbour's value, other ghosts active.
+// `kept` as for mark_never_solving.
 std::vector<GhostedArray<int>> fringe_iblank(std::span<const OversetGrid> grids, const CellNeighbours& nb,
-                                             int layers, const std::vector<GhostedArray<int>>& marks);
+                                             int layers, const std::vector<GhostedArray<int>>& marks,
+                                             KeptByMarks* kept = nullptr);
 
 }  // namespace freeflight::overset
