@@ -98,17 +98,23 @@ void conditions_and_halos(std::vector<FlowBlock>& blocks, BlockHalos& halos, con
   halos.exchange(views_of(blocks, &FlowBlock::w), halo_tag_w);
 }
 
+// The first pass of the ghosts, then the overset fill; false when there is no fill (and so nothing more
+// to do).
+bool conditions_halos_and_fill(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream,
+                               double gamma, PhaseTimes& times, OversetFill* overset) {
+  conditions_and_halos(blocks, halos, freestream, gamma, times);
+  if (overset == nullptr) return false;
+  Stopwatch sw(times.overset);
+  overset->fill(blocks, gamma);
+  return true;
+}
+
 }  // namespace
 
 void fill_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
                  PhaseTimes& times, OversetFill* overset) {
-  conditions_and_halos(blocks, halos, freestream, gamma, times);
-  if (overset == nullptr) return;
-  {
-    Stopwatch sw(times.overset);
-    overset->fill(blocks, gamma);
-  }
-  conditions_and_halos(blocks, halos, freestream, gamma, times);
+  if (conditions_halos_and_fill(blocks, halos, freestream, gamma, times, overset))
+    conditions_and_halos(blocks, halos, freestream, gamma, times);
 }
 
 namespace {
@@ -131,12 +137,7 @@ bool thin_across_a_wall(const FlowBlock& fb) {
 
 void fill_wall_ghosts(std::vector<FlowBlock>& blocks, BlockHalos& halos, const Vec5& freestream, double gamma,
                       PhaseTimes& times, OversetFill* overset) {
-  conditions_and_halos(blocks, halos, freestream, gamma, times);
-  if (overset == nullptr) return;
-  {
-    Stopwatch sw(times.overset);
-    overset->fill(blocks, gamma);
-  }
+  if (!conditions_halos_and_fill(blocks, halos, freestream, gamma, times, overset)) return;
   // Collective: every rank takes the same path (the halos are an exchange).
   if (parallel::any(std::any_of(blocks.begin(), blocks.end(), thin_across_a_wall))) {
     conditions_and_halos(blocks, halos, freestream, gamma, times);
