@@ -114,6 +114,12 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
     c[d] = std::clamp(c[d] - out * (layer - 1), 0, nd - 1);
     return c;
   };
+  const auto put_both_layers = [&](const std::array<int, 3>& c, const Vec5& v) {
+    for (int layer = 1; layer <= 2; ++layer) {
+      const std::array<int, 3> gh = ghost(c, layer);
+      put5(w, gh[0], gh[1], gh[2], v);
+    }
+  };
   const auto normal_at = [&](std::array<int, 3> c) {
     c[d] = high ? nd : 0;  // the boundary face (index n_d on the high side, 0 on the low side)
     return outward_face(ctx.area[d], ctx.gflux[d], c, high);
@@ -146,30 +152,15 @@ void apply_boundary(const BoundaryRegion& region, const BcContext& ctx) {
       exec::for_each(face, [&](int i, int j, int k) {
         const std::array<int, 3> c{i, j, k};
         const OutwardFace of = normal_at(c);
-        const Vec5 v = farfield_state(get5(w, i, j, k), ctx.freestream, of.n, of.at, ctx.gamma);
-        for (int layer = 1; layer <= 2; ++layer) {
-          const std::array<int, 3> gh = ghost(c, layer);
-          put5(w, gh[0], gh[1], gh[2], v);
-        }
+        put_both_layers(c, farfield_state(get5(w, i, j, k), ctx.freestream, of.n, of.at, ctx.gamma));
       });
       break;
     case BcKind::supersonic_inflow:
-      exec::for_each(face, [&](int i, int j, int k) {
-        for (int layer = 1; layer <= 2; ++layer) {
-          const std::array<int, 3> gh = ghost({i, j, k}, layer);
-          put5(w, gh[0], gh[1], gh[2], ctx.freestream);
-        }
-      });
+      exec::for_each(face, [&](int i, int j, int k) { put_both_layers({i, j, k}, ctx.freestream); });
       break;
     case BcKind::extrapolation:
     case BcKind::overset:
-      exec::for_each(face, [&](int i, int j, int k) {
-        const Vec5 v = get5(w, i, j, k);
-        for (int layer = 1; layer <= 2; ++layer) {
-          const std::array<int, 3> gh = ghost({i, j, k}, layer);
-          put5(w, gh[0], gh[1], gh[2], v);
-        }
-      });
+      exec::for_each(face, [&](int i, int j, int k) { put_both_layers({i, j, k}, get5(w, i, j, k)); });
       break;
     case BcKind::polar_axis:
       // No flux crosses a face of zero area; the ghosts only feed the reconstruction of the next face,
