@@ -106,6 +106,13 @@ struct Assembler::Impl {
     return ps;
   }
 
+  // Per receiver grid g: the grids its donors are searched in, those of its own assembly first (its super
+  // dynamic group, or its rigid body without one), each part in grid order; own_grids[g] of them are its
+  // own.
+  std::vector<std::vector<int>> donor_order;
+  std::vector<std::size_t> own_grids;
+  void order_donor_grids();
+
   std::int64_t flat(int g, const Cell& c) const {
     const auto n = grids[std::size_t(g)].cells();
     return c[0] + std::int64_t(n[0]) * (c[1] + std::int64_t(n[1]) * c[2]);
@@ -277,82 +284,92 @@ std::optional<Assembler::Impl::Found> Assembler::Impl::find_donor(int g, const C
   // volume, so that among compromised stencils the finer grid's wins (a junction's own grids, not a chain
   // through a background many times coarser); then the weight lost to holes and the receivers among the
   // members.
-  const OversetGrid& og = grids[std::size_t(g)];
-  const auto foreign = [&](const OversetGrid& oh) {
-    if (og.group >= 0) return oh.group == og.group ? 0 : 1;
-    return og.body >= 0 && oh.body == og.body ? 0 : 1;
-  };
   std::tuple<int, int, int, double, double, int> best_key{INT_MAX, INT_MAX, INT_MAX, 1e300, 1e300, INT_MAX};
-  // The receiver's own assembly's grids first, each pass in grid order (ties go to the lower index, as
-  // in one pass): once one of them gives a stencil, no other grid can win, so none is searched.
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t h = 0; h < grids.size(); ++h) {
-      const OversetGrid& oh = grids[h];
-      if (foreign(oh) != pass || (pass == 1 && std::get<0>(best_key) == 0)) continue;
-      // Grids of one rigid body (the same pose): searched in their shared reference frame, as the overlap
-      // minimisation did.
-      const bool same_frame = same_bits(at.pose[std::size_t(g)], at.pose[h]);
-      if (oh.superblock == sb || !(same_frame || at.grid_box[h].contains(x))) continue;
-      const Vec3 p =
-          same_frame ? grids[std::size_t(g)].metrics0.centroid(c[0], c[1], c[2]) : at.to_ref[h].apply(x);
-      if (!locators[h].bounds().contains(p)) continue;
-      std::optional<Cell> start;
-      if (hint && hint->first == int(h)) start = hint->second;
-      std::optional<grid::CellLocation> found;
-      if (same_frame) {
-        auto& kept = same_frame_donors[std::size_t(g) * grids.size() + h];
-        auto it = kept.find(flat(g, c));
-        if (it == kept.end()) it = kept.emplace(flat(g, c), locators[h].locate(p, start)).first;
-        found = it->second;
-      } else {
-        found = locators[h].locate(p, start);
-      }
-      if (!found) continue;
-      int non_field = 0;
-      bool valid = true;
-      bool partial = false;
-      double lost = 0.0;  // the weight of hole members
-      std::array<double, 8> w = found->stencil.weights;
-      const Cell& b = found->stencil.base;
-      for (int m = 0; m < 8 && valid; ++m) {
-        const int v = neighbours.member_value(
-            int(h), {b[0] + (m & 1), b[1] + ((m >> 1) & 1), b[2] + ((m >> 2) & 1)}, result.iblank);
-        if (v == invalid_value) valid = false;
-        if (v == grid::iblank_fringe) ++non_field;
-        if (v == grid::iblank_hole) {
-          // Where a fin's root meets the body, each grid's cells next to the junction lie beside holes the
-          // other cut: no clean stencil exists either way. The members that are not holes, their weights
-          // renormalised, still interpolate (a convex combination of the donor's values, first order
-          // instead of second) - better than an orphan filled from its neighbours.
-          partial = true;
-          lost += w[std::size_t(m)];
-          w[std::size_t(m)] = 0.0;
-        }
-      }
-      if (!valid) continue;
-      if (partial) {
-        const double kept = 1.0 - lost;
-        if (!(kept > 1e-6)) continue;  // all the weight on holes: nothing to interpolate from
-        for (double& wm : w) wm /= kept;
-      }
-      const Cell& d = found->cell;
-      const std::tuple<int, int, int, double, double, int> key{
-          foreign(oh),  partial || non_field > 0 ? 1 : 0,
-          -oh.priority, oh.metrics0.volume(d[0], d[1], d[2]),
-          lost,         non_field};
-      if (key < best_key) {
-        best_key = key;
-        Found f;
-        f.donor.grid = int(h);
-        f.donor.base = b;
-        f.donor.weights = w;
-        f.cell = d;
-        f.non_field = non_field;
-        f.partial = partial;
-        best = f;
+  const std::vector<int>& order = donor_order[std::size_t(g)];
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    // Once a grid of its own assembly gives a stencil, no other grid can win: none is searched.
+    if (n == own_grids[std::size_t(g)] && best) break;
+    const std::size_t h = std::size_t(order[n]);
+    const OversetGrid& oh = grids[h];
+    const int foreign = n < own_grids[std::size_t(g)] ? 0 : 1;
+    // Grids of one rigid body (the same pose): searched in their shared reference frame, as the overlap
+    // minimisation did.
+    const bool same_frame = same_bits(at.pose[std::size_t(g)], at.pose[h]);
+    if (oh.superblock == sb || !(same_frame || at.grid_box[h].contains(x))) continue;
+    const Vec3 p =
+        same_frame ? grids[std::size_t(g)].metrics0.centroid(c[0], c[1], c[2]) : at.to_ref[h].apply(x);
+    if (!locators[h].bounds().contains(p)) continue;
+    std::optional<Cell> start;
+    if (hint && hint->first == int(h)) start = hint->second;
+    std::optional<grid::CellLocation> found;
+    if (same_frame) {
+      auto& kept = same_frame_donors[std::size_t(g) * grids.size() + h];
+      auto it = kept.find(flat(g, c));
+      if (it == kept.end()) it = kept.emplace(flat(g, c), locators[h].locate(p, start)).first;
+      found = it->second;
+    } else {
+      found = locators[h].locate(p, start);
+    }
+    if (!found) continue;
+    int non_field = 0;
+    bool valid = true;
+    bool partial = false;
+    double lost = 0.0;  // the weight of hole members
+    std::array<double, 8> w = found->stencil.weights;
+    const Cell& b = found->stencil.base;
+    for (int m = 0; m < 8 && valid; ++m) {
+      const int v = neighbours.member_value(
+          int(h), {b[0] + (m & 1), b[1] + ((m >> 1) & 1), b[2] + ((m >> 2) & 1)}, result.iblank);
+      if (v == invalid_value) valid = false;
+      if (v == grid::iblank_fringe) ++non_field;
+      if (v == grid::iblank_hole) {
+        // Where a fin's root meets the body, each grid's cells next to the junction lie beside holes the
+        // other cut: no clean stencil exists either way. The members that are not holes, their weights
+        // renormalised, still interpolate (a convex combination of the donor's values, first order
+        // instead of second) - better than an orphan filled from its neighbours.
+        partial = true;
+        lost += w[std::size_t(m)];
+        w[std::size_t(m)] = 0.0;
       }
     }
+    if (!valid) continue;
+    if (partial) {
+      const double kept = 1.0 - lost;
+      if (!(kept > 1e-6)) continue;  // all the weight on holes: nothing to interpolate from
+      for (double& wm : w) wm /= kept;
+    }
+    const Cell& d = found->cell;
+    const std::tuple<int, int, int, double, double, int> key{
+        foreign,  partial || non_field > 0 ? 1 : 0, -oh.priority, oh.metrics0.volume(d[0], d[1], d[2]), lost,
+        non_field};
+    if (key < best_key) {
+      best_key = key;
+      Found f;
+      f.donor.grid = int(h);
+      f.donor.base = b;
+      f.donor.weights = w;
+      f.cell = d;
+      f.non_field = non_field;
+      f.partial = partial;
+      best = f;
+    }
+  }
   return best;
+}
+
+void Assembler::Impl::order_donor_grids() {
+  donor_order.assign(grids.size(), {});
+  own_grids.assign(grids.size(), 0);
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    const OversetGrid& og = grids[g];
+    const auto own = [&](const OversetGrid& oh) {
+      return og.group >= 0 ? oh.group == og.group : og.body >= 0 && oh.body == og.body;
+    };
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t h = 0; h < grids.size(); ++h)
+        if (own(grids[h]) == (pass == 0)) donor_order[g].push_back(int(h));
+    own_grids[g] = std::size_t(std::count_if(grids.begin(), grids.end(), own));
+  }
 }
 
 void Assembler::Impl::search_donors() {
@@ -464,6 +481,7 @@ Assembler::Assembler(std::vector<OversetGrid> grids, std::vector<grid::BlockInte
   m.pair_search.resize(m.grids.size() * m.grids.size());
   m.neighbours = CellNeighbours(m.grids, interfaces);
   m.previous_donor.assign(m.grids.size(), {});
+  m.order_donor_grids();
 }
 
 Assembler::~Assembler() = default;

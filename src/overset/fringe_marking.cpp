@@ -97,18 +97,18 @@ CellNeighbours::CellNeighbours(std::span<const OversetGrid> grids,
   }
 }
 
-std::vector<char> KeptByMarks::same_marks(const std::vector<GhostedArray<int>>& now) const {
-  std::vector<char> same(now.size(), 0);
-  if (marks.size() != now.size() || output.size() != now.size()) return same;
-  for (std::size_t g = 0; g < now.size(); ++g) same[g] = marks[g].storage() == now[g].storage();
-  return same;
-}
-
-bool KeptByMarks::holds(const CellNeighbours& nb, std::size_t g, const std::vector<char>& same) const {
-  if (!same[g]) return false;
-  for (int h : nb.linked_grids(int(g)))
-    if (!same[std::size_t(h)]) return false;
-  return true;
+std::vector<char> KeptByMarks::reusable(const CellNeighbours& nb,
+                                        const std::vector<GhostedArray<int>>& now) const {
+  const std::size_t n = now.size();
+  std::vector<char> same(n, 0), reuse(n, 0);
+  if (marks.size() != n || output.size() != n) return reuse;
+  for (std::size_t g = 0; g < n; ++g) same[g] = marks[g].storage() == now[g].storage();
+  for (std::size_t g = 0; g < n; ++g) {
+    const std::vector<int>& linked = nb.linked_grids(int(g));
+    reuse[g] =
+        same[g] && std::all_of(linked.begin(), linked.end(), [&](int h) { return same[std::size_t(h)]; });
+  }
+  return reuse;
 }
 
 int CellNeighbours::member_value(int h, const Cell& c, const std::vector<GhostedArray<int>>& arr) const {
@@ -154,9 +154,9 @@ void mark_never_solving(std::span<const OversetGrid> grids, const CellNeighbours
                         std::vector<GhostedArray<int>>& marks, KeptByMarks* kept) {
   // Decided on the cut's holes alone (a copy), so that the grid order does not matter.
   std::vector<GhostedArray<int>> result = marks;
-  const std::vector<char> same = kept ? kept->same_marks(marks) : std::vector<char>(grids.size(), 0);
+  const std::vector<char> reuse = kept ? kept->reusable(nb, marks) : std::vector<char>(grids.size(), 0);
   for (std::size_t g = 0; g < grids.size(); ++g) {
-    if (kept && kept->holds(nb, g, same)) {
+    if (reuse[g]) {
       result[g] = kept->output[g];
       continue;
     }
@@ -173,7 +173,7 @@ void mark_never_solving(std::span<const OversetGrid> grids, const CellNeighbours
       });
   }
   if (kept) {
-    kept->marks = marks;
+    kept->marks = std::move(marks);
     kept->output = result;
   }
   marks = std::move(result);
@@ -203,15 +203,13 @@ std::vector<GhostedArray<int>> fringe_iblank(std::span<const OversetGrid> grids,
                                              int layers, const std::vector<GhostedArray<int>>& marks,
                                              KeptByMarks* kept) {
   std::vector<GhostedArray<int>> iblank;
-  const std::vector<char> same = kept ? kept->same_marks(marks) : std::vector<char>(grids.size(), 0);
+  const std::vector<char> reuse = kept ? kept->reusable(nb, marks) : std::vector<char>(grids.size(), 0);
   for (std::size_t g = 0; g < grids.size(); ++g) {
-    if (kept && kept->holds(nb, g, same))
+    if (reuse[g]) {
       iblank.push_back(kept->output[g]);  // before the copy over interfaces, as kept below
-    else
-      iblank.emplace_back(grids[g].cells(), grid::block_ghosts, 1, grid::iblank_active);
-  }
-  for (std::size_t g = 0; g < grids.size(); ++g) {
-    if (kept && kept->holds(nb, g, same)) continue;
+      continue;
+    }
+    iblank.emplace_back(grids[g].cells(), grid::block_ghosts, 1, grid::iblank_active);
     for_each_index(grids[g].block0.cell_box(), [&](int i, int j, int k) {
       const int m = marks[g](i, j, k);
       if (m == mark_field) return;

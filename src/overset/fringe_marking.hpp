@@ -91,11 +91,8 @@ class CellNeighbours {
 struct KeptByMarks {
   std::vector<GhostedArray<int>> marks;   // the marks each grid's output was made from
   std::vector<GhostedArray<int>> output;  // per grid
-  // Whether grid g's output may be reused (its own and its linked grids' marks unchanged).
-  // `same` from same_marks.
-  bool holds(const CellNeighbours& nb, std::size_t g, const std::vector<char>& same) const;
-  // Per grid: marks[g] equals the kept marks of g.
-  std::vector<char> same_marks(const std::vector<GhostedArray<int>>& marks) const;
+  // Per grid: whether its kept output holds for `marks` (its own and its linked grids' unchanged).
+  std::vector<char> reusable(const CellNeighbours& nb, const std::vector<GhostedArray<int>>& marks) const;
 };
 
 // Marks the field cells within `layers` of a cut hole (along one index direction, across interfaces)
