@@ -254,6 +254,13 @@ grid::BackgroundSizing read_background(const Table& g, bool& centre_given) {
            fmt::format("found {}, expected no fall_distance with kind = \"pinned\" (the store "
                        "stays where it is)",
                        g.raw("fall_distance")));
+  s.drift_distance = g.number_or("drift_distance", s.drift_distance);
+  g.expect(s.drift_distance >= 0.0, "drift_distance", "a downstream drift >= 0 (grid units; 0: none)");
+  if (s.kind != grid::BackgroundKind::translating && g.has("drift_distance"))
+    g.fail("drift_distance",
+           fmt::format("found {}, expected no drift_distance with kind = \"pinned\" (the store "
+                       "stays where it is)",
+                       g.raw("drift_distance")));
   s.stretch = g.number_or("stretch", s.stretch);
   g.expect(s.stretch >= 1.0 && s.stretch <= 1.5, "stretch", "a stretch ratio 1 <= s <= 1.5 per cell");
   centre_given = g.has("centre");

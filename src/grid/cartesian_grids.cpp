@@ -201,18 +201,25 @@ BackgroundParams size_background(const BackgroundSizing& s) {
   if (s.kind == BackgroundKind::translating && !(s.fall_distance > 0.0))
     throw InputError(
         fmt::format("{}: a translating background needs fall_distance > 0 (got {})", what, s.fall_distance));
+  if (!(s.drift_distance >= 0.0) || (s.kind == BackgroundKind::pinned && s.drift_distance != 0.0))
+    throw InputError(
+        fmt::format("{}: drift_distance {} must be 0 for a pinned background and not negative for a "
+                    "translating one",
+                    what, s.drift_distance));
   const double fall = s.kind == BackgroundKind::translating ? s.fall_distance : 0.0;
+  const double drift = s.kind == BackgroundKind::translating ? s.drift_distance : 0.0;
   const double far = s.far_field_lengths * s.store_length;
 
-  // The box for a core spacing h: the core the sphere (swept by the fall) plus margin_cells cells, rounded
-  // out to whole cells about its middle, and the far field beyond.
+  // The box for a core spacing h: the core the sphere (swept by the fall and the drift) plus margin_cells
+  // cells, rounded out to whole cells about its middle, and the far field beyond.
   auto params_for = [&](double h) {
     BackgroundParams p;
     p.core_spacing = h;
     p.stretch = s.stretch;
     for (int d = 0; d < 3; ++d) {
       const double reach = s.interface_radius + s.margin_cells * h;
-      const double lo = s.centre[d] - reach - (d == 1 ? fall : 0.0), hi = s.centre[d] + reach;
+      const double lo = s.centre[d] - reach - (d == 1 ? fall : 0.0);
+      const double hi = s.centre[d] + reach + (d == 0 ? drift : 0.0);
       const int n = std::max(1, int(std::ceil((hi - lo) / h - whole_cell_tolerance)));
       const double mid = 0.5 * (lo + hi);
       p.core_lo[d] = mid - 0.5 * n * h;
@@ -228,7 +235,7 @@ BackgroundParams size_background(const BackgroundSizing& s) {
   // The finest allowed spacing if it fits; else the smallest spacing that fits, by bisection in log h
   // between one that does not fit and one that does. The count falls with h (up to the rounding of whole
   // cells), so the bisection keeps an end that fits and returns it.
-  const double size = 2.0 * (s.interface_radius + fall) + 2.0 * far;
+  const double size = 2.0 * (s.interface_radius + std::max(fall, drift)) + 2.0 * far;
   if (s.min_core_spacing > 0.0 && fits(s.min_core_spacing)) return params_for(s.min_core_spacing);
   double hi = std::max(s.min_core_spacing, 1e-3 * size);
   while (!fits(hi)) {

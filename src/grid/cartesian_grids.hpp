@@ -58,7 +58,8 @@ GeneratedBlock make_background(const BackgroundParams& params);
 
 // Sizes the background from the store and a cell budget: the core holds the interface mesh's bounding
 // sphere about `centre` (radius interface_radius) grown by margin_cells core cells, and for a translating
-// store the whole fall (the sphere swept `fall_distance` in -y, the CFD frame's down); the box reaches
+// store the whole path (the sphere swept `fall_distance` in -y, the CFD frame's down, and `drift_distance`
+// in +x, downstream: a translating store's drag carries it aft of where it was released); the box reaches
 // far_field_lengths store lengths beyond the core on every side; core_spacing is the largest that keeps
 // the cell count at or below target_cells (with the stretch given), and never below min_core_spacing (the
 // interface spacing: the background is never finer than the interface mesh).
@@ -67,7 +68,8 @@ struct BackgroundSizing {
   Vec3 centre{};                  // the store's CG in C at t = 0
   double interface_radius = 1.0;  // the interface mesh's farthest corner from the centre
   double store_length = 1.0;
-  double fall_distance = 0.0;  // translating only (> 0)
+  double fall_distance = 0.0;   // translating only (> 0)
+  double drift_distance = 0.0;  // translating only (>= 0)
   double far_field_lengths = 3.0;
   std::int64_t target_cells = 200'000;
   double stretch = 1.15;

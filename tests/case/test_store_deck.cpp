@@ -165,6 +165,7 @@ resolution = "coarse"
   target_cells = 50000
   far_field = 2.0
   fall_distance = 20.0
+  drift_distance = 8.0
   stretch = 1.2
   centre = [6.0, 1.0, 0.0]
 )";
@@ -207,6 +208,7 @@ resolution = "coarse"
   EXPECT_EQ(b.target_cells, 50000);
   EXPECT_EQ(b.far_field_lengths, 2.0);
   EXPECT_EQ(b.fall_distance, 20.0);
+  EXPECT_EQ(b.drift_distance, 8.0);
   EXPECT_EQ(b.stretch, 1.2);
   EXPECT_EQ(b.centre.x, 6.0);
   EXPECT_EQ(b.centre.y, 1.0);
@@ -476,6 +478,26 @@ blocks = ["s"]
   EXPECT_NEAR(c.z, 0.0, 1e-14);
   const coupling::FlowConfig fixed = parse(deck_with(store, "[[body]]\nname = \"b\"\nblocks = [\"s\"]\n"));
   EXPECT_EQ(fixed.stores[0].background->centre.x, 4.0);
+}
+
+// A pinned store stays where it is: a fall or a drift for its background is refused, as is a negative
+// drift; a translating background without a drift has none.
+TEST(StoreDeck, DriftDistanceOnlyForATranslatingBackground) {
+  const auto with = [](std::string_view keys) {
+    return deck_with(std::string(generic_ci) + "  [store.background]\n  target_cells = 20000\n" +
+                     std::string(keys));
+  };
+  EXPECT_NE(error_of(with("  drift_distance = 5.0\n"))
+                .find("s.toml:13:20: store[1].background.drift_distance: found 5.0, expected no "
+                      "drift_distance with kind = \"pinned\""),
+            std::string::npos)
+      << error_of(with("  drift_distance = 5.0\n"));
+  EXPECT_NE(error_of(with("  kind = \"translating\"\n  fall_distance = 10.0\n  drift_distance = -1.0\n"))
+                .find("store[1].background.drift_distance: found -1.0, expected a downstream drift >= 0 "
+                      "(grid units; 0: none)"),
+            std::string::npos);
+  const coupling::FlowConfig cfg = parse(with("  kind = \"translating\"\n  fall_distance = 10.0\n"));
+  EXPECT_EQ(cfg.stores[0].background->drift_distance, 0.0);
 }
 
 // overset_priority in [[store]] is every store block's but the background's, which takes its own from

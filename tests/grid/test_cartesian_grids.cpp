@@ -186,6 +186,33 @@ TEST(Background, TranslatingSizingSweepsTheFallDownward) {
   EXPECT_THROW(size_background(s), InputError);
 }
 
+// The drift (a translating store's drag carries it downstream, +x) widens the core on the +x side only,
+// at the spacing the same budget would give; a pinned background has none.
+TEST(Background, TranslatingSizingSweepsTheDriftDownstream) {
+  BackgroundSizing s;
+  s.kind = BackgroundKind::translating;
+  s.centre = {3.0, 0.0, 0.0};
+  s.interface_radius = 10.0;
+  s.store_length = 9.0;
+  s.fall_distance = 100.0;
+  s.drift_distance = 40.0;
+  s.far_field_lengths = 2.0;
+  s.target_cells = 300'000;
+  const BackgroundParams p = size_background(s);
+  const double h = p.core_spacing;
+  EXPECT_GE(p.core_hi.x, 3.0 + 40.0 + 10.0 + 5.0 * h - 1e-9);
+  EXPECT_LE(p.core_lo.x, 3.0 - 10.0 - 5.0 * h + 1e-9);
+  EXPECT_LT(p.core_hi.x - p.core_lo.x, 40.0 + 2.0 * (10.0 + 5.0 * h) + h + 1e-9);
+  EXPECT_LE(p.core_lo.y, -100.0 - 10.0 - 5.0 * h + 1e-9);
+  EXPECT_LT(p.core_hi.z - p.core_lo.z, 2.0 * (10.0 + 5.0 * h) + h + 1e-9);  // not swept across
+  EXPECT_LE(make_background(p).grid.cell_count(), s.target_cells);
+  s.drift_distance = -1.0;
+  EXPECT_THROW(size_background(s), InputError);
+  s.kind = BackgroundKind::pinned;
+  s.drift_distance = 40.0;
+  EXPECT_THROW(size_background(s), InputError);
+}
+
 TEST(Background, RefusesAnImpossibleBudget) {
   BackgroundSizing s;
   s.interface_radius = 1.0;
