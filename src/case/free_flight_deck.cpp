@@ -44,6 +44,10 @@ coupling::CaptiveConfig read_captive(const Table& root) {
   c.window = long(t->integer_in_or("window", 2, max_steps, c.window, "a window of 2 or more steps"));
   c.max_steps = long(t->integer_in_or("max_steps", c.window, max_steps, std::max(c.max_steps, c.window),
                                       fmt::format("a step limit at or above window = {}", c.window)));
+  // Two runs that must release at the same step (pinned against translating) whose captive flows
+  // oscillate slowly would otherwise release wherever each first meets the limits.
+  c.min_steps = long(t->integer_in_or("min_steps", 0, c.max_steps, c.min_steps,
+                                      fmt::format("0 to max_steps = {} steps", c.max_steps)));
   c.force_limit = per_axis_limit(*t, "force_limit", Dimension::force);
   c.moment_limit = per_axis_limit(*t, "moment_limit", Dimension::moment);
   return c;

@@ -68,6 +68,7 @@ struct FreeFlightStore {
 struct CaptiveConfig {
   bool enabled = false;
   long window = 100;      // steps
+  long min_steps = 0;     // the phase lasts at least this many steps (0: until converged)
   long max_steps = 1000;  // not converged by then: the run stops (exit 3, checkpoint kept)
   Vec3 force_limit{};     // N, per body axis (x, y, z)
   Vec3 moment_limit{};    // N m, per body axis, about the CG

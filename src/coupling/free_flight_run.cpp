@@ -285,9 +285,10 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
   h.deck_entries.push_back(
       {"free_flight.captive",
        cap.enabled
-           ? fmt::format("window {}, at most {} steps, limits ({}, {}, {}) N ({}, {}, {}) N m", cap.window,
-                         cap.max_steps, cap.force_limit.x, cap.force_limit.y, cap.force_limit.z,
-                         cap.moment_limit.x, cap.moment_limit.y, cap.moment_limit.z)
+           ? fmt::format(
+                 "window {}, at least {} and at most {} steps, limits ({}, {}, {}) N ({}, {}, {}) N m",
+                 cap.window, cap.min_steps, cap.max_steps, cap.force_limit.x, cap.force_limit.y,
+                 cap.force_limit.z, cap.moment_limit.x, cap.moment_limit.y, cap.moment_limit.z)
            : std::string("off"),
        EntryRole::stop});
 }
@@ -431,7 +432,7 @@ Vec5 FreeFlightRunner::freestream(double) const {
 bool FreeFlightRunner::captive_converged(std::string& report) const {
   const CaptiveConfig& c = m_cfg.captive;
   if (long(m_window.size()) < c.window) return false;
-  bool ok = true;
+  bool ok = m_captive_steps >= c.min_steps;
   report.clear();
   const std::size_t n = m_window.front().size();
   for (std::size_t k = 0; k < n; ++k) {
@@ -807,9 +808,10 @@ std::string summarize(const FreeFlightConfig& cfg) {
   if (cfg.captive.enabled)
     s += fmt::format(
         "  captive phase: until the load standard deviations over {} steps are within ({:.3g}, {:.3g}, "
-        "{:.3g}) N and ({:.3g}, {:.3g}, {:.3g}) N m, at most {} steps\n",
+        "{:.3g}) N and ({:.3g}, {:.3g}, {:.3g}) N m, {}at most {} steps\n",
         cfg.captive.window, cfg.captive.force_limit.x, cfg.captive.force_limit.y, cfg.captive.force_limit.z,
         cfg.captive.moment_limit.x, cfg.captive.moment_limit.y, cfg.captive.moment_limit.z,
+        cfg.captive.min_steps > 0 ? fmt::format("at least {}, ", cfg.captive.min_steps) : std::string(),
         cfg.captive.max_steps);
   if (!cfg.initial_solution.empty())
     s += fmt::format("  starting from the solution {}\n", cfg.initial_solution.string());

@@ -175,6 +175,7 @@ TEST(FreeFlightDeck, TheDataDeckReadsToItsNumbersInSi) {
   EXPECT_TRUE(cfg.captive.enabled);
   EXPECT_EQ(cfg.captive.window, 20);
   EXPECT_EQ(cfg.captive.max_steps, 300);
+  EXPECT_EQ(cfg.captive.min_steps, 50);
   expect_near_vec(cfg.captive.force_limit, Vec3{5, 5, 5} * c::pound_force, ulps);
   expect_near_vec(cfg.captive.moment_limit, Vec3{1, 2, 3} * c::pound_force * c::foot, ulps);
   EXPECT_NEAR(cfg.gravity.g0, 32.174 * c::foot, ulps);
@@ -194,7 +195,7 @@ TEST(FreeFlightDeck, TranslatingModeLeavesFrameCAtRestAndTakesDefaults) {
       {"motion_update = \"newton\"\n", ""},
       {"stop_at_ground = false\n", ""},
       {"initial_solution = \"free_flight_captive.checkpoint\"\n", "apply_loads = false\n"},
-      {"[captive]\nwindow = 20\nmax_steps = 300\nforce_limit = \"5 lbf\"\n"
+      {"[captive]\nwindow = 20\nmax_steps = 300\nmin_steps = 50\nforce_limit = \"5 lbf\"\n"
        "moment_limit = [\"1 ft*lbf\", \"2 ft*lbf\", \"3 ft*lbf\"]\n",
        ""},
       {"[gravity]\ng0 = \"32.174 ft/s^2\"\n", ""},

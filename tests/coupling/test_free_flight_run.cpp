@@ -296,6 +296,11 @@ TEST(FreeFlight, CaptivePhaseThenRelease) {
   EXPECT_LT(column(h, 9, "y_m"), 0.0);
   EXPECT_EQ(io::read_csv(coupling::telemetry_file(dir, "ball")).rows.size(), 7u);
 
+  // Converged after 3 steps, but held for min_steps.
+  FreeFlightConfig held = c;
+  held.captive.min_steps = 5;
+  EXPECT_EQ(fly(held, test::scratch_dir("ff_", "captive_min")).captive_steps, 5);
+
   c.captive.force_limit = {1e-30, 1e-30, 1e-30};
   c.captive.max_steps = 4;
   try {
