@@ -190,6 +190,20 @@ void read_motion(const Table& root, coupling::FlowConfig& flow, const FlowUnits&
                           "expected kind = \"translating\" with a fall_distance, or mode = \"pinned\"",
                           ff.raw("mode")));
     }
+    // The core each store's translating background holds it in (grid units to metres).
+    const double m_per_grid_unit = flow.grid_scale * scales.length;
+    for (FreeFlightStore& st : cfg.stores)
+      for (const int b : flow.bodies[std::size_t(st.flow_body)].blocks) {
+        const coupling::FlowBlockConfig& bc = flow.blocks[std::size_t(b)];
+        if (bc.source != coupling::BlockSource::store || bc.store < 0) continue;
+        const coupling::StoreConfig& sc = flow.stores[std::size_t(bc.store)];
+        if (!sc.background_core || !sc.background || sc.background->kind != grid::BackgroundKind::translating)
+          continue;
+        st.translating_core = coupling::BackgroundCore{sc.background_core->lo * m_per_grid_unit,
+                                                       sc.background_core->hi * m_per_grid_unit,
+                                                       sc.background_core->radius * m_per_grid_unit};
+        break;
+      }
   }
 }
 

@@ -509,6 +509,7 @@ void finish_store_backgrounds(std::vector<StoreTables>& stores, coupling::FlowCo
     std::optional<grid::GeneratedBlock> g;
     try {
       g = coupling::store_background(sc, st.grids, st.background_block);
+      sc.background_core = coupling::store_background_core(sc, st.grids);
     } catch (const InputError& e) {
       st.background_table->fail("kind", e.what());
     }

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ struct FreeFlightStore {
   // grid units) as its reference point; its grids are in the main body's frame at zero hinge angle
   // (HingedComponent::mount is the identity).
   std::vector<int> component_flow_body;
+  // Translating mode, a generated translating background: its uniform core and the sphere about the CG
+  // it was sized to hold, in metres in I; the run warns once the sphere leaves the core.
+  std::optional<BackgroundCore> translating_core;
 };
 
 // The captive (static) solution before release (thesis §3.3.3, Tables 8 and 16): the store held while the

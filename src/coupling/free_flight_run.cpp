@@ -169,6 +169,15 @@ class FreeFlightRunner {
   std::string m_stop_reason;
   bool m_stop = false;
   double m_coupling_seconds = 0.0;
+  // Translating mode: the stores whose CG's sphere must stay in their background's core (SI), and whether
+  // the run has said that it left it.
+  struct CoreWatch {
+    int store = -1;
+    BackgroundCore core;
+    bool warned = false;
+  };
+  std::vector<CoreWatch> m_core_watch;
+  void watch_cores(double t1);
 };
 
 FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext& ctx)
@@ -208,6 +217,10 @@ FreeFlightRunner::FreeFlightRunner(const FreeFlightConfig& cfg, const RunContext
         m_body_of[std::size_t(fs.component_flow_body[c])] = {int(i), int(c)};
     m_stores.push_back(std::move(s));
   }
+  if (m_cfg.mode == FreeFlightMode::translating)
+    for (std::size_t i = 0; i < m_cfg.stores.size(); ++i)
+      if (m_cfg.stores[i].translating_core)
+        m_core_watch.push_back({int(i), *m_cfg.stores[i].translating_core});
   m_captive = m_cfg.captive.enabled;
   // Released at the start when there is no captive phase and the release time is 0 (as a trajectory run).
   if (!m_captive)
@@ -511,6 +524,7 @@ StepEnd FreeFlightRunner::record(long step, double t1, const std::vector<flow::W
       end = StepEnd::stop;
     }
   } else {
+    watch_cores(t1);
     for (const StoreRun& s : m_stores)
       if (m_cfg.stop_at_ground && s.altitude <= 0.0 && !m_stop) {
         m_stop = true;
@@ -522,6 +536,27 @@ StepEnd FreeFlightRunner::record(long step, double t1, const std::vector<flow::W
   m_t1 = t1;
   m_coupling_seconds += std::chrono::duration<double>(clock::now() - c0).count();
   return end;
+}
+
+void FreeFlightRunner::watch_cores(double t1) {
+  static constexpr char axis[] = "xyz";
+  const double grid_unit = m_scales.length * m_flow.grid_scale;  // m
+  for (CoreWatch& w : m_core_watch) {
+    if (w.warned) continue;
+    const StoreRun& s = m_stores[std::size_t(w.store)];
+    const Vec3 cg = s.motion->state().main.position;  // C is I in the translating mode
+    const int d = axis_leaving_core(w.core, cg);
+    if (d < 0) continue;
+    w.warned = true;
+    log::warn(
+        "warning: at {:.6g} s of flight store \"{}\" has left its translating background's uniform core: "
+        "its CG at {} = {:.6g} with the {:.6g} its grids reach about it, the core from {:.6g} to {:.6g} "
+        "(grid units). The interface mesh's outer fringe now takes donors from stretched cells, and "
+        "beyond the box from none; [store.background] fall_distance (-y) and drift_distance (+x) size "
+        "the core for the whole path",
+        flight_time(t1), s.cfg->motion.body.name, axis[d], cg[d] / grid_unit, w.core.radius / grid_unit,
+        w.core.lo[d] / grid_unit, w.core.hi[d] / grid_unit);
+  }
 }
 
 void FreeFlightRunner::open_telemetry(StoreRun& s, bool resume) {

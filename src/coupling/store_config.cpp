@@ -2,9 +2,10 @@
 
 namespace freeflight::coupling {
 
-std::optional<grid::GeneratedBlock> store_background(const StoreConfig& store, const grid::StoreGrids& grids,
-                                                     int index) {
-  if (!store.background) return std::nullopt;
+namespace {
+
+// The deck's sizing with what the store grids decide filled in.
+grid::BackgroundSizing filled_sizing(const StoreConfig& store, const grid::StoreGrids& grids) {
   grid::BackgroundSizing sizing = *store.background;
   // The background's core must hold the interface mesh (or, without one, the store grids) under any
   // rotation about the centre, and never be finer than the interface mesh.
@@ -18,10 +19,31 @@ std::optional<grid::GeneratedBlock> store_background(const StoreConfig& store, c
   }
   sizing.min_core_spacing = grids.interface_spacing;
   sizing.store_length = grid::body_length(store.description.body.profile);
-  grid::BackgroundParams p = grid::size_background(sizing);
+  return sizing;
+}
+
+}  // namespace
+
+std::optional<grid::GeneratedBlock> store_background(const StoreConfig& store, const grid::StoreGrids& grids,
+                                                     int index) {
+  if (!store.background) return std::nullopt;
+  grid::BackgroundParams p = grid::size_background(filled_sizing(store, grids));
   p.name = store.description.name + ".background";
   p.index = index;
   return grid::make_background(p);
+}
+
+int axis_leaving_core(const BackgroundCore& core, const Vec3& cg) {
+  for (int d = 0; d < 3; ++d)
+    if (cg[d] - core.radius < core.lo[d] || cg[d] + core.radius > core.hi[d]) return d;
+  return -1;
+}
+
+std::optional<BackgroundCore> store_background_core(const StoreConfig& store, const grid::StoreGrids& grids) {
+  if (!store.background) return std::nullopt;
+  const grid::BackgroundSizing sizing = filled_sizing(store, grids);
+  const grid::BackgroundParams p = grid::size_background(sizing);
+  return BackgroundCore{p.core_lo, p.core_hi, sizing.interface_radius};
 }
 
 std::vector<grid::GeneratedBlock> store_blocks(const StoreConfig& store, int first_index) {

@@ -207,7 +207,13 @@ TEST(FreeFlightDeck, TranslatingModeLeavesFrameCAtRestAndTakesDefaults) {
   EXPECT_FALSE(cfg.apply_loads);
   EXPECT_TRUE(cfg.initial_solution.empty());
   EXPECT_FALSE(cfg.captive.enabled);
-  EXPECT_EQ(cfg.gravity.model, motion::GravityModel::constant);
+  // The translating background's core, in metres, for the run's check that the store stays in it.
+  ASSERT_TRUE(cfg.stores[0].translating_core.has_value());
+  ASSERT_TRUE(cfg.flow.stores[0].background_core.has_value());
+  const double m = cfg.flow.grid_scale * cfg.flow.scales.length;
+  EXPECT_DOUBLE_EQ(cfg.stores[0].translating_core->lo.y, cfg.flow.stores[0].background_core->lo.y * m);
+  EXPECT_DOUBLE_EQ(cfg.stores[0].translating_core->radius, cfg.flow.stores[0].background_core->radius * m);
+  EXPECT_GT(cfg.stores[0].translating_core->radius, 0.0);
   EXPECT_EQ(cfg.gravity.g0, c::g0);
 }
 

@@ -480,6 +480,54 @@ blocks = ["s"]
   EXPECT_EQ(fixed.stores[0].background->centre.x, 4.0);
 }
 
+// The deck records the generated background's uniform core: its ends are vertices of the background,
+// the cells inside it all of one width, those next to it outside wider; the store's sphere at its
+// start is inside, and out once the CG has drifted past the core's +x end.
+TEST(StoreDeck, BackgroundCoreIsTheGeneratedBoxsUniformPart) {
+  const std::string store = std::string(generic_ci) +
+                            "  [store.background]\n  kind = \"translating\"\n  target_cells = 40000\n"
+                            "  fall_distance = 10.0\n  drift_distance = 6.0\n";
+  const coupling::FlowConfig cfg = parse(deck_with(store));
+  ASSERT_TRUE(cfg.stores[0].background_core.has_value());
+  const coupling::BackgroundCore core = *cfg.stores[0].background_core;
+  const std::vector<grid::GeneratedBlock> blocks = coupling::store_blocks(cfg.stores[0]);
+  const grid::StructuredBlock& bg = blocks.back().grid;
+  ASSERT_EQ(blocks.back().component, grid::GridComponent::background);
+  const std::array<int, 3> n = bg.cells();
+  double h = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    std::vector<double> x;
+    for (int c = 0; c <= n[std::size_t(d)]; ++c) {
+      const int i = d == 0 ? c : 0, j = d == 1 ? c : 0, k = d == 2 ? c : 0;
+      x.push_back(bg.vertex(i, j, k)[d]);
+    }
+    const auto lo =
+        std::find_if(x.begin(), x.end(), [&](double v) { return std::abs(v - core.lo[d]) < 1e-9; });
+    const auto hi =
+        std::find_if(x.begin(), x.end(), [&](double v) { return std::abs(v - core.hi[d]) < 1e-9; });
+    ASSERT_TRUE(lo != x.end() && hi != x.end()) << "axis " << d;
+    h = *(lo + 1) - *lo;
+    for (auto it = lo; it + 1 <= hi; ++it) EXPECT_NEAR(*(it + 1) - *it, h, 1e-9 * h) << "axis " << d;
+    if (lo != x.begin()) {
+      EXPECT_GT(*lo - *(lo - 1), 1.01 * h) << "axis " << d;
+    }
+    if (hi + 1 != x.end()) {
+      EXPECT_GT(*(hi + 1) - *hi, 1.01 * h) << "axis " << d;
+    }
+  }
+  // Whole cells rounded out: the fall (-y) and the drift (+x) widen the core by them, within a cell.
+  EXPECT_GT(core.hi.y - core.lo.y, core.hi.z - core.lo.z + 10.0 - h - 1e-9);
+  EXPECT_GT(core.hi.x - core.lo.x, core.hi.z - core.lo.z + 6.0 - h - 1e-9);
+  const Vec3 start = cfg.stores[0].background->centre;
+  EXPECT_EQ(coupling::axis_leaving_core(core, start), -1);
+  EXPECT_EQ(coupling::axis_leaving_core(core, start + Vec3{5.9, -9.9, 0.0}), -1);
+  EXPECT_EQ(
+      coupling::axis_leaving_core(core, start + Vec3{core.hi.x - start.x - core.radius + 0.01, 0.0, 0.0}), 0);
+  EXPECT_EQ(
+      coupling::axis_leaving_core(core, start + Vec3{0.0, core.lo.y - start.y + core.radius - 0.01, 0.0}), 1);
+  EXPECT_EQ(coupling::axis_leaving_core(core, start + Vec3{0.0, 0.0, core.hi.z - start.z}), 2);
+}
+
 // A pinned store stays where it is: a fall or a drift for its background is refused, as is a negative
 // drift; a translating background without a drift has none.
 TEST(StoreDeck, DriftDistanceOnlyForATranslatingBackground) {

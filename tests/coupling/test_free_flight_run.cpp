@@ -311,6 +311,28 @@ TEST(FreeFlight, CaptivePhaseThenRelease) {
   }
 }
 
+// A translating store whose CG's sphere leaves its background's core is warned about once (the flow
+// goes on: the stretched cells still hold it).
+TEST(FreeFlight, ATranslatingStoreLeavingItsCoreIsWarnedOnce) {
+  FreeFlightConfig c = sphere_flight(coupling::FreeFlightMode::translating);
+  const Vec3 cg0 = c.stores[0].motion.origin + c.stores[0].motion.body.cg;
+  // The sphere's bottom 1 mm above the core's: the fall of the first steps takes it out.
+  c.stores[0].translating_core =
+      coupling::BackgroundCore{cg0 - Vec3{10.0, 0.501, 10.0}, cg0 + Vec3{10.0, 10.0, 10.0}, 0.5};
+  testing::internal::CaptureStderr();
+  fly(c, test::scratch_dir("ff_", "core_left"));
+  const std::string err = testing::internal::GetCapturedStderr();
+  const std::string said = "store \"ball\" has left its translating background's uniform core: its CG at y";
+  const std::size_t at = err.find(said);
+  EXPECT_NE(at, std::string::npos) << err;
+  EXPECT_EQ(err.find(said, at + 1), std::string::npos) << err;
+
+  c.stores[0].translating_core->lo.y -= 1.0;  // room for the whole fall: no warning
+  testing::internal::CaptureStderr();
+  fly(c, test::scratch_dir("ff_", "core_kept"));
+  EXPECT_EQ(testing::internal::GetCapturedStderr().find("has left"), std::string::npos);
+}
+
 // A component's grid moves with its store and its hinge: the velocity the kinematics give each of its
 // points is the time derivative of the point's position (central differences of the poses, O(h^2): 1e-7
 // relative at h = 1e-5 s), and its angular velocity the store's plus the hinge rate about the hinge axis.

@@ -2,6 +2,7 @@
 """CI: the pinned and the translating mode on the CI grids (revolution_pinned.toml,
 revolution_translating.toml) give the same flight, and the body of revolution at zero incidence keeps
 zero side force, yaw and roll in both. Usage: check_pinned_translating.py FREEFLIGHT WORK_DIR"""
+import os
 import sys
 
 import numpy as np
@@ -19,6 +20,9 @@ for mode in ("pinned", "translating"):
     c.check(len(free) > 0 and 0.042 - 1e-9 <= m["flight_time_s"][-1] < 0.042 + 0.0007,
             f"{mode}: flew to {m['flight_time_s'][-1]:.6g} s ({len(free)} steps of flight after {int(np.sum(m['phase'] == 0))} "
             f"captive steps; {wall:.1f} s wall)")
+    with open(os.path.join(out, "run.log")) as f:
+        left = "has left its translating background's uniform core" in f.read()
+    c.check(not left, f"{mode}: the store stays in its background's uniform core (no warning in run.log)")
 
 # Flight histories on the pinned run's flight times (the captive phases may end a step apart).
 p, t = runs["pinned"], runs["translating"]
