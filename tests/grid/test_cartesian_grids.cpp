@@ -167,15 +167,25 @@ TEST(Background, PinnedSizingHoldsTheInterfaceSphereWithinTheBudget) {
   EXPECT_LT(make_background(q).grid.cell_count(), g.grid.cell_count());
 }
 
-TEST(Background, TranslatingSizingSweepsTheFallDownward) {
+namespace {
+
+// A translating store of radius 10 about `centre` that falls 100.
+BackgroundSizing translating_sizing(const Vec3& centre) {
   BackgroundSizing s;
   s.kind = BackgroundKind::translating;
-  s.centre = {0.0, 0.0, 0.0};
+  s.centre = centre;
   s.interface_radius = 10.0;
   s.store_length = 9.0;
   s.fall_distance = 100.0;
   s.far_field_lengths = 2.0;
   s.target_cells = 300'000;
+  return s;
+}
+
+}  // namespace
+
+TEST(Background, TranslatingSizingSweepsTheFallDownward) {
+  BackgroundSizing s = translating_sizing({0.0, 0.0, 0.0});
   const BackgroundParams p = size_background(s);
   const double h = p.core_spacing;
   EXPECT_LE(p.core_lo.y, -100.0 - 10.0 - 5.0 * h + 1e-9);
@@ -189,15 +199,8 @@ TEST(Background, TranslatingSizingSweepsTheFallDownward) {
 // The drift (a translating store's drag carries it downstream, +x) widens the core on the +x side only,
 // at the spacing the same budget would give; a pinned background has none.
 TEST(Background, TranslatingSizingSweepsTheDriftDownstream) {
-  BackgroundSizing s;
-  s.kind = BackgroundKind::translating;
-  s.centre = {3.0, 0.0, 0.0};
-  s.interface_radius = 10.0;
-  s.store_length = 9.0;
-  s.fall_distance = 100.0;
+  BackgroundSizing s = translating_sizing({3.0, 0.0, 0.0});
   s.drift_distance = 40.0;
-  s.far_field_lengths = 2.0;
-  s.target_cells = 300'000;
   const BackgroundParams p = size_background(s);
   const double h = p.core_spacing;
   EXPECT_GE(p.core_hi.x, 3.0 + 40.0 + 10.0 + 5.0 * h - 1e-9);
