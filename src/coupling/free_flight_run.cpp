@@ -550,10 +550,10 @@ void FreeFlightRunner::watch_cores(double t1) {
     w.warned = true;
     log::warn(
         "warning: at {:.6g} s of flight store \"{}\" has left its translating background's uniform core: "
-        "its CG at {} = {:.6g} with the {:.6g} its grids reach about it, the core from {:.6g} to {:.6g} "
-        "(grid units). The interface mesh's outer fringe now takes donors from stretched cells, and "
-        "beyond the box from none; [store.background] fall_distance (-y) and drift_distance (+x) size "
-        "the core for the whole path",
+        "along {} its CG is at {:.6g}, and the sphere of radius {:.6g} about it that the core was sized "
+        "to hold (its grids turned any way) passes the core's span, {:.6g} to {:.6g} (grid units). From "
+        "here the interface mesh's outer fringe takes its donors from stretched cells, and past the box "
+        "from none: give [store.background] the whole path, fall_distance (-y) and drift_distance (+x)",
         flight_time(t1), s.cfg->motion.body.name, axis[d], cg[d] / grid_unit, w.core.radius / grid_unit,
         w.core.lo[d] / grid_unit, w.core.hi[d] / grid_unit);
   }

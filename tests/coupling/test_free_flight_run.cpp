@@ -322,7 +322,8 @@ TEST(FreeFlight, ATranslatingStoreLeavingItsCoreIsWarnedOnce) {
   testing::internal::CaptureStderr();
   fly(c, test::scratch_dir("ff_", "core_left"));
   const std::string err = testing::internal::GetCapturedStderr();
-  const std::string said = "store \"ball\" has left its translating background's uniform core: its CG at y";
+  const std::string said =
+      "store \"ball\" has left its translating background's uniform core: along y its CG";
   const std::size_t at = err.find(said);
   EXPECT_NE(at, std::string::npos) << err;
   EXPECT_EQ(err.find(said, at + 1), std::string::npos) << err;
