@@ -506,19 +506,20 @@ void finish_store_backgrounds(std::vector<StoreTables>& stores, coupling::FlowCo
             fs.in_c[std::size_t(b)].pose.apply(sc.description.cg * cfg.grid_scale) / cfg.grid_scale;
       }
     }
-    std::optional<grid::GeneratedBlock> g;
+    std::optional<coupling::SizedBackground> sized;
     try {
-      g = coupling::store_background(sc, st.grids, st.background_block);
-      sc.background_core = coupling::store_background_core(sc, st.grids);
+      sized = coupling::store_background(sc, st.grids, st.background_block);
     } catch (const InputError& e) {
       st.background_table->fail("kind", e.what());
     }
+    sc.background_core = sized->core;
+    grid::GeneratedBlock& g = sized->block;
     coupling::FlowBlockConfig& bc = cfg.blocks[std::size_t(st.background_block)];
-    bc.boundaries = store_block_regions(*g);
+    bc.boundaries = store_block_regions(g);
     BlockTables& t = tables[std::size_t(st.background_block)];
     t.boundaries.assign(bc.boundaries.size(), *st.background_table);
-    t.cells = g->grid.cells();
-    t.grid = std::move(g->grid);
+    t.cells = g.grid.cells();
+    t.grid = std::move(g.grid);
   }
 }
 

@@ -24,13 +24,15 @@ grid::BackgroundSizing filled_sizing(const StoreConfig& store, const grid::Store
 
 }  // namespace
 
-std::optional<grid::GeneratedBlock> store_background(const StoreConfig& store, const grid::StoreGrids& grids,
-                                                     int index) {
+std::optional<SizedBackground> store_background(const StoreConfig& store, const grid::StoreGrids& grids,
+                                                int index) {
   if (!store.background) return std::nullopt;
-  grid::BackgroundParams p = grid::size_background(filled_sizing(store, grids));
+  const grid::BackgroundSizing sizing = filled_sizing(store, grids);
+  grid::BackgroundParams p = grid::size_background(sizing);
   p.name = store.description.name + ".background";
   p.index = index;
-  return grid::make_background(p);
+  return SizedBackground{grid::make_background(p),
+                         BackgroundCore{p.core_lo, p.core_hi, sizing.interface_radius}};
 }
 
 int axis_leaving_core(const BackgroundCore& core, const Vec3& cg) {
@@ -39,19 +41,12 @@ int axis_leaving_core(const BackgroundCore& core, const Vec3& cg) {
   return -1;
 }
 
-std::optional<BackgroundCore> store_background_core(const StoreConfig& store, const grid::StoreGrids& grids) {
-  if (!store.background) return std::nullopt;
-  const grid::BackgroundSizing sizing = filled_sizing(store, grids);
-  const grid::BackgroundParams p = grid::size_background(sizing);
-  return BackgroundCore{p.core_lo, p.core_hi, sizing.interface_radius};
-}
-
 std::vector<grid::GeneratedBlock> store_blocks(const StoreConfig& store, int first_index) {
   grid::StoreGrids grids = grid::make_store_grids(store.description, first_index);
   std::vector<grid::GeneratedBlock> blocks = std::move(grids.blocks);
   grids.blocks.clear();
   if (auto bg = store_background(store, grids, first_index + int(blocks.size())))
-    blocks.push_back(std::move(*bg));
+    blocks.push_back(std::move(bg->block));
   return blocks;
 }
 

@@ -33,14 +33,16 @@ struct StoreConfig {
 std::vector<grid::GeneratedBlock> store_blocks(const StoreConfig& store, int first_index = 0);
 
 // The background alone (none without store.background), sized around `grids` (make_store_grids of
-// store.description): what store_blocks appends, named "<store>.background", index `index`.
-std::optional<grid::GeneratedBlock> store_background(const StoreConfig& store, const grid::StoreGrids& grids,
-                                                     int index);
+// store.description): what store_blocks appends, named "<store>.background", index `index`; with the core
+// and radius it was sized to.
+struct SizedBackground {
+  grid::GeneratedBlock block;
+  BackgroundCore core;
+};
+std::optional<SizedBackground> store_background(const StoreConfig& store, const grid::StoreGrids& grids,
+                                                int index);
 // The first axis (0, 1, 2: x, y, z) on which the sphere of core.radius about `cg` reaches out of the core,
 // or -1 while it is inside.
 int axis_leaving_core(const BackgroundCore& core, const Vec3& cg);
-
-// The core and radius that background is sized to (none without store.background).
-std::optional<BackgroundCore> store_background_core(const StoreConfig& store, const grid::StoreGrids& grids);
 
 }  // namespace freeflight::coupling
